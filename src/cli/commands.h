@@ -1,0 +1,12 @@
+// The subcommands of the program. Each lives in its own cmd_<name>.cpp and adds itself to the
+// app; its callback throws InputError (exit 1), UsageError (exit 2) or lets other exceptions
+// through (exit 3), and main turns them into messages.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace gamecomic::cli {
+
+void addValidateCommand(CLI::App& app);
+
+}  // namespace gamecomic::cli

@@ -1,0 +1,43 @@
+// gamecomic: the program. A thin frame over the stages; each subcommand is in cmd_<name>.cpp.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "GameComic turns a recorded session of a 3D game into comic books.\n"
+      "Exit status: 0 done, 1 bad input, 2 bad usage, 3 internal error.",
+      "gamecomic"};
+  app.set_version_flag("--version", std::string("gamecomic ") + gamecomic::kVersion);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  gamecomic::cli::addValidateCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "gamecomic: %s\nRun with --help for more information.\n", e.what());
+    return 2;
+  } catch (const gamecomic::InputError& e) {
+    std::fprintf(stderr, "gamecomic: %s\n", e.what());
+    return 1;
+  } catch (const gamecomic::UsageError& e) {
+    std::fprintf(stderr, "gamecomic: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gamecomic: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,11 @@
+# core: what every stage shares (errors, atomic files, random numbers, strict TOML, text).
+add_library(gc_core
+  atomic_file.cpp
+  error.cpp
+  hash.cpp
+  progress.cpp
+  random.cpp
+  strict_toml.cpp
+  text.cpp)
+target_include_directories(gc_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(gc_core PUBLIC PkgConfig::TOMLPP PRIVATE gamecomic_warnings)

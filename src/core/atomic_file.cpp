@@ -1,0 +1,68 @@
+#include "core/atomic_file.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/error.h"
+
+namespace gamecomic {
+namespace {
+
+std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
+  static std::atomic<unsigned> counter{0};
+  std::ostringstream name;
+  name << target.filename().string() << ".tmp." << ::getpid() << "." << counter++;
+  return target.parent_path() / name.str();
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path target)
+    : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw std::runtime_error("cannot write " + temp_.string());
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(temp_, ignored);
+}
+
+void AtomicFile::commit() {
+  if (out_.is_open()) {
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + target_.string());
+    out_.close();
+  }
+  std::error_code error;
+  std::filesystem::rename(temp_, target_, error);
+  if (error) throw std::runtime_error("cannot rename onto " + target_.string() + ": " + error.message());
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::filesystem::path& target, std::string_view content) {
+  AtomicFile file(target);
+  file.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  file.commit();
+}
+
+std::string readWholeFile(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError({path.string(), 0}, "is a directory, not a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path.string(), 0}, "cannot open file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw InputError({path.string(), 0}, "cannot read file");
+  return content.str();
+}
+
+}  // namespace gamecomic

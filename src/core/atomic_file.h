@@ -1,0 +1,42 @@
+// Writing output files so that no half-written file is ever left under its final name.
+//
+// Content goes to a temporary file next to the target, which is renamed over the target on
+// commit(). If the writer is destroyed without commit() (an exception, a crash of the stage),
+// the temporary file is removed.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+namespace gamecomic {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // The stream to write to. REQUIRES: commit() has not been called.
+  std::ofstream& stream() { return out_; }
+  // The temporary path, for libraries that write files themselves (Cairo, libzip).
+  const std::filesystem::path& tempPath() const { return temp_; }
+  // Flushes, closes and renames onto the target. Throws std::runtime_error on I/O failure.
+  void commit();
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+// Writes the whole content atomically. Throws std::runtime_error on I/O failure.
+void writeFileAtomically(const std::filesystem::path& target, std::string_view content);
+
+// Reads a whole file. Throws InputError naming the file if it cannot be read.
+std::string readWholeFile(const std::filesystem::path& path);
+
+}  // namespace gamecomic

@@ -1,0 +1,29 @@
+// Small text helpers shared by every reader: strict number parsing, canonical number
+// formatting and "did you mean" suggestions.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gamecomic {
+
+// Parses the whole text as a finite number; nullopt for anything else (empty, trailing
+// characters, NaN, infinity, out of range).
+std::optional<double> parseFiniteNumber(std::string_view text);
+// Parses the whole text as a decimal integer that fits in int64; nullopt otherwise.
+std::optional<long long> parseInteger(std::string_view text);
+
+// The shortest decimal form that reads back as the same double ("12", "0.5", "-3.25").
+std::string formatNumber(double value);
+
+// The candidate closest to name by edit distance, or "" if none is reasonably close.
+std::string nearestName(std::string_view name, const std::vector<std::string>& candidates);
+// " (did you mean 'x'?)" or "" when nothing is close.
+std::string didYouMean(std::string_view name, const std::vector<std::string>& candidates);
+
+// Joins with a separator: join({"a","b"}, ", ") == "a, b".
+std::string join(const std::vector<std::string>& parts, std::string_view separator);
+
+}  // namespace gamecomic

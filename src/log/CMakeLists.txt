@@ -1,0 +1,8 @@
+# log: the session log (docs/log-format.md): typed model, strict reader, canonical writer, replay.
+add_library(gc_log
+  reader.cpp
+  replay.cpp
+  session.cpp
+  summary.cpp
+  writer.cpp)
+target_link_libraries(gc_log PUBLIC gc_core PRIVATE PkgConfig::TINYXML2 fmt::fmt gamecomic_warnings)

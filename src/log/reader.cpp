@@ -1,0 +1,415 @@
+#include "log/reader.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+#include <unordered_map>
+
+#include "core/atomic_file.h"
+#include "core/text.h"
+
+namespace gamecomic {
+namespace {
+
+constexpr long long kMaxFileBytes = 4LL << 30;  // a log beyond 4 GiB is refused up front
+
+const std::vector<std::string> kPassageKinds = {"door", "stairs", "lift", "outdoor", "opening",
+                                                "teleport"};
+
+// Walks one element's attributes: each is claimed by name, and any left unclaimed is an error.
+class Attributes {
+ public:
+  Attributes(const tinyxml2::XMLElement& element, const std::string& file)
+      : element_(element), loc_{file, element.GetLineNum()} {}
+
+  const FileLoc& loc() const { return loc_; }
+
+  [[noreturn]] void fail(const std::string& message) const { throw InputError(loc_, message); }
+
+  const char* find(const char* name) {
+    claimed_.emplace_back(name);
+    return element_.Attribute(name);
+  }
+  std::string required(const char* name) {
+    const char* value = find(name);
+    if (!value) fail(std::string("missing attribute '") + name + "' in <" + element_.Name() + ">");
+    return value;
+  }
+  std::string text(const char* name, const std::string& fallback = "") {
+    const char* value = find(name);
+    return value ? std::string(value) : fallback;
+  }
+  double number(const char* name, const char* value) const {
+    const auto parsed = parseFiniteNumber(value);
+    if (!parsed) fail(badValue(name, value, "a finite number"));
+    return *parsed;
+  }
+  std::optional<double> number(const char* name) {
+    const char* value = find(name);
+    if (!value) return std::nullopt;
+    return number(name, value);
+  }
+  long long integer(const char* name, const char* value, long long min, long long max) const {
+    const auto parsed = parseInteger(value);
+    if (!parsed || *parsed < min || *parsed > max) {
+      fail(badValue(name, value,
+                    "a whole number from " + std::to_string(min) + " to " + std::to_string(max)));
+    }
+    return *parsed;
+  }
+  std::optional<long long> integer(const char* name, long long min, long long max) {
+    const char* value = find(name);
+    if (!value) return std::nullopt;
+    return integer(name, value, min, max);
+  }
+  bool flag(const char* name, const char* value) const {
+    const std::string_view text(value);
+    if (text == "1") return true;
+    if (text == "0") return false;
+    fail(badValue(name, value, "0 or 1"));
+  }
+  std::optional<bool> flag(const char* name) {
+    const char* value = find(name);
+    if (!value) return std::nullopt;
+    return flag(name, value);
+  }
+  // Throws for the first attribute nobody claimed.
+  void rejectUnclaimed() const {
+    for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
+      if (!isClaimed(attribute->Name())) {
+        fail(std::string("unknown attribute '") + attribute->Name() + "' in <" + element_.Name() +
+             ">" + didYouMean(attribute->Name(), claimed_));
+      }
+    }
+  }
+  // The attributes nobody claimed, for open elements.
+  std::map<std::string, std::string> unclaimed() const {
+    std::map<std::string, std::string> out;
+    for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
+      if (!isClaimed(attribute->Name())) out.emplace(attribute->Name(), attribute->Value());
+    }
+    return out;
+  }
+
+  std::string badValue(const char* name, const char* value, const std::string& expected) const {
+    return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " +
+           expected + ", not '" + value + "'";
+  }
+
+ private:
+  bool isClaimed(std::string_view name) const {
+    for (const auto& claimed : claimed_) {
+      if (claimed == name) return true;
+    }
+    return false;
+  }
+
+  const tinyxml2::XMLElement& element_;
+  FileLoc loc_;
+  std::vector<std::string> claimed_;
+};
+
+std::string xmlErrorText(tinyxml2::XMLError error) {
+  switch (error) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "an element that starts here is not closed, or closed by the wrong tag";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "an element that starts here is cut off or badly formed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "an attribute here is badly formed (unquoted, unterminated or repeated)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT: return "text here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_CDATA: return "a CDATA section here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "a comment here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "the XML declaration here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "a tag here cannot be parsed";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the document holds no element";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
+    default: return "the XML cannot be parsed";
+  }
+}
+
+double normalizedAngle(double degrees) {
+  double angle = std::fmod(degrees, 360.0);
+  if (angle < 0) angle += 360.0;
+  if (angle >= 360.0) angle = 0;
+  return angle == 0 ? 0 : angle;  // no -0
+}
+
+class SessionParser {
+ public:
+  SessionParser(std::string file, const LogLimits& limits) : file_(std::move(file)), limits_(limits) {}
+
+  Session parse(const std::string& text) {
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+      throw InputError({file_, 0}, "the file is empty, not a session log");
+    }
+    tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
+    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+      throw InputError({file_, document.ErrorLineNum()}, "malformed XML: " + xmlErrorText(document.ErrorID()));
+    }
+    const tinyxml2::XMLElement* root = document.RootElement();
+    if (!root) throw InputError({file_, 0}, "no root element");
+    return parseRoot(*root);
+  }
+
+ private:
+  [[noreturn]] void fail(const tinyxml2::XMLElement& element, const std::string& message) const {
+    throw InputError({file_, element.GetLineNum()}, message);
+  }
+
+  Session parseRoot(const tinyxml2::XMLElement& root) {
+    if (std::string_view(root.Name()) != "gamelog") {
+      fail(root, std::string("the root element is <") + root.Name() + ">, not <gamelog>");
+    }
+    Attributes attributes(root, file_);
+    const std::string format = attributes.required("format");
+    if (format != "gamecomic-log") {
+      attributes.fail("format is '" + format + "', not 'gamecomic-log'");
+    }
+    const char* versionText = attributes.find("version");
+    if (!versionText) attributes.fail("missing attribute 'version' in <gamelog>");
+    const long long version = attributes.integer("version", versionText, 0, 1'000'000);
+    if (version != kLogFormatVersion) {
+      attributes.fail("log format version " + std::to_string(version) + " is not supported (this "
+                      "program reads version " + std::to_string(kLogFormatVersion) + ")");
+    }
+    session_.source = file_;
+    session_.tickrate = static_cast<int>(attributes.integer("tickrate", 1, 1000).value_or(35));
+    attributes.rejectUnclaimed();
+
+    bool haveWorld = false;
+    bool inTicks = false;
+    for (const auto* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const std::string_view name = child->Name();
+      if (name == "world") {
+        if (haveWorld) fail(*child, "a second <world>; a log has exactly one");
+        if (inTicks || !session_.zones.empty() || !session_.entities.empty()) {
+          fail(*child, "<world> must come first, before zones, entities and ticks");
+        }
+        parseWorld(*child);
+        haveWorld = true;
+      } else if (name == "zone") {
+        if (inTicks) fail(*child, "<zone> after the first <tick>; zones come before ticks");
+        parseZone(*child);
+      } else if (name == "entity") {
+        if (inTicks) fail(*child, "<entity> after the first <tick>; later entities go inside the <tick> where they appear");
+        parseEntity(*child, 0);
+      } else if (name == "tick") {
+        if (!haveWorld) fail(*child, "<tick> before <world>");
+        inTicks = true;
+        parseTick(*child);
+      } else {
+        fail(*child, std::string("unknown element <") + child->Name() + "> in <gamelog>" +
+                         didYouMean(child->Name(), {"world", "zone", "entity", "tick"}));
+      }
+    }
+    if (!haveWorld) fail(root, "no <world> element: the log must say which map it was played on");
+    return std::move(session_);
+  }
+
+  void parseWorld(const tinyxml2::XMLElement& element) {
+    Attributes attributes(element, file_);
+    session_.world.engine = attributes.required("engine");
+    session_.world.wad = attributes.required("wad");
+    session_.world.wadSha1 = attributes.text("wad-sha1");
+    session_.world.map = attributes.required("map");
+    session_.world.loc = attributes.loc();
+    attributes.rejectUnclaimed();
+    rejectChildren(element);
+  }
+
+  void parseZone(const tinyxml2::XMLElement& element) {
+    Attributes attributes(element, file_);
+    Zone zone;
+    zone.id = attributes.required("id");
+    zone.name = attributes.text("name", zone.id);
+    zone.outdoor = attributes.flag("outdoor").value_or(false);
+    zone.loc = attributes.loc();
+    attributes.rejectUnclaimed();
+    rejectChildren(element);
+    if (zoneIndex_.count(zone.id)) attributes.fail("duplicate zone id '" + zone.id + "'");
+    if (static_cast<long>(session_.zones.size()) >= limits_.maxZones) {
+      attributes.fail("more than " + std::to_string(limits_.maxZones) + " zones");
+    }
+    zoneIndex_.emplace(zone.id, static_cast<int>(session_.zones.size()));
+    session_.zones.push_back(std::move(zone));
+  }
+
+  int zoneReference(Attributes& attributes, const char* name, const char* value) const {
+    const auto found = zoneIndex_.find(value);
+    if (found == zoneIndex_.end()) {
+      attributes.fail(std::string("attribute '") + name + "' names unknown zone '" + value + "'");
+    }
+    return found->second;
+  }
+
+  int entityReference(Attributes& attributes, const char* name, const char* value) const {
+    const auto found = entityIndex_.find(value);
+    if (found == entityIndex_.end()) {
+      attributes.fail(std::string("attribute '") + name + "' names unknown entity '" + value + "'");
+    }
+    return found->second;
+  }
+
+  void parseEntity(const tinyxml2::XMLElement& element, int tick) {
+    Attributes attributes(element, file_);
+    Entity entity;
+    entity.id = attributes.required("id");
+    entity.entityClass = attributes.required("class");
+    entity.kind = attributes.text("kind");
+    entity.name = attributes.text("name", entity.id);
+    entity.color = attributes.text("color");
+    entity.spawnTick = tick;
+    EntityState& state = entity.initial;
+    state.x = attributes.number("x").value_or(0);
+    state.y = attributes.number("y").value_or(0);
+    state.z = attributes.number("z").value_or(0);
+    state.angle = normalizedAngle(attributes.number("angle").value_or(0));
+    state.health = static_cast<int>(attributes.integer("health", -1'000'000, 1'000'000).value_or(0));
+    state.armor = static_cast<int>(attributes.integer("armor", 0, 1'000'000).value_or(0));
+    state.weapon = attributes.text("weapon");
+    if (const char* zone = attributes.find("zone")) state.zone = zoneReference(attributes, "zone", zone);
+    state.present = attributes.flag("present").value_or(true);
+    state.shielded = attributes.flag("shielded").value_or(false);
+    entity.loc = attributes.loc();
+    attributes.rejectUnclaimed();
+    rejectChildren(element);
+    if (entity.id.empty()) attributes.fail("empty entity id");
+    if (entityIndex_.count(entity.id)) attributes.fail("duplicate entity id '" + entity.id + "'");
+    if (static_cast<long>(session_.entities.size()) >= limits_.maxEntities) {
+      attributes.fail("more than " + std::to_string(limits_.maxEntities) + " entities");
+    }
+    entityIndex_.emplace(entity.id, static_cast<int>(session_.entities.size()));
+    session_.entities.push_back(std::move(entity));
+  }
+
+  void parseTick(const tinyxml2::XMLElement& element) {
+    Attributes attributes(element, file_);
+    const char* value = attributes.find("t");
+    if (!value) attributes.fail("missing attribute 't' in <tick>");
+    const int t = static_cast<int>(attributes.integer("t", value, 1, 1'000'000'000));
+    attributes.rejectUnclaimed();
+    if (t <= session_.lastTick()) {
+      attributes.fail("tick " + std::to_string(t) + " does not come after tick " +
+                      std::to_string(session_.lastTick()) + "; ticks must strictly increase");
+    }
+    if (static_cast<long>(session_.ticks.size()) >= limits_.maxTicks) {
+      attributes.fail("more than " + std::to_string(limits_.maxTicks) + " ticks");
+    }
+    Tick& tick = session_.ticks.emplace_back();
+    tick.t = t;
+    tick.loc = attributes.loc();
+    for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const std::string_view name = child->Name();
+      if (name == "set") {
+        tick.changes.push_back(parseSet(*child));
+      } else if (name == "event") {
+        tick.events.push_back(parseEvent(*child));
+      } else if (name == "entity") {
+        parseEntity(*child, t);
+        tick.spawned.push_back(static_cast<int>(session_.entities.size()) - 1);
+      } else {
+        fail(*child, std::string("unknown element <") + child->Name() + "> in <tick>" +
+                         didYouMean(child->Name(), {"set", "event", "entity"}));
+      }
+    }
+  }
+
+  Change parseSet(const tinyxml2::XMLElement& element) {
+    Attributes attributes(element, file_);
+    Change change;
+    change.loc = attributes.loc();
+    for (const auto* attribute = element.FirstAttribute(); attribute; attribute = attribute->Next()) {
+      const std::string_view name = attribute->Name();
+      const char* value = attribute->Value();
+      auto add = [&](Attribute which, double number, std::string text = {}) {
+        change.attributes.push_back({which, number, std::move(text)});
+      };
+      if (name == "e") {
+        change.entity = entityReference(attributes, "e", value);
+      } else if (name == "x") {
+        add(Attribute::kX, attributes.number("x", value));
+      } else if (name == "y") {
+        add(Attribute::kY, attributes.number("y", value));
+      } else if (name == "z") {
+        add(Attribute::kZ, attributes.number("z", value));
+      } else if (name == "angle") {
+        add(Attribute::kAngle, normalizedAngle(attributes.number("angle", value)));
+      } else if (name == "health") {
+        add(Attribute::kHealth, static_cast<double>(attributes.integer("health", value, -1'000'000, 1'000'000)));
+      } else if (name == "armor") {
+        add(Attribute::kArmor, static_cast<double>(attributes.integer("armor", value, 0, 1'000'000)));
+      } else if (name == "weapon") {
+        add(Attribute::kWeapon, 0, value);
+      } else if (name == "zone") {
+        add(Attribute::kZone, zoneReference(attributes, "zone", value));
+      } else if (name == "present") {
+        add(Attribute::kPresent, attributes.flag("present", value));
+      } else if (name == "shielded") {
+        add(Attribute::kShielded, attributes.flag("shielded", value));
+      } else {
+        attributes.fail(std::string("unknown attribute '") + attribute->Name() + "' in <set>" +
+                        didYouMean(name, {"e", "x", "y", "z", "angle", "health", "armor", "weapon",
+                                          "zone", "present", "shielded"}));
+      }
+    }
+    if (change.entity < 0) attributes.fail("missing attribute 'e' in <set>");
+    if (change.attributes.empty()) attributes.fail("<set> changes nothing");
+    rejectChildren(element);
+    return change;
+  }
+
+  Event parseEvent(const tinyxml2::XMLElement& element) {
+    Attributes attributes(element, file_);
+    Event event;
+    event.loc = attributes.loc();
+    event.kind = attributes.required("kind");
+    if (event.kind.empty()) attributes.fail("empty event kind");
+    event.a = entityReference(attributes, "a", attributes.required("a").c_str());
+    if (const char* b = attributes.find("b")) event.b = entityReference(attributes, "b", b);
+    event.on = attributes.flag("on");
+    if (const char* zone = attributes.find("zone")) event.zone = zoneReference(attributes, "zone", zone);
+    if (const char* from = attributes.find("from")) event.from = zoneReference(attributes, "from", from);
+    event.via = attributes.text("via");
+    if (!event.via.empty() && std::find(kPassageKinds.begin(), kPassageKinds.end(), event.via) == kPassageKinds.end()) {
+      attributes.fail(attributes.badValue("via", event.via.c_str(), "one of " + join(kPassageKinds, ", ")) +
+                      didYouMean(event.via, kPassageKinds));
+    }
+    event.weapon = attributes.text("weapon");
+    event.damage = attributes.number("damage");
+    event.text = attributes.text("text");
+    event.extra = attributes.unclaimed();
+    if (event.kind == "enter" && event.zone < 0) attributes.fail("an 'enter' event needs the attribute 'zone'");
+    rejectChildren(element);
+    return event;
+  }
+
+  void rejectChildren(const tinyxml2::XMLElement& element) const {
+    if (const auto* child = element.FirstChildElement()) {
+      fail(*child, std::string("<") + element.Name() + "> cannot contain <" + child->Name() + ">");
+    }
+  }
+
+  std::string file_;
+  LogLimits limits_;
+  Session session_;
+  std::unordered_map<std::string, int> entityIndex_;
+  std::unordered_map<std::string, int> zoneIndex_;
+};
+
+}  // namespace
+
+Session parseSession(const std::string& text, const std::string& name, const LogLimits& limits) {
+  return SessionParser(name, limits).parse(text);
+}
+
+Session readSession(const std::filesystem::path& path, const LogLimits& limits) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && static_cast<long long>(size) > kMaxFileBytes) {
+    throw InputError({path.string(), 0}, "the file is " + std::to_string(size >> 20) +
+                                             " MiB, more than a session log may be (4 GiB)");
+  }
+  return parseSession(readWholeFile(path), path.string(), limits);
+}
+
+}  // namespace gamecomic

@@ -1,0 +1,25 @@
+# Tests mirror src/: one Catch2 program per module, each test case registered with CTest.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(gc_test_main STATIC support/catch_main.cpp)
+target_link_libraries(gc_test_main PUBLIC Catch2::Catch2)
+
+add_library(gc_test_support STATIC support/synthetic_log.cpp support/test_paths.cpp)
+target_include_directories(gc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(gc_test_support PUBLIC
+  GAMECOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAMECOMIC_BINARY="$<TARGET_FILE:gamecomic>")
+target_link_libraries(gc_test_support PUBLIC gc_log PRIVATE gamecomic_warnings)
+
+# gamecomic_add_tests(NAME sources... LIBS libs...): a test program for one module.
+function(gamecomic_add_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE gc_test_main gc_test_support ${ARG_LIBS} gamecomic_warnings)
+  add_dependencies(${name} gamecomic)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${name}: ")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(log)
+add_subdirectory(cli)
