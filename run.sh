@@ -15,11 +15,11 @@ PACKAGES=(
   libtinyxml2-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libcairo2-dev libpango1.0-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-photo-dev
-  libzip-dev libkainjow-mustache-dev libqpdf-dev
-  libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
+  libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev
+  libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev libpng-dev
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
-  libxml2-utils qpdf poppler-utils librsvg2-bin
+  libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
 )
 
 install_missing_packages() {

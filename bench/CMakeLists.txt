@@ -8,3 +8,7 @@ function(gamecomic_add_bench name)
 endfunction()
 
 gamecomic_add_bench(bench_log SOURCES bench_log.cpp LIBS gc_log)
+gamecomic_add_bench(bench_scener SOURCES bench_scener.cpp LIBS gc_scener)
+gamecomic_add_bench(bench_world SOURCES bench_world.cpp LIBS gc_world)
+gamecomic_add_bench(bench_render SOURCES bench_render.cpp LIBS gc_render)
+gamecomic_add_bench(bench_sim SOURCES bench_sim.cpp LIBS gc_sim gc_world gc_log)

@@ -22,4 +22,8 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(log)
+add_subdirectory(world)
+add_subdirectory(render)
+add_subdirectory(sim)
+add_subdirectory(scener)
 add_subdirectory(cli)

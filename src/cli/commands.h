@@ -8,5 +8,8 @@
 namespace gamecomic::cli {
 
 void addValidateCommand(CLI::App& app);
+void addSimulateCommand(CLI::App& app);
+void addSceneCommand(CLI::App& app);
+void addSnapshotCommand(CLI::App& app);
 
 }  // namespace gamecomic::cli

@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
 
   gamecomic::cli::addValidateCommand(app);
+  gamecomic::cli::addSimulateCommand(app);
+  gamecomic::cli::addSceneCommand(app);
+  gamecomic::cli::addSnapshotCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -22,14 +22,16 @@ const std::vector<std::string> kPassageKinds = {"door", "stairs", "lift", "outdo
 class Attributes {
  public:
   Attributes(const tinyxml2::XMLElement& element, const std::string& file)
-      : element_(element), loc_{file, element.GetLineNum()} {}
+      : element_(element), file_(file) {}
 
-  const FileLoc& loc() const { return loc_; }
+  LogLine line() const { return LogLine{element_.GetLineNum()}; }
+  FileLoc loc() const { return FileLoc{file_, element_.GetLineNum()}; }
 
-  [[noreturn]] void fail(const std::string& message) const { throw InputError(loc_, message); }
+  [[noreturn]] void fail(const std::string& message) const { throw InputError(loc(), message); }
 
+  // name must be a string literal: only the pointer is kept.
   const char* find(const char* name) {
-    claimed_.emplace_back(name);
+    if (claimedCount_ < kMaxClaimed) claimed_[claimedCount_++] = name;
     return element_.Attribute(name);
   }
   std::string required(const char* name) {
@@ -80,7 +82,7 @@ class Attributes {
     for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
       if (!isClaimed(attribute->Name())) {
         fail(std::string("unknown attribute '") + attribute->Name() + "' in <" + element_.Name() +
-             ">" + didYouMean(attribute->Name(), claimed_));
+             ">" + didYouMean(attribute->Name(), claimedNames()));
       }
     }
   }
@@ -99,16 +101,20 @@ class Attributes {
   }
 
  private:
+  static constexpr int kMaxClaimed = 24;
+
   bool isClaimed(std::string_view name) const {
-    for (const auto& claimed : claimed_) {
-      if (claimed == name) return true;
+    for (int i = 0; i < claimedCount_; ++i) {
+      if (name == claimed_[i]) return true;
     }
     return false;
   }
+  std::vector<std::string> claimedNames() const { return {claimed_, claimed_ + claimedCount_}; }
 
   const tinyxml2::XMLElement& element_;
-  FileLoc loc_;
-  std::vector<std::string> claimed_;
+  const std::string& file_;
+  const char* claimed_[kMaxClaimed] = {};
+  int claimedCount_ = 0;
 };
 
 std::string xmlErrorText(tinyxml2::XMLError error) {
@@ -212,7 +218,7 @@ class SessionParser {
     session_.world.wad = attributes.required("wad");
     session_.world.wadSha1 = attributes.text("wad-sha1");
     session_.world.map = attributes.required("map");
-    session_.world.loc = attributes.loc();
+    session_.world.loc = attributes.line();
     attributes.rejectUnclaimed();
     rejectChildren(element);
   }
@@ -223,7 +229,7 @@ class SessionParser {
     zone.id = attributes.required("id");
     zone.name = attributes.text("name", zone.id);
     zone.outdoor = attributes.flag("outdoor").value_or(false);
-    zone.loc = attributes.loc();
+    zone.loc = attributes.line();
     attributes.rejectUnclaimed();
     rejectChildren(element);
     if (zoneIndex_.count(zone.id)) attributes.fail("duplicate zone id '" + zone.id + "'");
@@ -270,7 +276,7 @@ class SessionParser {
     if (const char* zone = attributes.find("zone")) state.zone = zoneReference(attributes, "zone", zone);
     state.present = attributes.flag("present").value_or(true);
     state.shielded = attributes.flag("shielded").value_or(false);
-    entity.loc = attributes.loc();
+    entity.loc = attributes.line();
     attributes.rejectUnclaimed();
     rejectChildren(element);
     if (entity.id.empty()) attributes.fail("empty entity id");
@@ -297,7 +303,15 @@ class SessionParser {
     }
     Tick& tick = session_.ticks.emplace_back();
     tick.t = t;
-    tick.loc = attributes.loc();
+    tick.loc = attributes.line();
+    size_t sets = 0, events = 0;
+    for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const char first = child->Name()[0];
+      sets += first == 's';
+      events += first == 'e';
+    }
+    tick.changes.reserve(sets);
+    tick.events.reserve(events);
     for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
       const std::string_view name = child->Name();
       if (name == "set") {
@@ -317,35 +331,44 @@ class SessionParser {
   Change parseSet(const tinyxml2::XMLElement& element) {
     Attributes attributes(element, file_);
     Change change;
-    change.loc = attributes.loc();
+    change.loc = attributes.line();
     for (const auto* attribute = element.FirstAttribute(); attribute; attribute = attribute->Next()) {
       const std::string_view name = attribute->Name();
       const char* value = attribute->Value();
-      auto add = [&](Attribute which, double number, std::string text = {}) {
-        change.attributes.push_back({which, number, std::move(text)});
-      };
+      EntityState& v = change.values;
       if (name == "e") {
         change.entity = entityReference(attributes, "e", value);
+        continue;
       } else if (name == "x") {
-        add(Attribute::kX, attributes.number("x", value));
+        change.mark(Attribute::kX);
+        v.x = attributes.number("x", value);
       } else if (name == "y") {
-        add(Attribute::kY, attributes.number("y", value));
+        change.mark(Attribute::kY);
+        v.y = attributes.number("y", value);
       } else if (name == "z") {
-        add(Attribute::kZ, attributes.number("z", value));
+        change.mark(Attribute::kZ);
+        v.z = attributes.number("z", value);
       } else if (name == "angle") {
-        add(Attribute::kAngle, normalizedAngle(attributes.number("angle", value)));
+        change.mark(Attribute::kAngle);
+        v.angle = normalizedAngle(attributes.number("angle", value));
       } else if (name == "health") {
-        add(Attribute::kHealth, static_cast<double>(attributes.integer("health", value, -1'000'000, 1'000'000)));
+        change.mark(Attribute::kHealth);
+        v.health = static_cast<int>(attributes.integer("health", value, -1'000'000, 1'000'000));
       } else if (name == "armor") {
-        add(Attribute::kArmor, static_cast<double>(attributes.integer("armor", value, 0, 1'000'000)));
+        change.mark(Attribute::kArmor);
+        v.armor = static_cast<int>(attributes.integer("armor", value, 0, 1'000'000));
       } else if (name == "weapon") {
-        add(Attribute::kWeapon, 0, value);
+        change.mark(Attribute::kWeapon);
+        v.weapon = value;
       } else if (name == "zone") {
-        add(Attribute::kZone, zoneReference(attributes, "zone", value));
+        change.mark(Attribute::kZone);
+        v.zone = zoneReference(attributes, "zone", value);
       } else if (name == "present") {
-        add(Attribute::kPresent, attributes.flag("present", value));
+        change.mark(Attribute::kPresent);
+        v.present = attributes.flag("present", value);
       } else if (name == "shielded") {
-        add(Attribute::kShielded, attributes.flag("shielded", value));
+        change.mark(Attribute::kShielded);
+        v.shielded = attributes.flag("shielded", value);
       } else {
         attributes.fail(std::string("unknown attribute '") + attribute->Name() + "' in <set>" +
                         didYouMean(name, {"e", "x", "y", "z", "angle", "health", "armor", "weapon",
@@ -353,7 +376,7 @@ class SessionParser {
       }
     }
     if (change.entity < 0) attributes.fail("missing attribute 'e' in <set>");
-    if (change.attributes.empty()) attributes.fail("<set> changes nothing");
+    if (change.changed == 0) attributes.fail("<set> changes nothing");
     rejectChildren(element);
     return change;
   }
@@ -361,7 +384,7 @@ class SessionParser {
   Event parseEvent(const tinyxml2::XMLElement& element) {
     Attributes attributes(element, file_);
     Event event;
-    event.loc = attributes.loc();
+    event.loc = attributes.line();
     event.kind = attributes.required("kind");
     if (event.kind.empty()) attributes.fail("empty event kind");
     event.a = entityReference(attributes, "a", attributes.required("a").c_str());

@@ -18,23 +18,7 @@ std::vector<EntityState> initialState(const Session& session) {
 
 void applyTick(const Session& session, const Tick& tick, std::vector<EntityState>& state) {
   for (const int spawned : tick.spawned) state[spawned] = session.entities[spawned].initial;
-  for (const Change& change : tick.changes) {
-    EntityState& entity = state[change.entity];
-    for (const AttributeChange& attribute : change.attributes) {
-      switch (attribute.attribute) {
-        case Attribute::kPresent: entity.present = attribute.number != 0; break;
-        case Attribute::kX: entity.x = attribute.number; break;
-        case Attribute::kY: entity.y = attribute.number; break;
-        case Attribute::kZ: entity.z = attribute.number; break;
-        case Attribute::kAngle: entity.angle = attribute.number; break;
-        case Attribute::kHealth: entity.health = static_cast<int>(attribute.number); break;
-        case Attribute::kArmor: entity.armor = static_cast<int>(attribute.number); break;
-        case Attribute::kWeapon: entity.weapon = attribute.text; break;
-        case Attribute::kZone: entity.zone = static_cast<int>(attribute.number); break;
-        case Attribute::kShielded: entity.shielded = attribute.number != 0; break;
-      }
-    }
-  }
+  for (const Change& change : tick.changes) change.applyTo(state[change.entity]);
 }
 
 Replay::Replay(const Session& session, int interval) : session_(session), interval_(std::max(1, interval)) {

@@ -2,6 +2,19 @@
 
 namespace gamecomic {
 
+void Change::applyTo(EntityState& state) const {
+  if (has(Attribute::kPresent)) state.present = values.present;
+  if (has(Attribute::kX)) state.x = values.x;
+  if (has(Attribute::kY)) state.y = values.y;
+  if (has(Attribute::kZ)) state.z = values.z;
+  if (has(Attribute::kAngle)) state.angle = values.angle;
+  if (has(Attribute::kHealth)) state.health = values.health;
+  if (has(Attribute::kArmor)) state.armor = values.armor;
+  if (has(Attribute::kWeapon)) state.weapon = values.weapon;
+  if (has(Attribute::kZone)) state.zone = values.zone;
+  if (has(Attribute::kShielded)) state.shielded = values.shielded;
+}
+
 int Session::findEntity(std::string_view id) const {
   for (size_t i = 0; i < entities.size(); ++i) {
     if (entities[i].id == id) return static_cast<int>(i);

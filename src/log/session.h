@@ -6,6 +6,7 @@
 // can point a user at the line of the log that it cannot use.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,19 +19,25 @@ namespace gamecomic {
 
 inline constexpr int kLogFormatVersion = 1;
 
+// The line of the log file an element came from (Session::source names the file); 0 for
+// elements made in memory.
+struct LogLine {
+  int line = 0;
+};
+
 struct WorldRef {
   std::string engine = "doom";
   std::string wad;      // file name of the WAD, as given to the logger
   std::string wadSha1;  // optional; empty when unknown
   std::string map;      // "MAP01", "E1M1"
-  FileLoc loc;
+  LogLine loc;
 };
 
 struct Zone {
   std::string id;
   std::string name;  // short and readable, for captions: "the courtyard"
   bool outdoor = false;
-  FileLoc loc;
+  LogLine loc;
 };
 
 // The changing part of an entity. Absent fields in a <set> leave the value as it was.
@@ -56,22 +63,36 @@ struct Entity {
   std::string color;        // players: green, indigo, brown, red
   int spawnTick = 0;        // the tick it appears; 0 for the initial entities
   EntityState initial;
-  FileLoc loc;
+  LogLine loc;
 };
 
-// One attribute of a <set>. Which member is meaningful depends on the attribute.
-enum class Attribute { kPresent, kX, kY, kZ, kAngle, kHealth, kArmor, kWeapon, kZone, kShielded };
-
-struct AttributeChange {
-  Attribute attribute;
-  double number = 0;   // numbers, flags (0/1) and zone indices
-  std::string text;    // weapon
+// The attributes a <set> can change.
+enum class Attribute : uint16_t {
+  kPresent = 1 << 0,
+  kX = 1 << 1,
+  kY = 1 << 2,
+  kZ = 1 << 3,
+  kAngle = 1 << 4,
+  kHealth = 1 << 5,
+  kArmor = 1 << 6,
+  kWeapon = 1 << 7,
+  kZone = 1 << 8,
+  kShielded = 1 << 9,
 };
 
+// One <set>: new values for some attributes of one entity. Only the attributes whose bit is in
+// `changed` mean anything; the others keep their value.
 struct Change {
   int entity = -1;  // index into Session::entities
-  std::vector<AttributeChange> attributes;
-  FileLoc loc;
+  uint16_t changed = 0;
+  EntityState values;
+  LogLine loc;
+
+  bool has(Attribute attribute) const { return (changed & static_cast<uint16_t>(attribute)) != 0; }
+  // Sets one attribute's bit; the value goes into `values`.
+  void mark(Attribute attribute) { changed |= static_cast<uint16_t>(attribute); }
+  // Applies the changed attributes to a state.
+  void applyTo(EntityState& state) const;
 };
 
 // An event: a durative interaction (on set) or an action (its outset only, on unset).
@@ -88,7 +109,7 @@ struct Event {
   std::string text;  // say
   // Attributes this format does not name, kept verbatim so new kinds can carry data.
   std::map<std::string, std::string> extra;
-  FileLoc loc;
+  LogLine loc;
 };
 
 struct Tick {
@@ -96,7 +117,7 @@ struct Tick {
   std::vector<int> spawned;  // entities that appear at this tick (their <entity> element)
   std::vector<Change> changes;
   std::vector<Event> events;
-  FileLoc loc;
+  LogLine loc;
 };
 
 struct Session {
@@ -113,6 +134,8 @@ struct Session {
   // Index of the entity or zone with this id, -1 if none.
   int findEntity(std::string_view id) const;
   int findZone(std::string_view id) const;
+  // The place of an element, for messages of later stages.
+  FileLoc locate(LogLine where) const { return FileLoc{source, where.line}; }
 };
 
 }  // namespace gamecomic

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 namespace gamecomic {
@@ -27,10 +28,13 @@ std::string summarizeSession(const Session& session) {
     changes += static_cast<long>(tick.changes.size());
   }
   std::string zones;
-  for (const Zone& zone : session.zones) {
+  constexpr size_t kZonesListed = 12;
+  for (size_t i = 0; i < std::min(session.zones.size(), kZonesListed); ++i) {
+    const Zone& zone = session.zones[i];
     zones += fmt::format("{}{} ({}{})", zones.empty() ? "" : ", ", zone.id, zone.name,
                          zone.outdoor ? ", outdoors" : "");
   }
+  if (session.zones.size() > kZonesListed) zones += fmt::format(", and {} more", session.zones.size() - kZonesListed);
   std::string out = fmt::format("{}: a valid session log\n", session.source);
   out += fmt::format("world:    {} {} in {}\n", session.world.engine, session.world.map, session.world.wad);
   out += fmt::format("time:     {} ticks at {} a second, {:.1f} s ({} ticks logged, {} changes)\n",

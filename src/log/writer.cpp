@@ -88,20 +88,17 @@ class LogPrinter {
   void printChange(const Change& change) {
     printer_.OpenElement("set");
     text("e", session_.entities[change.entity].id);
-    for (const AttributeChange& attribute : change.attributes) {
-      switch (attribute.attribute) {
-        case Attribute::kPresent: number("present", attribute.number); break;
-        case Attribute::kX: number("x", attribute.number); break;
-        case Attribute::kY: number("y", attribute.number); break;
-        case Attribute::kZ: number("z", attribute.number); break;
-        case Attribute::kAngle: number("angle", attribute.number); break;
-        case Attribute::kHealth: number("health", attribute.number); break;
-        case Attribute::kArmor: number("armor", attribute.number); break;
-        case Attribute::kWeapon: text("weapon", attribute.text); break;
-        case Attribute::kZone: text("zone", session_.zones[static_cast<size_t>(attribute.number)].id); break;
-        case Attribute::kShielded: number("shielded", attribute.number); break;
-      }
-    }
+    const EntityState& v = change.values;
+    if (change.has(Attribute::kX)) number("x", v.x);
+    if (change.has(Attribute::kY)) number("y", v.y);
+    if (change.has(Attribute::kZ)) number("z", v.z);
+    if (change.has(Attribute::kAngle)) number("angle", v.angle);
+    if (change.has(Attribute::kHealth)) number("health", v.health);
+    if (change.has(Attribute::kArmor)) number("armor", v.armor);
+    if (change.has(Attribute::kWeapon)) text("weapon", v.weapon);
+    if (change.has(Attribute::kZone)) text("zone", session_.zones[v.zone].id);
+    if (change.has(Attribute::kPresent)) number("present", v.present ? 1 : 0);
+    if (change.has(Attribute::kShielded)) number("shielded", v.shielded ? 1 : 0);
     printer_.CloseElement();
   }
 

@@ -42,7 +42,10 @@ TEST_CASE("a well-formed log is read into a typed session") {
   CHECK(session.ticks[0].t == 10);
   CHECK(session.ticks[0].loc.line == 7);
   const Change& change = session.ticks[0].changes.at(0);
-  CHECK(change.attributes.at(1).number == 270);  // angles are normalized to [0, 360)
+  CHECK(change.has(Attribute::kX));
+  CHECK_FALSE(change.has(Attribute::kY));
+  CHECK(change.values.x == 8.5);
+  CHECK(change.values.angle == 270);  // angles are normalized to [0, 360)
   const Event& event = session.ticks[0].events.at(0);
   CHECK(event.a == 0);
   CHECK(event.b == 1);

@@ -63,11 +63,13 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
       s.y = std::round(std::clamp(s.y + 8 * std::sin(radians), 0.0, 4000.0) * 100) / 100;
       Change change;
       change.entity = e;
-      change.attributes = {{Attribute::kX, s.x, {}}, {Attribute::kY, s.y, {}}};
+      change.mark(Attribute::kX);
+      change.mark(Attribute::kY);
       if (s.angle != heading[e]) {
         s.angle = heading[e];
-        change.attributes.push_back({Attribute::kAngle, s.angle, {}});
+        change.mark(Attribute::kAngle);
       }
+      change.values = s;
       tick.changes.push_back(std::move(change));
     }
     auto someone = [&] { return static_cast<int>(rng.uniformInt(0, players + monsters - 1)); };
@@ -93,7 +95,8 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
           Change hurt;
           hurt.entity = b;
           state[b].health = std::max(1, state[b].health - static_cast<int>(*event.damage));
-          hurt.attributes = {{Attribute::kHealth, static_cast<double>(state[b].health), {}}};
+          hurt.mark(Attribute::kHealth);
+          hurt.values.health = state[b].health;
           tick.changes.push_back(std::move(hurt));
         } else if (roll < 0.9) {
           event.kind = "say";
@@ -107,7 +110,8 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
           state[a].zone = event.zone;
           Change moved;
           moved.entity = a;
-          moved.attributes = {{Attribute::kZone, static_cast<double>(event.zone), {}}};
+          moved.mark(Attribute::kZone);
+          moved.values.zone = event.zone;
           tick.changes.push_back(std::move(moved));
         }
         tick.events.push_back(std::move(event));

@@ -1,0 +1,107 @@
+// gamecomic simulate: plays a session of bots and monsters in a Doom map and writes its log.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "core/progress.h"
+#include "core/text.h"
+#include "log/writer.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
+#include "world/wad_search.h"
+#include "world/world.h"
+
+namespace gamecomic::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string map;
+  std::string wad;
+  std::string players = "green,blue";
+  double seconds = 160;
+  uint64_t seed = 1;
+  bool noMonsters = false;
+  std::string mode = "coop";
+  std::string truth;
+  std::string output;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!part.empty()) parts.push_back(part);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return parts;
+}
+
+void runSimulate(const SimulateOptions& options, CLI::App& command) {
+  sim::Scenario scenario;
+  if (!options.scenario.empty()) {
+    for (const char* flag : {"--map", "--players", "--seconds", "--seed", "--no-monsters", "--mode"}) {
+      if (command.count(flag)) throw UsageError(std::string(flag) + " cannot be given with --scenario");
+    }
+    scenario = sim::readScenario(options.scenario);
+  } else {
+    if (options.map.empty()) throw UsageError("give --scenario FILE or --map NAME");
+    scenario.source = "the command line";
+    scenario.map = options.map;
+    scenario.wad = "freedoom2.wad";
+    scenario.seconds = options.seconds;
+    scenario.seed = options.seed;
+    scenario.monsters = !options.noMonsters;
+    scenario.mode = options.mode == "deathmatch" ? sim::Mode::kDeathmatch : sim::Mode::kCoop;
+    const auto ids = splitList(options.players);
+    if (ids.empty() || ids.size() > 4) throw UsageError("--players takes one to four ids, such as green,blue");
+    scenario.players = sim::defaultPlayers(ids);
+    scenario.wadLoc = scenario.mapLoc = FileLoc{"--map", 0};
+  }
+  if (!options.wad.empty()) {
+    scenario.wad = options.wad;
+    scenario.wadLoc = FileLoc{"--wad", 0};
+  }
+  const std::filesystem::path besides =
+      options.scenario.empty() ? std::filesystem::path() : std::filesystem::path(options.scenario).parent_path();
+  const std::filesystem::path wadPath = world::findWad(scenario.wad, besides, scenario.wadLoc);
+  const world::Wad wad = world::Wad::open(wadPath);
+  const auto maps = world::mapNames(wad);
+  if (std::find(maps.begin(), maps.end(), scenario.map) == maps.end()) {
+    throw InputError(scenario.mapLoc, "the map '" + scenario.map + "' is not in " + wadPath.filename().string() +
+                                          didYouMean(scenario.map, maps) + "; its maps are " + join(maps, ", "));
+  }
+  const world::World world = world::loadWorld(wad, scenario.map);
+  ProgressBar bar("simulate", 1);
+  const sim::SimulationResult result = sim::simulate(
+      scenario, world, wadPath.filename().string(), [&bar](int done, int total) {
+        bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
+      });
+  bar.finish();
+  writeSessionFile(result.session, options.output);
+  if (!options.truth.empty()) sim::writeTruthFile(result, options.truth);
+}
+
+}  // namespace
+
+void addSimulateCommand(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* command = app.add_subcommand("simulate", "Play a session of bots and monsters in a Doom map and log it");
+  command->add_option("--scenario", options->scenario, "scenario file (TOML), see samples/scenarios/");
+  command->add_option("--map", options->map, "map to play: MAP01, E1M1 ...");
+  command->add_option("--wad", options->wad, "Doom-format WAD (default: freedoom2.wad from the freedoom package)");
+  command->add_option("--players", options->players, "player ids, comma-separated (up to four)")->capture_default_str();
+  command->add_option("--seconds", options->seconds, "length of the session")->check(CLI::Range(1.0, 3600.0))->capture_default_str();
+  command->add_option("--seed", options->seed, "random seed; the same seed gives the same log")->capture_default_str();
+  command->add_flag("--no-monsters", options->noMonsters, "leave the map's monsters out");
+  command->add_option("--mode", options->mode, "coop or deathmatch")->check(CLI::IsMember({"coop", "deathmatch"}))->capture_default_str();
+  command->add_option("--truth", options->truth, "also write the players' key beats (JSON) here");
+  command->add_option("-o,--output", options->output, "session log to write")->required();
+  command->callback([options, command] { runSimulate(*options, *command); });
+}
+
+}  // namespace gamecomic::cli

@@ -1,0 +1,31 @@
+// Shelf packing of pictures into one texture: rows of pictures, tallest first.
+#pragma once
+
+#include <optional>
+
+namespace gamecomic::render {
+
+class ShelfPacker {
+ public:
+  // maxHeight: the tallest the atlas may grow.
+  ShelfPacker(int width, int maxHeight) : width_(width), maxHeight_(maxHeight) {}
+
+  struct Place {
+    int x = 0;
+    int y = 0;
+  };
+  // Where a w x h picture goes, or nullopt when the atlas is full.
+  std::optional<Place> place(int w, int h);
+  // The height used so far.
+  int usedHeight() const { return shelfY_ + shelfHeight_; }
+  void clear() { shelfX_ = shelfY_ = shelfHeight_ = 0; }
+
+ private:
+  int width_;
+  int maxHeight_;
+  int shelfX_ = 0;
+  int shelfY_ = 0;
+  int shelfHeight_ = 0;
+};
+
+}  // namespace gamecomic::render

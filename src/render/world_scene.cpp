@@ -1,0 +1,203 @@
+// Conversion of a world::World into the renderer's plain scene data (see world_scene.h).
+#include "render/world_scene.h"
+
+#include <map>
+#include <string>
+#include <string_view>
+
+namespace gamecomic::render {
+
+namespace {
+
+IndexedPicture pictureOf(const world::Texture& texture) {
+  IndexedPicture picture;
+  picture.width = texture.width;
+  picture.height = texture.height;
+  picture.leftOffset = texture.leftOffset;
+  picture.topOffset = texture.topOffset;
+  picture.index = texture.indices;
+  picture.opaque = texture.opaque;
+  return picture;
+}
+
+const world::ThingKind* kindNamed(std::string_view name) {
+  static const std::map<std::string_view, const world::ThingKind*> byName = [] {
+    std::map<std::string_view, const world::ThingKind*> table;
+    for (const world::ThingKind& kind : world::thingKinds()) table.emplace(kind.name, &kind);
+    return table;
+  }();
+  const auto found = byName.find(name);
+  return found == byName.end() ? nullptr : found->second;
+}
+
+int lightAt(const world::World& world, glm::dvec2 point) {
+  const int sector = world.spatial.sectorAt(point);
+  if (sector < 0 || static_cast<size_t>(sector) >= world.map.sectors.size()) return 255;
+  return world.map.sectors[static_cast<size_t>(sector)].light;
+}
+
+// Sprites whose standing frames Doom draws unlit (FF_FULLBRIGHT in its state table): lamps,
+// candles, torches, burning barrels, the evil eye, and the glowing power-ups.
+bool fullBright(std::string_view sprite) {
+  static constexpr std::string_view kLit[] = {"CAND", "CBRA", "CEYE", "COLU", "FCAN", "FSKU", "MEGA", "PINS",
+                                              "PINV", "SMBT", "SMGT", "SMRT", "SOUL", "TBLU", "TGRN", "TLMP",
+                                              "TLP2", "TRED"};
+  for (std::string_view lit : kLit) {
+    if (sprite == lit) return true;
+  }
+  return false;
+}
+
+// The flying sprite of each projectile kind the simulator logs (Doom's missile states; all are
+// drawn unlit).
+std::string_view projectileSprite(std::string_view kind) {
+  static constexpr std::pair<std::string_view, std::string_view> kMissiles[] = {
+      {"imp fireball", "BAL1"},      {"cacodemon ball", "BAL2"},     {"baron ball", "BAL7"},
+      {"revenant missile", "FATB"},  {"mancubus fireball", "MANF"},  {"arachnotron plasma", "APLS"},
+      {"rocket", "MISL"},            {"plasma", "PLSS"},             {"bfg ball", "BFS1"},
+  };
+  for (const auto& [name, sprite] : kMissiles) {
+    if (kind == name) return sprite;
+  }
+  return {};
+}
+
+bool hasFrame(const world::World& world, std::string_view sprite, char frame) {
+  const world::Sprite* found = world.textures.sprite(sprite);
+  if (!found) return false;
+  const size_t index = static_cast<size_t>(frame - 'A');
+  return index < found->frames.size() && found->frames[index].texture[0] != world::kNoTexture;
+}
+
+}  // namespace
+
+RenderScene sceneFromWorld(const world::World& world) {
+  const world::TextureSet& textures = world.textures;
+  const world::Mesh& mesh = world.mesh;
+  RenderScene scene;
+  for (size_t i = 0; i < 256; ++i) {
+    for (size_t c = 0; c < 3; ++c) scene.palette[i * 3 + c] = textures.palette[i][c];
+  }
+  scene.colormap.reserve(textures.colormaps.size() * 256);
+  for (const auto& map : textures.colormaps) scene.colormap.insert(scene.colormap.end(), map.begin(), map.end());
+
+  // Only the pictures the mesh uses go into the world atlas.
+  std::map<int, int> pictureOfTexture;
+  auto pictureFor = [&](int texture) {
+    const auto [it, added] = pictureOfTexture.emplace(texture, static_cast<int>(scene.pictures.size()));
+    if (added) scene.pictures.push_back(pictureOf(textures.textures.at(static_cast<size_t>(texture))));
+    return it->second;
+  };
+  scene.vertices.reserve(mesh.vertices.size());
+  for (const world::MeshVertex& v : mesh.vertices) {
+    scene.vertices.push_back({{v.position[0], v.position[1], v.position[2]},
+                              {v.uv[0], v.uv[1]},
+                              {v.normal[0], v.normal[1], v.normal[2]}});
+  }
+  scene.indices = mesh.indices;
+  for (const world::MeshBatch& batch : mesh.batches) {
+    if (batch.texture == world::kNoTexture || batch.indexCount == 0) continue;
+    SceneSurface surface;
+    surface.picture = pictureFor(batch.texture);
+    surface.material = batch.material;
+    surface.light = batch.light;
+    surface.masked = batch.masked;
+    surface.firstIndex = batch.firstIndex;
+    surface.indexCount = batch.indexCount;
+    scene.surfaces.push_back(surface);
+  }
+
+  std::map<int, int> spritePictureOfTexture;
+  for (const auto& [name, sprite] : textures.sprites) {
+    if (name.find('@') != std::string::npos) continue;  // colour copies: the renderer translates
+    for (size_t f = 0; f < sprite.frames.size(); ++f) {
+      const world::SpriteFrame& frame = sprite.frames[f];
+      if (frame.texture[0] == world::kNoTexture) continue;
+      SpriteFrame rotations;
+      bool complete = true;
+      for (size_t r = 0; r < 8; ++r) {
+        const int texture = frame.texture[r];
+        if (texture == world::kNoTexture) {
+          complete = false;
+          break;
+        }
+        const auto [it, added] =
+            spritePictureOfTexture.emplace(texture, static_cast<int>(scene.spritePictures.size()));
+        if (added) scene.spritePictures.push_back(pictureOf(textures.textures.at(static_cast<size_t>(texture))));
+        rotations[r] = {it->second, frame.mirrored[r]};
+      }
+      if (complete) scene.spriteFrames[sprite.prefix + static_cast<char>('A' + f)] = rotations;
+    }
+  }
+  return scene;
+}
+
+std::vector<SpriteInstance> mapThingSprites(const world::World& world) {
+  std::vector<SpriteInstance> sprites;
+  for (size_t i = 0; i < world.map.things.size(); ++i) {
+    const world::Thing& thing = world.map.things[i];
+    const world::ThingKind* kind = world::thingKind(thing.type);
+    if (!kind || kind->sprite.empty() || kind->thingClass == world::ThingClass::kPlayerStart ||
+        !world::thingAppears(thing.flags, 4, true) || !hasFrame(world, kind->sprite, kind->frame)) {
+      continue;
+    }
+    const glm::dvec2 at(thing.x, thing.y);
+    const auto floor = world.spatial.floorAt(at);
+    const auto ceiling = world.spatial.ceilingAt(at);
+    if (!floor || !ceiling) continue;
+    SpriteInstance sprite;
+    sprite.entity = static_cast<int>(i);
+    sprite.position = {thing.x, thing.y, kind->hanging ? *ceiling - kind->height : *floor};
+    sprite.angle = thing.angle;
+    sprite.sprite = std::string(kind->sprite);
+    sprite.frame = kind->frame;
+    sprite.light = lightAt(world, at);
+    sprite.fullBright = fullBright(sprite.sprite);
+    sprites.push_back(std::move(sprite));
+  }
+  return sprites;
+}
+
+std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
+                                          const std::vector<EntityState>& state, int hiddenEntity) {
+  std::vector<SpriteInstance> sprites;
+  for (size_t i = 0; i < session.entities.size() && i < state.size(); ++i) {
+    const Entity& entity = session.entities[i];
+    const EntityState& now = state[i];
+    if (!now.present || static_cast<int>(i) == hiddenEntity) continue;
+    const bool player = entity.entityClass == "player";
+    const bool dead = (player || entity.entityClass == "monster") && now.health <= 0;
+    std::string sprite;
+    char frame = 'A';
+    if (dead) {
+      const world::ThingKind* corpse = kindNamed("dead " + (player ? std::string("player") : entity.kind));
+      if (!corpse) continue;
+      sprite = std::string(corpse->sprite);
+      frame = corpse->frame;
+    } else if (player) {
+      sprite = "PLAY";
+    } else if (const std::string_view missile = projectileSprite(entity.kind);
+               entity.entityClass == "projectile" && !missile.empty()) {
+      sprite = std::string(missile);
+    } else if (const world::ThingKind* kind = kindNamed(entity.kind); kind && !kind->sprite.empty()) {
+      sprite = std::string(kind->sprite);
+      frame = kind->frame;
+    } else {
+      continue;
+    }
+    if (!hasFrame(world, sprite, frame)) continue;
+    SpriteInstance instance;
+    instance.entity = static_cast<int>(i);
+    instance.position = {now.x, now.y, now.z};
+    instance.angle = now.angle;
+    instance.sprite = sprite;
+    instance.frame = frame;
+    if (player) instance.translation = translationForColor(entity.color);
+    instance.light = lightAt(world, {now.x, now.y});
+    instance.fullBright = fullBright(instance.sprite) || entity.entityClass == "projectile";
+    sprites.push_back(std::move(instance));
+  }
+  return sprites;
+}
+
+}  // namespace gamecomic::render

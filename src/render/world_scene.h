@@ -1,0 +1,30 @@
+// From the world stage to the renderer: a map's mesh and pictures as a RenderScene, and the
+// sprites to draw for a map's things or for the entities of a session at some tick.
+#pragma once
+
+#include <vector>
+
+#include "log/session.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+#include "world/world.h"
+
+namespace gamecomic::render {
+
+// The map's walls, floors, ceilings and sky with the pictures they use, every sprite of the
+// WAD (player sprites once: the renderer recolours them), PLAYPAL and COLORMAP.
+RenderScene sceneFromWorld(const world::World& world);
+
+// The sprite of each thing placed on the map that has one and appears in multiplayer at skill
+// 4 (monsters, items, decorations; starts and markers have none); entity = the thing's index.
+std::vector<SpriteInstance> mapThingSprites(const world::World& world);
+
+// The sprite of each present entity of a session state: players as Doom's player sprite in
+// their colour, monsters and items by kind (the names of world/things.h), projectiles as
+// Doom's missiles (imp fireball, rocket, plasma, ...), dead players and monsters as their
+// corpse where Doom has one. Entities whose kind has no sprite, and
+// hiddenEntity (the one a first-person camera looks out of), are left out.
+std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
+                                          const std::vector<EntityState>& state, int hiddenEntity = -1);
+
+}  // namespace gamecomic::render

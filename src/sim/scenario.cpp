@@ -1,0 +1,107 @@
+#include "sim/scenario.h"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "core/strict_toml.h"
+
+namespace gamecomic::sim {
+namespace {
+
+const std::vector<std::string> kColors = {"green", "indigo", "brown", "red"};
+
+std::string colorFor(const std::string& id, size_t index) {
+  if (id == "blue") return "indigo";
+  if (std::find(kColors.begin(), kColors.end(), id) != kColors.end()) return id;
+  return kColors[index % kColors.size()];
+}
+
+std::string nameFor(const std::string& id) {
+  std::string name = id;
+  if (!name.empty()) name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+  return name;
+}
+
+Personality personalityFrom(const std::string& word) {
+  if (word == "cautious") return Personality::kCautious;
+  if (word == "reckless") return Personality::kReckless;
+  return Personality::kSteady;
+}
+
+}  // namespace
+
+const char* modeName(Mode mode) { return mode == Mode::kCoop ? "coop" : "deathmatch"; }
+
+std::vector<PlayerSpec> defaultPlayers(const std::vector<std::string>& ids) {
+  std::vector<PlayerSpec> players;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    PlayerSpec player;
+    player.id = ids[i];
+    player.name = nameFor(ids[i]);
+    player.color = colorFor(ids[i], i);
+    player.skill = i % 2 == 0 ? 0.65 : 0.55;
+    player.personality = i % 2 == 0 ? Personality::kReckless : Personality::kCautious;
+    players.push_back(player);
+  }
+  return players;
+}
+
+Scenario readScenario(const std::filesystem::path& path) {
+  const TomlDocument document = TomlDocument::load(path);
+  StrictTable root = document.root();
+  Scenario scenario;
+  scenario.source = path.string();
+  scenario.wad = root.string("wad", scenario.wad.string());
+  scenario.map = root.string("map", scenario.map);
+  scenario.wadLoc = root.loc(root.has("wad") ? "wad" : "");
+  scenario.mapLoc = root.loc(root.has("map") ? "map" : "");
+  scenario.mode = root.choice("mode", "coop", {"coop", "deathmatch"}) == "coop" ? Mode::kCoop : Mode::kDeathmatch;
+  scenario.skill = static_cast<int>(root.integer("skill", scenario.skill, {1, 5}));
+  scenario.monsters = root.boolean("monsters", scenario.monsters);
+  scenario.seconds = root.number("seconds", scenario.seconds, {1, 3600});
+  scenario.seed = static_cast<uint64_t>(root.integer("seed", 1, {0, 9.2e18}));
+
+  std::set<std::string> ids;
+  auto players = root.tableArray("player");
+  for (size_t i = 0; i < players.size(); ++i) {
+    StrictTable& table = players[i];
+    PlayerSpec player;
+    player.id = table.string("id", "");
+    if (player.id.empty()) table.fail("id", "every [[player]] needs an id");
+    if (!ids.insert(player.id).second) table.fail("id", "a second player with id '" + player.id + "'");
+    player.name = table.string("name", nameFor(player.id));
+    player.color = table.choice("color", colorFor(player.id, i), kColors);
+    player.skill = table.number("skill", player.skill, {0, 1});
+    player.personality = personalityFrom(
+        table.choice("personality", "steady", {"cautious", "steady", "reckless"}));
+    table.finish();
+    scenario.players.push_back(player);
+  }
+  if (scenario.players.empty()) scenario.players = defaultPlayers({"green", "blue"});
+  if (scenario.players.size() > 4) root.fail("player", "at most 4 players, as Doom has 4 player starts");
+  for (const auto& player : scenario.players) ids.insert(player.id);
+
+  for (StrictTable& table : root.tableArray("line")) {
+    ScriptedLine line;
+    line.speaker = table.string("speaker", "");
+    if (!ids.count(line.speaker)) table.fail("speaker", "'" + line.speaker + "' is not one of the players");
+    line.to = table.string("to", "");
+    if (!line.to.empty() && !ids.count(line.to)) table.fail("to", "'" + line.to + "' is not one of the players");
+    line.text = table.string("text", "");
+    if (line.text.empty()) table.fail("text", "a line needs some text");
+    if (table.has("at")) line.atSeconds = table.number("at", 0, {0, scenario.seconds});
+    const std::string when = table.choice("when", line.atSeconds ? "time" : "meet", {"time", "meet"});
+    if (when == "time" && !line.atSeconds) table.fail("when", "a line said at a time needs 'at' (seconds)");
+    if (when == "meet") {
+      if (line.to.empty()) table.fail("when", "a line said on meeting needs 'to'");
+      line.atSeconds.reset();
+    }
+    table.finish();
+    scenario.lines.push_back(line);
+  }
+  root.finish();
+  return scenario;
+}
+
+}  // namespace gamecomic::sim

@@ -1,0 +1,58 @@
+// Scenarios: what the simulator plays. A scenario names the map, the players and their ways,
+// how long, the seed, and lines the players must say (samples/scenarios/*.toml).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace gamecomic::sim {
+
+enum class Mode { kCoop, kDeathmatch };
+enum class Personality { kCautious, kSteady, kReckless };
+
+struct PlayerSpec {
+  std::string id;                 // "green"
+  std::string name;               // "Green"
+  std::string color;              // green, indigo, brown, red
+  double skill = 0.6;             // 0 (poor aim, slow to react) .. 1 (sharp)
+  Personality personality = Personality::kSteady;
+};
+
+// A line a player says, at a time or when it first meets the one it talks to.
+struct ScriptedLine {
+  std::string speaker;  // player id
+  std::string to;       // player id, may be empty
+  std::string text;
+  std::optional<double> atSeconds;  // unset: when speaker and addressee first meet
+};
+
+struct Scenario {
+  std::string source;  // the file it came from, or "command line"
+  std::filesystem::path wad = "freedoom2.wad";  // a path, or a file name looked up in the WAD folders
+  std::string map = "MAP01";
+  Mode mode = Mode::kCoop;
+  int skill = 3;          // Doom's skill 1..5: which things appear
+  bool monsters = true;
+  double seconds = 160;
+  uint64_t seed = 1;
+  std::vector<PlayerSpec> players;
+  std::vector<ScriptedLine> lines;
+  FileLoc wadLoc;  // where the scenario names the WAD and the map, for messages
+  FileLoc mapLoc;
+};
+
+// The default players for ids: green, blue (indigo), brown, red, with names from the ids.
+std::vector<PlayerSpec> defaultPlayers(const std::vector<std::string>& ids);
+
+// Reads a scenario file; unknown keys, bad values and players or lines that do not fit are
+// InputErrors with their line. The map is checked later, against the WAD.
+Scenario readScenario(const std::filesystem::path& path);
+
+const char* modeName(Mode mode);
+
+}  // namespace gamecomic::sim

@@ -1,0 +1,93 @@
+// The pictures of a map: wall textures composed from patches (PNAMES, TEXTURE1/TEXTURE2),
+// flats, sprites with their rotations, and the sky, decoded with the WAD's PLAYPAL and kept
+// both as palette indexes (for Doom's COLORMAP light) and as RGBA.
+//
+// Texture ids are indexes into TextureSet::textures. Every wall texture and flat the map
+// names is loaded (a name the WAD lacks is an InputError naming the sidedef or sector), and
+// every sprite of the WAD; player sprites also in the four player colours.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "world/map.h"
+#include "world/wad.h"
+
+namespace gamecomic::world {
+
+inline constexpr int kNoTexture = -1;
+
+enum class TextureKind : uint8_t { kWall, kFlat, kSprite, kSky };
+
+struct Texture {
+  std::string name;  // lump or texture name; player colour variants get "PLAYA1@indigo"
+  TextureKind kind = TextureKind::kWall;
+  int width = 0;
+  int height = 0;
+  // Sprites (Doom patch offsets): texel column leftOffset lies on the thing's centre and
+  // row 0 lies topOffset units above the thing's z (its feet), one texel a map unit.
+  int leftOffset = 0;
+  int topOffset = 0;
+  bool hasTransparency = false;  // some texel is see-through (masked walls, sprites)
+  std::vector<uint8_t> indices;  // palette indexes, row-major, row 0 at the top
+  std::vector<uint8_t> opaque;   // 1 where a texel is drawn, 0 where it is transparent
+  std::vector<uint8_t> rgba;     // RGBA8 with PLAYPAL 0, alpha 0 where transparent
+};
+
+// Doom's player colours; green is the sprite as drawn, the others translate the palette
+// range 0x70..0x7f to 0x60.. (indigo, Doom's "blue"), 0x40.. (brown), 0x20.. (red).
+enum class PlayerColor : uint8_t { kGreen = 0, kIndigo = 1, kBrown = 2, kRed = 3 };
+const char* playerColorName(PlayerColor color);  // "green", "indigo", "brown", "red"
+// The palette translation Doom applies for a player colour (identity for green).
+std::array<uint8_t, 256> playerTranslation(PlayerColor color);
+
+// One animation frame of a sprite, seen from 8 directions. Rotation r (0..7) is Doom's sprite
+// rotation r + 1: 0 = the thing faces the viewer, 4 = the viewer sees its back (pick it with
+// spriteRotation). A frame without rotations has the same texture in all 8.
+struct SpriteFrame {
+  bool rotates = false;
+  std::array<int, 8> texture = {kNoTexture, kNoTexture, kNoTexture, kNoTexture,
+                                kNoTexture, kNoTexture, kNoTexture, kNoTexture};
+  std::array<bool, 8> mirrored = {};  // draw the texture flipped left to right
+};
+
+struct Sprite {
+  std::string prefix;               // "TROO"
+  std::vector<SpriteFrame> frames;  // index = frame letter - 'A'; missing frames have no texture
+};
+
+// Which rotation of a sprite a viewer sees. Angles in radians, counter-clockwise from east:
+// thingAngle the direction the thing faces, viewerToThing the direction from viewer to thing.
+int spriteRotation(double thingAngle, double viewerToThing);
+
+struct TextureSet {
+  std::vector<Texture> textures;
+  std::array<std::array<uint8_t, 3>, 256> palette = {};  // PLAYPAL palette 0
+  std::vector<std::array<uint8_t, 256>> colormaps;       // COLORMAP: 34 maps, 0 brightest
+  int skyTexture = kNoTexture;                           // the map's sky (SKY1..SKY4)
+
+  // Lookups by name; kNoTexture for "-" or an unknown name.
+  int wall(std::string_view name) const;
+  int flat(std::string_view name) const;
+  // A sprite by prefix; for "PLAY" the colour picks the translated copy. nullptr if absent.
+  const Sprite* sprite(std::string_view prefix, PlayerColor color = PlayerColor::kGreen) const;
+
+  std::map<std::string, int, std::less<>> wallIds;
+  std::map<std::string, int, std::less<>> flatIds;
+  std::map<std::string, Sprite, std::less<>> sprites;  // "TROO", "PLAY", "PLAY@indigo", ...
+};
+
+// The Doom colormap row for a light level (0..255) at a distance (map units, along the view
+// axis) from the viewer, as Doom's renderer picks it for walls and flats (0 = full bright,
+// 31 = darkest): clamp((15 - light / 16) * 4 - 1280 / distance, 0, 31).
+int colormapIndex(int lightLevel, double distance);
+
+// Loads what the map needs. The sky is SKY1 for episode 1 / MAP01-11, SKY2 for episode 2 /
+// MAP12-20, SKY3 for episode 3 / MAP21-32, SKY4 for episode 4.
+TextureSet loadTextures(const Wad& wad, const Map& map);
+
+}  // namespace gamecomic::world

@@ -1,0 +1,296 @@
+// The renderer on the test room: buffers agree with the camera's projection, depth is linear,
+// light diminishes, sprites turn and mirror as Doom's do, and rows come out top first.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+
+#include "render/edge_antialias.h"
+#include "render/renderer.h"
+#include "render/test_scene.h"
+
+namespace gamecomic::render {
+namespace {
+
+using testing::roomScene;
+using testing::testContext;
+
+Camera roomCamera() {
+  Camera camera;
+  camera.position = {64, testing::kRoomWidth / 2, 41};
+  camera.yaw = 0;
+  return camera;
+}
+
+size_t at(const FrameBuffers& frame, int x, int y) { return static_cast<size_t>(y) * frame.width + x; }
+
+TEST_CASE("a view of the room is neither blank nor one colour") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const FrameBuffers frame = renderer.render(roomCamera(), {}, {160, 120});
+  std::set<uint32_t> colors;
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    colors.insert(frame.color[4 * i] | frame.color[4 * i + 1] << 8 | frame.color[4 * i + 2] << 16);
+  }
+  CHECK(colors.size() > 8);
+  for (size_t i = 0; i < frame.pixelCount(); ++i) REQUIRE(frame.material[i] != static_cast<uint8_t>(Material::kNone));
+}
+
+TEST_CASE("rows come out top first: ceiling above, floor below") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const FrameBuffers frame = renderer.render(roomCamera(), {}, {160, 120});
+  CHECK(frame.material[at(frame, 80, 2)] == static_cast<uint8_t>(Material::kCeiling));
+  CHECK(frame.material[at(frame, 80, 117)] == static_cast<uint8_t>(Material::kFloor));
+  CHECK(frame.normals[at(frame, 80, 117) * 3 + 2] == Approx(1.0f));
+  CHECK(frame.normals[at(frame, 80, 2) * 3 + 2] == Approx(-1.0f));
+}
+
+TEST_CASE("depth is the distance along the view axis and grows with distance") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  Camera camera = roomCamera();
+  const FrameBuffers near = renderer.render(camera, {}, {160, 120});
+  // The centre looks at the far wall, kRoomLength - 64 units ahead.
+  CHECK(near.depth[at(near, 80, 60)] == Approx(testing::kRoomLength - 64).margin(0.5));
+  camera.position.x -= 40;
+  const FrameBuffers far = renderer.render(camera, {}, {160, 120});
+  CHECK(far.depth[at(far, 80, 60)] == Approx(near.depth[at(near, 80, 60)] + 40).margin(0.5));
+  // Down the floor, depth grows row by row toward the horizon.
+  for (int y = 119; y > 70; --y) CHECK(near.depth[at(near, 80, y - 1)] >= near.depth[at(near, 80, y)]);
+}
+
+TEST_CASE("a sprite in front of the camera shows in the id buffer where its projection says") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const Camera camera = roomCamera();
+  SpriteInstance sprite;
+  sprite.entity = 6;
+  sprite.sprite = "TEST";
+  sprite.position = {200, testing::kRoomWidth / 2 + 30, 0};
+  sprite.angle = 180;
+  const FrameBuffers frame = renderer.render(camera, std::span(&sprite, 1), {160, 120});
+  const auto middle = projectToPixel(camera, 160, 120, sprite.position + glm::dvec3(0, 0, 28));
+  REQUIRE(middle);
+  const int x = static_cast<int>(middle->x), y = static_cast<int>(middle->y);
+  CHECK(frame.ids[at(frame, x, y)] == 7u);
+  CHECK(frame.material[at(frame, x, y)] == static_cast<uint8_t>(Material::kSprite));
+  CHECK(frame.depth[at(frame, x, y)] == Approx(middle->depth).margin(0.5));
+  // Its feet and head project onto the edges of the id mask (the picture has a 2-texel frame).
+  const auto feet = projectToPixel(camera, 160, 120, sprite.position + glm::dvec3(0, 0, 3));
+  const auto head = projectToPixel(camera, 160, 120, sprite.position + glm::dvec3(0, 0, 53));
+  REQUIRE(feet);
+  REQUIRE(head);
+  CHECK(frame.ids[at(frame, x, static_cast<int>(feet->y) - 1)] == 7u);
+  CHECK(frame.ids[at(frame, x, static_cast<int>(head->y) + 1)] == 7u);
+  CHECK(frame.ids[at(frame, x, static_cast<int>(feet->y) + 3)] == 0u);
+  CHECK(frame.ids[at(frame, x, static_cast<int>(head->y) - 3)] == 0u);
+  size_t covered = 0;
+  for (uint32_t id : frame.ids) covered += id == 7u;
+  CHECK(covered > 20);
+}
+
+TEST_CASE("transparent texels of a sprite leave the world behind them") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const Camera camera = roomCamera();
+  SpriteInstance sprite;
+  sprite.entity = 0;
+  sprite.sprite = "TEST";
+  sprite.position = {104, testing::kRoomWidth / 2, 0};  // 40 units ahead: the frame is wide
+  const FrameBuffers frame = renderer.render(camera, std::span(&sprite, 1), {320, 240});
+  // The picture's outer two columns are transparent: just inside its left edge is world.
+  const auto edge = projectToPixel(camera, 320, 240, sprite.position + glm::dvec3(0, 15.5, 28));
+  const auto inner = projectToPixel(camera, 320, 240, sprite.position + glm::dvec3(0, 12, 28));
+  REQUIRE(edge);
+  REQUIRE(inner);
+  CHECK(frame.ids[at(frame, static_cast<int>(edge->x), static_cast<int>(edge->y))] == 0u);
+  CHECK(frame.ids[at(frame, static_cast<int>(inner->x), static_cast<int>(inner->y))] == 1u);
+}
+
+TEST_CASE("the rotation drawn is the one facing the viewer, mirrored frames turned over") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const Camera camera = roomCamera();
+  const glm::dvec3 place(160, testing::kRoomWidth / 2, 0);
+  auto colorAt = [&](double angle, char frame, double dy) {
+    SpriteInstance sprite;
+    sprite.sprite = "TEST";
+    sprite.frame = frame;
+    sprite.position = place;
+    sprite.angle = angle;
+    sprite.fullBright = true;
+    const FrameBuffers buffers = renderer.render(camera, std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+    const auto p = projectToPixel(camera, 160, 120, place + glm::dvec3(0, dy, 28));
+    const size_t i = at(buffers, static_cast<int>(p->x), static_cast<int>(p->y));
+    return std::array<int, 3>{buffers.color[4 * i], buffers.color[4 * i + 1], buffers.color[4 * i + 2]};
+  };
+  auto expected = [&](int rotation, bool leftHalf) {
+    uint8_t rgb[3];
+    testing::paletteColor(scene, testing::paletteIndex(testing::kSpriteHue0 + rotation % 2, rotation * 2 + (leftHalf ? 1 : 0)), rgb);
+    return std::array<int, 3>{rgb[0], rgb[1], rgb[2]};
+  };
+  // Facing the camera (west): rotation 1 (index 0). The picture's left half is on the
+  // viewer's left, which is +y when looking east.
+  CHECK(colorAt(180, 'A', 8) == expected(0, true));
+  // Facing away: rotation 5.
+  CHECK(colorAt(0, 'A', 8) == expected(4, true));
+  // Facing north, seen from the west: its right side: rotation 3 (index 2); facing south,
+  // rotation 7 (index 6).
+  CHECK(colorAt(90, 'A', 8) == expected(2, true));
+  CHECK(colorAt(270, 'A', 8) == expected(6, true));
+  // Frame B draws rotation 7 as rotation 3 mirrored: the darker half moves to the right.
+  CHECK(colorAt(270, 'B', 8) == expected(2, false));
+  CHECK(colorAt(270, 'B', -8) == expected(2, true));
+}
+
+TEST_CASE("spriteRotation follows Doom's rule") {
+  const glm::dvec3 viewer(0, 0, 0), thing(100, 0, 0);
+  CHECK(spriteRotation(viewer, thing, 180) == 0);
+  CHECK(spriteRotation(viewer, thing, 0) == 4);
+  CHECK(spriteRotation(viewer, thing, 225) == 7);
+  CHECK(spriteRotation(viewer, thing, 135) == 1);
+  CHECK(spriteRotation(viewer, thing, 157) == 1);
+  CHECK(spriteRotation(viewer, thing, 158) == 0);
+}
+
+TEST_CASE("light diminishes with distance and sector light") {
+  const RenderScene bright = roomScene(192);
+  Renderer renderer(testContext(), bright);
+  Camera camera = roomCamera();
+  camera.yaw = 0;
+  const FrameBuffers frame = renderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  // The floor near the camera (bottom rows) is brighter than the floor far away.
+  auto luminance = [&](const FrameBuffers& f, int x, int y) {
+    const size_t i = at(f, x, y) * 4;
+    return f.color[i] + f.color[i + 1] + f.color[i + 2];
+  };
+  // Same checker cell colour on both samples is not guaranteed, so compare the brightest of a
+  // row span.
+  auto rowMax = [&](const FrameBuffers& f, int y) {
+    int best = 0;
+    for (int x = 0; x < f.width; ++x) {
+      if (f.material[at(f, x, y)] == static_cast<uint8_t>(Material::kFloor)) best = std::max(best, luminance(f, x, y));
+    }
+    return best;
+  };
+  CHECK(rowMax(frame, 118) > rowMax(frame, 66));
+  const RenderScene dark = roomScene(96);
+  Renderer darkRenderer(testContext(), dark);
+  const FrameBuffers dim = darkRenderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  CHECK(rowMax(frame, 100) > rowMax(dim, 100));
+}
+
+TEST_CASE("the sky stays put when the camera moves") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  Camera camera = roomCamera();
+  camera.position.x = testing::kRoomLength - 64;
+  camera.pitch = 60;
+  const FrameBuffers a = renderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  camera.position.y += 8;
+  const FrameBuffers b = renderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  size_t sky = 0, same = 0;
+  for (size_t i = 0; i < a.pixelCount(); ++i) {
+    if (a.material[i] == static_cast<uint8_t>(Material::kSky) && b.material[i] == a.material[i]) {
+      ++sky;
+      same += std::equal(&a.color[4 * i], &a.color[4 * i + 4], &b.color[4 * i]);
+    }
+  }
+  REQUIRE(sky > 100);
+  CHECK(same == sky);
+}
+
+TEST_CASE("an id-only frame fills only the id buffer") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const FrameBuffers frame = renderer.render(roomCamera(), {}, {160, 120, kIdBuffer, Antialiasing::kNone});
+  CHECK(frame.ids.size() == frame.pixelCount());
+  CHECK(frame.color.empty());
+  CHECK(frame.depth.empty());
+}
+
+TEST_CASE("a sprite frame the scene lacks is refused") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  SpriteInstance sprite;
+  sprite.sprite = "NOPE";
+  CHECK_THROWS_WITH(renderer.render(roomCamera(), std::span(&sprite, 1), {16, 16}),
+                    Catch::Contains("no sprite frame NOPEA"));
+}
+
+TEST_CASE("projecting the point the camera looks at gives the picture's centre") {
+  Camera camera;
+  camera.position = {10, 20, 30};
+  camera.yaw = 30;
+  camera.pitch = -10;
+  const auto p = projectToPixel(camera, 200, 100, camera.position + camera.forward() * 100.0);
+  REQUIRE(p);
+  CHECK(p->x == Approx(100));
+  CHECK(p->y == Approx(50));
+  CHECK(p->depth == Approx(100));
+  CHECK_FALSE(projectToPixel(camera, 200, 100, camera.position - camera.forward() * 100.0));
+  const Camera looking = lookAt({0, 0, 0}, {0, 10, 10});
+  CHECK(looking.yaw == Approx(90));
+  CHECK(looking.pitch == Approx(45));
+}
+
+TEST_CASE("edge anti-aliasing changes colour only on the edges of the geometry") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  SpriteInstance sprite;
+  sprite.sprite = "TEST";
+  sprite.position = {200, testing::kRoomWidth / 2, 0};
+  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers smooth = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kEdges});
+  CHECK(smooth.ids == plain.ids);
+  CHECK(smooth.depth == plain.depth);
+  size_t changed = 0;
+  for (int y = 1; y + 1 < 120; ++y) {
+    for (int x = 1; x + 1 < 160; ++x) {
+      const size_t i = at(plain, x, y);
+      if (std::equal(&plain.color[4 * i], &plain.color[4 * i + 4], &smooth.color[4 * i])) continue;
+      ++changed;
+      const bool edge = surfacesDiffer(plain, i, i + 1) || surfacesDiffer(plain, i, i - 1) ||
+                        surfacesDiffer(plain, i, i + 160) || surfacesDiffer(plain, i, i - 160);
+      CHECK(edge);
+    }
+  }
+  CHECK(changed > 20);
+}
+
+TEST_CASE("multisampled colour keeps one surface's id, depth and material per pixel") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  SpriteInstance sprite;
+  sprite.entity = 2;
+  sprite.sprite = "TEST";
+  sprite.position = {200, testing::kRoomWidth / 2, 0};
+  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers multi = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kMultisample});
+  size_t sameId = 0, blended = 0;
+  for (size_t i = 0; i < plain.pixelCount(); ++i) {
+    sameId += plain.ids[i] == multi.ids[i] && plain.material[i] == multi.material[i];
+    REQUIRE((multi.ids[i] == 0u || multi.ids[i] == 3u));
+    blended += !std::equal(&plain.color[4 * i], &plain.color[4 * i + 4], &multi.color[4 * i]);
+  }
+  CHECK(sameId > plain.pixelCount() * 98 / 100);
+  CHECK(blended > 0);
+}
+
+TEST_CASE("the same frame rendered twice has the same bytes") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  SpriteInstance sprite;
+  sprite.sprite = "TEST";
+  sprite.position = {200, 100, 0};
+  const FrameBuffers a = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120});
+  const FrameBuffers b = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120});
+  CHECK(a.color == b.color);
+  CHECK(a.depth == b.depth);
+  CHECK(a.ids == b.ids);
+  CHECK(a.material == b.material);
+  CHECK(a.normals == b.normals);
+}
+
+}  // namespace
+}  // namespace gamecomic::render

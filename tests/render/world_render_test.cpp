@@ -1,0 +1,227 @@
+// The renderer on Freedoom's maps: views from player starts, things as sprites, player
+// colours, and the snapshot command.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "render/png_output.h"
+#include "render/renderer.h"
+#include "render/test_scene.h"
+#include "render/world_scene.h"
+#include "support/test_paths.h"
+#include "core/atomic_file.h"
+#include "log/reader.h"
+#include "log/replay.h"
+#include "world/world.h"
+
+namespace gamecomic::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kFreedoom1 = "/usr/share/games/doom/freedoom1.wad";
+const fs::path kFreedoom2 = "/usr/share/games/doom/freedoom2.wad";
+
+Camera playerStart(const world::World& world, int player) {
+  for (const world::Thing& thing : world.map.things) {
+    if (thing.type == player) {
+      const double floor = world.spatial.floorAt({thing.x, thing.y}).value_or(0.0);
+      return firstPersonCamera({thing.x, thing.y, floor}, thing.angle);
+    }
+  }
+  FAIL("the map has no start for player " << player);
+  return {};
+}
+
+size_t distinctColors(const FrameBuffers& frame) {
+  std::set<uint32_t> colors;
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    colors.insert(frame.color[4 * i] | frame.color[4 * i + 1] << 8 | frame.color[4 * i + 2] << 16);
+  }
+  return colors.size();
+}
+
+TEST_CASE("views from the first player start of MAP01 and E1M1 are neither blank nor one colour") {
+  for (const auto& [wad, map] : {std::pair{kFreedoom2, "MAP01"}, std::pair{kFreedoom1, "E1M1"}}) {
+    if (!fs::exists(wad)) {
+      WARN(wad.string() << " is not installed (Debian package freedoom)");
+      continue;
+    }
+    const world::World world = world::loadWorld(wad, map);
+    const RenderScene scene = sceneFromWorld(world);
+    Renderer renderer(testing::testContext(), scene);
+    const FrameBuffers frame = renderer.render(playerStart(world, 1), mapThingSprites(world), {320, 240});
+    INFO(map);
+    CHECK(distinctColors(frame) > 100);
+    size_t drawn = 0, walls = 0, floors = 0;
+    for (size_t i = 0; i < frame.pixelCount(); ++i) {
+      drawn += frame.material[i] != static_cast<uint8_t>(Material::kNone);
+      walls += frame.material[i] == static_cast<uint8_t>(Material::kWall);
+      floors += frame.material[i] == static_cast<uint8_t>(Material::kFloor);
+    }
+    CHECK(drawn > frame.pixelCount() * 95 / 100);
+    CHECK(walls > 0);
+    CHECK(floors > 0);
+  }
+}
+
+TEST_CASE("every sprite of the map's things is in the scene, and a thing shows where it stands") {
+  if (!fs::exists(kFreedoom2)) return;
+  const world::World world = world::loadWorld(kFreedoom2, "MAP01");
+  const RenderScene scene = sceneFromWorld(world);
+  Renderer renderer(testing::testContext(), scene);
+  std::vector<SpriteInstance> sprites = mapThingSprites(world);
+  REQUIRE(sprites.size() > 10);
+  for (const SpriteInstance& sprite : sprites) CHECK(renderer.hasSpriteFrame(sprite.sprite, sprite.frame));
+  // An imp put 96 units in front of player 1, facing it.
+  const Camera camera = playerStart(world, 1);
+  SpriteInstance imp;
+  imp.entity = 41;
+  imp.sprite = "TROO";
+  imp.position = camera.position + camera.forward() * 96.0;
+  imp.position.z = camera.position.z - kPlayerEyeHeight;
+  imp.angle = camera.yaw + 180;
+  const FrameBuffers frame = renderer.render(camera, std::span(&imp, 1), {160, 120});
+  const auto chest = projectToPixel(camera, 160, 120, imp.position + glm::dvec3(0, 0, 32));
+  REQUIRE(chest);
+  CHECK(frame.ids[static_cast<size_t>(chest->y) * 160 + static_cast<size_t>(chest->x)] == 42u);
+}
+
+TEST_CASE("players are recoloured from green to indigo, brown and red") {
+  if (!fs::exists(kFreedoom2)) return;
+  const world::World world = world::loadWorld(kFreedoom2, "MAP01");
+  const RenderScene scene = sceneFromWorld(world);
+  Renderer renderer(testing::testContext(), scene);
+  const Camera camera = playerStart(world, 1);
+  std::set<std::vector<uint8_t>> looks;
+  for (const char* color : {"green", "indigo", "brown", "red"}) {
+    SpriteInstance player;
+    player.entity = 0;
+    player.sprite = "PLAY";
+    player.position = camera.position + camera.forward() * 80.0;
+    player.position.z = camera.position.z - kPlayerEyeHeight;
+    player.angle = camera.yaw + 180;
+    player.translation = translationForColor(color);
+    player.fullBright = true;
+    const FrameBuffers frame = renderer.render(camera, std::span(&player, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+    std::vector<uint8_t> look;
+    for (size_t i = 0; i < frame.pixelCount(); ++i) {
+      if (frame.ids[i] == 1) look.insert(look.end(), &frame.color[4 * i], &frame.color[4 * i + 3]);
+    }
+    REQUIRE(!look.empty());
+    looks.insert(look);
+  }
+  CHECK(looks.size() == 4);
+}
+
+TEST_CASE("snapshot writes a view and its buffers") {
+  if (!fs::exists(kFreedoom1)) return;
+  const fs::path dir = gamecomic::testing::scratchDir("render-snapshot");
+  const auto result = gamecomic::testing::runProgram("snapshot --wad " + kFreedoom1.string() +
+                                                     " --map E1M1 --start 1 --size 200x150 --buffers -o '" +
+                                                     (dir / "view.png").string() + "'");
+  INFO(result.output);
+  REQUIRE(result.status == 0);
+  for (const char* name : {"view.png", "view.depth.png", "view.ids.png", "view.material.png"}) {
+    CHECK(fs::exists(dir / name));
+  }
+  const RgbaImage view = readPng(dir / "view.png");
+  CHECK(view.width == 200);
+  CHECK(view.height == 150);
+  // The depth picture has 16-bit samples (the IHDR's bit depth, byte 24 of the file).
+  const std::string depth = readWholeFile(dir / "view.depth.png");
+  REQUIRE(depth.size() > 25);
+  CHECK(static_cast<int>(depth[24]) == 16);
+  std::vector<fs::path> leftovers;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().filename().string().find(".tmp") != std::string::npos) leftovers.push_back(entry.path());
+  }
+  CHECK(leftovers.empty());
+}
+
+TEST_CASE("snapshot refuses a command line that does not fit together") {
+  const auto noWorld = gamecomic::testing::runProgram("snapshot --start 1 -o /tmp/never.png");
+  CHECK(noWorld.status == 2);
+  CHECK_THAT(noWorld.output, Catch::Contains("--wad PATH with --map NAME"));
+  const auto twoCameras = gamecomic::testing::runProgram(
+      "snapshot --wad x.wad --map MAP01 --start 1 --camera 0,0,0,0,0 -o /tmp/never.png");
+  CHECK(twoCameras.status == 2);
+  CHECK_THAT(twoCameras.output, Catch::Contains("give one of --follow ID, --start N and --camera"));
+  const auto badSize = gamecomic::testing::runProgram("snapshot --wad x.wad --map MAP01 --start 1 --size 12 -o v.png");
+  CHECK(badSize.status == 2);
+  CHECK_THAT(badSize.output, Catch::Contains("--size 12"));
+  const auto badCamera =
+      gamecomic::testing::runProgram("snapshot --wad x.wad --map MAP01 --camera 1,2,three,4,5 -o v.png");
+  CHECK(badCamera.status == 2);
+  CHECK_THAT(badCamera.output, Catch::Contains("expected five numbers x,y,z,yaw,pitch"));
+}
+
+TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
+  if (!fs::exists(kFreedoom1)) return;
+  const fs::path dir = gamecomic::testing::scratchDir("render-no-driver");
+  // An EGL vendor list naming no real vendor: libEGL finds no driver at all.
+  const std::string command = "env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json '" +
+                              gamecomic::testing::program().string() + "' snapshot --wad " + kFreedoom1.string() +
+                              " --map E1M1 --start 1 -o '" + (dir / "none.png").string() + "' 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::string output;
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  INFO(output);
+  CHECK(WEXITSTATUS(status) == 3);
+  CHECK_THAT(output, Catch::Contains("libegl-mesa0") && Catch::Contains("libgl1-mesa-dri"));
+  CHECK_FALSE(fs::exists(dir / "none.png"));
+}
+
+TEST_CASE("entities of a log become sprites: players in their colour, the followed one left out") {
+  if (!fs::exists(kFreedoom2)) return;
+  const Session session = readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  const world::World world = world::loadWorld(kFreedoom2, session.world.map);
+  const Replay replay(session);
+  const int green = session.findEntity("green"), blue = session.findEntity("blue");
+  const int zombie = session.findEntity("m1");
+  const std::vector<SpriteInstance> sprites = entitySprites(world, session, replay.stateAt(105), green);
+  bool sawBlue = false, sawZombie = false;
+  for (const SpriteInstance& sprite : sprites) {
+    CHECK(sprite.entity != green);
+    if (sprite.entity == blue) {
+      sawBlue = true;
+      CHECK(sprite.sprite == "PLAY");
+      CHECK(sprite.translation == PlayerTranslation::kIndigo);
+      CHECK(sprite.position.x == -104);
+    }
+    if (sprite.entity == zombie) {
+      sawZombie = true;
+      CHECK(sprite.sprite == "POSS");
+    }
+  }
+  CHECK(sawBlue);
+  CHECK(sawZombie);
+}
+
+TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
+  if (!fs::exists(kFreedoom2)) return;
+  const fs::path dir = gamecomic::testing::scratchDir("render-snapshot-log");
+  const std::string log = (gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml").string();
+  const auto result = gamecomic::testing::runProgram("snapshot '" + log + "' --tick 105 --follow blue --size 160x120 -o '" +
+                                                     (dir / "blue.png").string() + "'");
+  INFO(result.output);
+  CHECK(result.status == 0);
+  CHECK(fs::exists(dir / "blue.png"));
+  const auto unknown = gamecomic::testing::runProgram("snapshot '" + log + "' --tick 105 --follow bleu -o '" +
+                                                      (dir / "x.png").string() + "'");
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.output, Catch::Contains("--follow bleu: no such entity"));
+  const auto noTick = gamecomic::testing::runProgram("snapshot '" + log + "' --start 1 -o '" + (dir / "x.png").string() + "'");
+  CHECK(noTick.status == 2);
+  CHECK_THAT(noTick.output, Catch::Contains("a LOG needs --tick T"));
+}
+
+}  // namespace
+}  // namespace gamecomic::render

@@ -1,0 +1,62 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "sim/scenario.h"
+#include "support/test_paths.h"
+
+using namespace gamecomic;
+
+namespace {
+
+std::filesystem::path writeScenario(const std::string& name, const std::string& text) {
+  const auto path = testing::scratchDir("scenario-" + name) / (name + ".toml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string errorOf(const std::filesystem::path& path) {
+  try {
+    sim::readScenario(path);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "accepted";
+}
+
+}  // namespace
+
+TEST_CASE("the shipped scenarios read") {
+  for (const char* name : {"demo", "deathmatch", "e1m1"}) {
+    const auto scenario = sim::readScenario(testing::sourceDir() / "samples/scenarios" / (std::string(name) + ".toml"));
+    CHECK_FALSE(scenario.players.empty());
+  }
+  const auto demo = sim::readScenario(testing::sourceDir() / "samples/scenarios/demo.toml");
+  CHECK(demo.map == "MAP01");
+  CHECK(demo.seconds == 160);
+  CHECK(demo.players.at(1).color == "indigo");
+  CHECK(demo.lines.size() == 3);
+  CHECK(*demo.lines.at(0).atSeconds == 1.5);
+}
+
+TEST_CASE("an unknown scenario key is refused with its line and a suggestion") {
+  const auto path = writeScenario("typo", "map = \"MAP01\"\nsecond = 30\n");
+  CHECK(errorOf(path) == path.string() + ":2: unknown key 'second' (did you mean 'seconds'?)");
+}
+
+TEST_CASE("an unknown key inside a player is refused with its line") {
+  const auto path = writeScenario("player", "[[player]]\nid = \"green\"\ncolour = \"green\"\n");
+  CHECK(errorOf(path) == path.string() + ":3: unknown key 'player.colour' (did you mean 'color'?)");
+}
+
+TEST_CASE("bad scenario values are refused with their line") {
+  CHECK(errorOf(writeScenario("seconds", "seconds = -5\n")).find(":1: 'seconds': must be between 1 and 3600") !=
+        std::string::npos);
+  CHECK(errorOf(writeScenario("mode", "mode = \"ctf\"\n")).find(":1: 'mode': 'ctf' is not one of coop, deathmatch") !=
+        std::string::npos);
+  CHECK(errorOf(writeScenario("dup", "[[player]]\nid = \"a\"\n[[player]]\nid = \"a\"\n"))
+            .find(":4: 'player.id': a second player with id 'a'") != std::string::npos);
+  CHECK(errorOf(writeScenario("speaker", "[[player]]\nid = \"a\"\n[[line]]\nspeaker = \"b\"\ntext = \"hi\"\nat = 1\n"))
+            .find(":4: 'line.speaker': 'b' is not one of the players") != std::string::npos);
+}
