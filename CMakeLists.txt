@@ -34,7 +34,7 @@ find_package(Threads REQUIRED)
 configure_file(src/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
 
 # One library per stage, in pipeline order; a stage depends only on earlier ones and on core.
-set(GAMECOMIC_MODULES core log world render sim scener)
+set(GAMECOMIC_MODULES core log world render sim scener director stylize lettering panels layout publish book)
 foreach(module IN LISTS GAMECOMIC_MODULES)
   add_subdirectory(src/${module})
 endforeach()

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "core/atomic_file.h"
+#include "core/hash.h"
 #include "log/writer.h"
 #include "scener/scener.h"
 #include "scener/script_cache.h"
@@ -24,7 +25,15 @@ using namespace gamecomic::scener;
 struct Fixture {
   Session session;
   std::string logBytes;
-  std::filesystem::path cacheDir;
+  std::filesystem::path cacheDir;  // a cache of its own, removed at exit
+
+  Fixture() = default;
+  Fixture(const Fixture&) = delete;
+  Fixture& operator=(const Fixture&) = delete;
+  ~Fixture() {
+    std::error_code ignored;
+    if (!cacheDir.empty()) std::filesystem::remove_all(cacheDir, ignored);
+  }
 };
 
 // One generated session (and its log bytes) per size, made once. The generator keeps every
@@ -57,6 +66,7 @@ const Fixture& fixture(int ticks, int entities, bool sameDensity = false) {
     fixture.cacheDir = std::filesystem::temp_directory_path() /
                        ("gamecomic-bench-scener-" + std::to_string(ticks) + "x" +
                         std::to_string(entities) + (sameDensity ? "-spread" : ""));
+    std::filesystem::remove_all(fixture.cacheDir);
     std::filesystem::create_directories(fixture.cacheDir);
   }
   return found->second;
@@ -107,12 +117,13 @@ void BM_AnotherPointOfView(benchmark::State& state) {
                                      static_cast<int>(state.range(1)), state.range(2) != 0);
   const Profile profile = defaultProfile();
   const CacheOptions cache{fixture.cacheDir};
-  obtainInteractionScript(fixture.session, fixture.logBytes, profile, cache);  // fills the cache
+  obtainInteractionScript(fixture.session, ContentHash().add(fixture.logBytes).value(), profile,
+                          cache);  // fills the cache
   size_t scenes = 0;
   bool allFromCache = true;
   for (auto _ : state) {
-    const ScriptResult script =
-        obtainInteractionScript(fixture.session, fixture.logBytes, profile, cache);
+    const ScriptResult script = obtainInteractionScript(
+        fixture.session, ContentHash().add(fixture.logBytes).value(), profile, cache);
     allFromCache = allFromCache && script.fromCache;
     const ScenedStory story = sceneStory(fixture.session, script.script, profile, {.pov = "blue"});
     scenes = story.scenes.size();
@@ -133,7 +144,8 @@ BENCHMARK(BM_AnotherPointOfView)
 void BM_ScriptKey(benchmark::State& state) {
   const Fixture& fixture = ::fixture(5574, 100);
   const Profile profile = defaultProfile();
-  for (auto _ : state) benchmark::DoNotOptimize(scriptKey(fixture.logBytes, profile));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(scriptKey(ContentHash().add(fixture.logBytes).value(), profile));
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * fixture.logBytes.size()));
 }
 BENCHMARK(BM_ScriptKey)->Unit(benchmark::kMillisecond);

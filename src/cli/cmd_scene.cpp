@@ -77,8 +77,9 @@ void runScene(const SceneOptions& options) {
   scener::CacheOptions cache;
   if (!options.noCache)
     cache.dir = options.cacheDir.empty() ? scener::defaultCacheDir() : fs::path(options.cacheDir);
+  const ContentHash logHash = ContentHash().add(bytes);
   const scener::ScriptResult script =
-      scener::obtainInteractionScript(session, bytes, profile, cache);
+      scener::obtainInteractionScript(session, logHash.value(), profile, cache);
   if (!script.warning.empty())
     std::fprintf(stderr, "gamecomic: warning: %s\n", script.warning.c_str());
 
@@ -86,7 +87,7 @@ void runScene(const SceneOptions& options) {
   config.pov = options.pov;
   config.granularity = options.granularity;
   config.logPath = logPathFrom(options.log, options.output);
-  config.logHash = ContentHash().add(bytes).hex();
+  config.logHash = logHash.hex();
   std::vector<std::string> warnings;
   const scener::ScenedStory story =
       scener::sceneStory(session, script.script, profile, config, &warnings);

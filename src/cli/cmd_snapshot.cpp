@@ -150,6 +150,9 @@ void runSnapshot(const SnapshotOptions& options) {
                      " does not exist");
   }
 
+  // A machine that cannot render is told so before the map is read.
+  render::GlContext context;
+
   std::optional<Session> session;
   fs::path wadPath = options.wad;
   std::string mapName = options.map;
@@ -161,6 +164,7 @@ void runSnapshot(const SnapshotOptions& options) {
   const world::World world = world::loadWorld(wadPath, mapName);
 
   std::vector<render::SpriteInstance> sprites;
+  std::optional<world::Mesh> meshAtTick;  // doors and lifts where the log has them
   if (session) {
     if (*options.tick > session->lastTick()) {
       throw UsageError("--tick " + std::to_string(*options.tick) + ": the session ends at tick " +
@@ -185,14 +189,14 @@ void runSnapshot(const SnapshotOptions& options) {
       camera = render::firstPersonCamera({now.x, now.y, now.z}, now.angle,
                                          eyeHeightOf(session->entities[static_cast<size_t>(followed)]));
     }
-    sprites = render::entitySprites(world, *session, state, followed);
+    sprites = render::entitySprites(world, *session, state, followed, *options.tick);
+    meshAtTick = world::buildMesh(render::mapAtTick(world, *session, *options.tick), world.textures);
   } else {
     sprites = render::mapThingSprites(world);
   }
   if (options.start) camera = startCamera(world, *options.start);
 
-  render::GlContext context;
-  const render::RenderScene scene = render::sceneFromWorld(world);
+  const render::RenderScene scene = render::sceneFromWorld(world, meshAtTick ? *meshAtTick : world.mesh);
   render::Renderer renderer(context, scene);
   render::FrameRequest request;
   request.width = width;

@@ -9,7 +9,13 @@ namespace gamecomic::cli {
 
 void addValidateCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addBookCommand(CLI::App& app);
+void addDemoCommand(CLI::App& app);
+void addLayoutCommand(CLI::App& app);
+void addPublishCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
+void addDirectCommand(CLI::App& app);
 void addSnapshotCommand(CLI::App& app);
 
 }  // namespace gamecomic::cli

@@ -16,9 +16,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
 
+  gamecomic::cli::addDemoCommand(app);
+  gamecomic::cli::addBookCommand(app);
   gamecomic::cli::addValidateCommand(app);
   gamecomic::cli::addSimulateCommand(app);
   gamecomic::cli::addSceneCommand(app);
+  gamecomic::cli::addDirectCommand(app);
+  gamecomic::cli::addRenderCommand(app);
+  gamecomic::cli::addLayoutCommand(app);
+  gamecomic::cli::addPublishCommand(app);
   gamecomic::cli::addSnapshotCommand(app);
 
   try {

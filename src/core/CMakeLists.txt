@@ -6,6 +6,8 @@ add_library(gc_core
   progress.cpp
   random.cpp
   strict_toml.cpp
-  text.cpp)
+  style_sheet.cpp
+  text.cpp
+  xml_fields.cpp)
 target_include_directories(gc_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(gc_core PUBLIC PkgConfig::TOMLPP PRIVATE gamecomic_warnings)
+target_link_libraries(gc_core PUBLIC PkgConfig::TOMLPP PRIVATE PkgConfig::TINYXML2 gamecomic_warnings)

@@ -60,7 +60,9 @@ bool tryDisplay(EGLDisplay display, EGLContext& context, std::string& why) {
     why = "no desktop OpenGL API (" + eglErrorName(eglGetError()) + ")";
     return false;
   }
-  const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+  // Pbuffer configs are what device and surfaceless displays offer; no surface is made.
+  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                     EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configCount = 0;
   const bool noConfigOk = epoxy_has_egl_extension(display, "EGL_KHR_no_config_context");
@@ -110,7 +112,8 @@ GlContext::GlContext() : state_(std::make_unique<State>()) {
   // A GPU's EGL device first (hardware rendering where the machine has one), then Mesa's
   // surfaceless platform, then any other device (software ones).
   std::vector<EGLDeviceEXT> hardware, software;
-  if (hasClientExtension("EGL_EXT_device_enumeration") && hasClientExtension("EGL_EXT_platform_device")) {
+  if (hasClientExtension("EGL_EXT_device_enumeration") && hasClientExtension("EGL_EXT_device_query") &&
+      hasClientExtension("EGL_EXT_platform_device")) {
     EGLint count = 0;
     eglQueryDevicesEXT(0, nullptr, &count);
     std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count > 0 ? count : 0));

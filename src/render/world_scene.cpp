@@ -1,7 +1,11 @@
 // Conversion of a world::World into the renderer's plain scene data (see world_scene.h).
 #include "render/world_scene.h"
 
+#include "core/text.h"
+
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -62,6 +66,40 @@ std::string_view projectileSprite(std::string_view kind) {
   return {};
 }
 
+// Doom's attack, muzzle-flash and pain frames of the player and monster sprites (info.c);
+// flash 0 where the attack has no lit frame.
+struct Poses {
+  std::string_view sprite;
+  char attack;
+  char flash;
+  char pain;
+};
+constexpr Poses kPoses[] = {
+    {"PLAY", 'E', 'F', 'G'}, {"POSS", 'E', 'F', 'G'}, {"SPOS", 'E', 'F', 'G'}, {"CPOS", 'E', 'F', 'G'},
+    {"SSWV", 'F', 'G', 'H'}, {"TROO", 'G', 0, 'H'},   {"SARG", 'F', 0, 'H'},   {"HEAD", 'C', 'D', 'E'},
+    {"SKUL", 'C', 0, 'E'},   {"BOSS", 'F', 0, 'H'},   {"BOS2", 'F', 0, 'H'},   {"SKEL", 'K', 0, 'L'},
+    {"FATT", 'H', 'H', 'J'}, {"BSPI", 'G', 'G', 'I'}, {"SPID", 'G', 'G', 'I'}, {"CYBR", 'F', 0, 'G'},
+    {"PAIN", 'E', 0, 'G'},   {"VILE", 'H', 0, 'Q'},
+};
+constexpr int kAttackTicks = 6;  // an attack pose lasts this long after the shot
+constexpr int kFlashTicks = 2;   // the muzzle flash this long
+constexpr int kPainTicks = 4;
+
+// The last tick in (tick - within, tick] at which entity did (or suffered) an event of kind,
+// or nullopt.
+std::optional<int> lastEvent(const Session& session, int tick, int within, const char* kind, int entity, bool asA) {
+  auto it = std::upper_bound(session.ticks.begin(), session.ticks.end(), tick,
+                             [](int t, const Tick& logged) { return t < logged.t; });
+  while (it != session.ticks.begin()) {
+    --it;
+    if (it->t <= tick - within) break;
+    for (const Event& event : it->events) {
+      if (event.kind == kind && (asA ? event.a : event.b) == entity) return it->t;
+    }
+  }
+  return std::nullopt;
+}
+
 bool hasFrame(const world::World& world, std::string_view sprite, char frame) {
   const world::Sprite* found = world.textures.sprite(sprite);
   if (!found) return false;
@@ -71,9 +109,38 @@ bool hasFrame(const world::World& world, std::string_view sprite, char frame) {
 
 }  // namespace
 
-RenderScene sceneFromWorld(const world::World& world) {
+RenderScene sceneFromWorld(const world::World& world) { return sceneFromWorld(world, world.mesh); }
+
+world::Map mapAtTick(const world::World& world, const Session& session, int tick) {
+  world::Map map = world.map;
+  std::map<int, bool> moved;  // sector -> door (true) or lift (false), while on
+  for (const Tick& logged : session.ticks) {
+    if (logged.t > tick) break;
+    for (const Event& event : logged.events) {
+      if ((event.kind != "door" && event.kind != "lift") || !event.on) continue;
+      const auto found = event.extra.find("sector");
+      if (found == event.extra.end()) continue;
+      const auto sector = parseInteger(found->second);
+      if (!sector || *sector < 0 || static_cast<size_t>(*sector) >= map.sectors.size()) continue;
+      if (*event.on) {
+        moved[static_cast<int>(*sector)] = event.kind == "door";
+      } else {
+        moved.erase(static_cast<int>(*sector));
+      }
+    }
+  }
+  for (const auto& [sector, door] : moved) {
+    const auto index = static_cast<size_t>(sector);
+    if (index >= world.motions.size()) continue;
+    const world::SectorMotion& motion = world.motions[index];
+    if (door && motion.door) map.sectors[index].ceilingHeight = static_cast<int>(motion.openCeiling);
+    if (!door && motion.lift) map.sectors[index].floorHeight = static_cast<int>(motion.lowFloor);
+  }
+  return map;
+}
+
+RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh) {
   const world::TextureSet& textures = world.textures;
-  const world::Mesh& mesh = world.mesh;
   RenderScene scene;
   for (size_t i = 0; i < 256; ++i) {
     for (size_t c = 0; c < 3; ++c) scene.palette[i * 3 + c] = textures.palette[i][c];
@@ -159,7 +226,7 @@ std::vector<SpriteInstance> mapThingSprites(const world::World& world) {
 }
 
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
-                                          const std::vector<EntityState>& state, int hiddenEntity) {
+                                          const std::vector<EntityState>& state, int hiddenEntity, int tick) {
   std::vector<SpriteInstance> sprites;
   for (size_t i = 0; i < session.entities.size() && i < state.size(); ++i) {
     const Entity& entity = session.entities[i];
@@ -186,6 +253,26 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
       continue;
     }
     if (!hasFrame(world, sprite, frame)) continue;
+    bool lit = false;
+    if (tick >= 0 && !dead) {
+      for (const Poses& poses : kPoses) {
+        if (poses.sprite != sprite) continue;
+        const int entityIndex = static_cast<int>(i);
+        char pose = 0;
+        if (const auto shot = lastEvent(session, tick, kAttackTicks, "shoot", entityIndex, true)) {
+          const bool flash = poses.flash && tick - *shot < kFlashTicks;
+          pose = flash ? poses.flash : poses.attack;
+          lit = flash;
+        } else if (lastEvent(session, tick, kPainTicks, "hit", entityIndex, false)) {
+          pose = poses.pain;
+        }
+        if (pose && hasFrame(world, sprite, pose)) {
+          frame = pose;
+        } else {
+          lit = false;
+        }
+      }
+    }
     SpriteInstance instance;
     instance.entity = static_cast<int>(i);
     instance.position = {now.x, now.y, now.z};
@@ -194,7 +281,7 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     instance.frame = frame;
     if (player) instance.translation = translationForColor(entity.color);
     instance.light = lightAt(world, {now.x, now.y});
-    instance.fullBright = fullBright(instance.sprite) || entity.entityClass == "projectile";
+    instance.fullBright = lit || fullBright(instance.sprite) || entity.entityClass == "projectile";
     sprites.push_back(std::move(instance));
   }
   return sprites;

@@ -14,6 +14,13 @@ namespace gamecomic::render {
 // The map's walls, floors, ceilings and sky with the pictures they use, every sprite of the
 // WAD (player sprites once: the renderer recolours them), PLAYPAL and COLORMAP.
 RenderScene sceneFromWorld(const world::World& world);
+// Same with another mesh of the map (one built from mapAtTick, say).
+RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh);
+
+// The map as it stands at a tick of a session: doors open and lifts lowered between the on
+// and off of their "door" and "lift" events (whose sector attribute names the sector), as
+// world::sectorMotions says they move. Build its mesh with world::buildMesh.
+world::Map mapAtTick(const world::World& world, const Session& session, int tick);
 
 // The sprite of each thing placed on the map that has one and appears in multiplayer at skill
 // 4 (monsters, items, decorations; starts and markers have none); entity = the thing's index.
@@ -24,7 +31,12 @@ std::vector<SpriteInstance> mapThingSprites(const world::World& world);
 // Doom's missiles (imp fireball, rocket, plasma, ...), dead players and monsters as their
 // corpse where Doom has one. Entities whose kind has no sprite, and
 // hiddenEntity (the one a first-person camera looks out of), are left out.
+// With tick >= 0 (the tick state is of), players and monsters take Doom's poses from the
+// session's events: the attack frame (its muzzle flash, unlit, right at the shot) for a few
+// ticks after a "shoot" by them, the pain frame just after a "hit" on them; otherwise they
+// stand (frame A).
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
-                                          const std::vector<EntityState>& state, int hiddenEntity = -1);
+                                          const std::vector<EntityState>& state, int hiddenEntity = -1,
+                                          int tick = -1);
 
 }  // namespace gamecomic::render

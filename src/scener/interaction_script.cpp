@@ -49,7 +49,8 @@ class ProximityGrid {
     std::sort(members_.begin(), members_.end());
     cells_.clear();
     for (uint32_t i = 0; i < members_.size(); ++i) {
-      if (i == 0 || members_[i].first != members_[i - 1].first) cells_.push_back({members_[i].first, i, i});
+      if (i == 0 || members_[i].first != members_[i - 1].first)
+        cells_.push_back({members_[i].first, i, i});
       cells_.back().end = i + 1;
     }
     size_t nextColumn = 0;
@@ -78,7 +79,8 @@ class ProximityGrid {
   static constexpr uint64_t kColumn = uint64_t{1} << 32;
 
   static int64_t cellOf(double value) {
-    return static_cast<int64_t>(std::clamp(std::floor(value), -double(kBias - 2), double(kBias - 2)));
+    return static_cast<int64_t>(
+        std::clamp(std::floor(value), -double(kBias - 2), double(kBias - 2)));
   }
   // Column in the high 32 bits, row in the low: the row above is key + 1, the next column
   // key + kColumn.
@@ -283,10 +285,10 @@ class ScriptBuilder {
 
 }  // namespace
 
-uint64_t scriptKey(std::string_view logBytes, const Profile& profile) {
+uint64_t scriptKey(uint64_t logHash, const Profile& profile) {
   ContentHash hash;
   hash.add("gamecomic interaction script").add(uint64_t{kInteractionScriptVersion});
-  hash.add(uint64_t{logBytes.size()}).add(logBytes);
+  hash.add(logHash);
   hash.add("radius=" + formatNumber(profile.radius) + "\n");
   for (const auto& [kind, weight] : profile.kinds) {
     hash.add("kind=" + kind + " duration=" + formatNumber(weight.duration) + "\n");

@@ -78,9 +78,10 @@ struct InteractionScript {
   bool operator==(const InteractionScript&) const = default;
 };
 
-// The cache key: the log's bytes and the parts of the profile the script depends on (the
-// radius and the named kinds with their durations), and kInteractionScriptVersion.
-uint64_t scriptKey(std::string_view logBytes, const Profile& profile);
+// The cache key: the log's content and the parts of the profile the script depends on (the
+// radius and the named kinds with their durations), and kInteractionScriptVersion. logHash:
+// ContentHash of the log's bytes (computed once: it is also written into the scened log).
+uint64_t scriptKey(uint64_t logHash, const Profile& profile);
 
 // REQUIRES: session was read from the bytes that key was computed from.
 InteractionScript buildInteractionScript(const Session& session, const Profile& profile,

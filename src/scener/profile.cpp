@@ -106,10 +106,10 @@ Profile defaultProfile() {
   Profile profile;
   // weight, target weight, duration (seconds; 0 for durative kinds)
   profile.kinds = {
-      {"see", {1, 0.5, 0}},    {"shoot", {3, 3, 1}},     {"hit", {4, 5, 1}},
-      {"kill", {6, 6, 2}},     {"die", {6, 6, 2}},       {"pickup", {1, 0.5, 1}},
-      {"say", {3, 3, 3}},      {"shield", {2, 2, 0}},    {"enter", {0, 0, 0}},
-      {"door", {0.5, 0.5, 0}}, {"lift", {0.5, 0.5, 0}},    {"spawn", {0.5, 0.5, 1}},
+      {"see", {1, 0.5, 0}},    {"shoot", {3, 3, 1}},    {"hit", {4, 5, 1}},
+      {"kill", {6, 6, 2}},     {"die", {6, 6, 2}},      {"pickup", {1, 0.5, 1}},
+      {"say", {3, 3, 3}},      {"shield", {2, 2, 0}},   {"enter", {0, 0, 0}},
+      {"door", {0.5, 0.5, 0}}, {"lift", {0.5, 0.5, 0}}, {"spawn", {0.5, 0.5, 1}},
   };
   profile.classImportance = {{"player", 1}, {"monster", 0.8}, {"item", 0.1}, {"projectile", 0.1}};
   profile.passageHeight = {{"door", 6},    {"stairs", 4},  {"lift", 4},

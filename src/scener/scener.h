@@ -1,7 +1,8 @@
 // The scener (paper §5): a session log, seen from one point of view, cut into scenes.
 //
 //   Profile profile = loadProfile("default.toml");
-//   ScriptResult script = obtainInteractionScript(session, logBytes, profile, {cacheDir});
+//   const ContentHash logHash = ContentHash().add(logBytes);
+//   ScriptResult script = obtainInteractionScript(session, logHash.value(), profile, {cacheDir});
 //   ScenedStory story = sceneStory(session, script.script, profile, {.pov = "green"});
 //
 // l(e,t) is the sum of the weights of e's active interactions (times the other entity's

@@ -222,9 +222,9 @@ std::optional<InteractionScript> decodeScript(std::string_view bytes, uint64_t k
   return script;
 }
 
-ScriptResult obtainInteractionScript(const Session& session, std::string_view logBytes,
+ScriptResult obtainInteractionScript(const Session& session, uint64_t logHash,
                                      const Profile& profile, const CacheOptions& cache) {
-  const uint64_t key = scriptKey(logBytes, profile);
+  const uint64_t key = scriptKey(logHash, profile);
   ScriptResult result;
   const bool cached = !cache.dir.empty();
   const std::filesystem::path path =

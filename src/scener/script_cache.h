@@ -38,8 +38,8 @@ struct ScriptResult {
 };
 
 // The script of this log and profile: from the cache when a good file is there, else computed
-// and stored. REQUIRES: session was parsed from logBytes.
-ScriptResult obtainInteractionScript(const Session& session, std::string_view logBytes,
+// and stored. REQUIRES: session was parsed from the bytes whose ContentHash is logHash.
+ScriptResult obtainInteractionScript(const Session& session, uint64_t logHash,
                                      const Profile& profile, const CacheOptions& cache);
 
 }  // namespace gamecomic::scener

@@ -143,11 +143,11 @@ TEST_CASE("snapshot writes a view and its buffers") {
 }
 
 TEST_CASE("snapshot refuses a command line that does not fit together") {
-  const auto noWorld = gamecomic::testing::runProgram("snapshot --start 1 -o /tmp/never.png");
+  const auto noWorld = gamecomic::testing::runProgram("snapshot --start 1 -o never.png");
   CHECK(noWorld.status == 2);
   CHECK_THAT(noWorld.output, Catch::Contains("--wad PATH with --map NAME"));
   const auto twoCameras = gamecomic::testing::runProgram(
-      "snapshot --wad x.wad --map MAP01 --start 1 --camera 0,0,0,0,0 -o /tmp/never.png");
+      "snapshot --wad x.wad --map MAP01 --start 1 --camera 0,0,0,0,0 -o never.png");
   CHECK(twoCameras.status == 2);
   CHECK_THAT(twoCameras.output, Catch::Contains("give one of --follow ID, --start N and --camera"));
   const auto badSize = gamecomic::testing::runProgram("snapshot --wad x.wad --map MAP01 --start 1 --size 12 -o v.png");
@@ -221,6 +221,75 @@ TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
   const auto noTick = gamecomic::testing::runProgram("snapshot '" + log + "' --start 1 -o '" + (dir / "x.png").string() + "'");
   CHECK(noTick.status == 2);
   CHECK_THAT(noTick.output, Catch::Contains("a LOG needs --tick T"));
+}
+
+TEST_CASE("doors stand open between the on and off of their door events") {
+  if (!fs::exists(kFreedoom2)) return;
+  const world::World world = world::loadWorld(kFreedoom2, "MAP01");
+  int door = -1;
+  for (size_t i = 0; i < world.motions.size() && door < 0; ++i) {
+    if (world.motions[i].door) door = static_cast<int>(i);
+  }
+  REQUIRE(door >= 0);
+  Session session;
+  session.entities.resize(1);
+  auto doorEvent = [&](int t, bool on) {
+    Tick tick;
+    tick.t = t;
+    Event event;
+    event.kind = "door";
+    event.a = 0;
+    event.on = on;
+    event.extra["sector"] = std::to_string(door);
+    tick.events.push_back(event);
+    session.ticks.push_back(tick);
+  };
+  doorEvent(10, true);
+  doorEvent(200, false);
+  const auto closed = static_cast<size_t>(door);
+  const int shut = world.map.sectors[closed].ceilingHeight;
+  CHECK(mapAtTick(world, session, 5).sectors[closed].ceilingHeight == shut);
+  CHECK(mapAtTick(world, session, 10).sectors[closed].ceilingHeight == static_cast<int>(world.motions[closed].openCeiling));
+  CHECK(mapAtTick(world, session, 200).sectors[closed].ceilingHeight == shut);
+  // The open door's mesh has walls the closed one lacks, and it renders.
+  const world::Mesh open = world::buildMesh(mapAtTick(world, session, 100), world.textures);
+  CHECK(open.indices.size() > world.mesh.indices.size());
+  const RenderScene scene = sceneFromWorld(world, open);
+  Renderer renderer(testing::testContext(), scene);
+  CHECK(renderer.render(playerStart(world, 1), {}, {64, 48}).ids.size() == 64u * 48u);
+}
+
+TEST_CASE("a shooter shows Doom's attack pose and muzzle flash, then stands again") {
+  if (!fs::exists(kFreedoom2)) return;
+  const Session session = readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  const world::World world = world::loadWorld(kFreedoom2, session.world.map);
+  const Replay replay(session);
+  const Tick* shotTick = nullptr;
+  const Event* shot = nullptr;
+  for (const Tick& tick : session.ticks) {
+    for (const Event& event : tick.events) {
+      if (!shot && event.kind == "shoot") {
+        shotTick = &tick;
+        shot = &event;
+      }
+    }
+  }
+  REQUIRE(shot);
+  auto shooterAt = [&](int t) {
+    for (const SpriteInstance& sprite : entitySprites(world, session, replay.stateAt(t), -1, t)) {
+      if (sprite.entity == shot->a) return sprite;
+    }
+    FAIL("the shooter has no sprite at tick " << t);
+    return SpriteInstance{};
+  };
+  // Zombiemen and players alike: E aims, F is the lit muzzle flash.
+  const SpriteInstance flash = shooterAt(shotTick->t);
+  CHECK(flash.frame == 'F');
+  CHECK(flash.fullBright);
+  const SpriteInstance aim = shooterAt(shotTick->t + 3);
+  CHECK(aim.frame == 'E');
+  CHECK_FALSE(aim.fullBright);
+  CHECK(shooterAt(shotTick->t + 30).frame == 'A');
 }
 
 }  // namespace

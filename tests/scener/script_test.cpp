@@ -3,6 +3,7 @@
 #include <fstream>
 #include <set>
 
+#include "core/hash.h"
 #include "core/random.h"
 #include "log/replay.h"
 #include "log/writer.h"
@@ -26,10 +27,11 @@ std::vector<Interaction> ofKind(const InteractionScript& script, int entity,
   return out;
 }
 
-std::string logBytes(const Session& session) {
+// The ContentHash of the session's log file.
+uint64_t logHash(const Session& session) {
   std::ostringstream out;
   writeSession(session, out);
-  return out.str();
+  return ContentHash().add(out.str()).value();
 }
 
 }  // namespace
@@ -157,22 +159,22 @@ TEST_CASE("the cache serves a script once stored and rebuilds a corrupt one") {
   const auto dir = testing::scratchDir("scener-cache");
   const Session session =
       testing::makeSyntheticSession({.ticks = 500, .entities = 20, .zones = 4, .seed = 8});
-  const std::string bytes = logBytes(session);
+  const uint64_t hash = logHash(session);
   const Profile profile = defaultProfile();
-  const ScriptResult first = obtainInteractionScript(session, bytes, profile, {dir});
+  const ScriptResult first = obtainInteractionScript(session, hash, profile, {dir});
   CHECK_FALSE(first.fromCache);
   CHECK(first.warning.empty());
-  const ScriptResult second = obtainInteractionScript(session, bytes, profile, {dir});
+  const ScriptResult second = obtainInteractionScript(session, hash, profile, {dir});
   CHECK(second.fromCache);
   CHECK(second.script == first.script);
 
   const auto path = scriptCachePath(dir, first.script.key);
   REQUIRE(std::filesystem::exists(path));
   std::ofstream(path, std::ios::binary | std::ios::trunc) << "GCSCRIPT garbage";
-  const ScriptResult rebuilt = obtainInteractionScript(session, bytes, profile, {dir});
+  const ScriptResult rebuilt = obtainInteractionScript(session, hash, profile, {dir});
   CHECK_FALSE(rebuilt.fromCache);
   CHECK(rebuilt.script == first.script);
-  CHECK(obtainInteractionScript(session, bytes, profile, {dir}).fromCache);
+  CHECK(obtainInteractionScript(session, hash, profile, {dir}).fromCache);
 }
 
 TEST_CASE("a changed log or profile is never served a stale script") {
@@ -180,11 +182,11 @@ TEST_CASE("a changed log or profile is never served a stale script") {
   Session session =
       testing::makeSyntheticSession({.ticks = 500, .entities = 20, .zones = 4, .seed = 8});
   const Profile profile = defaultProfile();
-  const ScriptResult original = obtainInteractionScript(session, logBytes(session), profile, {dir});
+  const ScriptResult original = obtainInteractionScript(session, logHash(session), profile, {dir});
 
   // Another log: one more shot.
   session.ticks[100].events.push_back({.kind = "shoot", .a = 0, .b = 1});
-  const std::string changed = logBytes(session);
+  const uint64_t changed = logHash(session);
   const ScriptResult other = obtainInteractionScript(session, changed, profile, {dir});
   CHECK_FALSE(other.fromCache);
   CHECK(other.script == buildInteractionScript(session, profile, scriptKey(changed, profile)));
@@ -210,7 +212,7 @@ TEST_CASE("a cache folder that cannot be written gives a warning and a good scri
   const Session session =
       testing::makeSyntheticSession({.ticks = 100, .entities = 8, .zones = 2, .seed = 1});
   const ScriptResult result =
-      obtainInteractionScript(session, logBytes(session), defaultProfile(), {dir / "file"});
+      obtainInteractionScript(session, logHash(session), defaultProfile(), {dir / "file"});
   CHECK_FALSE(result.warning.empty());
   CHECK(result.script.entityCount == 8);
 }

@@ -1,0 +1,146 @@
+// gamecomic book LOG and gamecomic demo: every stage at once, for several points of view and
+// levels of detail, into one folder of books with one gallery.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "book/book.h"
+#include "cli/commands.h"
+#include "core/progress.h"
+#include "core/text.h"
+#include "log/writer.h"
+#include "publish/publish.h"
+#include "scener/script_cache.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
+#include "world/wad_search.h"
+#include "world/world.h"
+
+namespace gamecomic::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (const char c : text + ",") {
+    if (c != ',') {
+      part += c;
+    } else if (!part.empty()) {
+      parts.push_back(part);
+      part.clear();
+    }
+  }
+  return parts;
+}
+
+struct BookOptions {
+  std::string log;
+  std::string povs;
+  std::string levels = "1,2,3,4";
+  std::string styleSheet = "classic";
+  std::string style;
+  std::string formats;
+  std::string wad;
+  int jobs = 0;
+  uint64_t seed = 1;
+  std::string output;
+};
+
+book::BookRequest requestFrom(const BookOptions& options) {
+  book::BookRequest request;
+  request.log = options.log;
+  request.povs = splitList(options.povs);
+  request.levels.clear();
+  for (const std::string& level : splitList(options.levels)) {
+    const auto value = parseInteger(level);
+    if (!value) throw UsageError("--lod: '" + level + "' is not a level of detail (1 to 4)");
+    request.levels.push_back(static_cast<int>(*value));
+  }
+  request.styleSheet = options.styleSheet;
+  if (!options.style.empty()) request.style = options.style;
+  request.formats = splitList(options.formats);
+  request.wad = options.wad;
+  request.cacheDir = scener::defaultCacheDir();
+  request.jobs = options.jobs;
+  request.seed = options.seed;
+  request.output = options.output;
+  return request;
+}
+
+void printSummary(const book::BookSummary& summary, const fs::path& output) {
+  for (const auto& warning : summary.warnings) std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+  for (const auto& made : summary.books) {
+    std::printf("%s: %d frames on %d pages\n", (output / made.id).string().c_str(), made.frames, made.pages);
+  }
+  std::printf("%d pictures rendered, %d shared between books; the gallery is %s\n", summary.panelsRendered,
+              summary.panelsShared, (output / "index.html").string().c_str());
+}
+
+book::BookSummary runBooks(const book::BookRequest& request) {
+  ProgressBar bar("book", 1000);
+  const auto summary = book::makeBooks(request, [&bar](int done, int total) { bar.update(1000L * done / total); });
+  bar.finish();
+  return summary;
+}
+
+void addBookOptions(CLI::App* command, BookOptions& options) {
+  command->add_option("--style-sheet", options.styleSheet, "a shipped style (classic, a4, web, manga) or a file")
+      ->capture_default_str();
+  command->add_option("--style", options.style, "cartoon or focus (default: the style sheet's)")
+      ->check(CLI::IsMember({"cartoon", "focus"}));
+  command->add_option("--formats", options.formats, "comma-separated: pdf,svg,png,html,cbz (default: all)");
+  command->add_option("--jobs", options.jobs, "threads for the panels (default: every core)");
+}
+
+}  // namespace
+
+void addBookCommand(CLI::App& app) {
+  auto options = std::make_shared<BookOptions>();
+  CLI::App* command = app.add_subcommand("book", "Make the books of a session log: every stage, several points of view and levels");
+  command->add_option("LOG", options->log, "session log (XML)")->required();
+  command->add_option("--pov", options->povs, "points of view, comma-separated (default: every player)");
+  command->add_option("--lod", options->levels, "levels of detail, comma-separated, 1 (highlights) to 4 (detailed)")
+      ->capture_default_str();
+  addBookOptions(command, *options);
+  command->add_option("--wad", options->wad, "the WAD (default: the one the log names)");
+  command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")->capture_default_str();
+  command->add_option("-o,--output", options->output, "folder for the books and the gallery")->required();
+  command->callback([options] {
+    const auto request = requestFrom(*options);
+    printSummary(runBooks(request), request.output);
+  });
+}
+
+void addDemoCommand(CLI::App& app) {
+  auto options = std::make_shared<BookOptions>();
+  options->output = "out/demo";
+  CLI::App* command = app.add_subcommand(
+      "demo", "Simulate Green and Blue against the monsters of Freedoom's MAP01, then make all their books");
+  addBookOptions(command, *options);
+  command->add_option("-o,--output", options->output, "folder for the session, the books and the gallery")
+      ->capture_default_str();
+  command->callback([options] {
+    const fs::path scenarioPath = publish::dataDir() / "samples" / "scenarios" / "demo.toml";
+    const sim::Scenario scenario = sim::readScenario(scenarioPath);
+    const fs::path wadPath = world::findWad(scenario.wad, scenarioPath.parent_path(), scenario.wadLoc);
+    const world::World world = world::loadWorld(wadPath, scenario.map);
+    fs::create_directories(options->output);
+    ProgressBar bar("simulate", 1000);
+    const sim::SimulationResult result = sim::simulate(scenario, world, wadPath.filename().string(),
+                                                       [&bar](int done, int total) { bar.update(1000L * done / total); });
+    bar.finish();
+    const fs::path log = fs::path(options->output) / "session.xml";
+    writeSessionFile(result.session, log);
+    sim::writeTruthFile(result, fs::path(options->output) / "truth.json");
+    BookOptions books = *options;
+    books.log = log.string();
+    books.povs = "green,blue";
+    books.wad = wadPath.string();
+    const auto request = requestFrom(books);
+    printSummary(runBooks(request), request.output);
+  });
+}
+
+}  // namespace gamecomic::cli

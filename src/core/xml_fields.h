@@ -1,0 +1,51 @@
+// Strict reading of an XML element's attributes for the artifacts (panels.xml, book.xml): each
+// attribute is claimed by name and checked for its type and range, and an attribute nobody
+// claimed is an error naming the nearest known one, at the element's line.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace tinyxml2 {
+class XMLElement;
+}
+
+namespace gamecomic {
+
+class XmlFields {
+ public:
+  XmlFields(const tinyxml2::XMLElement& element, const std::string& file);
+
+  const FileLoc& loc() const { return loc_; }
+  [[noreturn]] void fail(const std::string& message) const;
+
+  std::string text(const char* name, const std::string& fallback = "");
+  std::string required(const char* name);
+  double number(const char* name, double fallback, double min = -1e300, double max = 1e300);
+  double requiredNumber(const char* name, double min = -1e300, double max = 1e300);
+  std::optional<double> optionalNumber(const char* name, double min = -1e300, double max = 1e300);
+  long long integer(const char* name, long long fallback, long long min, long long max);
+  long long requiredInteger(const char* name, long long min, long long max);
+  bool flag(const char* name, bool fallback);  // "1" or "0"
+  // One of the allowed words; returns its index.
+  int choice(const char* name, const std::vector<std::string>& allowed, int fallback);
+  // Throws for the first attribute nobody claimed.
+  void finish() const;
+
+ private:
+  const char* find(const char* name);
+  double parseNumber(const char* name, const char* value, double min, double max) const;
+
+  const tinyxml2::XMLElement& element_;
+  FileLoc loc_;
+  std::vector<std::string> claimed_;
+};
+
+// Throws an InputError for the first child element of parent not named in allowed.
+void rejectUnknownChildren(const tinyxml2::XMLElement& parent, const std::string& file,
+                           const std::vector<std::string>& allowed);
+
+}  // namespace gamecomic

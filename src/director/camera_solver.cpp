@@ -1,0 +1,344 @@
+#include "director/camera_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "core/error.h"
+#include "render/world_scene.h"
+
+namespace gamecomic::director {
+namespace {
+
+constexpr double kDegrees = std::numbers::pi / 180.0;
+
+// Height of the centre above the feet, and of the camera above the centre, per shot.
+double centreHeight(Shot shot) { return shot == Shot::kCloseUp ? 42 : 32; }
+double elevationFor(Shot shot) {
+  switch (shot) {
+    case Shot::kCloseUp: return 4;
+    case Shot::kMedium: return 14;
+    case Shot::kLong: return 36;
+    case Shot::kWide: return 90;
+    case Shot::kFirstPerson: return 0;
+  }
+  return 14;
+}
+// The share of the picture the main entity should fill for its shot.
+double targetShare(Shot shot) {
+  switch (shot) {
+    case Shot::kCloseUp: return 0.10;
+    case Shot::kMedium: return 0.035;
+    case Shot::kLong: return 0.012;
+    case Shot::kWide: return 0.005;
+    case Shot::kFirstPerson: return 0.01;
+  }
+  return 0.035;
+}
+
+// Rounded to 1 / perUnit, so that the file shows short numbers.
+double rounded(double value, double perUnit) { return std::round(value * perUnit) / perUnit + 0.0; }
+
+glm::dvec3 feetOf(const EntityState& state) { return {state.x, state.y, state.z}; }
+
+// Which side of the line a to b the point lies on: +1 left, -1 right, 0 on it.
+int sideOf(glm::dvec2 a, glm::dvec2 b, glm::dvec2 point) {
+  const glm::dvec2 line = b - a, offset = point - a;
+  const double cross = line.x * offset.y - line.y * offset.x;
+  return cross > 1e-6 ? 1 : cross < -1e-6 ? -1 : 0;
+}
+
+}  // namespace
+
+struct CameraSolver::MapState {
+  std::vector<std::pair<int, int>> heights;  // floor and ceiling of every sector
+  world::Spatial spatial;
+  world::Mesh mesh;
+  render::RenderScene scene;
+  std::unique_ptr<render::Renderer> renderer;  // draws scene, so it goes first
+  ~MapState() { renderer.reset(); }
+};
+
+CameraSolver::CameraSolver(const world::World& world, const Session& session,
+                           render::GlContext& context, SolverConfig config)
+    : world_(world), session_(session), context_(context), config_(config), replay_(session) {}
+
+CameraSolver::~CameraSolver() = default;
+
+CameraSolver::MapState& CameraSolver::stateAt(int tick) {
+  world::Map map = render::mapAtTick(world_, session_, tick);
+  std::vector<std::pair<int, int>> heights;
+  heights.reserve(map.sectors.size());
+  for (const world::Sector& sector : map.sectors) heights.emplace_back(sector.floorHeight, sector.ceilingHeight);
+  if (!mapState_ || mapState_->heights != heights) {
+    mapState_.reset();
+    auto state = std::make_unique<MapState>();
+    state->heights = std::move(heights);
+    state->spatial = world::Spatial(map);
+    state->mesh = world::buildMesh(map, world_.textures);
+    state->scene = render::sceneFromWorld(world_, state->mesh);
+    context_.makeCurrent();
+    state->renderer = std::make_unique<render::Renderer>(context_, state->scene);
+    mapState_ = std::move(state);
+  }
+  return *mapState_;
+}
+
+double CameraSolver::distanceFor(Shot shot) const {
+  switch (shot) {
+    case Shot::kCloseUp: return config_.closeUpDistance;
+    case Shot::kMedium: return config_.mediumDistance;
+    case Shot::kLong: return config_.longDistance;
+    case Shot::kWide: return config_.wideDistance;
+    case Shot::kFirstPerson: return 0;
+  }
+  return config_.mediumDistance;
+}
+
+// Puts the candidate on the circle, or nearer the centre where a wall or the map's edge is in
+// the way (and higher, where the centre lies below a ledge, as in a pit); false when no place on
+// the ray sees the centre.
+bool CameraSolver::placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle,
+                               double distance, double elevation, CandidateCamera& candidate) const {
+  const glm::dvec2 direction{std::cos(angle * kDegrees), std::sin(angle * kDegrees)};
+  std::optional<glm::dvec3> inside;  // the nearest place inside the map
+  for (double d = distance; d >= config_.nearest; d -= config_.advanceStep) {
+    const glm::dvec2 xy = glm::dvec2(centre) + direction * d;
+    const int sector = spatial.sectorAt(xy);
+    if (sector < 0) continue;
+    const world::SectorHeights& heights = spatial.heights(sector);
+    const double low = heights.floor + config_.headroom, high = heights.ceiling - config_.headroom;
+    if (high <= low) continue;
+    inside = glm::dvec3{xy.x, xy.y, std::clamp(centre.z + elevation, low, high)};
+    for (double rise : {0.0, 40.0, 96.0}) {
+      const glm::dvec3 eye{xy.x, xy.y, std::clamp(centre.z + elevation + rise, low, high)};
+      if (spatial.lineOfSight(eye, centre)) {
+        candidate.camera = render::lookAt(eye, centre);
+        candidate.advanced = d < distance;
+        return true;
+      }
+      if (eye.z >= high) break;
+    }
+  }
+  if (inside) {
+    candidate.camera = render::lookAt(*inside, centre);
+    candidate.advanced = true;
+    candidate.blind = true;
+    return true;
+  }
+  const glm::dvec3 eye = centre + glm::dvec3(direction * distance, elevation);
+  candidate.camera = render::lookAt(eye, centre);
+  return false;
+}
+
+FrameBuffers CameraSolver::renderView(const render::Camera& camera, int tick, int hiddenEntity,
+                                      const render::FrameRequest& request) {
+  MapState& map = stateAt(tick);
+  replay_.stateAt(tick, state_);
+  const std::vector<render::SpriteInstance> sprites =
+      render::entitySprites(world_, session_, state_, hiddenEntity);
+  return map.renderer->render(camera, sprites, request);
+}
+
+CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& memory, const FileLoc& where) {
+  auto entityOf = [&](const std::string& id) {
+    const int entity = session_.findEntity(id);
+    if (entity < 0)
+      throw InputError(where, "the frame at tick " + std::to_string(frame.tick) + " names '" + id +
+                                  "', which is not an entity of the session log " + session_.source);
+    return entity;
+  };
+  const int main = frame.main.empty() ? -1 : entityOf(frame.main);
+  std::vector<int> secondaries;
+  for (const std::string& id : frame.secondary) secondaries.push_back(entityOf(id));
+
+  replay_.stateAt(frame.tick, state_);
+  const std::vector<EntityState> state = state_;
+  CameraSolution solution;
+  MapState& map = stateAt(frame.tick);
+  const world::Spatial& spatial = map.spatial;
+
+  if (frame.shot == Shot::kFirstPerson && main >= 0) {
+    const EntityState& eyes = state[static_cast<size_t>(main)];
+    CandidateCamera candidate;
+    candidate.camera = render::firstPersonCamera(feetOf(eyes), eyes.angle);
+    candidate.angle = eyes.angle;
+    candidate.usable = true;
+    solution.candidates.push_back(candidate);
+    solution.chosen = 0;
+  } else {
+    // The centre: the main entity, a little toward its first secondary for wider shots.
+    glm::dvec3 centre{0.0};
+    double facing = 0;
+    if (main >= 0) {
+      const EntityState& s = state[static_cast<size_t>(main)];
+      const bool body = session_.entities[static_cast<size_t>(main)].entityClass == "player" ||
+                        session_.entities[static_cast<size_t>(main)].entityClass == "monster";
+      const bool lying = body && s.health <= 0;  // a corpse lies on the floor
+      centre = feetOf(s) + glm::dvec3(0, 0, lying ? 10.0 : centreHeight(frame.shot));
+      facing = s.angle;
+      if (!secondaries.empty() && frame.shot != Shot::kCloseUp) {
+        const EntityState& other = state[static_cast<size_t>(secondaries.front())];
+        const glm::dvec3 otherCentre = feetOf(other) + glm::dvec3(0, 0, centreHeight(frame.shot));
+        const double share = frame.shot == Shot::kMedium ? 0.3 : 0.5;
+        const glm::dvec3 between = glm::mix(centre, otherCentre, share);
+        // Not into a wall between them: the centre must be in sight of the main entity.
+        if (other.present && glm::distance(centre, otherCentre) < 2 * distanceFor(frame.shot) &&
+            spatial.sectorAt(glm::dvec2(between)) >= 0 && spatial.lineOfSight(centre, between))
+          centre = between;
+      }
+    } else if (frame.point) {
+      centre = {frame.point->x, frame.point->y, frame.point->z};
+      // A point between entities in different rooms may be inside a wall: then the first of them.
+      if (!secondaries.empty()) {
+        const EntityState& first = state[static_cast<size_t>(secondaries.front())];
+        const glm::dvec3 firstCentre = feetOf(first) + glm::dvec3(0, 0, centreHeight(frame.shot));
+        if (spatial.sectorAt(glm::dvec2(centre)) < 0 || !spatial.lineOfSight(firstCentre, centre))
+          centre = firstCentre;
+      }
+    }
+    // Keep the centre itself inside the map's space, so that sight lines to it mean something.
+    if (const int sector = spatial.sectorAt(glm::dvec2(centre)); sector >= 0) {
+      const world::SectorHeights& heights = spatial.heights(sector);
+      if (heights.ceiling - heights.floor > 2)
+        centre.z = std::clamp(centre.z, heights.floor + 1, heights.ceiling - 1);
+    }
+
+    // The line of action: the point of view (or the main entity) and the next one shown.
+    std::vector<int> shown;
+    if (main >= 0) shown.push_back(main);
+    for (int entity : secondaries)
+      if (std::find(shown.begin(), shown.end(), entity) == shown.end()) shown.push_back(entity);
+    const int pov = session_.findEntity(memory.pov);
+    int lineFrom = -1, lineTo = -1;
+    if (std::find(shown.begin(), shown.end(), pov) != shown.end()) lineFrom = pov;
+    else if (!shown.empty()) lineFrom = shown.front();
+    for (int entity : shown) {
+      if (entity != lineFrom && state[static_cast<size_t>(entity)].present) {
+        lineTo = entity;
+        break;
+      }
+    }
+    std::string lineKey;
+    glm::dvec2 lineA{0.0}, lineB{0.0};
+    if (lineFrom >= 0 && lineTo >= 0) {
+      lineA = glm::dvec2(feetOf(state[static_cast<size_t>(lineFrom)]));
+      lineB = glm::dvec2(feetOf(state[static_cast<size_t>(lineTo)]));
+      if (glm::distance(lineA, lineB) > 1)
+        lineKey = session_.entities[static_cast<size_t>(lineFrom)].id + "|" +
+                  session_.entities[static_cast<size_t>(lineTo)].id;
+    }
+    const auto remembered = lineKey.empty() ? memory.sides.end() : memory.sides.find(lineKey);
+
+    const std::vector<render::SpriteInstance> sprites = render::entitySprites(world_, session_, state);
+    render::FrameRequest request;
+    request.width = config_.scoreWidth;
+    request.height = config_.scoreHeight;
+    request.buffers = render::kIdBuffer;
+    request.antialiasing = render::Antialiasing::kNone;
+    const double pixels = static_cast<double>(request.width) * request.height;
+    const double target = targetShare(frame.shot) * pixels;
+    FrameBuffers buffers;
+    std::vector<int> counts(session_.entities.size() + 1, 0);
+
+    const int count = std::max(1, config_.candidates);
+    for (int i = 0; i < count; ++i) {
+      CandidateCamera candidate;
+      candidate.angle = std::fmod(facing + 360.0 * i / count, 360.0);
+      candidate.usable = placeCamera(spatial, centre, candidate.angle, distanceFor(frame.shot),
+                                     elevationFor(frame.shot), candidate);
+      if (!lineKey.empty() && remembered != memory.sides.end()) {
+        const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
+        candidate.offSide = side != 0 && side != remembered->second;
+      }
+      if (candidate.usable) {
+        map.renderer->render(candidate.camera, sprites, request, buffers);
+        std::fill(counts.begin(), counts.end(), 0);
+        bool cut = false;
+        for (int y = 0; y < buffers.height; ++y) {
+          for (int x = 0; x < buffers.width; ++x) {
+            const uint32_t id = buffers.ids[static_cast<size_t>(y) * buffers.width + x];
+            if (id == 0 || id >= counts.size()) continue;
+            ++counts[id];
+            const bool edge = x == 0 || y == 0 || x == buffers.width - 1 || y == buffers.height - 1;
+            if (edge && static_cast<int>(id) == main + 1) cut = true;
+          }
+        }
+        for (int entity : secondaries) {
+          if (entity == main) continue;
+          const int seen = counts[static_cast<size_t>(entity) + 1];
+          candidate.secondaryPixels += seen;
+          if (seen > 0) ++candidate.secondariesSeen;
+        }
+        candidate.mainPixels = main >= 0 ? counts[static_cast<size_t>(main) + 1] : candidate.secondaryPixels;
+        candidate.mainCut = cut;
+        // Visibility of the main entity first, then of the secondaries.
+        double score = 0;
+        if (candidate.mainPixels > 0) score += 100 + 40 * std::min(1.0, candidate.mainPixels / target);
+        if (cut) score -= 30;
+        if (!secondaries.empty())
+          score += 20.0 * candidate.secondariesSeen / static_cast<double>(secondaries.size()) +
+                   10 * std::min(1.0, candidate.secondaryPixels / target);
+        if (main >= 0) {
+          // Faces read better than backs; conversations want them.
+          const double towardCamera = std::cos((candidate.angle - facing) * kDegrees);
+          score += (frame.frontView ? 40 : 3) * (1 + towardCamera) / 2;
+        }
+        if (candidate.advanced) score -= 5;
+        if (candidate.blind) score -= 10;
+        candidate.score = score;
+      }
+      solution.candidates.push_back(candidate);
+    }
+    // The best usable candidate on the kept side; on no such one, the best usable at all.
+    for (bool keepSide : {true, false}) {
+      for (size_t i = 0; i < solution.candidates.size(); ++i) {
+        const CandidateCamera& candidate = solution.candidates[i];
+        if (!candidate.usable || (keepSide && candidate.offSide)) continue;
+        if (solution.chosen < 0 || candidate.score > solution.candidates[static_cast<size_t>(solution.chosen)].score)
+          solution.chosen = static_cast<int>(i);
+      }
+      if (solution.chosen >= 0) break;
+    }
+    if (solution.chosen < 0) solution.chosen = 0;  // nothing sees the centre: the first, as placed
+    const CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
+    if (!lineKey.empty() && remembered == memory.sides.end()) {
+      const int side = sideOf(lineA, lineB, glm::dvec2(chosen.camera.position));
+      if (side != 0) memory.sides[lineKey] = side;
+    }
+  }
+
+  const CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
+  solution.camera = chosen.camera;
+  CameraPose& pose = solution.pose;
+  pose.x = rounded(chosen.camera.position.x, 100);
+  pose.y = rounded(chosen.camera.position.y, 100);
+  pose.z = rounded(chosen.camera.position.z, 100);
+  pose.yaw = rounded(chosen.camera.yaw, 1000);
+  pose.pitch = rounded(chosen.camera.pitch, 1000);
+  pose.fov = rounded(chosen.camera.verticalFov, 1000);
+  pose.mainPixels = chosen.mainPixels;
+  pose.mainCut = chosen.mainCut;
+  return solution;
+}
+
+void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* progress) {
+  long done = 0;
+  for (SceneDirective& scene : script.scenes) {
+    SceneMemory memory;
+    memory.pov = script.pov;
+    for (size_t i = 0; i < scene.frames.size(); ++i) {
+      FrameDirective& frame = scene.frames[i];
+      // Text that goes on is shown in the same picture.
+      if (frame.continued && i > 0 && scene.frames[i - 1].camera) {
+        frame.camera = scene.frames[i - 1].camera;
+      } else {
+        frame.camera = solver.solve(frame, memory, FileLoc{script.source, 0}).pose;
+      }
+      if (progress) progress->update(++done);
+    }
+  }
+}
+
+}  // namespace gamecomic::director

@@ -1,0 +1,110 @@
+// The camera solver (paper §7, Figure 7): a frame directive becomes explicit camera parameters.
+//
+// The shot gives a distance; `candidates` positions on a circle around the centre point (the
+// main entity, or the point between it and its secondary, or the frame's point) at a height
+// that suits the shot, kept between the floor and the ceiling there; a camera that cannot see
+// the centre advances toward it until it does; the 180° rule removes those on the wrong side of
+// the scene's line of action (a ray with no place in sight of the centre keeps its nearest
+// place inside the map, penalized); the rest are scored on low-resolution id renders by the pixels of
+// the main entity (cut by the frame edge: penalized), then of the secondaries; the best wins,
+// the first on a tie. First-person shots are taken at the main entity's eyes.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/progress.h"
+#include "director/directing.h"
+#include "log/replay.h"
+#include "log/session.h"
+#include "render/camera.h"
+#include "render/gl_context.h"
+#include "render/renderer.h"
+#include "world/world.h"
+
+namespace gamecomic::director {
+
+struct SolverConfig {
+  int candidates = 18;             // positions on the circle
+  int scoreWidth = 160;            // the id renders that score them
+  int scoreHeight = 120;
+  double closeUpDistance = 72;     // map units from the centre, per shot
+  double mediumDistance = 150;
+  double longDistance = 280;
+  double wideDistance = 480;
+  double advanceStep = 16;         // how far a blocked camera moves toward the centre at a time
+  double nearest = 24;             // no camera nearer the centre than this
+  double headroom = 6;             // kept between a camera and its floor or ceiling
+};
+
+// One sampled camera and how it fared.
+struct CandidateCamera {
+  render::Camera camera;
+  double angle = 0;          // degrees around the centre, from east
+  bool usable = false;       // inside the map and in sight of the centre
+  bool advanced = false;     // it moved toward the centre past an obstacle
+  bool blind = false;        // no place on its ray sees the centre: the nearest place inside the
+                             // map, left to the id render to judge
+  bool offSide = false;      // on the far side of the 180° line
+  int mainPixels = 0;        // pixels of the main entity (of the secondaries for a point frame)
+  bool mainCut = false;      // the main entity touches the edge of the picture
+  int secondaryPixels = 0;
+  int secondariesSeen = 0;
+  double score = 0;
+};
+
+struct CameraSolution {
+  std::vector<CandidateCamera> candidates;  // one for first-person shots
+  int chosen = -1;                          // index into candidates
+  render::Camera camera;                    // the chosen one
+  CameraPose pose;                          // the same, rounded, with its visibility
+};
+
+// What a scene remembers between its frames: for each pair of entities on a line of action,
+// the side the camera took first (+1 left of the line from the first to the second, -1 right).
+struct SceneMemory {
+  std::string pov;  // the point of view's id: its line to whoever it faces comes first
+  std::map<std::string, int> sides;
+};
+
+class CameraSolver {
+ public:
+  // REQUIRES: world, session and context outlive the solver; context is current. Doors and
+  // lifts stand as they do at each frame's tick (render::mapAtTick), for sight lines and renders.
+  CameraSolver(const world::World& world, const Session& session, render::GlContext& context,
+               SolverConfig config = {});
+  ~CameraSolver();
+
+  // Throws InputError (at where) when the frame names an entity the session lacks.
+  CameraSolution solve(const FrameDirective& frame, SceneMemory& memory, const FileLoc& where);
+
+  // A picture of the world at a tick from a camera, hiddenEntity left out (first person).
+  FrameBuffers renderView(const render::Camera& camera, int tick, int hiddenEntity,
+                          const render::FrameRequest& request);
+  const Session& session() const { return session_; }
+  const SolverConfig& config() const { return config_; }
+
+ private:
+  // The map as it stands at a tick: its sight lines and a renderer of it.
+  struct MapState;
+  MapState& stateAt(int tick);
+  double distanceFor(Shot shot) const;
+  bool placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle, double distance,
+                   double elevation, CandidateCamera& candidate) const;
+
+  const world::World& world_;
+  const Session& session_;
+  render::GlContext& context_;
+  std::unique_ptr<MapState> mapState_;  // the last one used: frames come in time order
+  SolverConfig config_;
+  Replay replay_;
+  std::vector<EntityState> state_;
+};
+
+// Solves the camera of every frame of the script, scene by scene with a memory per scene.
+// Throws InputError at the script when a frame names an entity the session lacks.
+void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* progress = nullptr);
+
+}  // namespace gamecomic::director

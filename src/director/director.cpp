@@ -1,0 +1,507 @@
+#include "director/director.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "log/replay.h"
+
+namespace gamecomic::director {
+namespace {
+
+// One event of the session with its tick, in log order.
+struct Occurrence {
+  int tick = 0;
+  const Event* event = nullptr;
+  size_t order = 0;  // place in the log, for ties and for "used"
+};
+
+// The roles of a trigger, as entity indexes (-1 when none).
+struct Cast {
+  int actor = -1;
+  int target = -1;
+  int tick = 0;
+  std::string weapon;
+};
+
+std::string capitalized(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+void replaceAll(std::string& text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+BalloonKind balloonKindOf(const Event& event) {
+  const auto tone = event.extra.find("tone");
+  if (tone != event.extra.end()) {
+    if (tone->second == "shout") return BalloonKind::kShout;
+    if (tone->second == "whisper") return BalloonKind::kWhisper;
+    return BalloonKind::kSpeech;
+  }
+  const std::string& text = event.text;
+  if (text.size() >= 3 && text.compare(text.size() - 3, 3, "...") == 0) return BalloonKind::kWhisper;
+  if (!text.empty() && text.back() == '!') return BalloonKind::kShout;
+  return BalloonKind::kSpeech;
+}
+
+class StoryDirector {
+ public:
+  StoryDirector(const scener::ScenedStory& story, const Session& session, const DirectorConfig& config)
+      : story_(story), session_(session), config_(config), replay_(session) {
+    pov_ = session.findEntity(story.pov);
+    if (pov_ < 0) {
+      throw InputError(FileLoc{story.source, 0},
+                       "the point of view '" + story.pov + "' is not an entity of the session log " +
+                           session.source);
+    }
+    for (const Tick& tick : session.ticks)
+      for (const Event& event : tick.events)
+        occurrences_.push_back({tick.t, &event, occurrences_.size()});
+  }
+
+  DirectingScript direct() {
+    DirectingScript script;
+    script.scenedPath = config_.scenedPath;
+    script.logPath = config_.logPath;
+    script.pov = story_.pov;
+    script.tickrate = story_.tickrate;
+    if (config_.threshold) {
+      script.threshold = *config_.threshold;
+    } else {
+      script.level = config_.level;
+      script.threshold = scener::levelThreshold(story_, config_.level);
+    }
+
+    // The events at this threshold, and inside them those of every coarser level: a coarser
+    // level's events are told first and the same way, so a finer level tells all they tell.
+    std::vector<double> thresholds;
+    for (int level = 1; level <= scener::kLevelsOfDetail; ++level) {
+      const double threshold = scener::levelThreshold(story_, level);
+      if (threshold > script.threshold) thresholds.push_back(threshold);
+    }
+    std::sort(thresholds.begin(), thresholds.end(), std::greater<>());
+    thresholds.push_back(script.threshold);
+    std::map<int, std::vector<std::vector<scener::InterestingEvent>>> byScene;  // per threshold
+    for (size_t k = 0; k < thresholds.size(); ++k) {
+      for (scener::SceneEvents& found : scener::findInterestingEvents(story_, thresholds[k])) {
+        auto& lists = byScene[found.scene];
+        lists.resize(thresholds.size());
+        lists[k] = std::move(found.events);
+      }
+    }
+
+    std::string previousZone;
+    for (const auto& [sceneIndex, lists] : byScene) {
+      if (lists.back().empty()) continue;  // no event at this threshold
+      const scener::Scene& scene = story_.scenes[static_cast<size_t>(sceneIndex)];
+      SceneDirective directive;
+      directive.number = scene.number;
+      directive.start = scene.start;
+      directive.end = scene.end;
+      directive.zone = scene.zones.empty() ? std::string() : scene.zones.front();
+      scene_ = &scene;
+      used_.clear();
+
+      std::vector<FrameDirective> frames;
+      std::set<int> toldPeaks;
+      for (const auto& events : lists) {
+        for (const scener::InterestingEvent& event : events) {
+          if (!toldPeaks.insert(event.peak).second) continue;
+          tellEvent(event, frames);
+        }
+      }
+      std::stable_sort(frames.begin(), frames.end(),
+                       [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
+      directive.frames.push_back(expositionFrame(scene, script.scenes.empty(), previousZone));
+      for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
+      varyShots(directive.frames);
+      previousZone = directive.zone;
+      script.scenes.push_back(std::move(directive));
+    }
+    return script;
+  }
+
+ private:
+  // ---- names ----
+
+  std::string nameOf(int entity) const {
+    if (entity < 0) return "";
+    const Entity& e = session_.entities[static_cast<size_t>(entity)];
+    if (e.entityClass == "player" || (e.name != e.id && !e.name.empty())) return e.name;
+    if (!e.kind.empty()) return "the " + e.kind;
+    return e.id;
+  }
+  // "Blue, two zombiemen and the imp": names in order, the same kind counted once.
+  std::string namesOf(const std::vector<int>& entities) const {
+    std::vector<std::pair<std::string, int>> counted;
+    for (int entity : entities) {
+      const std::string name = nameOf(entity);
+      auto found = std::find_if(counted.begin(), counted.end(), [&](const auto& c) { return c.first == name; });
+      if (found == counted.end()) counted.push_back({name, 1});
+      else ++found->second;
+    }
+    static const char* const kCounts[] = {"", "", "two", "three", "four", "five", "six"};
+    std::string text;
+    for (size_t i = 0; i < counted.size(); ++i) {
+      auto [name, count] = counted[i];
+      if (count > 1 && name.rfind("the ", 0) == 0) {
+        name = name.substr(4);
+        if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0) name.replace(name.size() - 3, 3, "men");
+        else name += "s";
+        name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
+      }
+      text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
+    }
+    return text;
+  }
+  std::string zoneName(const std::string& zoneId) const {
+    const int zone = session_.findZone(zoneId);
+    return zone < 0 ? std::string() : session_.zones[static_cast<size_t>(zone)].name;
+  }
+  std::string zoneNameAt(int entity, int tick) const {
+    if (entity < 0) return "";
+    const std::vector<EntityState> state = replay_.stateAt(tick);
+    const int zone = state[static_cast<size_t>(entity)].zone;
+    return zone < 0 ? std::string() : session_.zones[static_cast<size_t>(zone)].name;
+  }
+  std::string describe(std::string text, const Cast& cast, int tick) const {
+    if (cast.target < 0 && text.find("{target}") != std::string::npos) text = "{actor} in {zone}";
+    std::string zone = zoneNameAt(cast.actor, tick);
+    if (zone.empty()) zone = "the map";
+    replaceAll(text, "{actor}", nameOf(cast.actor));
+    replaceAll(text, "{target}", nameOf(cast.target));
+    replaceAll(text, "{weapon}", cast.weapon.empty() ? "weapon" : cast.weapon);
+    replaceAll(text, "{zone}", zone);
+    return capitalized(text);
+  }
+  std::string idOf(int entity) const {
+    return entity < 0 ? std::string() : session_.entities[static_cast<size_t>(entity)].id;
+  }
+
+  // ---- exposition ----
+
+  FrameDirective expositionFrame(const scener::Scene& scene, bool first, const std::string& previousZone) const {
+    FrameDirective frame;
+    frame.tick = scene.start;
+    frame.idiom = "exposition";
+    frame.main = story_.pov;
+    frame.shot = Shot::kWide;
+    frame.transition = Transition::kScene;
+    frame.hint = LayoutHint::kBig;
+    std::vector<int> with;
+    const std::vector<EntityState> state = replay_.stateAt(scene.start);
+    for (const scener::Contribution& participant : scene.participants) {
+      const int entity = session_.findEntity(participant.name);
+      if (entity < 0 || entity == pov_ || !state[static_cast<size_t>(entity)].present) continue;
+      frame.secondary.push_back(participant.name);
+      with.push_back(entity);
+      if (frame.secondary.size() == 3) break;
+    }
+    const std::string zoneId = scene.zones.empty() ? std::string() : scene.zones.front();
+    const std::string zone = zoneName(zoneId);
+    if (zone.empty()) {
+      frame.caption = first ? "It begins…" : "Meanwhile…";
+    } else if (first) {
+      frame.caption = capitalized("in " + zone + "…");
+    } else if (zoneId == previousZone) {
+      frame.caption = "Still in " + zone + "…";
+    } else {
+      frame.caption = "Meanwhile, in " + zone + "…";
+    }
+    frame.description = nameOf(pov_) + (zone.empty() ? "" : " in " + zone);
+    if (!with.empty()) frame.description += ", with " + namesOf(with);
+    return frame;
+  }
+
+  // ---- events ----
+
+  std::vector<const Occurrence*> occurrencesIn(int start, int end) const {
+    std::vector<const Occurrence*> found;
+    auto first = std::lower_bound(occurrences_.begin(), occurrences_.end(), start,
+                                  [](const Occurrence& o, int t) { return o.tick < t; });
+    for (auto it = first; it != occurrences_.end() && it->tick <= end; ++it) found.push_back(&*it);
+    return found;
+  }
+
+  bool povRoleFits(const Idiom& idiom, const Event& event) const {
+    switch (idiom.pov) {
+      case PovRole::kActor: return event.a == pov_;
+      case PovRole::kTarget: return event.b == pov_;
+      case PovRole::kAny: return event.a == pov_ || event.b == pov_;
+    }
+    return false;
+  }
+
+  std::vector<int> crowdOf(const scener::InterestingEvent& event) const {
+    std::vector<int> crowd;
+    const double largest = event.participants.empty() ? 0 : event.participants.front().weight;
+    for (const scener::Contribution& participant : event.participants) {
+      if (participant.weight < config_.participantShare * largest) continue;
+      const int entity = session_.findEntity(participant.name);
+      if (entity >= 0 && entity != pov_) crowd.push_back(entity);
+    }
+    return crowd;
+  }
+
+  bool conditionHolds(const Idiom& idiom, const scener::InterestingEvent& event) const {
+    switch (idiom.condition) {
+      case Condition::kNone: return true;
+      case Condition::kManyEntities:
+        return static_cast<int>(crowdOf(event).size()) >= config_.manyEntities;
+      case Condition::kShielded:
+        return replay_.stateAt(event.peak)[static_cast<size_t>(pov_)].shielded;
+    }
+    return false;
+  }
+
+  int clampTick(int tick) const { return std::clamp(tick, scene_->start, scene_->end); }
+
+  int roleEntity(Role role, const Cast& cast) const {
+    switch (role) {
+      case Role::kNone: return -1;
+      case Role::kActor: return cast.actor;
+      case Role::kTarget: return cast.target;
+      case Role::kPov: return pov_;
+      case Role::kOther: return cast.actor == pov_ ? cast.target : cast.actor;
+    }
+    return -1;
+  }
+
+  void tellEvent(const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
+    std::set<std::string> told;
+    const std::vector<const Occurrence*> window = occurrencesIn(event.start - config_.eventLead, event.end);
+    for (const Idiom& idiom : config_.idioms) {
+      if (static_cast<int>(told.size()) >= config_.idiomsPerEvent) break;
+      if (told.count(idiom.name)) continue;
+      if (!conditionHolds(idiom, event)) continue;
+      const bool fallback = idiom.kind.empty() && idiom.condition == Condition::kNone;
+      if (fallback && !told.empty()) continue;
+      if (idiom.kind.empty()) {
+        Cast cast;
+        cast.actor = pov_;
+        const std::vector<int> crowd = crowdOf(event);
+        cast.target = crowd.empty() ? -1 : crowd.front();
+        cast.tick = event.peak;
+        expand(idiom, cast, nullptr, event, frames);
+        told.insert(idiom.name);
+        continue;
+      }
+      const Occurrence* trigger = nullptr;
+      for (const Occurrence* occurrence : window) {
+        if (occurrence->event->kind != idiom.kind || used_.count(occurrence->order)) continue;
+        if (!povRoleFits(idiom, *occurrence->event)) continue;
+        if (!trigger || std::abs(occurrence->tick - event.peak) < std::abs(trigger->tick - event.peak))
+          trigger = occurrence;
+      }
+      if (!trigger) continue;
+      used_.insert(trigger->order);
+      Cast cast;
+      cast.actor = trigger->event->a;
+      cast.target = trigger->event->b;
+      cast.tick = trigger->tick;
+      cast.weapon = trigger->event->weapon;
+      if (cast.weapon.empty() && cast.actor >= 0)
+        cast.weapon = replay_.stateAt(trigger->tick)[static_cast<size_t>(cast.actor)].weapon;
+      expand(idiom, cast, trigger, event, frames);
+      told.insert(idiom.name);
+    }
+  }
+
+  void expand(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
+              const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
+    switch (idiom.form) {
+      case IdiomForm::kFrames: expandFrames(idiom, cast, trigger, event, frames); break;
+      case IdiomForm::kConversation: expandConversation(idiom, *trigger, event, frames); break;
+      case IdiomForm::kMomentToMoment: expandMoments(idiom, cast, frames); break;
+      case IdiomForm::kWide: expandWide(idiom, cast, event, frames); break;
+    }
+  }
+
+  FrameDirective fromTemplate(const Idiom& idiom, const FrameTemplate& look, const Cast& cast, int tick) const {
+    FrameDirective frame;
+    frame.tick = clampTick(tick);
+    frame.idiom = idiom.name;
+    frame.main = idOf(roleEntity(look.main, cast));
+    const int secondary = roleEntity(look.secondary, cast);
+    if (secondary >= 0 && idOf(secondary) != frame.main) frame.secondary.push_back(idOf(secondary));
+    frame.shot = look.shot;
+    frame.transition = look.transition;
+    frame.hint = look.hint;
+    if (look.soundEffect) frame.soundEffect = soundEffectFor(cast.weapon);
+    const int main = roleEntity(look.main, cast);
+    const bool dead = main >= 0 && !look.deadDescription.empty() &&
+                      replay_.stateAt(frame.tick)[static_cast<size_t>(main)].health <= 0;
+    frame.description = describe(dead ? look.deadDescription : look.description, cast, frame.tick);
+    return frame;
+  }
+
+  void expandFrames(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
+                    const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
+    int outcome = cast.tick + idiom.missDelay;
+    if (trigger) {
+      for (const Occurrence* next : occurrencesIn(cast.tick, cast.tick + idiom.outcomeWindow)) {
+        const Event& e = *next->event;
+        if (next->order <= trigger->order) continue;
+        if (e.a != cast.actor || e.b != cast.target) continue;
+        if (std::find(idiom.outcomeKinds.begin(), idiom.outcomeKinds.end(), e.kind) == idiom.outcomeKinds.end())
+          continue;
+        outcome = next->tick;
+        break;
+      }
+    }
+    for (const FrameTemplate& look : idiom.frames) {
+      if (roleEntity(look.main, cast) < 0) continue;
+      int tick = cast.tick;
+      if (look.anchor == Anchor::kOutcome) tick = outcome;
+      if (look.anchor == Anchor::kPeak) tick = event.peak;
+      frames.push_back(fromTemplate(idiom, look, cast, tick + look.offset));
+    }
+  }
+
+  void expandMoments(const Idiom& idiom, const Cast& cast, std::vector<FrameDirective>& frames) {
+    const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
+    const int count = std::max(1, idiom.moments);
+    for (int i = 0; i < count; ++i) {
+      const int tick = count == 1 ? cast.tick : cast.tick - idiom.span + idiom.span * i / (count - 1);
+      FrameDirective frame = fromTemplate(idiom, look, cast, tick);
+      frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
+      frames.push_back(std::move(frame));
+    }
+  }
+
+  void expandWide(const Idiom& idiom, const Cast& cast, const scener::InterestingEvent& event,
+                  std::vector<FrameDirective>& frames) {
+    const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
+    FrameDirective frame = fromTemplate(idiom, look, cast, event.peak);
+    const std::vector<EntityState> state = replay_.stateAt(frame.tick);
+    std::vector<int> shown = {pov_};
+    for (int entity : crowdOf(event))
+      if (state[static_cast<size_t>(entity)].present) shown.push_back(entity);
+    Point3 centre;
+    for (int entity : shown) {
+      const EntityState& s = state[static_cast<size_t>(entity)];
+      centre.x += s.x / static_cast<double>(shown.size());
+      centre.y += s.y / static_cast<double>(shown.size());
+      centre.z += s.z / static_cast<double>(shown.size());
+    }
+    centre.z += 28;  // the middle of a body
+    centre = {std::round(centre.x * 100) / 100, std::round(centre.y * 100) / 100, std::round(centre.z * 100) / 100};
+    frame.main.clear();
+    frame.point = centre;
+    frame.secondary.clear();
+    for (int entity : shown) frame.secondary.push_back(idOf(entity));
+    frames.push_back(std::move(frame));
+  }
+
+  void expandConversation(const Idiom& idiom, const Occurrence& trigger,
+                          const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
+    // Every line of the stretch of talk around the trigger, in speech order.
+    std::vector<const Occurrence*> lines;
+    auto isLine = [&](const Occurrence& o) {
+      return o.event->kind == idiom.kind && povRoleFits(idiom, *o.event) && !used_.count(o.order);
+    };
+    const auto at = occurrences_.begin() + static_cast<long>(trigger.order);
+    int earliest = trigger.tick;
+    for (auto it = at; it != occurrences_.begin();) {
+      --it;
+      if (it->tick < scene_->start || it->tick < earliest - config_.conversationGap) break;
+      if (isLine(*it)) {
+        lines.insert(lines.begin(), &*it);
+        earliest = it->tick;
+      }
+    }
+    lines.push_back(&trigger);
+    int latest = trigger.tick;
+    for (auto it = at + 1; it != occurrences_.end(); ++it) {
+      if (it->tick > scene_->end || it->tick > std::max(latest, event.end) + config_.conversationGap) break;
+      if (isLine(*it)) {
+        lines.push_back(&*it);
+        latest = it->tick;
+      }
+    }
+    const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
+    int previousSpeaker = -1;
+    for (const Occurrence* line : lines) {
+      used_.insert(line->order);
+      const Event& say = *line->event;
+      Cast cast;
+      cast.actor = say.a;
+      cast.target = say.b;
+      cast.tick = line->tick;
+      const std::vector<std::string> pieces = splitBalloonText(say.text, config_.balloonCharacters);
+      for (size_t i = 0; i < pieces.size(); ++i) {
+        FrameDirective frame = fromTemplate(idiom, look, cast, line->tick);
+        frame.shot = Shot::kMedium;
+        frame.frontView = true;
+        frame.hint = LayoutHint::kFixed;
+        frame.continued = i > 0;
+        frame.transition = i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
+        frame.balloons.push_back({idOf(say.a), idOf(say.b), pieces[i], balloonKindOf(say)});
+        frames.push_back(std::move(frame));
+      }
+      previousSpeaker = say.a;
+    }
+  }
+
+  // Memory: the same shot of the same subject is not repeated back to back, unless the frames
+  // are meant alike (text going on, moment to moment, first person).
+  static void varyShots(std::vector<FrameDirective>& frames) {
+    for (size_t i = 1; i < frames.size(); ++i) {
+      FrameDirective& frame = frames[i];
+      const FrameDirective& before = frames[i - 1];
+      if (frame.continued || frame.transition == Transition::kMoment || frame.shot == Shot::kFirstPerson)
+        continue;
+      if (frame.shot != before.shot || frame.main != before.main) continue;
+      switch (frame.shot) {
+        case Shot::kCloseUp: frame.shot = Shot::kMedium; break;
+        case Shot::kMedium: frame.shot = Shot::kLong; break;
+        case Shot::kLong: frame.shot = Shot::kMedium; break;
+        case Shot::kWide: frame.shot = Shot::kLong; break;
+        case Shot::kFirstPerson: break;
+      }
+    }
+  }
+
+  const scener::ScenedStory& story_;
+  const Session& session_;
+  const DirectorConfig& config_;
+  Replay replay_;
+  int pov_ = -1;
+  std::vector<Occurrence> occurrences_;
+  const scener::Scene* scene_ = nullptr;
+  std::set<size_t> used_;  // occurrences already told in this scene
+};
+
+}  // namespace
+
+DirectingScript directStory(const scener::ScenedStory& story, const Session& session,
+                            const DirectorConfig& config) {
+  if (!config.threshold && (config.level < 1 || config.level > scener::kLevelsOfDetail))
+    throw UsageError("the level of detail must be 1 to 4, not " + std::to_string(config.level));
+  return StoryDirector(story, session, config).direct();
+}
+
+std::vector<std::string> splitBalloonText(const std::string& text, size_t limit) {
+  std::vector<std::string> pieces;
+  std::istringstream words(text);
+  std::string word, piece;
+  while (words >> word) {
+    if (!piece.empty() && piece.size() + 1 + word.size() > limit) {
+      pieces.push_back(piece);
+      piece.clear();
+    }
+    piece += (piece.empty() ? "" : " ") + word;
+  }
+  if (!piece.empty()) pieces.push_back(piece);
+  if (pieces.empty()) pieces.push_back(text);
+  return pieces;
+}
+
+}  // namespace gamecomic::director

@@ -1,0 +1,45 @@
+// The director (paper §6): a scened story at a level of detail becomes a directing script,
+// every interesting scene opened by an exposition frame and every interesting event told by
+// idioms (idioms.h). Cameras are chosen afterwards by the camera solver (camera_solver.h).
+//
+//   DirectingScript script = directStory(story, session, {.level = 2});
+//   solveCameras(script, solver);
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "director/directing.h"
+#include "director/idioms.h"
+#include "log/session.h"
+#include "scener/scened.h"
+
+namespace gamecomic::director {
+
+struct DirectorConfig {
+  int level = 2;                    // level of detail 1..4, used when threshold is unset
+  std::optional<double> threshold;  // an explicit threshold on the smoothed l
+  std::vector<Idiom> idioms = defaultIdioms();
+  int idiomsPerEvent = 2;           // at most this many idioms tell one interesting event
+  int manyEntities = 3;             // others in an event that make it a melee (one wide frame)
+  double participantShare = 0.15;   // of the largest participant's weight, to count as one
+  size_t balloonCharacters = 90;    // longer text goes on in the next, equivalent frame
+  int conversationGap = 105;        // ticks: lines this close belong to one conversation
+  int eventLead = 35;               // ticks before an interesting event where its cause is sought
+                                    // (the smoothed l rises after the shot that raises it)
+  std::string scenedPath;           // written into the script
+  std::string logPath;              // written into the script
+};
+
+// Throws InputError (at the story) when the story's point of view is not an entity of the
+// session. REQUIRES: session is the log the story was made from. Throws UsageError for a level
+// outside 1..4.
+DirectingScript directStory(const scener::ScenedStory& story, const Session& session,
+                            const DirectorConfig& config);
+
+// Text cut into pieces of at most `limit` characters on word boundaries (a longer word is a piece
+// of its own); every word kept, in order.
+std::vector<std::string> splitBalloonText(const std::string& text, size_t limit);
+
+}  // namespace gamecomic::director

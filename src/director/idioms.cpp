@@ -1,0 +1,176 @@
+// The default idiom table and the weapons' sound effects.
+#include "director/idioms.h"
+
+#include <map>
+
+namespace gamecomic::director {
+
+namespace {
+
+FrameTemplate frame(Anchor anchor, int offset, Role main, Role secondary, Shot shot,
+                    Transition transition, LayoutHint hint, std::string description,
+                    bool sound = false) {
+  FrameTemplate result;
+  result.anchor = anchor;
+  result.offset = offset;
+  result.main = main;
+  result.secondary = secondary;
+  result.shot = shot;
+  result.transition = transition;
+  result.hint = hint;
+  result.soundEffect = sound;
+  result.description = std::move(description);
+  return result;
+}
+
+std::vector<Idiom> makeIdioms() {
+  using enum Anchor;
+  using enum Role;
+  std::vector<Idiom> idioms;
+
+  // The point of view's own death, stressed moment to moment.
+  Idiom death;
+  death.name = "death";
+  death.kind = "die";
+  death.pov = PovRole::kActor;
+  death.form = IdiomForm::kMomentToMoment;
+  death.moments = 4;
+  death.span = 42;
+  death.frames = {frame(kEvent, 0, kPov, kTarget, Shot::kMedium, Transition::kMoment,
+                        LayoutHint::kSmall, "{actor} falls")};
+  idioms.push_back(death);
+
+  // Talk replaces the single events with one prolonged idiom (Figure 9).
+  Idiom conversation;
+  conversation.name = "conversation";
+  conversation.kind = "say";
+  conversation.form = IdiomForm::kConversation;
+  conversation.frames = {frame(kEvent, 0, kActor, kTarget, Shot::kMedium, Transition::kAction,
+                               LayoutHint::kFixed, "{actor} speaks to {target}")};
+  idioms.push_back(conversation);
+
+  // A shielded point of view sees the fight through its own eyes.
+  Idiom shielded;
+  shielded.name = "shielded";
+  shielded.condition = Condition::kShielded;
+  shielded.frames = {
+      frame(kPeak, -8, kPov, kNone, Shot::kFirstPerson, Transition::kSubject, LayoutHint::kNeutral,
+            "Through {actor}'s eyes, shielded"),
+      frame(kPeak, 8, kPov, kNone, Shot::kFirstPerson, Transition::kAction, LayoutHint::kSmall,
+            "{actor} charges on, untouchable")};
+  idioms.push_back(shielded);
+
+  // A peak with many entities: one wide shot (frame 10 of Figure 11).
+  Idiom crowd;
+  crowd.name = "melee";
+  crowd.condition = Condition::kManyEntities;
+  crowd.form = IdiomForm::kWide;
+  crowd.frames = {frame(kPeak, 0, kPov, kNone, Shot::kWide, Transition::kSubject, LayoutHint::kBig,
+                        "{actor} in the thick of the fight")};
+  idioms.push_back(crowd);
+
+  // Firing (Figure 5): the shooter just before and just after, then the one hit.
+  for (PovRole role : {PovRole::kActor, PovRole::kTarget}) {
+    Idiom firing;
+    firing.name = "firing";
+    firing.kind = "shoot";
+    firing.pov = role;
+    firing.outcomeKinds = {"hit", "kill"};
+    firing.frames = {
+        frame(kEvent, -3, kActor, kTarget, Shot::kMedium, Transition::kSubject, LayoutHint::kSmall,
+              "{actor} aims the {weapon} at {target}"),
+        frame(kOutcome, 2, kActor, kTarget, Shot::kMedium, Transition::kAction, LayoutHint::kSmall,
+              "{actor} fires the {weapon} at {target}", true),
+        frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kSubject, LayoutHint::kSmall,
+              "{target} is hit"),
+        frame(kOutcome, 14, kTarget, kActor, Shot::kCloseUp, Transition::kAction, LayoutHint::kSmall,
+              "{target} reels from the blow")};
+    firing.frames[2].deadDescription = "{target} goes down";
+    firing.frames[3].deadDescription = "{target} lies still";
+    idioms.push_back(firing);
+  }
+
+  Idiom kill;
+  kill.name = "kill";
+  kill.kind = "kill";
+  kill.pov = PovRole::kActor;
+  // The killer over its victim: the victim is down already, and not every corpse is drawn.
+  kill.frames = {frame(kEvent, 6, kActor, kTarget, Shot::kMedium, Transition::kSubject,
+                       LayoutHint::kNeutral, "{actor} kills {target}")};
+  idioms.push_back(kill);
+
+  Idiom killed;
+  killed.name = "killed";
+  killed.kind = "kill";
+  killed.pov = PovRole::kTarget;
+  killed.frames = {frame(kEvent, 0, kActor, kTarget, Shot::kLong, Transition::kSubject,
+                         LayoutHint::kNeutral, "{actor} kills {target}")};
+  idioms.push_back(killed);
+
+  Idiom powerUp;
+  powerUp.name = "shield";
+  powerUp.kind = "shield";
+  powerUp.pov = PovRole::kActor;
+  powerUp.frames = {frame(kEvent, 2, kActor, kNone, Shot::kCloseUp, Transition::kSubject,
+                          LayoutHint::kNeutral, "{actor} glows with a shield")};
+  idioms.push_back(powerUp);
+
+  Idiom pickup;
+  pickup.name = "pickup";
+  pickup.kind = "pickup";
+  pickup.pov = PovRole::kActor;
+  pickup.frames = {frame(kEvent, -4, kActor, kTarget, Shot::kMedium, Transition::kSubject,
+                         LayoutHint::kNeutral, "{actor} picks up {target}")};
+  idioms.push_back(pickup);
+
+  Idiom arrival;
+  arrival.name = "arrival";
+  arrival.kind = "enter";
+  arrival.pov = PovRole::kActor;
+  arrival.frames = {frame(kEvent, 4, kActor, kNone, Shot::kLong, Transition::kSubject,
+                          LayoutHint::kNeutral, "{actor} enters {zone}")};
+  idioms.push_back(arrival);
+
+  // Whatever else raised the level: the point of view and who it was with, at the peak.
+  Idiom moment;
+  moment.name = "moment";
+  moment.frames = {frame(kPeak, 0, kPov, kOther, Shot::kMedium, Transition::kSubject,
+                         LayoutHint::kNeutral, "{actor} faces {target}")};
+  idioms.push_back(moment);
+  return idioms;
+}
+
+}  // namespace
+
+const std::vector<Idiom>& defaultIdioms() {
+  static const std::vector<Idiom> idioms = makeIdioms();
+  return idioms;
+}
+
+std::string soundEffectFor(const std::string& weapon) {
+  static const std::map<std::string, std::string> effects = {
+      {"fist", "WHAM!"},
+      {"chainsaw", "RRRRRNN!"},
+      {"pistol", "BLAM!"},
+      {"shotgun", "KRAK!"},
+      {"super shotgun", "KA-BOOM!"},
+      {"chaingun", "RAT-TAT-TAT!"},
+      {"rocket launcher", "WHOOSH!"},
+      {"plasma gun", "ZZAP!"},
+      {"bfg9000", "VRRROOOM!"},
+      {"bullets", "BLAM!"},
+      {"claws", "SLASH!"},
+      {"bite", "CHOMP!"},
+      {"imp fireball", "FWOOSH!"},
+      {"cacodemon ball", "FWOOSH!"},
+      {"baron ball", "FWOOSH!"},
+      {"mancubus fireball", "FWOOSH!"},
+      {"revenant missile", "WHOOSH!"},
+      {"rocket", "WHOOSH!"},
+      {"arachnotron plasma", "ZZAP!"},
+  };
+  const auto found = effects.find(weapon);
+  return found != effects.end() ? found->second : "BANG!";
+}
+
+}  // namespace gamecomic::director

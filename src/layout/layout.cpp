@@ -1,0 +1,317 @@
+// §8: the greedy row fitting with B/S/F/N panels, pruning to aspect, and pages.
+#include "layout/layout.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace gamecomic::layout {
+namespace {
+
+// Moves the values toward their bounds by up to `excess` in total (positive: grow), in equal
+// shares; returns what could not be placed.
+double spread(std::vector<double*>& values, double excess, double low, double high) {
+  for (int round = 0; round < 8 && std::abs(excess) > 1e-12; ++round) {
+    std::vector<double*> movable;
+    for (double* value : values) {
+      if ((excess > 0 && *value < high - 1e-12) || (excess < 0 && *value > low + 1e-12)) movable.push_back(value);
+    }
+    if (movable.empty()) break;
+    const double share = excess / static_cast<double>(movable.size());
+    for (double* value : movable) {
+      const double moved = std::clamp(*value + share, low, high);
+      excess -= moved - *value;
+      *value = moved;
+    }
+  }
+  return excess;
+}
+
+// The filler's ratio for the first `count` panels of a window whose other ratios are drawn;
+// with `adjust`, the other B panels and then the N panels give or take, within their ranges,
+// what the filler cannot. False when the panels cannot make a row of k.
+bool fitPrefix(const std::vector<PanelType>& window, size_t count, size_t filler,
+               std::vector<double>& ratios, const LayoutStyle& style, bool adjust) {
+  double fixed = 0;
+  std::vector<double*> bigs;
+  std::vector<double*> neutrals;
+  for (size_t i = 0; i < count; ++i) {
+    if (i == filler) continue;
+    if (window[i] == PanelType::kNeutral) {
+      ratios[i] = 1.0;
+      neutrals.push_back(&ratios[i]);
+    } else if (window[i] == PanelType::kBig) {
+      bigs.push_back(&ratios[i]);
+    } else {
+      fixed += ratios[i];
+    }
+  }
+  auto sum = [](const std::vector<double*>& values) {
+    double total = 0;
+    for (const double* value : values) total += *value;
+    return total;
+  };
+  const double k = style.panelsPerRow;
+  const double rest = k - fixed - sum(bigs) - sum(neutrals);  // the filler's share
+  if (rest >= style.bigMin && rest <= style.bigMax) {
+    ratios[filler] = rest;
+    return true;
+  }
+  if (!adjust) return false;
+  ratios[filler] = std::clamp(rest, style.bigMin, style.bigMax);
+  double excess = rest - ratios[filler];
+  excess = spread(bigs, excess, style.bigMin, style.bigMax);
+  excess = spread(neutrals, excess, style.neutralMin, style.neutralMax);
+  return std::abs(excess) < 1e-9;
+}
+
+RowPlan regularRow(size_t count, RowFit fit) {
+  RowPlan plan;
+  plan.count = static_cast<int>(count);
+  plan.ratios.assign(count, 1.0);
+  plan.fit = fit;
+  return plan;
+}
+
+}  // namespace
+
+RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, Rng& rng) {
+  assert(!window.empty());
+  const size_t k = static_cast<size_t>(style.panelsPerRow);
+  const size_t n = std::min(window.size(), k);
+  const auto firstBig = std::find(window.begin(), window.begin() + static_cast<long>(n),
+                                  PanelType::kBig);
+
+  // A short window (a scene or the book ends before k panels): the B and N panels stretch to
+  // fill the row, as an artist widens the last panel of a sequence; S panels only when there
+  // is no B or N; F panels never.
+  auto shortRow = [&] {
+    RowPlan plan = regularRow(n, RowFit::kShort);
+    for (const bool smallToo : {false, true}) {
+      auto stretches = [&](PanelType type) {
+        return type == PanelType::kNeutral || type == PanelType::kBig ||
+               (smallToo && type == PanelType::kSmall);
+      };
+      const auto stretchable = std::count_if(window.begin(), window.begin() + static_cast<long>(n), stretches);
+      if (stretchable == 0) continue;
+      const double share = 1 + double(k - n) / static_cast<double>(stretchable);
+      for (size_t i = 0; i < n; ++i) {
+        if (stretches(window[i])) plan.ratios[i] = share;
+      }
+      break;
+    }
+    return plan;
+  };
+
+  if (firstBig == window.begin() + static_cast<long>(n)) {
+    return n == k ? regularRow(k, RowFit::kRegular) : shortRow();
+  }
+
+  const size_t filler = static_cast<size_t>(firstBig - window.begin());
+  // Two B panels side by side open the row: they share it evenly, a double spread of action.
+  const double half = style.panelsPerRow / 2.0;
+  if (filler == 0 && n >= 2 && window[1] == PanelType::kBig && half >= style.bigMin &&
+      half <= style.bigMax) {
+    RowPlan plan;
+    plan.count = 2;
+    plan.ratios = {half, half};
+    plan.fit = RowFit::kExpanded;
+    return plan;
+  }
+
+  std::vector<double> ratios(n, 1.0);
+  for (int attempt = 0; attempt < style.tries; ++attempt) {
+    for (size_t i = 0; i < n; ++i) {
+      ratios[i] = 1.0;
+      if (i == filler) continue;
+      if (window[i] == PanelType::kBig) ratios[i] = rng.uniform(style.bigMin, style.bigMax);
+      if (window[i] == PanelType::kSmall) ratios[i] = rng.uniform(style.smallMin, style.smallMax);
+    }
+    // The filler alone first, then with the other B and the N panels giving or taking; the
+    // most panels first.
+    for (const bool adjust : {false, true}) {
+      for (size_t count = n; count > filler; --count) {
+        std::vector<double> trial = ratios;
+        if (fitPrefix(window, count, filler, trial, style, adjust)) {
+          RowPlan plan;
+          plan.count = static_cast<int>(count);
+          plan.ratios.assign(trial.begin(), trial.begin() + static_cast<long>(count));
+          plan.fit = RowFit::kExpanded;
+          return plan;
+        }
+      }
+    }
+  }
+  return n == k ? regularRow(n, RowFit::kFallback) : shortRow();
+}
+
+Rect pruneToAspect(const Panel& panel, double aspect) {
+  assert(aspect > 0);
+  const double width = panel.width;
+  const double height = panel.height;
+  Rect crop;
+  if (width / height > aspect) {
+    crop.height = height;
+    crop.width = height * aspect;
+  } else {
+    crop.width = width;
+    crop.height = width / aspect;
+  }
+
+  bool hasBalloons = false;
+  double bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;
+  for (const auto& balloon : panel.balloons) {
+    Rect box = balloon.box;
+    if (balloon.tail) {  // the tail's tip is part of the balloon
+      const double x0 = std::min(box.x, balloon.tail->x), y0 = std::min(box.y, balloon.tail->y);
+      const double x1 = std::max(box.right(), balloon.tail->x);
+      const double y1 = std::max(box.bottom(), balloon.tail->y);
+      box = Rect{x0, y0, x1 - x0, y1 - y0};
+    }
+    if (!hasBalloons) {
+      bx0 = box.x, by0 = box.y, bx1 = box.right(), by1 = box.bottom();
+      hasBalloons = true;
+    } else {
+      bx0 = std::min(bx0, box.x), by0 = std::min(by0, box.y);
+      bx1 = std::max(bx1, box.right()), by1 = std::max(by1, box.bottom());
+    }
+  }
+  if (hasBalloons) {
+    // Balloons are never cut: widen the window (past the image if need be) to hold them.
+    const double grow = std::max({1.0, (bx1 - bx0) / crop.width, (by1 - by0) / crop.height});
+    crop.width *= grow;
+    crop.height *= grow;
+  }
+
+  auto place = [](double size, double window, double fg0, double fg1, bool hasFg, bool hasB,
+                  double b0, double b1) {
+    double start = (size - window) / 2;  // symmetric
+    if (hasFg && fg1 - fg0 <= window) start = std::clamp(start, fg1 - window, fg0);
+    if (window <= size) start = std::clamp(start, 0.0, size - window);
+    if (hasB) start = std::clamp(start, b1 - window, b0);
+    return start;
+  };
+  const Rect& fg = panel.foreground;
+  const bool hasFg = !fg.empty();
+  crop.x = place(width, crop.width, fg.x, fg.right(), hasFg, hasBalloons, bx0, bx1);
+  crop.y = place(height, crop.height, fg.y, fg.bottom(), hasFg, hasBalloons, by0, by1);
+  return crop;
+}
+
+namespace {
+
+BookPanel placePanel(const Panel& panel, Rect rect, double ratio) {
+  BookPanel placed;
+  placed.panel = panel.id;
+  placed.type = panel.type;
+  placed.ratio = ratio;
+  placed.rect = rect;
+  placed.crop = pruneToAspect(panel, rect.width / rect.height);
+  placed.scene = panel.scene;
+  placed.description = panel.description;
+  const double scale = rect.width / placed.crop.width;
+  auto toPage = [&](Point p) {
+    return Point{rect.x + (p.x - placed.crop.x) * scale, rect.y + (p.y - placed.crop.y) * scale};
+  };
+  for (const auto& balloon : panel.balloons) {
+    Balloon onPage = balloon;
+    const Point corner = toPage({balloon.box.x, balloon.box.y});
+    onPage.box = Rect{corner.x, corner.y, balloon.box.width * scale, balloon.box.height * scale};
+    if (balloon.tail) onPage.tail = toPage(*balloon.tail);
+    onPage.fontSize = balloon.fontSize * scale;
+    placed.balloons.push_back(std::move(onPage));
+  }
+  return placed;
+}
+
+}  // namespace
+
+Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed) {
+  Book book;
+  book.seed = seed;
+  book.title = panels.title;
+  book.session = panels.session;
+  book.map = panels.map;
+  book.pov = panels.pov;
+  book.povName = panels.povName;
+  book.levelOfDetail = panels.levelOfDetail;
+  book.date = panels.date;
+  book.geometry = style.geometry;
+  book.panelsPerRow = style.panelsPerRow;
+  book.gutter = style.gutter;
+  book.scenes = panels.scenes;
+  const Rect& live = style.geometry.live;
+  book.regularWidth = (live.width + style.gutter) / style.panelsPerRow;
+  book.rowHeight = (live.height + style.gutter) / style.rowsPerPage - style.gutter;
+
+  if (style.titlePage) {
+    BookPage title;
+    title.kind = PageKind::kTitle;
+    title.label = "Cover";
+    if (!panels.panels.empty()) {
+      // The cover art: the first big panel (an exposition or a crowded moment), without its
+      // balloons, in the middle of the page.
+      const Panel* art = &panels.panels.front();
+      for (const auto& panel : panels.panels) {
+        if (panel.type == PanelType::kBig) {
+          art = &panel;
+          break;
+        }
+      }
+      Panel clean = *art;
+      clean.balloons.clear();
+      const Rect rect{live.x, live.y + live.height * 0.24, live.width, live.height * 0.54};
+      title.art.push_back(placePanel(clean, rect, style.panelsPerRow));
+    }
+    book.pages.push_back(std::move(title));
+  }
+
+  Rng rng(seed, 0x6c61796f7574ULL);  // a stream of its own for layout
+  size_t next = 0;
+  int storyPage = 0;
+  int previousScene = -1;
+  BookPage* page = nullptr;
+  while (next < panels.panels.size()) {
+    // The window: the next k panels, cut at a scene break when scenes start rows.
+    std::vector<PanelType> window;
+    const int scene = panels.panels[next].scene;
+    for (size_t i = next; i < panels.panels.size() && window.size() < size_t(style.panelsPerRow); ++i) {
+      if (style.sceneStartsRow && panels.panels[i].scene != scene) break;
+      window.push_back(panels.panels[i].type);
+    }
+    const RowPlan plan = planRow(window, style, rng);
+
+    if (!page || page->rows.size() >= size_t(style.rowsPerPage)) {
+      BookPage fresh;
+      fresh.kind = PageKind::kStory;
+      fresh.number = ++storyPage;
+      fresh.label = std::to_string(storyPage);
+      book.pages.push_back(std::move(fresh));
+      page = &book.pages.back();
+    }
+    BookRow row;
+    row.fit = plan.fit;
+    row.height = book.rowHeight;
+    row.y = live.y + static_cast<double>(page->rows.size()) * (book.rowHeight + style.gutter);
+    double offset = 0;  // in units from the row's reading start
+    for (int i = 0; i < plan.count; ++i) {
+      const Panel& panel = panels.panels[next + static_cast<size_t>(i)];
+      if (panel.scene != previousScene) {
+        page->scenesStarting.push_back(panel.scene);
+        previousScene = panel.scene;
+      }
+      const double cell = plan.ratios[static_cast<size_t>(i)] * book.regularWidth;
+      const double width = cell - style.gutter;
+      const double x = style.geometry.rightToLeft ? live.x + live.width - offset - width
+                                                  : live.x + offset;
+      row.panels.push_back(placePanel(panel, Rect{x, row.y, width, row.height},
+                                      plan.ratios[static_cast<size_t>(i)]));
+      offset += cell;
+    }
+    page->rows.push_back(std::move(row));
+    next += static_cast<size_t>(plan.count);
+  }
+  return book;
+}
+
+}  // namespace gamecomic::layout

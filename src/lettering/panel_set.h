@@ -1,0 +1,103 @@
+// The panels artifact (panels.xml, docs/formats/panels.md): what `gamecomic render` writes and
+// layout and publishing read. Pixel coordinates are those of the full, uncropped panel image,
+// origin at the top left, y down.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace gamecomic {
+
+inline constexpr int kPanelsFormatVersion = 1;
+
+struct Point {
+  double x = 0;
+  double y = 0;
+};
+
+struct Rect {
+  double x = 0;
+  double y = 0;
+  double width = 0;
+  double height = 0;
+
+  bool empty() const { return width <= 0 || height <= 0; }
+  double right() const { return x + width; }
+  double bottom() const { return y + height; }
+};
+
+enum class BalloonKind { kSpeech, kShout, kWhisper, kThought, kCaption, kSound };
+
+// A balloon, caption box or sound effect: vector geometry and text, drawn by the publisher so
+// that text stays real text in the PDF.
+struct Balloon {
+  BalloonKind kind = BalloonKind::kSpeech;
+  std::string speaker;   // entity id; empty for captions and sound effects
+  std::string text;      // as said; the style sheet decides letter case
+  Rect box;              // the balloon's body
+  std::optional<Point> tail;  // tip of the tail, at the speaker's mouth
+  double fontSize = 0;   // in image pixels; 0 lets the style sheet decide
+};
+
+// B, S, F, N of the paper's §8.
+enum class PanelType { kBig, kSmall, kFixed, kNeutral };
+
+// An entity seen in the panel.
+struct PanelEntity {
+  std::string id;
+  Point head;        // projected head point
+  Rect box;          // bounding box of its pixels
+};
+
+struct Panel {
+  std::string id;           // unique in the set, also the image's base name
+  std::string image;        // file name, relative to the panels folder
+  std::string mask;         // file of entity ids per pixel (16-bit PNG), optional
+  int width = 0;            // pixels
+  int height = 0;
+  PanelType type = PanelType::kNeutral;
+  int scene = 0;            // index of the scene it tells
+  int tick = 0;             // the moment shown
+  std::string mainEntity;   // entity id, empty when a point
+  std::string description;  // plain words for alt text: "Green fires the shotgun at the imp"
+  Rect foreground;          // bounding box of every foreground entity; empty when none
+  std::vector<PanelEntity> entities;
+  std::vector<Balloon> balloons;
+  FileLoc loc;
+};
+
+struct PanelScene {
+  std::string title;  // "In the courtyard"
+  std::string zone;
+  int startTick = 0;
+  int endTick = 0;
+};
+
+struct PanelSet {
+  std::string title;      // the book's title
+  std::string session;    // the session log it came from
+  std::string map;        // MAP01
+  std::string pov;        // point of view entity id
+  std::string povName;
+  int levelOfDetail = 0;  // 1..4, 0 for a threshold given directly
+  std::string style;      // cartoon, focus
+  std::string date;       // when the session was played, "YYYY-MM-DD[Thh:mm:ss]"; may be empty
+  std::vector<PanelScene> scenes;
+  std::vector<Panel> panels;  // in reading order
+};
+
+// Reads panels.xml; strict, InputError with file:line on anything wrong.
+PanelSet readPanelSet(const std::filesystem::path& path);
+// Writes panels.xml atomically, canonical.
+void writePanelSet(const PanelSet& set, const std::filesystem::path& path);
+
+// The words panels.xml and book.xml use: "B", "S", "F", "N"; "speech", "shout", "whisper",
+// "thought", "caption", "sound".
+const char* panelTypeLetter(PanelType type);
+const char* balloonKindName(BalloonKind kind);
+
+}  // namespace gamecomic

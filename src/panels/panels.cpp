@@ -1,0 +1,330 @@
+#include "panels/panels.h"
+
+#include <fmt/format.h>
+
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/hash.h"
+#include "core/text.h"
+#include "lettering/panel_entities.h"
+#include "log/replay.h"
+#include "render/camera.h"
+
+namespace gamecomic::panels {
+namespace {
+
+PanelType panelType(director::LayoutHint hint) {
+  switch (hint) {
+    case director::LayoutHint::kBig: return PanelType::kBig;
+    case director::LayoutHint::kSmall: return PanelType::kSmall;
+    case director::LayoutHint::kFixed: return PanelType::kFixed;
+    case director::LayoutHint::kNeutral: return PanelType::kNeutral;
+  }
+  return PanelType::kNeutral;
+}
+
+BalloonKind balloonKind(director::BalloonKind kind) {
+  switch (kind) {
+    case director::BalloonKind::kShout: return BalloonKind::kShout;
+    case director::BalloonKind::kWhisper: return BalloonKind::kWhisper;
+    case director::BalloonKind::kSpeech: return BalloonKind::kSpeech;
+  }
+  return BalloonKind::kSpeech;
+}
+
+std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& frame) {
+  std::vector<lettering::Utterance> utterances;
+  if (!frame.caption.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.caption});
+  for (const auto& balloon : frame.balloons) {
+    utterances.push_back({balloonKind(balloon.kind), balloon.speaker, balloon.text});
+  }
+  if (!frame.soundEffect.empty()) utterances.push_back({BalloonKind::kSound, frame.main, frame.soundEffect});
+  return utterances;
+}
+
+render::Camera cameraFor(const director::FrameDirective& frame, const Session& session,
+                         const std::vector<EntityState>& state) {
+  if (frame.camera) {
+    render::Camera camera;
+    camera.position = {frame.camera->x, frame.camera->y, frame.camera->z};
+    camera.yaw = frame.camera->yaw;
+    camera.pitch = frame.camera->pitch;
+    if (frame.camera->fov > 0) camera.verticalFov = frame.camera->fov;
+    return camera;
+  }
+  // A frame the solver left without a camera looks out of its main entity's eyes.
+  const int main = session.findEntity(frame.main);
+  if (main >= 0) {
+    const EntityState& s = state[static_cast<size_t>(main)];
+    return render::firstPersonCamera({s.x, s.y, s.z}, s.angle);
+  }
+  const director::Point3 p = frame.point.value_or(director::Point3{});
+  return render::lookAt({p.x - 256, p.y, p.z + 96}, {p.x, p.y, p.z + 32});
+}
+
+std::string encodePng(const cv::Mat& image) {
+  std::vector<uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
+    throw std::runtime_error("cannot encode a panel as PNG");
+  }
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// Stylization and image writing run on worker threads while the GL thread renders the next
+// frame; a bounded queue keeps memory flat.
+class Workers {
+ public:
+  explicit Workers(int count) {
+    for (int i = 0; i < std::max(1, count); ++i) threads_.emplace_back([this] { loop(); });
+  }
+  ~Workers() { finish(); }
+
+  void add(std::function<void()> job) {
+    std::unique_lock lock(mutex_);
+    roomy_.wait(lock, [this] { return jobs_.size() < threads_.size() * 2; });
+    jobs_.push_back(std::move(job));
+    ready_.notify_one();
+  }
+  // Waits for every job; rethrows the first failure.
+  void finish() {
+    {
+      std::unique_lock lock(mutex_);
+      done_ = true;
+      ready_.notify_all();
+    }
+    for (auto& thread : threads_) {
+      if (thread.joinable()) thread.join();
+    }
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+
+ private:
+  void loop() {
+    cv::setNumThreads(1);
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [this] { return done_ || !jobs_.empty(); });
+        if (jobs_.empty()) return;
+        job = std::move(jobs_.front());
+        jobs_.pop_front();
+        roomy_.notify_one();
+      }
+      try {
+        job();
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        if (!failure_) failure_ = std::current_exception();
+      }
+    }
+  }
+
+  std::vector<std::thread> threads_;
+  std::deque<std::function<void()>> jobs_;
+  std::mutex mutex_;
+  std::condition_variable ready_, roomy_;
+  bool done_ = false;
+  std::exception_ptr failure_;
+};
+
+std::string sceneTitle(const Session& session, const director::SceneDirective& scene) {
+  const int zone = session.findZone(scene.zone);
+  if (zone < 0) return fmt::format("Scene {}", scene.number);
+  return "In " + session.zones[static_cast<size_t>(zone)].name;
+}
+
+}  // namespace
+
+PanelsConfig readPanelsConfig(const StyleSheet& sheet) {
+  PanelsConfig config;
+  StrictTable render = sheet.section("render");
+  config.width = static_cast<int>(render.integer("width", config.width, {64, 8192}));
+  config.height = static_cast<int>(render.integer("height", config.height, {64, 8192}));
+  config.lettering.text.size = render.number("text-size", config.lettering.text.size, {4, 400});
+  render.finish();
+  StrictTable stylizeTable = sheet.section("stylize");
+  config.stylize = stylize::readStylizeOptions(stylizeTable);
+  stylizeTable.finish();
+  StrictTable placement = sheet.section("placement");
+  lettering::readPlacementOptions(placement, config.lettering);
+  placement.finish();
+  // The publisher owns [lettering] and [page]; the letterer measures with the same font and
+  // places balloons in the same reading direction.
+  StrictTable letteringTable = sheet.section("lettering");
+  const std::string font = letteringTable.string("font", "Comic Neue");
+  const std::string fallback = letteringTable.string("fallback", "DejaVu Sans");
+  config.lettering.text.families = font + ", " + fallback;
+  config.lettering.text.upperCase = letteringTable.string("case", "upper") == "upper";
+  config.lettering.text.bold = letteringTable.string("weight", "bold") == "bold";
+  StrictTable page = sheet.section("page");
+  if (page.string("direction", "ltr") == "rtl") config.lettering.direction = lettering::ReadingDirection::kRightToLeft;
+  return config;
+}
+
+struct PanelCache::Data {
+  struct Entry {
+    std::filesystem::path image;  // where it was first written
+    std::filesystem::path mask;
+    lettering::PanelForeground foreground;
+    int call = 0;  // the makePanels call that writes it; only later calls copy it
+  };
+  std::mutex mutex;
+  int calls = 0;
+  std::map<uint64_t, Entry> entries;
+  int hits = 0;
+  int misses = 0;
+};
+
+PanelCache::PanelCache() : data_(std::make_unique<Data>()) {}
+PanelCache::~PanelCache() = default;
+int PanelCache::hits() const { return data_->hits; }
+int PanelCache::misses() const { return data_->misses; }
+
+namespace {
+
+uint64_t pictureKey(const director::FrameDirective& frame, const render::Camera& camera, const PanelsConfig& config,
+                    int hidden) {
+  ContentHash hash;
+  hash.add(static_cast<uint64_t>(frame.tick)).add(static_cast<uint64_t>(hidden + 1));
+  for (const double value : {camera.position.x, camera.position.y, camera.position.z, camera.yaw, camera.pitch,
+                             camera.verticalFov}) {
+    hash.add(formatNumber(value));
+  }
+  hash.add(static_cast<uint64_t>(config.width)).add(static_cast<uint64_t>(config.height));
+  hash.add(stylize::styleName(config.stylize.style)).add(static_cast<uint64_t>(config.stylize.seed));
+  return hash.value();
+}
+
+}  // namespace
+
+PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
+                    const PanelsConfig& config, const std::filesystem::path& outputDir, PanelCache* cache,
+                    const std::function<void(int, int)>& progress) {
+  std::filesystem::create_directories(outputDir);
+  const Session& session = views.session();
+  PanelSet set;
+  set.session = script.logPath;
+  set.map = session.world.map;
+  set.pov = script.pov;
+  const int pov = session.findEntity(script.pov);
+  set.povName = pov >= 0 ? session.entities[static_cast<size_t>(pov)].name : script.pov;
+  set.levelOfDetail = script.level;
+  set.style = stylize::styleName(config.stylize.style);
+  set.title = !config.title.empty() ? config.title
+              : script.level > 0   ? fmt::format("{}'s story, level {}", set.povName, script.level)
+                                   : fmt::format("{}'s story", set.povName);
+
+  std::vector<std::string> entityIds;
+  for (const Entity& entity : session.entities) entityIds.push_back(entity.id);
+
+  const Replay replay(session);
+  const int call = cache ? ++cache->data_->calls : 0;
+  lettering::Letterer letterer(config.lettering);
+  render::FrameRequest request;
+  request.width = config.width;
+  request.height = config.height;
+
+  const int total = static_cast<int>(script.frameCount());
+  int done = 0;
+  std::mutex setMutex;
+  Workers workers(config.jobs);
+  std::vector<EntityState> state;
+  for (size_t s = 0; s < script.scenes.size(); ++s) {
+    const director::SceneDirective& sceneDirective = script.scenes[s];
+    set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone, sceneDirective.start, sceneDirective.end});
+    letterer.resetSides();
+    std::vector<lettering::Utterance> carried;
+    for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
+      const director::FrameDirective& frame = sceneDirective.frames[f];
+      replay.stateAt(frame.tick, state);
+      const int main = session.findEntity(frame.main);
+      const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
+      const int hidden = firstPerson ? main : -1;
+      const render::Camera camera = cameraFor(frame, session, state);
+      const std::string base = fmt::format("s{:02}-f{:03}", s + 1, f + 1);
+      const uint64_t key = pictureKey(frame, camera, config, hidden);
+      std::shared_ptr<FrameBuffers> buffers;
+      lettering::PanelForeground foreground;
+      const PanelCache::Data::Entry* cached = nullptr;
+      if (cache) {
+        std::lock_guard lock(cache->data_->mutex);
+        const auto found = cache->data_->entries.find(key);
+        if (found != cache->data_->entries.end() && found->second.call < call) cached = &found->second;
+      }
+      if (cached) {
+        ++cache->data_->hits;
+        foreground = cached->foreground;
+      } else {
+        buffers = std::make_shared<FrameBuffers>(views.renderView(camera, frame.tick, hidden, request));
+        foreground = lettering::findPanelForeground(*buffers, entityIds);
+      }
+
+      std::vector<lettering::Utterance> utterances = std::move(carried);
+      carried.clear();
+      for (auto& u : utterancesOf(frame)) utterances.push_back(std::move(u));
+      // The frame, then as many equivalent frames as its words need.
+      for (int copy = 0;; ++copy) {
+        Panel panel;
+        panel.id = fmt::format("s{:02}-f{:03}{}", s + 1, f + 1, copy ? fmt::format("-{}", copy) : std::string());
+        panel.width = config.width;
+        panel.height = config.height;
+        panel.type = panelType(frame.hint);
+        panel.scene = static_cast<int>(s);
+        panel.tick = frame.tick;
+        panel.mainEntity = frame.main;
+        panel.description = frame.description;
+        panel.foreground = foreground.box;
+        panel.entities = foreground.entities;
+        panel.image = base + ".png";
+        panel.mask = base + ".ids.png";
+        lettering::LetteredPanel lettered =
+            letterer.letterPanel({config.width, config.height, foreground.mask, foreground.entities}, utterances);
+        panel.balloons = std::move(lettered.balloons);
+        if (!panel.balloons.empty()) panel.type = PanelType::kFixed;
+        {
+          std::lock_guard lock(setMutex);
+          set.panels.push_back(std::move(panel));
+        }
+        utterances = std::move(lettered.carriedOver);
+        // The next frame of the scene may be the equivalent frame that goes on with the words.
+        const bool nextContinues = f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
+        if (utterances.empty() || nextContinues || copy >= 8) break;
+      }
+      carried = std::move(utterances);
+      const std::filesystem::path image = outputDir / (base + ".png");
+      const std::filesystem::path mask = outputDir / (base + ".ids.png");
+      if (cached) {
+        // The same picture another book needed: a copy, written atomically like the rest.
+        writeFileAtomically(image, readWholeFile(cached->image));
+        writeFileAtomically(mask, readWholeFile(cached->mask));
+      } else {
+        if (cache) {
+          std::lock_guard lock(cache->data_->mutex);
+          ++cache->data_->misses;
+          cache->data_->entries.try_emplace(key, PanelCache::Data::Entry{image, mask, foreground, call});
+        }
+        workers.add([buffers, image, mask, &config] {
+          const cv::Mat picture = stylize::stylizePanel(*buffers, config.stylize);
+          writeFileAtomically(image, encodePng(picture));
+          cv::Mat ids16;
+          stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
+          writeFileAtomically(mask, encodePng(ids16));
+        });
+      }
+      if (progress) progress(++done, total);
+    }
+  }
+  workers.finish();
+  writePanelSet(set, outputDir / "panels.xml");
+  return set;
+}
+
+}  // namespace gamecomic::panels

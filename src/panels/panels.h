@@ -1,0 +1,65 @@
+// The render stage as a whole (paper §7): every frame of a directing script rendered from its
+// camera, stylized and lettered into a panel, written as a folder of images and panels.xml.
+//
+//   PanelsConfig config = readPanelsConfig(styleSheet);
+//   PanelSet set = makePanels(script, solver, config, "out/panels");
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/style_sheet.h"
+#include "director/camera_solver.h"
+#include "director/directing.h"
+#include "lettering/letterer.h"
+#include "lettering/panel_set.h"
+#include "log/session.h"
+#include "stylize/stylize.h"
+
+namespace gamecomic::panels {
+
+struct PanelsConfig {
+  int width = 1024;   // panel image, pixels ([render] width)
+  int height = 768;   // ([render] height)
+  stylize::StylizeOptions stylize;     // [stylize]
+  lettering::LetteringOptions lettering;  // [placement], text from [lettering]
+  int jobs = 2;       // threads for stylization and image writing
+  std::string title;  // the book's title; empty: made from the point of view and level
+};
+
+// Reads [render], [stylize] and [placement] (and the font of [lettering]) of a style sheet.
+// Unknown keys in [render], [stylize] and [placement] are InputErrors with their line.
+PanelsConfig readPanelsConfig(const StyleSheet& sheet);
+
+// Frames already rendered, so that a frame several books need is rendered and stylized once.
+// Keyed by what decides the picture: the tick, the camera, the size and the style.
+class PanelCache;
+
+// Renders, stylizes and letters every frame into outputDir (created if missing): one image a
+// frame (PNG), its entity mask (16-bit PNG) and panels.xml. Text that does not fit a frame goes
+// on in an equivalent frame after it. Files are written atomically.
+// Pictures come from views (the camera solver's renderer, with doors and lifts as they stand at
+// each frame's tick). REQUIRES: script was directed from a story of views.session().
+// cache may be null. progress, when set, gets (frames done, frames in all).
+PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
+                    const PanelsConfig& config, const std::filesystem::path& outputDir, PanelCache* cache = nullptr,
+                    const std::function<void(int, int)>& progress = {});
+
+class PanelCache {
+ public:
+  PanelCache();
+  ~PanelCache();
+  int hits() const;
+  int misses() const;
+
+ private:
+  friend PanelSet makePanels(const director::DirectingScript&, director::CameraSolver&, const PanelsConfig&,
+                             const std::filesystem::path&, PanelCache*,
+                             const std::function<void(int, int)>&);
+  struct Data;
+  std::unique_ptr<Data> data_;
+};
+
+}  // namespace gamecomic::panels

@@ -1,0 +1,152 @@
+// The comic book archive: pages 0001.png... stored uncompressed in reading order, and
+// ComicInfo.xml (the Anansi v2.0 schema, whose elements are a sequence: order matters).
+#include <tinyxml2.h>
+#include <zip.h>
+
+#include <ctime>
+#include <set>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+#include "publish/outputs.h"
+#include "publish/page_painter.h"
+
+namespace gamecomic::publish {
+namespace {
+
+void element(tinyxml2::XMLPrinter& out, const char* name, const std::string& text) {
+  if (text.empty()) return;
+  out.OpenElement(name);
+  out.PushText(text.c_str());
+  out.CloseElement(true);
+}
+
+void element(tinyxml2::XMLPrinter& out, const char* name, int value) {
+  out.OpenElement(name);
+  out.PushText(value);
+  out.CloseElement(true);
+}
+
+std::string joinUnique(const std::vector<std::string>& values) {
+  std::string out;
+  std::set<std::string> seen;
+  for (const auto& value : values) {
+    if (value.empty() || !seen.insert(value).second) continue;
+    out += (out.empty() ? "" : ", ") + value;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string comicInfoXml(const Book& book, const PublishStyle& style,
+                         const std::vector<PageImage>& pages, const BookDate& date) {
+  const std::string who = book.povName.empty() ? book.pov : book.povName;
+  std::vector<std::string> characters{who};
+  std::vector<std::string> locations;
+  for (const auto& page : book.pages) {
+    for (const auto& row : page.rows) {
+      for (const auto& panel : row.panels) {
+        for (const auto& balloon : panel.balloons) {
+          if (balloon.speaker == book.pov) continue;
+          characters.push_back(balloon.speaker);
+        }
+      }
+    }
+  }
+  for (const auto& scene : book.scenes) locations.push_back(scene.zone.empty() ? scene.title : scene.zone);
+
+  tinyxml2::XMLPrinter out;
+  out.PushHeader(false, true);
+  out.OpenElement("ComicInfo");
+  out.PushAttribute("xmlns:xsi", "http://www.w3.org/2001/XMLSchema-instance");
+  out.PushAttribute("xmlns:xsd", "http://www.w3.org/2001/XMLSchema");
+  element(out, "Title", book.title.empty() ? "A GameComic" : book.title);
+  element(out, "Series", book.map.empty() ? std::string("GameComic") : "GameComic: " + book.map);
+  if (book.levelOfDetail > 0) element(out, "Number", std::to_string(book.levelOfDetail));
+  element(out, "Summary", who + "'s story of " + (book.session.empty() ? "a game session" : book.session) +
+                              (book.map.empty() ? "" : " on " + book.map) + ", " +
+                              levelOfDetailWords(book.levelOfDetail) + ".");
+  element(out, "Year", date.year);
+  element(out, "Month", date.month);
+  element(out, "Day", date.day);
+  element(out, "Writer", "GameComic");
+  element(out, "Letterer", "GameComic");
+  element(out, "Publisher", style.publisher);
+  element(out, "Genre", style.genre);
+  element(out, "PageCount", static_cast<int>(pages.size()));
+  element(out, "LanguageISO", style.language);
+  element(out, "BlackAndWhite", book.geometry.grayscale ? "Yes" : "No");
+  element(out, "Manga", book.geometry.rightToLeft ? "YesAndRightToLeft" : "No");
+  element(out, "Characters", joinUnique(characters));
+  element(out, "Locations", joinUnique(locations));
+  out.OpenElement("Pages");
+  for (size_t i = 0; i < pages.size() && i < book.pages.size(); ++i) {
+    const BookPage& page = book.pages[i];
+    out.OpenElement("Page");
+    out.PushAttribute("Image", static_cast<int>(i));
+    if (page.kind == PageKind::kTitle) out.PushAttribute("Type", "FrontCover");
+    out.PushAttribute("ImageSize", static_cast<int64_t>(pages[i].png.size()));
+    if (!page.scenesStarting.empty()) {
+      const int scene = page.scenesStarting.front();
+      const std::string mark = scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()
+                                   ? book.scenes[size_t(scene)].title
+                                   : "Scene " + std::to_string(scene + 1);
+      out.PushAttribute("Bookmark", mark.c_str());
+    }
+    out.PushAttribute("ImageWidth", pages[i].width);
+    out.PushAttribute("ImageHeight", pages[i].height);
+    out.CloseElement();
+  }
+  out.CloseElement();
+  out.CloseElement();
+  return std::string(out.CStr(), static_cast<size_t>(out.CStrSize() - 1));
+}
+
+void writeCbz(const std::filesystem::path& path, const Book& book, const PublishStyle& style,
+              const std::vector<PageImage>& pages, const BookDate& date) {
+  const std::string info = comicInfoXml(book, style, pages, date);
+  // libzip turns a time into DOS fields with localtime(); mktime of the wanted fields undoes
+  // that, so the archive holds the same fields in every time zone.
+  std::tm fields{};
+  fields.tm_year = date.year - 1900;
+  fields.tm_mon = date.month - 1;
+  fields.tm_mday = date.day;
+  fields.tm_hour = date.hour;
+  fields.tm_min = date.minute;
+  fields.tm_sec = date.second;
+  fields.tm_isdst = -1;
+  const std::time_t mtime = std::mktime(&fields);
+
+  AtomicFile file(path);
+  int error = 0;
+  zip_t* archive = zip_open(file.tempPath().c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
+  if (!archive) throw std::runtime_error("cannot create " + path.string());
+  auto add = [&](const std::string& name, const std::string& bytes, bool store) {
+    zip_source_t* source = zip_source_buffer(archive, bytes.data(), bytes.size(), 0);
+    if (!source) throw std::runtime_error(std::string("libzip: ") + zip_strerror(archive));
+    const zip_int64_t index = zip_file_add(archive, name.c_str(), source, ZIP_FL_ENC_UTF_8);
+    if (index < 0) {
+      zip_source_free(source);
+      throw std::runtime_error(std::string("libzip: ") + zip_strerror(archive));
+    }
+    const auto entry = static_cast<zip_uint64_t>(index);
+    zip_set_file_compression(archive, entry, store ? ZIP_CM_STORE : ZIP_CM_DEFLATE, 0);
+    zip_file_set_mtime(archive, entry, mtime, 0);
+  };
+  try {
+    for (const auto& page : pages) add(page.name, page.png, true);
+    add("ComicInfo.xml", info, false);
+  } catch (...) {
+    zip_discard(archive);
+    throw;
+  }
+  if (zip_close(archive) != 0) {
+    const std::string message = zip_strerror(archive);
+    zip_discard(archive);
+    throw std::runtime_error("cannot write " + path.string() + ": " + message);
+  }
+  file.commit();
+}
+
+}  // namespace gamecomic::publish

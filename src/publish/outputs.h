@@ -1,0 +1,65 @@
+// Inside the publishing stage: the writers that the page loop in publish.cpp feeds.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "layout/book.h"
+#include "lettering/panel_set.h"
+#include "publish/publish.h"
+#include "publish/publish_style.h"
+
+namespace gamecomic::publish {
+
+// The date written into a book's outputs.
+struct BookDate {
+  int year = 1980, month = 1, day = 1, hour = 0, minute = 0, second = 0;
+  std::string iso() const;  // "1980-01-01T00:00:00"
+};
+BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoch);
+
+// Cairo's PDF, finished with qpdf: TrimBox and BleedBox on every page, page labels, the
+// reading direction, and a deterministic /ID. Returns the new file's bytes.
+std::string finishPdf(const std::string& cairoPdf, const Book& book);
+
+// One page as the CBZ and the HTML reader see it.
+struct PageImage {
+  std::string name;   // "0001.png"
+  std::string png;    // the bytes
+  int width = 0;
+  int height = 0;
+};
+
+void writeCbz(const std::filesystem::path& path, const Book& book, const PublishStyle& style,
+              const std::vector<PageImage>& pages, const BookDate& date);
+std::string comicInfoXml(const Book& book, const PublishStyle& style,
+                         const std::vector<PageImage>& pages, const BookDate& date);
+
+// A panel of the HTML reader: an image of its own, placed over the page in percent.
+struct ReaderPanel {
+  std::string src;    // 2x, relative to the reader page
+  std::string src1x;
+  int width = 0;      // 1x pixels
+  int height = 0;
+  double left = 0, top = 0, widthPercent = 0, heightPercent = 0;
+  std::string alt;
+};
+
+struct ReaderPage {
+  const BookPage* page = nullptr;
+  std::string file;                // "0001.html"
+  std::vector<ReaderPanel> panels;  // the cover is one panel of the whole page
+  int scene = 0;                   // the scene the page is in, for the level switch
+};
+
+// The reader pages, the transcript and the book's thumbnail reference; appends to files.
+void writeReader(const Book& book, const PanelSet& panels, const PublishStyle& style,
+                 const PublishOptions& options, const std::vector<ReaderPage>& pages,
+                 std::vector<std::string>& files);
+
+// Reads a template file; InputError naming it when it is missing.
+std::string readTemplate(const std::filesystem::path& templatesDir, const std::string& name);
+
+}  // namespace gamecomic::publish

@@ -1,0 +1,555 @@
+// The page painter: everything on a page is drawn here, once, for every output surface.
+#include "publish/page_painter.h"
+
+#include <glib.h>
+#include <pango/pangocairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/hash.h"
+#include "core/random.h"
+
+namespace gamecomic::publish {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct LayoutDeleter {
+  void operator()(PangoLayout* layout) const { g_object_unref(layout); }
+};
+using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
+
+void setColor(cairo_t* cr, const Color& color) { cairo_set_source_rgb(cr, color.r, color.g, color.b); }
+
+// A layout at 72 dpi (user space is points) with unhinted metrics, so that the PDF, the SVG
+// and the PNG break lines in the same places.
+LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families,
+                     double size, bool bold, bool upper) {
+  PangoContext* context = pango_cairo_create_context(cr);
+  pango_cairo_context_set_resolution(context, 72);
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
+  pango_cairo_context_set_font_options(context, options);
+  cairo_font_options_destroy(options);
+  LayoutPtr layout(pango_layout_new(context));
+  g_object_unref(context);
+
+  PangoFontDescription* description = pango_font_description_from_string(families.c_str());
+  pango_font_description_set_absolute_size(description, size * PANGO_SCALE);
+  pango_font_description_set_weight(description, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
+  pango_layout_set_font_description(layout.get(), description);
+  pango_font_description_free(description);
+
+  PangoAttrList* attributes = pango_attr_list_new();
+#if PANGO_VERSION_CHECK(1, 50, 0)
+  if (upper) pango_attr_list_insert(attributes, pango_attr_text_transform_new(PANGO_TEXT_TRANSFORM_UPPERCASE));
+  pango_layout_set_text(layout.get(), text.data(), static_cast<int>(text.size()));
+#else
+  if (upper) {
+    gchar* shouted = g_utf8_strup(text.data(), static_cast<gssize>(text.size()));
+    pango_layout_set_text(layout.get(), shouted, -1);
+    g_free(shouted);
+  } else {
+    pango_layout_set_text(layout.get(), text.data(), static_cast<int>(text.size()));
+  }
+#endif
+  pango_layout_set_attributes(layout.get(), attributes);
+  pango_attr_list_unref(attributes);
+  pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD_CHAR);
+  return layout;
+}
+
+struct Extent {
+  double width = 0;
+  double height = 0;
+};
+
+Extent extentOf(PangoLayout* layout) {
+  PangoRectangle logical;
+  pango_layout_get_extents(layout, nullptr, &logical);
+  return Extent{logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
+}
+
+// The narrowest width that keeps the number of lines: balanced lines make the block of text
+// round (widest in the middle lines when centred), as lettering is.
+void balanceLines(PangoLayout* layout, double width) {
+  pango_layout_set_width(layout, static_cast<int>(width * PANGO_SCALE));
+  const int lines = pango_layout_get_line_count(layout);
+  if (lines <= 1) {
+    pango_layout_set_width(layout, -1);
+    return;
+  }
+  double low = width * 0.4;
+  double high = width;
+  for (int step = 0; step < 10; ++step) {
+    const double middle = (low + high) / 2;
+    pango_layout_set_width(layout, static_cast<int>(middle * PANGO_SCALE));
+    if (pango_layout_get_line_count(layout) > lines) {
+      low = middle;
+    } else {
+      high = middle;
+    }
+  }
+  pango_layout_set_width(layout, static_cast<int>(high * PANGO_SCALE));
+}
+
+std::string familyList(const LetteringStyle& lettering, const std::string& first) {
+  return first + ", " + lettering.fallback;
+}
+
+void ellipsePath(cairo_t* cr, double cx, double cy, double rx, double ry) {
+  cairo_save(cr);
+  cairo_translate(cr, cx, cy);
+  cairo_scale(cr, rx, ry);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+  cairo_restore(cr);
+}
+
+// A wedge from the body's edge to the tip, as a closed sub-path.
+void tailPath(cairo_t* cr, double cx, double cy, double rx, double ry, Point tip, double spread) {
+  const double angle = std::atan2((tip.y - cy) / ry, (tip.x - cx) / rx);
+  const double a0 = angle - spread;
+  const double a1 = angle + spread;
+  const double x0 = cx + rx * 0.85 * std::cos(a0), y0 = cy + ry * 0.85 * std::sin(a0);
+  const double x1 = cx + rx * 0.85 * std::cos(a1), y1 = cy + ry * 0.85 * std::sin(a1);
+  // Slightly curved sides, bent the same way, as a letterer's pen does.
+  const double mx = (x0 + tip.x) / 2, my = (y0 + tip.y) / 2;
+  const double nx = (x1 + tip.x) / 2, ny = (y1 + tip.y) / 2;
+  const double bend = 0.12;
+  const double dx = tip.x - cx, dy = tip.y - cy;
+  cairo_new_sub_path(cr);
+  cairo_move_to(cr, x0, y0);
+  cairo_curve_to(cr, mx - dy * bend, my + dx * bend, mx - dy * bend, my + dx * bend, tip.x, tip.y);
+  cairo_curve_to(cr, nx - dy * bend, ny + dx * bend, nx - dy * bend, ny + dx * bend, x1, y1);
+  cairo_close_path(cr);
+}
+
+bool insideEllipse(Point p, double cx, double cy, double rx, double ry) {
+  const double u = (p.x - cx) / rx, v = (p.y - cy) / ry;
+  return u * u + v * v <= 1.0;
+}
+
+// Outline then fill with the same path: overlapping sub-paths (body, tail, bumps) read as one
+// shape with one outline.
+void inkShape(cairo_t* cr, const LetteringStyle& lettering, const Color& fill, bool dashed) {
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_width(cr, lettering.line * 2);
+  if (dashed) {
+    const double dashes[] = {lettering.line * 4, lettering.line * 3};
+    cairo_set_dash(cr, dashes, 2, 0);
+  }
+  setColor(cr, lettering.ink);
+  cairo_stroke_preserve(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  setColor(cr, fill);
+  cairo_fill(cr);
+}
+
+void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Color& ink) {
+  const Extent extent = extentOf(layout);
+  PangoRectangle logical;
+  pango_layout_get_extents(layout, nullptr, &logical);
+  cairo_save(cr);
+  setColor(cr, ink);
+  cairo_move_to(cr, cx - extent.width / 2 - logical.x / double(PANGO_SCALE), cy - extent.height / 2);
+  pango_cairo_show_layout(cr, layout);
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+std::string levelOfDetailWords(int level) {
+  switch (level) {
+    case 1: return "level 1 of 4: the highlights";
+    case 2: return "level 2 of 4: a short telling";
+    case 3: return "level 3 of 4: the full story";
+    case 4: return "level 4 of 4: in every detail";
+    default: return "a threshold of its own";
+  }
+}
+
+PagePainter::PagePainter(const Book& book, const PublishStyle& style) : book_(book), style_(style) {
+  PangoFontMap* fontMap = pango_cairo_font_map_get_default();
+  PangoContext* context = pango_font_map_create_context(fontMap);
+  std::vector<std::string> families = {style.lettering.font, style.lettering.fallback,
+                                       style.lettering.soundFont, style.titleFont};
+  std::sort(families.begin(), families.end());
+  families.erase(std::unique(families.begin(), families.end()), families.end());
+  for (const auto& family : families) {
+    PangoFontDescription* wanted = pango_font_description_new();
+    pango_font_description_set_family(wanted, family.c_str());
+    pango_font_description_set_absolute_size(wanted, 10 * PANGO_SCALE);
+    PangoFont* font = pango_font_map_load_font(fontMap, context, wanted);
+    std::string got;
+    if (font) {
+      PangoFontDescription* described = pango_font_describe(font);
+      got = pango_font_description_get_family(described) ? pango_font_description_get_family(described) : "";
+      pango_font_description_free(described);
+      g_object_unref(font);
+    }
+    if (g_ascii_strcasecmp(got.c_str(), family.c_str()) != 0) {
+      warnings_.push_back("font family '" + family + "' of style '" + style.name +
+                          "' is not installed; Pango substitutes '" + got + "'");
+    }
+    pango_font_description_free(wanted);
+  }
+  g_object_unref(context);
+}
+
+cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, double dpi,
+                               const Color& paper, bool grayscale) {
+  const double wantWidth = panel.rect.width / 72.0 * dpi;
+  const double scale = std::min(1.0, wantWidth / panel.crop.width);  // never upsample
+  const int width = std::max(1, static_cast<int>(std::lround(panel.crop.width * scale)));
+  const int height = std::max(1, static_cast<int>(std::lround(panel.crop.height * scale)));
+  cairo_surface_t* raster = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cairo_t* cr = cairo_create(raster);
+  setColor(cr, paper);
+  cairo_paint(cr);
+  if (scale >= 1.0) {
+    // The image's own resolution: a plain copy from the nearest whole pixel.
+    cairo_set_source_surface(cr, image, -std::round(panel.crop.x), -std::round(panel.crop.y));
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+  } else {
+    cairo_scale(cr, width / panel.crop.width, height / panel.crop.height);
+    cairo_set_source_surface(cr, image, -panel.crop.x, -panel.crop.y);
+    // Bilinear is sharp enough down to half size and much cheaper than GOOD's convolution.
+    cairo_pattern_set_filter(cairo_get_source(cr), scale >= 0.5 ? CAIRO_FILTER_BILINEAR : CAIRO_FILTER_GOOD);
+  }
+  cairo_paint(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(raster);
+  if (grayscale) {
+    unsigned char* data = cairo_image_surface_get_data(raster);
+    const int stride = cairo_image_surface_get_stride(raster);
+    for (int y = 0; y < height; ++y) {
+      auto* row = reinterpret_cast<uint32_t*>(data + static_cast<ptrdiff_t>(y) * stride);
+      for (int x = 0; x < width; ++x) {
+        const uint32_t p = row[x];
+        const uint32_t luma = (((p >> 16) & 0xff) * 77 + ((p >> 8) & 0xff) * 150 + (p & 0xff) * 29) >> 8;
+        row[x] = 0xff000000u | (luma << 16) | (luma << 8) | luma;
+      }
+    }
+    cairo_surface_mark_dirty(raster);
+  }
+  return raster;
+}
+
+void PagePainter::paint(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const {
+  const PageGeometry& g = book_.geometry;
+  cairo_save(cr);
+  const double out = g.bleed;
+  cairo_rectangle(cr, -out, -out, g.width + 2 * out, g.height + 2 * out);
+  setColor(cr, page.kind == PageKind::kTitle ? style_.titleBackground : style_.paper);
+  cairo_fill(cr);
+  if (page.kind == PageKind::kTitle) {
+    paintTitlePage(cr, page, raster);
+  } else {
+    for (const auto& row : page.rows) {
+      for (const auto& panel : row.panels) paintPanel(cr, panel, raster);
+    }
+    // Balloons last: a tail may reach over a gutter toward its speaker.
+    for (const auto& row : page.rows) {
+      for (const auto& panel : row.panels) {
+        for (const auto& balloon : panel.balloons) paintBalloon(cr, balloon);
+      }
+    }
+    paintFolio(cr, page);
+  }
+  cairo_restore(cr);
+}
+
+void PagePainter::paintPanel(cairo_t* cr, const BookPanel& panel, const PanelRaster& raster) const {
+  cairo_surface_t* pixels = raster(panel);
+  const Rect& r = panel.rect;
+  cairo_save(cr);
+  cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+  cairo_clip(cr);
+  cairo_translate(cr, r.x, r.y);
+  cairo_scale(cr, r.width / cairo_image_surface_get_width(pixels),
+              r.height / cairo_image_surface_get_height(pixels));
+  cairo_set_source_surface(cr, pixels, 0, 0);
+  cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_GOOD);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  if (style_.border > 0) {
+    cairo_save(cr);
+    cairo_rectangle(cr, r.x, r.y, r.width, r.height);
+    cairo_set_line_width(cr, style_.border);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+    setColor(cr, style_.borderColor);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+  }
+}
+
+void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
+  const LetteringStyle& lettering = style_.lettering;
+  const Rect& box = balloon.box;
+  if (box.empty()) return;
+  const double cx = box.x + box.width / 2;
+  const double cy = box.y + box.height / 2;
+  const double rx = box.width / 2;
+  const double ry = box.height / 2;
+  cairo_save(cr);
+
+  if (balloon.kind == BalloonKind::kSound) {
+    // A sound effect: big outlined letters, tilted, filling its box.
+    LayoutPtr layout = makeLayout(cr, balloon.text, familyList(lettering, lettering.soundFont), 20,
+                                  true, lettering.upperCase);
+    const Extent extent = extentOf(layout.get());
+    const double tilt = -0.12;
+    const double fit = std::min(box.width / (extent.width * std::cos(-tilt) + extent.height * std::sin(-tilt)),
+                                box.height / (extent.height * std::cos(-tilt) + extent.width * std::sin(-tilt)));
+    cairo_translate(cr, cx, cy);
+    cairo_rotate(cr, tilt);
+    cairo_scale(cr, fit, fit);
+    // The outline first, then the letters as real text over it, for search and copy.
+    cairo_move_to(cr, -extent.width / 2, -extent.height / 2);
+    pango_cairo_layout_path(cr, layout.get());
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_width(cr, 6.0 / fit);
+    setColor(cr, lettering.soundOutline);
+    cairo_stroke(cr);
+    setColor(cr, lettering.soundFill);
+    cairo_move_to(cr, -extent.width / 2, -extent.height / 2);
+    pango_cairo_show_layout(cr, layout.get());
+    cairo_restore(cr);
+    return;
+  }
+
+  // The text block first: its size decides nothing about the box (the letterer sized that),
+  // only the font size, shrunk until the text fits.
+  const bool boxed = balloon.kind == BalloonKind::kCaption;
+  const double inner = boxed ? 1.0 : balloon.kind == BalloonKind::kShout ? 0.62 : 0.74;
+  const double textWidth = std::max(4.0, box.width * inner - (boxed ? 2 * lettering.padding : 0));
+  const double textHeight = std::max(4.0, box.height * inner - (boxed ? 2 * lettering.padding : 0));
+  double size = balloon.fontSize > 0 ? balloon.fontSize : lettering.size;
+  LayoutPtr layout;
+  for (;;) {
+    layout = makeLayout(cr, balloon.text, familyList(lettering, lettering.font), size,
+                        lettering.weight == "bold", lettering.upperCase);
+    pango_layout_set_alignment(layout.get(), boxed ? PANGO_ALIGN_LEFT : PANGO_ALIGN_CENTER);
+    pango_layout_set_width(layout.get(), static_cast<int>(textWidth * PANGO_SCALE));
+    const Extent extent = extentOf(layout.get());
+    if ((extent.height <= textHeight && extent.width <= textWidth + 0.5) || size <= lettering.minSize) break;
+    size = std::max(lettering.minSize, size - 0.5);
+  }
+  if (!boxed) balanceLines(layout.get(), textWidth);
+
+  cairo_new_path(cr);
+  const bool hasTail = balloon.tail && !boxed && !insideEllipse(*balloon.tail, cx, cy, rx, ry);
+  switch (balloon.kind) {
+    case BalloonKind::kCaption:
+      cairo_rectangle(cr, box.x, box.y, box.width, box.height);
+      inkShape(cr, lettering, lettering.caption, false);
+      break;
+    case BalloonKind::kShout: {
+      // A burst: spikes around the ellipse, irregular but the same every time for this text.
+      Rng rng(ContentHash().add(balloon.text).value());
+      const int spikes = 18;
+      cairo_new_sub_path(cr);
+      for (int i = 0; i < spikes * 2; ++i) {
+        const double angle = kPi * i / spikes;
+        const double reach = i % 2 == 0 ? rng.uniform(1.0, 1.12) : rng.uniform(0.78, 0.84);
+        const double x = cx + rx * reach * std::cos(angle);
+        const double y = cy + ry * reach * std::sin(angle);
+        if (i == 0) {
+          cairo_move_to(cr, x, y);
+        } else {
+          cairo_line_to(cr, x, y);
+        }
+      }
+      cairo_close_path(cr);
+      if (hasTail) tailPath(cr, cx, cy, rx, ry, *balloon.tail, 0.16);
+      inkShape(cr, lettering, lettering.balloon, false);
+      break;
+    }
+    case BalloonKind::kThought: {
+      // A cloud of bumps, and a trail of shrinking bubbles toward the thinker.
+      const int bumps = std::max(8, static_cast<int>((rx + ry) * kPi / std::max(6.0, ry * 0.55)));
+      ellipsePath(cr, cx, cy, rx * 0.86, ry * 0.86);
+      for (int i = 0; i < bumps; ++i) {
+        const double angle = 2 * kPi * i / bumps;
+        const double bx = cx + rx * 0.8 * std::cos(angle);
+        const double by = cy + ry * 0.8 * std::sin(angle);
+        const double radius = std::min(rx, ry) * 0.3;
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, bx, by, radius, 0, 2 * kPi);
+      }
+      inkShape(cr, lettering, lettering.balloon, false);
+      if (hasTail) {
+        const Point tip = *balloon.tail;
+        const double angle = std::atan2((tip.y - cy) / ry, (tip.x - cx) / rx);
+        const Point edge{cx + rx * std::cos(angle), cy + ry * std::sin(angle)};
+        for (int i = 0; i < 3; ++i) {
+          const double t = (i + 1) / 3.5;
+          const double radius = std::min(rx, ry) * (0.16 - 0.04 * i);
+          cairo_new_path(cr);
+          cairo_arc(cr, edge.x + (tip.x - edge.x) * t, edge.y + (tip.y - edge.y) * t, radius, 0, 2 * kPi);
+          inkShape(cr, lettering, lettering.balloon, false);
+        }
+      }
+      break;
+    }
+    case BalloonKind::kSpeech:
+    case BalloonKind::kWhisper:
+    default:
+      ellipsePath(cr, cx, cy, rx, ry);
+      if (hasTail) tailPath(cr, cx, cy, rx, ry, *balloon.tail, 0.2);
+      inkShape(cr, lettering, lettering.balloon, balloon.kind == BalloonKind::kWhisper);
+      break;
+  }
+
+  if (boxed) {
+    const Extent extent = extentOf(layout.get());
+    setColor(cr, lettering.ink);
+    cairo_move_to(cr, box.x + lettering.padding, cy - extent.height / 2);
+    pango_cairo_show_layout(cr, layout.get());
+  } else {
+    paintLines(cr, layout.get(), cx, cy, lettering.ink);
+  }
+  cairo_restore(cr);
+}
+
+void PagePainter::paintFolio(cairo_t* cr, const BookPage& page) const {
+  if (page.number <= 0) return;
+  const PageGeometry& g = book_.geometry;
+  const double bottomMargin = g.height - g.live.bottom();
+  if (bottomMargin < 8) return;
+  const double size = std::min(9.0, bottomMargin * 0.45);
+  LayoutPtr layout = makeLayout(cr, std::to_string(page.number), familyList(style_.lettering, style_.lettering.font),
+                                size, true, false);
+  paintLines(cr, layout.get(), g.live.x + g.live.width / 2, g.live.bottom() + bottomMargin / 2,
+             style_.lettering.ink);
+}
+
+void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const {
+  const PageGeometry& g = book_.geometry;
+  const Rect& live = g.live;
+  const std::string families = familyList(style_.lettering, style_.titleFont);
+
+  // The title, as a comic's logo: outlined letters in the accent colour, with a drop shadow.
+  const std::string title = book_.title.empty() ? "A GameComic" : book_.title;
+  LayoutPtr logo = makeLayout(cr, title, families, 40, true, true);
+  pango_layout_set_alignment(logo.get(), PANGO_ALIGN_CENTER);
+  const double titleBand = live.height * 0.2;
+  double size = 40;
+  for (;;) {
+    pango_layout_set_font_description(logo.get(), nullptr);
+    PangoFontDescription* d = pango_font_description_from_string(families.c_str());
+    pango_font_description_set_absolute_size(d, size * PANGO_SCALE);
+    pango_font_description_set_weight(d, PANGO_WEIGHT_BOLD);
+    pango_layout_set_font_description(logo.get(), d);
+    pango_font_description_free(d);
+    pango_layout_set_width(logo.get(), static_cast<int>(live.width * PANGO_SCALE));
+    const Extent e = extentOf(logo.get());
+    if ((e.height <= titleBand * 0.9 && pango_layout_get_line_count(logo.get()) <= 3) || size <= 10) break;
+    size -= 2;
+  }
+  const Extent logoExtent = extentOf(logo.get());
+  const double logoY = live.y + (titleBand - logoExtent.height) / 2;
+  // A drop shadow, a black outline, then the letters as real text (found by search and copy).
+  cairo_save(cr);
+  const double shadow = size * 0.06;
+  cairo_move_to(cr, live.x + shadow, logoY + shadow);
+  pango_cairo_layout_path(cr, logo.get());
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_width(cr, size * 0.16);
+  cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
+  cairo_stroke(cr);
+  cairo_move_to(cr, live.x, logoY);
+  pango_cairo_layout_path(cr, logo.get());
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_stroke(cr);
+  setColor(cr, style_.titleAccent);
+  cairo_move_to(cr, live.x, logoY);
+  pango_cairo_show_layout(cr, logo.get());
+  cairo_restore(cr);
+
+  // The cover art, framed in white, tilted a little like a snapshot.
+  for (const auto& art : page.art) {
+    const Rect& r = art.rect;
+    cairo_save(cr);
+    cairo_translate(cr, r.x + r.width / 2, r.y + r.height / 2);
+    cairo_rotate(cr, -0.02);
+    cairo_translate(cr, -(r.x + r.width / 2), -(r.y + r.height / 2));
+    const double frame = std::max(3.0, r.width * 0.015);
+    cairo_rectangle(cr, r.x - frame + frame, r.y - frame + frame, r.width + 2 * frame, r.height + 2 * frame);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+    cairo_fill(cr);
+    cairo_rectangle(cr, r.x - frame, r.y - frame, r.width + 2 * frame, r.height + 2 * frame);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill(cr);
+    BookPanel unbordered = art;
+    paintPanel(cr, unbordered, raster);
+    cairo_restore(cr);
+  }
+
+  // The credits: what this book is, in a caption box under the art.
+  const double artBottom = page.art.empty() ? live.y + titleBand : page.art.front().rect.bottom();
+  const double boxTop = artBottom + live.height * 0.04;
+  const double boxHeight = live.bottom() - boxTop;
+  if (boxHeight > 24) {
+    std::string credits;
+    auto line = [&](const std::string& label, const std::string& value) {
+      if (value.empty()) return;
+      gchar* escaped = g_markup_escape_text(value.c_str(), -1);
+      credits += std::string(credits.empty() ? "" : "\n") + "<span foreground=\"#" +
+                 [&] {
+                   char hex[8];
+                   g_snprintf(hex, sizeof hex, "%02x%02x%02x", int(style_.titleAccent.r * 255),
+                              int(style_.titleAccent.g * 255), int(style_.titleAccent.b * 255));
+                   return std::string(hex);
+                 }() +
+                 "\" weight=\"bold\">" + label + "</span>  " + escaped;
+      g_free(escaped);
+    };
+    line("POINT OF VIEW", book_.povName.empty() ? book_.pov : book_.povName);
+    line("MAP", book_.map);
+    line("SESSION", book_.session);
+    line("DETAIL", levelOfDetailWords(book_.levelOfDetail));
+    if (!book_.scenes.empty()) line("SCENES", std::to_string(book_.scenes.size()));
+    LayoutPtr layout = makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font),
+                                  std::min(11.0, boxHeight / 7), true, false);
+    pango_layout_set_markup(layout.get(), credits.c_str(), -1);
+    pango_layout_set_attributes(layout.get(), nullptr);
+    pango_layout_set_width(layout.get(), static_cast<int>((live.width - 24) * PANGO_SCALE));
+    const Extent extent = extentOf(layout.get());
+    const double height = std::min(boxHeight, extent.height + 16);
+    cairo_rectangle(cr, live.x, boxTop, live.width, height);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.35);
+    cairo_fill(cr);
+    setColor(cr, style_.titleInk);
+    cairo_move_to(cr, live.x + 12, boxTop + 8);
+    pango_cairo_show_layout(cr, layout.get());
+  }
+}
+
+void PagePainter::paintCropMarks(cairo_t* cr) const {
+  const PageGeometry& g = book_.geometry;
+  if (!g.cropMarks || g.slug <= 0) return;
+  cairo_save(cr);
+  cairo_set_line_width(cr, 0.25);
+  cairo_set_source_rgb(cr, 0, 0, 0);  // registration black would be the print shop's choice
+  const double start = g.bleed + 1;
+  const double end = g.bleed + g.slug;
+  for (const double x : {0.0, g.width}) {
+    for (const double y : {0.0, g.height}) {
+      const double sx = x == 0 ? -1 : 1;
+      const double sy = y == 0 ? -1 : 1;
+      cairo_move_to(cr, x + sx * start, y);
+      cairo_line_to(cr, x + sx * end, y);
+      cairo_move_to(cr, x, y + sy * start);
+      cairo_line_to(cr, x, y + sy * end);
+    }
+  }
+  cairo_stroke(cr);
+  cairo_restore(cr);
+}
+
+}  // namespace gamecomic::publish

@@ -1,0 +1,54 @@
+// Draws one page of a book with Cairo and Pango, the same on every surface (PDF, SVG, PNG):
+// panels, borders, balloons with tails, captions, sound effects, folios and the title page.
+#pragma once
+
+#include <cairo.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "layout/book.h"
+#include "publish/publish_style.h"
+
+namespace gamecomic::publish {
+
+// The pixels of a placed panel: its crop, already resampled; drawn scaled onto the panel's
+// rectangle. The painter does not own it.
+using PanelRaster = std::function<cairo_surface_t*(const BookPanel&)>;
+
+class PagePainter {
+ public:
+  // Checks that the style's font families are installed; a missing one is a warning naming it.
+  PagePainter(const Book& book, const PublishStyle& style);
+
+  // cr's user space must be points with the origin at the trimmed page's top left. Paints
+  // the bleed too, so print and screen show the same page.
+  void paint(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;
+  // Crop marks in the slug, at the trim's corners.
+  void paintCropMarks(cairo_t* cr) const;
+
+  // Warnings found so far (missing fonts), for the command to print.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  void paintPanel(cairo_t* cr, const BookPanel& panel, const PanelRaster& raster) const;
+  void paintBalloon(cairo_t* cr, const Balloon& balloon) const;
+  void paintTitlePage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;
+  void paintFolio(cairo_t* cr, const BookPage& page) const;
+
+  const Book& book_;
+  const PublishStyle& style_;
+  std::vector<std::string> warnings_;
+};
+
+// Rasterizes the part of an image that a panel shows at dpi (never above the image's own
+// resolution), with paper where the crop reaches past the image; gray when asked. The caller
+// owns the result.
+cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, double dpi,
+                               const Color& paper, bool grayscale);
+
+// "Level 2 of 4: a short telling".
+std::string levelOfDetailWords(int level);
+
+}  // namespace gamecomic::publish

@@ -1,0 +1,505 @@
+// The page loop of publishing: every page is painted once per surface (PDF, SVG, PNG) by the
+// same painter, and the PNG render feeds the CBZ and the HTML reader.
+#include "publish/publish.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <future>
+#include <map>
+#include <memory>
+
+#include "core/atomic_file.h"
+#include "core/progress.h"
+#include "core/text.h"
+#include "publish/image_codec.h"
+#include "publish/outputs.h"
+#include "publish/page_painter.h"
+
+namespace gamecomic::publish {
+namespace {
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
+};
+using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+
+struct ContextDeleter {
+  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
+};
+using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
+
+void check(cairo_status_t status, const std::string& what) {
+  if (status != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error(what + ": " + cairo_status_to_string(status));
+  }
+}
+
+std::string pageName(size_t index, const char* extension) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%04zu.%s", index + 1, extension);
+  return name;
+}
+
+// The panel images of one page. The next page's images are decoded on a second thread
+// while this page is painted: decoding the panels' PNGs is the largest fixed cost.
+class PanelImages {
+ public:
+  PanelImages(const PanelSet& panels, std::filesystem::path dir) : dir_(std::move(dir)) {
+    for (const auto& panel : panels.panels) byId_[panel.id] = &panel;
+  }
+  ~PanelImages() {
+    if (next_.valid()) next_.wait();
+  }
+
+  // Takes the page's prefetched images, if any, and starts decoding the next page's.
+  void beginPage(const BookPage* page, const BookPage* nextPage, const std::string& bookFile) {
+    images_.clear();
+    if (next_.valid()) images_ = next_.get();  // rethrows the worker's InputError
+    if (!nextPage) return;
+    std::vector<Job> jobs;
+    for (const std::string& id : panelIds(*nextPage)) {
+      if (images_.count(id)) continue;
+      jobs.push_back(job(id, bookFile));
+    }
+    (void)page;
+    next_ = std::async(std::launch::async, [jobs = std::move(jobs)] {
+      std::map<std::string, SurfacePtr> loaded;
+      for (const Job& j : jobs) loaded.emplace(j.id, load(j));
+      return loaded;
+    });
+  }
+
+  cairo_surface_t* get(const std::string& id, const std::string& bookFile) {
+    const auto cached = images_.find(id);
+    if (cached != images_.end()) return cached->second.get();
+    SurfacePtr image = load(job(id, bookFile));
+    cairo_surface_t* raw = image.get();
+    images_.emplace(id, std::move(image));
+    return raw;
+  }
+
+ private:
+  struct Job {
+    std::string id;
+    std::filesystem::path path;
+    std::string image;
+    int width = 0;
+    int height = 0;
+    FileLoc loc;
+  };
+
+  static std::vector<std::string> panelIds(const BookPage& page) {
+    std::vector<std::string> ids;
+    for (const auto& art : page.art) ids.push_back(art.panel);
+    for (const auto& row : page.rows) {
+      for (const auto& panel : row.panels) ids.push_back(panel.panel);
+    }
+    return ids;
+  }
+
+  Job job(const std::string& id, const std::string& bookFile) const {
+    const auto found = byId_.find(id);
+    if (found == byId_.end()) {
+      throw InputError(FileLoc{bookFile, 0}, "the book places panel '" + id +
+                                                 "', which panels.xml does not have");
+    }
+    const Panel& panel = *found->second;
+    return Job{id, dir_ / panel.image, panel.image, panel.width, panel.height, panel.loc};
+  }
+
+  static SurfacePtr load(const Job& j) {
+    SurfacePtr image(cairo_image_surface_create_from_png(j.path.c_str()));
+    if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+      throw InputError(j.loc, "cannot read panel image '" + j.path.string() + "' (" +
+                                  cairo_status_to_string(cairo_surface_status(image.get())) +
+                                  "; panel images are PNG)");
+    }
+    const int width = cairo_image_surface_get_width(image.get());
+    const int height = cairo_image_surface_get_height(image.get());
+    if (width != j.width || height != j.height) {
+      throw InputError(j.loc, "panel image '" + j.image + "' is " + std::to_string(width) + "x" +
+                                  std::to_string(height) + ", panels.xml says " +
+                                  std::to_string(j.width) + "x" + std::to_string(j.height));
+    }
+    return image;
+  }
+
+  std::filesystem::path dir_;
+  std::map<std::string, const Panel*> byId_;
+  std::map<std::string, SurfacePtr> images_;
+  std::future<std::map<std::string, SurfacePtr>> next_;
+};
+
+// Rasters of the page's panels at one resolution, made on first use.
+class RasterCache {
+ public:
+  // jpegQuality > 0: JPEG data is attached for vector surfaces to embed as it is.
+  RasterCache(PanelImages& images, double dpi, const PublishStyle& style, const Book& book,
+              std::string bookFile, int jpegQuality)
+      : images_(images), dpi_(dpi), style_(style), book_(book), bookFile_(std::move(bookFile)),
+        jpegQuality_(jpegQuality) {}
+
+  cairo_surface_t* operator()(const BookPanel& panel) {
+    const auto cached = rasters_.find(&panel);
+    if (cached != rasters_.end()) return cached->second.get();
+    cairo_surface_t* image = images_.get(panel.panel, bookFile_);
+    SurfacePtr raster(rasterizeCrop(image, panel, dpi_, style_.paper, book_.geometry.grayscale));
+    if (jpegQuality_ > 0) attachJpeg(raster.get(), jpegQuality_, book_.geometry.grayscale);
+    cairo_surface_t* raw = raster.get();
+    rasters_.emplace(&panel, std::move(raster));
+    return raw;
+  }
+  void clear() { rasters_.clear(); }
+
+ private:
+  PanelImages& images_;
+  double dpi_;
+  const PublishStyle& style_;
+  const Book& book_;
+  std::string bookFile_;
+  int jpegQuality_;
+  std::map<const BookPanel*, SurfacePtr> rasters_;
+};
+
+bool isSafeId(const std::string& id) {
+  if (id.empty() || id.size() > 100) return false;
+  return std::all_of(id.begin(), id.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '_';
+  });
+}
+
+// A panel's tile in the page render, and its place on the page in percent.
+ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, double scale,
+                    const std::filesystem::path& tilesDir, const std::string& baseName,
+                    std::vector<std::string>& files, const std::string& filesPrefix) {
+  const int surfaceWidth = cairo_image_surface_get_width(page);
+  const int surfaceHeight = cairo_image_surface_get_height(page);
+  const int x0 = std::clamp(static_cast<int>(std::floor(area.x * scale)), 0, surfaceWidth - 1);
+  const int y0 = std::clamp(static_cast<int>(std::floor(area.y * scale)), 0, surfaceHeight - 1);
+  const int x1 = std::clamp(static_cast<int>(std::ceil(area.right() * scale)), x0 + 1, surfaceWidth);
+  const int y1 = std::clamp(static_cast<int>(std::ceil(area.bottom() * scale)), y0 + 1, surfaceHeight);
+  const int width = x1 - x0;
+  const int height = y1 - y0;
+
+  SurfacePtr full(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  {
+    ContextPtr cr(cairo_create(full.get()));
+    cairo_set_source_surface(cr.get(), page, -x0, -y0);
+    cairo_paint(cr.get());
+  }
+  const int halfWidth = std::max(1, (width + 1) / 2);
+  const int halfHeight = std::max(1, (height + 1) / 2);
+  SurfacePtr half(cairo_image_surface_create(CAIRO_FORMAT_RGB24, halfWidth, halfHeight));
+  {
+    ContextPtr cr(cairo_create(half.get()));
+    cairo_scale(cr.get(), double(halfWidth) / width, double(halfHeight) / height);
+    cairo_set_source_surface(cr.get(), full.get(), 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_BILINEAR);
+    cairo_paint(cr.get());
+  }
+  // JPEG: panels are pictures, and a reader's browser fetches a quarter of PNG's bytes.
+  writeFileAtomically(tilesDir / (baseName + ".jpg"), encodeJpeg(full.get(), 88, false));
+  writeFileAtomically(tilesDir / (baseName + "-1x.jpg"), encodeJpeg(half.get(), 88, false));
+  files.push_back(filesPrefix + baseName + ".jpg");
+  files.push_back(filesPrefix + baseName + "-1x.jpg");
+
+  ReaderPanel tile;
+  tile.src = "tiles/" + baseName + ".jpg";
+  tile.src1x = "tiles/" + baseName + "-1x.jpg";
+  tile.width = halfWidth;
+  tile.height = halfHeight;
+  const double pageWidth = book.geometry.width * scale;
+  const double pageHeight = book.geometry.height * scale;
+  tile.left = 100.0 * x0 / pageWidth;
+  tile.top = 100.0 * y0 / pageHeight;
+  tile.widthPercent = 100.0 * width / pageWidth;
+  tile.heightPercent = 100.0 * height / pageHeight;
+  return tile;
+}
+
+std::string altText(const BookPanel& panel) {
+  std::string alt = panel.description.empty() ? "A panel" : panel.description;
+  for (const auto& balloon : panel.balloons) {
+    if (balloon.kind == BalloonKind::kSound) {
+      alt += ". Sound: " + balloon.text;
+    } else if (balloon.kind == BalloonKind::kCaption) {
+      alt += ". Caption: " + balloon.text;
+    } else {
+      alt += ". " + (balloon.speaker.empty() ? std::string("Someone") : balloon.speaker) + ": " +
+             balloon.text;
+    }
+  }
+  return alt;
+}
+
+}  // namespace
+
+const std::vector<std::string>& formatNames() {
+  static const std::vector<std::string> names = {"pdf", "svg", "png", "html", "cbz"};
+  return names;
+}
+
+std::filesystem::path dataDir() {
+  const char* fromEnvironment = std::getenv("GAMECOMIC_DATA_DIR");
+  if (fromEnvironment && *fromEnvironment) return fromEnvironment;
+  return GAMECOMIC_DEFAULT_DATA_DIR;
+}
+
+std::optional<int64_t> sourceDateEpoch() {
+  const char* text = std::getenv("SOURCE_DATE_EPOCH");
+  if (!text || !*text) return std::nullopt;
+  const auto value = parseInteger(text);
+  if (!value || *value < 0) {
+    throw UsageError(std::string("SOURCE_DATE_EPOCH='") + text + "' is not a count of seconds");
+  }
+  return *value;
+}
+
+std::string bookIdFor(const Book& book) {
+  std::string id;
+  for (const char c : book.pov.empty() ? std::string("book") : book.pov) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    id += ok ? c : '-';
+  }
+  if (book.levelOfDetail > 0) id += "-lod" + std::to_string(book.levelOfDetail);
+  return id;
+}
+
+PublishedBook publishBook(const Book& book, const PanelSet& panels,
+                          const std::filesystem::path& panelsDir, const PublishStyle& style,
+                          const PublishOptions& options) {
+  for (const auto& format : options.formats) {
+    if (std::find(formatNames().begin(), formatNames().end(), format) == formatNames().end()) {
+      throw UsageError("unknown format '" + format + "'" + didYouMean(format, formatNames()) +
+                       "; formats: " + join(formatNames(), ","));
+    }
+  }
+  if (!isSafeId(options.bookId)) throw UsageError("book id '" + options.bookId + "' is not a folder name");
+  auto wants = [&](const char* format) {
+    return std::find(options.formats.begin(), options.formats.end(), format) != options.formats.end();
+  };
+  const bool pdf = wants("pdf"), svg = wants("svg"), png = wants("png"), html = wants("html"),
+             cbz = wants("cbz");
+
+  PublishedBook published;
+  published.id = options.bookId;
+  published.title = book.title;
+  published.pov = book.pov;
+  published.povName = book.povName;
+  published.levelOfDetail = book.levelOfDetail;
+  published.pageCount = static_cast<int>(book.pages.size());
+
+  const auto bookDir = options.outDir / options.bookId;
+  const std::string prefix = options.bookId + "/";
+  std::filesystem::create_directories(bookDir);
+  if (svg) std::filesystem::create_directories(bookDir / "svg");
+  if (png) std::filesystem::create_directories(bookDir / "png");
+  if (html) std::filesystem::create_directories(bookDir / "reader" / "tiles");
+
+  const PagePainter painter(book, style);
+  published.warnings = painter.warnings();
+  const BookDate date = bookDate(book, options.sourceDateEpoch);
+  const PageGeometry& g = book.geometry;
+  const std::string bookFile = "book.xml";
+
+  std::string pdfBytes;
+  SurfacePtr pdfSurface;
+  if (pdf) {
+    pdfSurface.reset(cairo_pdf_surface_create_for_stream(appendToString, &pdfBytes, g.mediaWidth(),
+                                                         g.mediaHeight()));
+    check(cairo_surface_status(pdfSurface.get()), "creating the PDF");
+    cairo_surface_t* s = pdfSurface.get();
+    const std::string title = book.title.empty() ? "A GameComic" : book.title;
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title.c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, style.author.c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, style.subject.c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, style.keywords.c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "GameComic");
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date.iso().c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date.iso().c_str());
+  }
+
+  PanelImages images(panels, panelsDir);
+  RasterCache printRasters(images, style.printDpi, style, book, bookFile, style.jpegQuality);
+  RasterCache screenRasters(images, style.pngDpi, style, book, bookFile, svg ? style.jpegQuality : 0);
+  const PanelRaster printRaster = [&](const BookPanel& panel) { return printRasters(panel); };
+  const PanelRaster screenRaster = [&](const BookPanel& panel) { return screenRasters(panel); };
+  const double scale = style.pngDpi / 72.0;
+  const int pixelWidth = static_cast<int>(std::lround(g.width * scale));
+  const int pixelHeight = static_cast<int>(std::lround(g.height * scale));
+
+  std::vector<PageImage> cbzPages;
+  std::vector<ReaderPage> readerPages;
+  int currentScene = 0;
+  ProgressBar progress("publish " + options.bookId, static_cast<long>(book.pages.size()));
+  for (size_t index = 0; index < book.pages.size(); ++index) {
+    const BookPage& page = book.pages[index];
+    images.beginPage(&page, index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr, bookFile);
+    if (pdf) {
+      ContextPtr cr(cairo_create(pdfSurface.get()));
+      cairo_translate(cr.get(), g.bleed + g.slug, g.bleed + g.slug);
+      painter.paint(cr.get(), page, printRaster);
+      painter.paintCropMarks(cr.get());
+      cairo_show_page(cr.get());
+      for (const int scene : page.scenesStarting) {
+        const std::string name = scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()
+                                     ? book.scenes[size_t(scene)].title
+                                     : "Scene " + std::to_string(scene + 1);
+        const std::string link = "page=" + std::to_string(index + 1);
+        cairo_pdf_surface_add_outline(pdfSurface.get(), CAIRO_PDF_OUTLINE_ROOT, name.c_str(),
+                                      link.c_str(), static_cast<cairo_pdf_outline_flags_t>(0));
+      }
+    }
+    if (png || cbz || html) {
+      SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixelWidth, pixelHeight));
+      {
+        ContextPtr cr(cairo_create(raster.get()));
+        cairo_scale(cr.get(), pixelWidth / g.width, pixelHeight / g.height);
+        painter.paint(cr.get(), page, screenRaster);
+      }
+      cairo_surface_flush(raster.get());
+      if (png || cbz) {
+        PageImage image{pageName(index, "png"), encodePng(raster.get()), pixelWidth, pixelHeight};
+        if (png) {
+          writeFileAtomically(bookDir / "png" / image.name, image.png);
+          published.files.push_back(prefix + "png/" + image.name);
+        }
+        if (cbz) cbzPages.push_back(std::move(image));
+      }
+      if (html) {
+        ReaderPage reader;
+        reader.page = &page;
+        reader.file = pageName(index, "html");
+        if (!page.scenesStarting.empty()) currentScene = page.scenesStarting.front();
+        reader.scene = currentScene;
+        const auto tilesDir = bookDir / "reader" / "tiles";
+        const std::string tilesPrefix = prefix + "reader/tiles/";
+        const std::string pageStem = pageName(index, "x");
+        const std::string stem = pageStem.substr(0, pageStem.size() - 2);
+        if (index == 0) {
+          const int thumbWidth = style.thumbnailWidth;
+          const int thumbHeight = std::max(1, static_cast<int>(std::lround(thumbWidth * g.height / g.width)));
+          SurfacePtr thumb(cairo_image_surface_create(CAIRO_FORMAT_RGB24, thumbWidth, thumbHeight));
+          {
+            ContextPtr cr(cairo_create(thumb.get()));
+            cairo_scale(cr.get(), double(thumbWidth) / pixelWidth, double(thumbHeight) / pixelHeight);
+            cairo_set_source_surface(cr.get(), raster.get(), 0, 0);
+            cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
+            cairo_paint(cr.get());
+          }
+          writeFileAtomically(bookDir / "reader" / "thumbnail.png", encodePng(thumb.get()));
+          published.thumbnail = prefix + "reader/thumbnail.png";
+          published.thumbnailWidth = thumbWidth;
+          published.thumbnailHeight = thumbHeight;
+          published.files.push_back(published.thumbnail);
+        }
+        if (page.kind == PageKind::kTitle) {
+          ReaderPanel cover = cutTile(raster.get(), Rect{0, 0, g.width, g.height}, book, scale,
+                                      tilesDir, stem + "-cover", published.files, tilesPrefix);
+          cover.alt = "Cover: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
+                      ", " + (book.povName.empty() ? book.pov : book.povName) + "'s story on " +
+                      book.map + ", " + levelOfDetailWords(book.levelOfDetail);
+          reader.panels.push_back(std::move(cover));
+        } else {
+          int number = 0;
+          for (const auto& row : page.rows) {
+            for (const auto& panel : row.panels) {
+              const double edge = style.border / 2 + 0.5;
+              const Rect area{panel.rect.x - edge, panel.rect.y - edge, panel.rect.width + 2 * edge,
+                              panel.rect.height + 2 * edge};
+              char name[32];
+              std::snprintf(name, sizeof name, "%s-%02d", stem.c_str(), ++number);
+              ReaderPanel tile = cutTile(raster.get(), area, book, scale, tilesDir, name,
+                                         published.files, tilesPrefix);
+              tile.alt = altText(panel);
+              reader.panels.push_back(std::move(tile));
+            }
+          }
+        }
+        readerPages.push_back(std::move(reader));
+      }
+    }
+    if (svg) {
+      std::string svgBytes;
+      {
+        SurfacePtr surface(cairo_svg_surface_create_for_stream(appendToString, &svgBytes, g.width, g.height));
+        cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+        {
+          ContextPtr cr(cairo_create(surface.get()));
+          painter.paint(cr.get(), page, screenRaster);
+        }
+        cairo_surface_finish(surface.get());
+        check(cairo_surface_status(surface.get()), "writing an SVG page");
+      }
+      const std::string name = pageName(index, "svg");
+      writeFileAtomically(bookDir / "svg" / name, svgBytes);
+      published.files.push_back(prefix + "svg/" + name);
+    }
+    printRasters.clear();
+    screenRasters.clear();
+    progress.update(static_cast<long>(index + 1));
+  }
+  progress.finish();
+
+  if (pdf) {
+    cairo_surface_finish(pdfSurface.get());
+    check(cairo_surface_status(pdfSurface.get()), "writing the PDF");
+    pdfSurface.reset();
+    writeFileAtomically(bookDir / (options.bookId + ".pdf"), finishPdf(pdfBytes, book));
+    published.pdf = prefix + options.bookId + ".pdf";
+    published.files.push_back(published.pdf);
+  }
+  if (cbz) {
+    writeCbz(bookDir / (options.bookId + ".cbz"), book, style, cbzPages, date);
+    published.cbz = prefix + options.bookId + ".cbz";
+    published.files.push_back(published.cbz);
+  }
+  if (html && !readerPages.empty()) {
+    writeReader(book, panels, style, options, readerPages, published.files);
+    published.reader = prefix + "reader/" + readerPages.front().file;
+    published.transcript = prefix + "reader/transcript.html";
+  }
+  return published;
+}
+
+std::string BookDate::iso() const {
+  char text[32];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d", year, month, day, hour, minute,
+                second);
+  return text;
+}
+
+BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoch) {
+  BookDate date;
+  if (sourceDateEpoch) {
+    const std::time_t seconds = static_cast<std::time_t>(std::max<int64_t>(*sourceDateEpoch, 315532800));
+    std::tm utc{};
+    gmtime_r(&seconds, &utc);
+    date = BookDate{utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec};
+  } else if (!book.date.empty()) {
+    const std::string& d = book.date;
+    date.year = std::stoi(d.substr(0, 4));
+    date.month = std::stoi(d.substr(5, 2));
+    date.day = std::stoi(d.substr(8, 2));
+    if (d.size() > 10) {
+      date.hour = std::stoi(d.substr(11, 2));
+      date.minute = std::stoi(d.substr(14, 2));
+      date.second = std::stoi(d.substr(17, 2));
+    }
+    date.year = std::clamp(date.year, 1980, 2107);
+  }
+  return date;
+}
+
+}  // namespace gamecomic::publish

@@ -1,0 +1,81 @@
+// The publishing stage: a laid-out book into PDF, SVG pages, PNG pages, an HTML reader and a
+// CBZ archive, all drawn by one page painter so every format shows the same pages.
+//
+//   PublishedBook done = publish::publishBook(book, panels, panelsDir, style, options);
+//   publish::writeGallery({done}, style, templatesDir, outDir);
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "layout/book.h"
+#include "lettering/panel_set.h"
+#include "publish/publish_style.h"
+
+namespace gamecomic::publish {
+
+// Another book of the same point of view, for the reader's level-of-detail switch.
+struct LevelLink {
+  std::string bookId;
+  int levelOfDetail = 0;
+};
+
+struct PublishOptions {
+  std::vector<std::string> formats = {"pdf", "svg", "png", "html", "cbz"};
+  std::filesystem::path outDir;       // the gallery's root; the book goes to outDir/bookId
+  std::string bookId;                 // a folder name: letters, digits, '-', '_'
+  std::filesystem::path templatesDir; // templates/html
+  // Dates written into the outputs: SOURCE_DATE_EPOCH when set, else the book's date, else
+  // 1980-01-01 (the earliest a ZIP archive can say). Never the clock.
+  std::optional<int64_t> sourceDateEpoch;
+  std::vector<LevelLink> levels;      // every level of this point of view, this one included
+};
+
+// What the gallery's index needs to know of a published book.
+struct PublishedBook {
+  std::string id;
+  std::string title;
+  std::string pov;
+  std::string povName;
+  int levelOfDetail = 0;
+  int pageCount = 0;
+  std::vector<std::string> files;     // written, relative to outDir, in a fixed order
+  // For the gallery, relative to outDir; empty when that format was not made.
+  std::string reader;                 // the first reader page
+  std::string transcript;
+  std::string thumbnail;
+  int thumbnailWidth = 0;
+  int thumbnailHeight = 0;
+  std::string pdf;
+  std::string cbz;
+  std::vector<std::string> warnings;  // missing fonts and the like
+};
+
+// The formats publishBook knows.
+const std::vector<std::string>& formatNames();
+
+// Throws InputError for a panel image that cannot be read or does not match panels.xml.
+PublishedBook publishBook(const Book& book, const PanelSet& panels,
+                          const std::filesystem::path& panelsDir, const PublishStyle& style,
+                          const PublishOptions& options);
+
+// outDir/index.html (every book, with thumbnails) and the shared assets. REQUIRES: the books
+// were published with HTML into outDir.
+void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& style,
+                  const std::filesystem::path& templatesDir, const std::filesystem::path& outDir);
+
+// A folder name for a book: "green-lod2".
+std::string bookIdFor(const Book& book);
+
+// Where the shipped styles/ and templates/ are: $GAMECOMIC_DATA_DIR, else the source tree the
+// program was built from.
+std::filesystem::path dataDir();
+
+// SOURCE_DATE_EPOCH, the date reproducible builds write into their outputs; nullopt when unset.
+// Throws UsageError when it is not a count of seconds.
+std::optional<int64_t> sourceDateEpoch();
+
+}  // namespace gamecomic::publish

@@ -1,0 +1,313 @@
+// The director on hand-made stories: idioms, exposition, time order, levels of detail.
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "director/director.h"
+#include "director/story_fixture.h"
+
+namespace gamecomic::director {
+namespace {
+
+using testing::StoryFixture;
+
+std::vector<const FrameDirective*> framesOf(const DirectingScript& script, const std::string& idiom) {
+  std::vector<const FrameDirective*> found;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (frame.idiom == idiom) found.push_back(&frame);
+  return found;
+}
+
+DirectingScript direct(const StoryFixture& fixture, int level) {
+  DirectorConfig config;
+  config.level = level;
+  return directStory(fixture.story(), fixture.session(), config);
+}
+
+std::vector<std::string> wordsOf(const std::string& text) {
+  std::vector<std::string> words;
+  std::istringstream in(text);
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
+TEST_CASE("a firing event gives two frames of the shooter and two of the one hit, in tick order") {
+  StoryFixture fixture(400);
+  fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
+  fixture.event(100, "shoot", "green", "m1").weapon = "shotgun";
+  fixture.event(103, "hit", "green", "m1").damage = 30;
+  const DirectingScript script = direct(fixture, 1);
+  const auto firing = framesOf(script, "firing");
+  REQUIRE(firing.size() == 4);
+  CHECK(firing[0]->main == "green");
+  CHECK(firing[1]->main == "green");
+  CHECK(firing[2]->main == "m1");
+  CHECK(firing[3]->main == "m1");
+  CHECK(firing[0]->tick < 100);   // just before the shot
+  CHECK(firing[1]->tick >= 103);  // just after its outcome
+  for (size_t i = 1; i < firing.size(); ++i) CHECK(firing[i - 1]->tick <= firing[i]->tick);
+  CHECK(firing[1]->transition == Transition::kAction);
+  CHECK(firing[2]->transition == Transition::kSubject);
+  CHECK(firing[3]->transition == Transition::kAction);
+  CHECK(firing[1]->soundEffect == "KRAK!");
+  CHECK(firing[1]->description == "Green fires the shotgun at the imp");
+  CHECK(firing[0]->secondary == std::vector<std::string>{"m1"});
+}
+
+TEST_CASE("a target the shot kills goes down instead of reeling") {
+  StoryFixture fixture(400);
+  fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
+  fixture.event(100, "shoot", "green", "m1").weapon = "shotgun";
+  fixture.event(103, "kill", "green", "m1").weapon = "shotgun";
+  Session session = fixture.session();
+  Change dies;
+  dies.entity = 2;
+  dies.mark(Attribute::kHealth);
+  dies.values.health = 0;
+  for (Tick& tick : session.ticks)
+    if (tick.t == 103) tick.changes.push_back(dies);
+  DirectorConfig config;
+  config.level = 1;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  const auto firing = framesOf(script, "firing");
+  REQUIRE(firing.size() == 4);
+  CHECK(firing[2]->description == "The imp goes down");
+  CHECK(firing[3]->description == "The imp lies still");
+}
+
+TEST_CASE("a pistol shot sounds different from a shotgun's") {
+  CHECK(soundEffectFor("pistol") == "BLAM!");
+  CHECK(soundEffectFor("shotgun") == "KRAK!");
+  CHECK(soundEffectFor("pistol") != soundEffectFor("shotgun"));
+}
+
+TEST_CASE("a conversation of n lines alternates the speakers and keeps every word in order") {
+  const std::vector<std::pair<std::string, std::string>> lines = {
+      {"green", "Cover me, Blue!"},
+      {"blue", "Right behind you. I have the shotgun, the shells and a plan that you are not going to "
+               "like at all, Green, because it involves the imp over there and a lot of running."},
+      {"green", "Tell me later."},
+      {"blue", "Fine."},
+      {"green", "Go!"}};
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue"}).bump(150, 200, 260, 45);
+  int t = 160;
+  for (const auto& [speaker, text] : lines) {
+    fixture.say(t, speaker, speaker == "green" ? "blue" : "green", text);
+    t += 20;
+  }
+  const DirectingScript script = direct(fixture, 1);
+  const auto frames = framesOf(script, "conversation");
+  REQUIRE(frames.size() > lines.size());  // the long line goes on in a second frame
+  std::vector<std::string> speakers;
+  std::vector<std::string> said;
+  for (const FrameDirective* frame : frames) {
+    REQUIRE(frame->balloons.size() == 1);
+    const BalloonDirective& balloon = frame->balloons.front();
+    CHECK(balloon.speaker == frame->main);
+    CHECK(balloon.text.size() <= 90);
+    CHECK(frame->frontView);
+    CHECK(frame->hint == LayoutHint::kFixed);
+    if (!frame->continued) speakers.push_back(balloon.speaker);
+    for (const std::string& word : wordsOf(balloon.text)) said.push_back(word);
+  }
+  REQUIRE(speakers.size() == lines.size());
+  for (size_t i = 0; i < lines.size(); ++i) CHECK(speakers[i] == lines[i].first);
+  for (size_t i = 1; i < speakers.size(); ++i) CHECK(speakers[i] != speakers[i - 1]);
+  std::vector<std::string> expected;
+  for (const auto& line : lines)
+    for (const std::string& word : wordsOf(line.second)) expected.push_back(word);
+  CHECK(said == expected);
+  CHECK(frames[0]->balloons[0].kind == BalloonKind::kShout);
+  CHECK(frames[2]->continued);
+}
+
+TEST_CASE("balloon text is split on word boundaries within the limit and keeps every word") {
+  const std::string text = "one two three four five six seven eight nine ten eleven twelve";
+  const std::vector<std::string> pieces = splitBalloonText(text, 20);
+  std::string joined;
+  for (const std::string& piece : pieces) {
+    CHECK(piece.size() <= 20);
+    joined += (joined.empty() ? "" : " ") + piece;
+  }
+  CHECK(joined == text);
+  CHECK(splitBalloonText("short", 90) == std::vector<std::string>{"short"});
+  CHECK(splitBalloonText("averyveryverylongword x", 5).front() == "averyveryverylongword");
+}
+
+TEST_CASE("each scene opens with an exposition frame captioned with its zone") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 400, "z1", {"m1"}).scene(401, 1000, "z2", {"blue"});
+  fixture.bump(100, 120, 150, 45).bump(600, 620, 660, 45);
+  fixture.event(110, "shoot", "green", "m1").weapon = "pistol";
+  fixture.event(615, "pickup", "green", "m1");
+  const DirectingScript script = direct(fixture, 1);
+  REQUIRE(script.scenes.size() == 2);
+  for (const SceneDirective& scene : script.scenes) {
+    REQUIRE(!scene.frames.empty());
+    const FrameDirective& first = scene.frames.front();
+    CHECK(first.idiom == "exposition");
+    CHECK(first.shot == Shot::kWide);
+    CHECK(first.transition == Transition::kScene);
+    CHECK(first.hint == LayoutHint::kBig);
+    CHECK(first.tick == scene.start);
+  }
+  CHECK(script.scenes[0].frames[0].caption == "In the courtyard…");
+  CHECK(script.scenes[1].frames[0].caption == "Meanwhile, in the armoury…");
+}
+
+// A busy story: fights, talk, pickups and a death, overlapping.
+StoryFixture busyStory() {
+  StoryFixture fixture(2400);
+  fixture.entity("m2", "monster", "zombieman", 200, 200).entity("m3", "monster", "imp", -200, 100);
+  fixture.entity("i1", "item", "shotgun", 40, 40);
+  fixture.scene(0, 1200, "z1", {"m1", "blue", "m2", "m3"}).scene(1201, 2400, "z2", {"m2", "blue"});
+  fixture.bump(100, 130, 170, 45).bump(171, 190, 230, 35).bump(300, 340, 420, 25).bump(500, 520, 560, 15);
+  fixture.bump(1300, 1350, 1420, 45).bump(1600, 1700, 1800, 28).bump(2100, 2200, 2300, 41);
+  for (int t = 100; t < 1200; t += 30) {
+    fixture.event(t, "shoot", t % 60 ? "green" : "m1", t % 60 ? "m1" : "green").weapon = "pistol";
+    fixture.event(t + 3, "hit", t % 60 ? "green" : "m1", t % 60 ? "m1" : "green");
+    fixture.move(t, "green", t / 10.0, 0);
+  }
+  fixture.say(335, "green", "blue", "Over here!").say(345, "blue", "green", "Coming.");
+  fixture.event(515, "pickup", "green", "i1");
+  fixture.event(1340, "kill", "green", "m2").weapon = "pistol";
+  fixture.event(1341, "die", "m2", "green");
+  fixture.event(1700, "shield", "green");
+  fixture.event(2200, "kill", "m3", "green");
+  fixture.event(2200, "die", "green", "m3");
+  return fixture;
+}
+
+TEST_CASE("frames never go back in time within a scene and stay inside it") {
+  const StoryFixture fixture = busyStory();
+  for (int level = 1; level <= 4; ++level) {
+    const DirectingScript script = direct(fixture, level);
+    INFO("level " << level);
+    for (const SceneDirective& scene : script.scenes) {
+      for (size_t i = 0; i < scene.frames.size(); ++i) {
+        CHECK(scene.frames[i].tick >= scene.start);
+        CHECK(scene.frames[i].tick <= scene.end);
+        if (i > 0) CHECK(scene.frames[i].tick >= scene.frames[i - 1].tick);
+      }
+    }
+  }
+}
+
+TEST_CASE("a finer level of detail tells every event a coarser one tells") {
+  const StoryFixture fixture = busyStory();
+  using Told = std::tuple<int, std::string, std::string, int>;
+  std::vector<std::set<Told>> told(5);
+  std::vector<size_t> frames(5);
+  for (int level = 1; level <= 4; ++level) {
+    const DirectingScript script = direct(fixture, level);
+    frames[level] = script.frameCount();
+    for (const SceneDirective& scene : script.scenes)
+      for (const FrameDirective& frame : scene.frames) told[level].insert({scene.number, frame.idiom, frame.main, frame.tick});
+  }
+  for (int level = 2; level <= 4; ++level) {
+    INFO("level " << level);
+    CHECK(frames[level] > frames[level - 1]);
+    for (const Told& frame : told[level - 1]) {
+      INFO("frame at tick " << std::get<3>(frame) << " of idiom " << std::get<1>(frame));
+      CHECK(told[level].count(frame) == 1);
+    }
+  }
+}
+
+TEST_CASE("the point of view's death is told moment to moment") {
+  const DirectingScript script = direct(busyStory(), 1);
+  const auto death = framesOf(script, "death");
+  REQUIRE(death.size() == 4);
+  const int step = death[1]->tick - death[0]->tick;
+  CHECK(step > 0);
+  for (size_t i = 1; i < death.size(); ++i) {
+    CHECK(death[i]->tick - death[i - 1]->tick == Approx(step).margin(1));
+    CHECK(death[i]->transition == Transition::kMoment);
+  }
+  CHECK(death.back()->tick == 2200);
+}
+
+TEST_CASE("a shielded point of view is shown in first person") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(200, 250, 300, 45);
+  fixture.event(180, "shield", "green").on = true;
+  Change shielded;
+  shielded.entity = 0;
+  shielded.mark(Attribute::kShielded);
+  shielded.values.shielded = true;
+  Session session = fixture.session();
+  for (Tick& tick : session.ticks)
+    if (tick.t == 180) tick.changes.push_back(shielded);
+  DirectorConfig config;
+  config.level = 1;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  const auto frames = framesOf(script, "shielded");
+  REQUIRE(frames.size() == 2);
+  for (const FrameDirective* frame : frames) {
+    CHECK(frame->shot == Shot::kFirstPerson);
+    CHECK(frame->main == "green");
+  }
+}
+
+TEST_CASE("a peak with many entities is one wide frame of the point between them") {
+  StoryFixture fixture(600);
+  fixture.entity("m2", "monster", "imp", 100, 300).entity("m3", "monster", "imp", -100, 300);
+  fixture.scene(0, 600, "z1", {"m1", "m2", "m3", "blue"}).bump(200, 250, 300, 45);
+  const DirectingScript script = direct(fixture, 1);
+  const auto frames = framesOf(script, "melee");
+  REQUIRE(frames.size() == 1);
+  CHECK(frames[0]->shot == Shot::kWide);
+  CHECK(frames[0]->main.empty());
+  REQUIRE(frames[0]->point);
+  CHECK(frames[0]->secondary.size() == 4);  // green and the three imps; blue is too far off
+  CHECK(frames[0]->tick == 250);
+}
+
+TEST_CASE("the same shot of the same subject is not repeated back to back") {
+  for (int level = 1; level <= 4; ++level) {
+    const DirectingScript script = direct(busyStory(), level);
+    for (const SceneDirective& scene : script.scenes) {
+      for (size_t i = 1; i < scene.frames.size(); ++i) {
+        const FrameDirective& a = scene.frames[i - 1];
+        const FrameDirective& b = scene.frames[i];
+        if (b.continued || b.transition == Transition::kMoment || b.shot == Shot::kFirstPerson) continue;
+        INFO("level " << level << ", tick " << b.tick);
+        CHECK_FALSE((a.shot == b.shot && a.main == b.main));
+      }
+    }
+  }
+}
+
+TEST_CASE("a new kind of event gets an idiom by adding a row to the table") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue"}).bump(200, 250, 300, 45);
+  fixture.event(240, "wave", "green", "blue");
+  DirectorConfig config;
+  config.level = 1;
+  Idiom wave;
+  wave.name = "greeting";
+  wave.kind = "wave";
+  wave.frames.push_back({Anchor::kEvent, 0, Role::kActor, Role::kTarget, Shot::kMedium, Transition::kSubject,
+                         LayoutHint::kNeutral, false, "{actor} waves at {target}"});
+  config.idioms.insert(config.idioms.begin(), wave);
+  const DirectingScript script = directStory(fixture.story(), fixture.session(), config);
+  const auto frames = framesOf(script, "greeting");
+  REQUIRE(frames.size() == 1);
+  CHECK(frames[0]->description == "Green waves at Blue");
+  CHECK(frames[0]->tick == 240);
+}
+
+TEST_CASE("a point of view the session lacks is an input error") {
+  StoryFixture fixture(100);
+  scener::ScenedStory story = fixture.story();
+  story.pov = "red";
+  CHECK_THROWS_WITH(directStory(story, fixture.session(), {}),
+                    Catch::Contains("fixture-scened.xml") && Catch::Contains("'red'"));
+}
+
+}  // namespace
+}  // namespace gamecomic::director

@@ -1,0 +1,389 @@
+// The layout stage (§8): rows of k regular widths, B/S ratios, pruning, pages, book.xml.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/atomic_file.h"
+#include "core/style_sheet.h"
+#include "layout/layout.h"
+#include "layout/synthetic_panels.h"
+#include "support/test_paths.h"
+
+namespace gamecomic {
+namespace {
+
+using layout::LayoutStyle;
+using testing::makePanel;
+
+const std::filesystem::path kStyles = testing::sourceDir() / "styles";
+
+LayoutStyle styleNamed(const std::string& name) {
+  return layout::readLayoutStyle(StyleSheet::load(name, {kStyles}));
+}
+
+// A long run of panels of every type, in a mix that makes every case of the row fitting.
+PanelSet mixedPanels(int count, int scenes = 4) {
+  PanelSet set;
+  Rng rng(99);
+  for (int s = 0; s < scenes; ++s) set.scenes.push_back(PanelScene{"Scene", "z", s * 100, s * 100 + 99});
+  const PanelType types[] = {PanelType::kBig, PanelType::kSmall, PanelType::kFixed, PanelType::kNeutral};
+  for (int i = 0; i < count; ++i) {
+    Panel panel = makePanel("p" + std::to_string(i), types[rng.uniformInt(0, 3)]);
+    panel.scene = i * scenes / count;
+    panel.foreground = Rect{300, 200, 150, 300};
+    if (panel.type == PanelType::kFixed) {
+      panel.balloons.push_back(Balloon{BalloonKind::kSpeech, "green", "Cover me!", Rect{40, 20, 220, 110},
+                                       Point{330, 220}, 0});
+    }
+    set.panels.push_back(panel);
+  }
+  return set;
+}
+
+template <typename F>
+void forEachRow(const Book& book, F f) {
+  for (const auto& page : book.pages) {
+    for (const auto& row : page.rows) f(row);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every row is k regular widths long within half a point") {
+  for (const std::string name : {"classic", "a4", "web", "manga"}) {
+    const LayoutStyle style = styleNamed(name);
+    const Book book = layout::layoutBook(mixedPanels(200), style, 7);
+    int checked = 0;
+    forEachRow(book, [&](const BookRow& row) {
+      if (row.fit == RowFit::kShort) return;
+      if (row.fit == RowFit::kFallback && row.panels.size() < size_t(book.panelsPerRow)) return;
+      double length = 0;
+      for (const auto& panel : row.panels) length += panel.rect.width + book.gutter;
+      INFO(name << " row at y=" << row.y << " fit " << rowFitName(row.fit));
+      CHECK(std::abs(length - book.panelsPerRow * book.regularWidth) <= 0.5);
+      ++checked;
+    });
+    CHECK(checked > 20);
+  }
+}
+
+TEST_CASE("every B and S ratio lies in its range unless the row fell back") {
+  const LayoutStyle style = styleNamed("a4");
+  int big = 0, small = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const Book book = layout::layoutBook(mixedPanels(120), style, seed);
+    forEachRow(book, [&](const BookRow& row) {
+      if (row.fit != RowFit::kExpanded) return;
+      for (const auto& panel : row.panels) {
+        if (panel.type == PanelType::kBig) {
+          CHECK(panel.ratio >= style.bigMin - 1e-9);
+          CHECK(panel.ratio <= style.bigMax + 1e-9);
+          ++big;
+        }
+        if (panel.type == PanelType::kSmall) {
+          CHECK(panel.ratio >= style.smallMin - 1e-9);
+          CHECK(panel.ratio <= style.smallMax + 1e-9);
+          ++small;
+        }
+        if (panel.type == PanelType::kFixed) CHECK(panel.ratio == 1.0);
+      }
+    });
+  }
+  CHECK(big > 50);
+  CHECK(small > 50);
+}
+
+TEST_CASE("a row with no B panel holds k panels at regular size") {
+  LayoutStyle style = styleNamed("a4");
+  Rng rng(1);
+  const auto plan = layout::planRow({PanelType::kSmall, PanelType::kNeutral, PanelType::kFixed,
+                                     PanelType::kSmall}, style, rng);
+  CHECK(plan.fit == RowFit::kRegular);
+  CHECK(plan.count == 4);
+  CHECK(plan.ratios == std::vector<double>{1, 1, 1, 1});
+}
+
+TEST_CASE("the first B panel fills the row after the others take their random sizes") {
+  LayoutStyle style = styleNamed("a4");
+  Rng rng(5);
+  const auto plan = layout::planRow({PanelType::kSmall, PanelType::kBig, PanelType::kSmall,
+                                     PanelType::kFixed}, style, rng);
+  REQUIRE(plan.fit == RowFit::kExpanded);
+  double sum = 0;
+  for (const double ratio : plan.ratios) sum += ratio;
+  CHECK(sum == Approx(4.0));
+  CHECK(plan.ratios[1] >= 1.2);
+  CHECK(plan.ratios[1] <= 2.0);
+}
+
+TEST_CASE("two consecutive B panels share a row evenly") {
+  LayoutStyle style = styleNamed("a4");
+  Rng rng(3);
+  const auto plan = layout::planRow({PanelType::kBig, PanelType::kBig, PanelType::kNeutral,
+                                     PanelType::kNeutral}, style, rng);
+  CHECK(plan.fit == RowFit::kExpanded);
+  CHECK(plan.count == 2);
+  CHECK(plan.ratios == std::vector<double>{2.0, 2.0});
+}
+
+TEST_CASE("a row that cannot be fitted falls back to regular sizes after the tries") {
+  LayoutStyle style = styleNamed("a4");
+  style.bigMax = 1.3;  // with three F panels the filler would need 1.0 (four) or 2.0 (three)
+  Rng rng(3);
+  const auto plan = layout::planRow({PanelType::kBig, PanelType::kFixed, PanelType::kFixed,
+                                     PanelType::kFixed}, style, rng);
+  CHECK(plan.fit == RowFit::kFallback);
+  CHECK(plan.ratios == std::vector<double>{1, 1, 1, 1});
+}
+
+TEST_CASE("the last panels of a scene stretch to fill the row, F panels never") {
+  LayoutStyle style = styleNamed("a4");
+  Rng rng(3);
+  const auto plan = layout::planRow({PanelType::kSmall, PanelType::kNeutral}, style, rng);
+  CHECK(plan.fit == RowFit::kShort);
+  CHECK(plan.ratios == std::vector<double>{1, 3});
+  const auto smallOnly = layout::planRow({PanelType::kSmall, PanelType::kFixed}, style, rng);
+  CHECK(smallOnly.ratios == std::vector<double>{3, 1});
+  const auto fixedOnly = layout::planRow({PanelType::kFixed}, style, rng);
+  CHECK(fixedOnly.ratios == std::vector<double>{1});
+}
+
+TEST_CASE("the same seed gives the same book and another seed another") {
+  const auto dir = testing::scratchDir("layout-seed");
+  const LayoutStyle style = styleNamed("classic");
+  const PanelSet panels = mixedPanels(80);
+  writeBook(layout::layoutBook(panels, style, 42), dir / "a.xml");
+  writeBook(layout::layoutBook(panels, style, 42), dir / "b.xml");
+  writeBook(layout::layoutBook(panels, style, 43), dir / "c.xml");
+  CHECK(readWholeFile(dir / "a.xml") == readWholeFile(dir / "b.xml"));
+  CHECK(readWholeFile(dir / "a.xml") != readWholeFile(dir / "c.xml"));
+}
+
+TEST_CASE("pruning a wide image cuts left and right symmetrically") {
+  Panel panel = makePanel("p", PanelType::kNeutral, 800, 600);
+  const Rect crop = layout::pruneToAspect(panel, 1.0);
+  CHECK(crop.width == Approx(600));
+  CHECK(crop.height == Approx(600));
+  CHECK(crop.x == Approx(100));
+  CHECK(crop.y == Approx(0));
+}
+
+TEST_CASE("pruning for a widened panel cuts top and bottom symmetrically") {
+  Panel panel = makePanel("p", PanelType::kBig, 800, 600);
+  const Rect crop = layout::pruneToAspect(panel, 2.0);
+  CHECK(crop.width == Approx(800));
+  CHECK(crop.height == Approx(400));
+  CHECK(crop.y == Approx(100));
+}
+
+TEST_CASE("pruning shifts only as far as needed to keep the foreground whole") {
+  Panel panel = makePanel("p", PanelType::kSmall, 800, 600);
+  panel.foreground = Rect{20, 100, 300, 400};  // at the left edge
+  const Rect crop = layout::pruneToAspect(panel, 0.75);  // 450 wide
+  CHECK(crop.width == Approx(450));
+  CHECK(crop.x == Approx(20));  // from 175 (centred) to the foreground's left edge, no further
+  CHECK(crop.x <= panel.foreground.x);
+  CHECK(crop.right() >= panel.foreground.right());
+}
+
+TEST_CASE("pruning keeps the foreground box whenever the aspect allows") {
+  Rng rng(11);
+  int kept = 0;
+  for (int i = 0; i < 500; ++i) {
+    Panel panel = makePanel("p", PanelType::kNeutral, 800, 600);
+    const double w = rng.uniform(20, 500), h = rng.uniform(20, 400);
+    panel.foreground = Rect{rng.uniform(0, 800 - w), rng.uniform(0, 600 - h), w, h};
+    const double aspect = rng.uniform(0.5, 3.0);
+    const Rect crop = layout::pruneToAspect(panel, aspect);
+    CHECK(crop.width / crop.height == Approx(aspect));
+    CHECK(crop.x >= -1e-9);
+    CHECK(crop.y >= -1e-9);
+    CHECK(crop.right() <= 800 + 1e-9);
+    CHECK(crop.bottom() <= 600 + 1e-9);
+    if (w <= crop.width && h <= crop.height) {
+      CHECK(crop.x <= panel.foreground.x + 1e-9);
+      CHECK(crop.right() >= panel.foreground.right() - 1e-9);
+      CHECK(crop.y <= panel.foreground.y + 1e-9);
+      CHECK(crop.bottom() >= panel.foreground.bottom() - 1e-9);
+      ++kept;
+    }
+  }
+  CHECK(kept > 100);
+}
+
+TEST_CASE("pruning never cuts a balloon, even past the image") {
+  Panel panel = makePanel("p", PanelType::kFixed, 800, 600);
+  panel.balloons.push_back(Balloon{BalloonKind::kSpeech, "green", "Hi", Rect{20, 20, 300, 100},
+                                   Point{700, 300}, 0});
+  const Rect crop = layout::pruneToAspect(panel, 0.5);  // a narrow panel: 300 wide from the image
+  CHECK(crop.x <= 20);
+  CHECK(crop.right() >= 700);
+  CHECK(crop.width / crop.height == Approx(0.5));
+}
+
+TEST_CASE("no balloon leaves its panel on the page") {
+  for (const std::string name : {"classic", "manga"}) {
+    const Book book = layout::layoutBook(mixedPanels(100), styleNamed(name), 3);
+    int balloons = 0;
+    forEachRow(book, [&](const BookRow& row) {
+      for (const auto& panel : row.panels) {
+        for (const auto& balloon : panel.balloons) {
+          const Rect& r = panel.rect;
+          CHECK(balloon.box.x >= r.x - 1e-6);
+          CHECK(balloon.box.right() <= r.right() + 1e-6);
+          CHECK(balloon.box.y >= r.y - 1e-6);
+          CHECK(balloon.box.bottom() <= r.bottom() + 1e-6);
+          REQUIRE(balloon.tail);
+          CHECK(balloon.tail->x >= r.x - 1e-6);
+          CHECK(balloon.tail->x <= r.right() + 1e-6);
+          ++balloons;
+        }
+      }
+    });
+    CHECK(balloons > 10);
+  }
+}
+
+TEST_CASE("rows fill the live area and a new scene starts a new row") {
+  const LayoutStyle style = styleNamed("classic");
+  const PanelSet panels = mixedPanels(90, 6);
+  const Book book = layout::layoutBook(panels, style, 1);
+  REQUIRE(book.pages.front().kind == PageKind::kTitle);
+  const Rect& live = book.geometry.live;
+  size_t placed = 0;
+  for (const auto& page : book.pages) {
+    if (page.kind != PageKind::kStory) continue;
+    CHECK(page.rows.size() <= size_t(style.rowsPerPage));
+    for (const auto& row : page.rows) {
+      CHECK(row.y >= live.y - 1e-6);
+      CHECK(row.y + row.height <= live.bottom() + 1e-6);
+      for (size_t i = 1; i < row.panels.size(); ++i) CHECK(row.panels[i].scene == row.panels[0].scene);
+      for (const auto& panel : row.panels) {
+        CHECK(panel.rect.x >= live.x - 1e-6);
+        CHECK(panel.rect.right() <= live.right() + 1e-6);
+      }
+      placed += row.panels.size();
+    }
+  }
+  CHECK(placed == panels.panels.size());
+  int scenesStarted = 0;
+  for (const auto& page : book.pages) scenesStarted += static_cast<int>(page.scenesStarting.size());
+  CHECK(scenesStarted == 6);
+}
+
+TEST_CASE("a right-to-left book puts the first panel of a row at the right") {
+  const Book book = layout::layoutBook(mixedPanels(40), styleNamed("manga"), 1);
+  const BookRow& row = book.pages.at(1).rows.at(0);
+  REQUIRE(row.panels.size() >= 2);
+  CHECK(row.panels[0].rect.x > row.panels[1].rect.x);
+  CHECK(row.panels[0].rect.right() == Approx(book.geometry.live.right()));
+}
+
+TEST_CASE("book.xml reads back as it was written") {
+  const auto dir = testing::scratchDir("layout-roundtrip");
+  const auto set = testing::makeSyntheticPanels(dir / "panels", {.panels = 20, .hostileText = true});
+  Book book = layout::layoutBook(readPanelSet(dir / "panels" / "panels.xml"), styleNamed("manga"), 9);
+  book.panelsFile = "panels/panels.xml";
+  book.styleSheet = "manga";
+  writeBook(book, dir / "book.xml");
+  const Book again = readBook(dir / "book.xml");
+  writeBook(again, dir / "again.xml");
+  CHECK(readWholeFile(dir / "book.xml") == readWholeFile(dir / "again.xml"));
+  CHECK(again.title == set.title);
+  CHECK(again.geometry.rightToLeft);
+}
+
+TEST_CASE("panels.xml reads back as it was written") {
+  const auto dir = testing::scratchDir("panels-roundtrip");
+  const PanelSet set = testing::makeSyntheticPanels(dir, {.panels = 12, .hostileText = true});
+  const PanelSet again = readPanelSet(dir / "panels.xml");
+  REQUIRE(again.panels.size() == set.panels.size());
+  CHECK(again.title == set.title);
+  CHECK(again.panels[5].balloons.size() == set.panels[5].balloons.size());
+  writePanelSet(again, dir / "again.xml");
+  CHECK(readWholeFile(dir / "panels.xml") == readWholeFile(dir / "again.xml"));
+}
+
+TEST_CASE("an unknown attribute in book.xml is an error at its line with a suggestion") {
+  const auto dir = testing::scratchDir("layout-bad");
+  writeFileAtomically(dir / "book.xml",
+                      "<?xml version=\"1.0\"?>\n<book format=\"gamecomic-book\" version=\"1\" panels=\"p.xml\">\n"
+                      "<geometry width=\"400\" height=\"600\" live-x=\"10\" live-y=\"10\" live-width=\"380\" "
+                      "live-height=\"580\"/>\n"
+                      "<page kind=\"story\" nuber=\"1\"/>\n</book>\n");
+  try {
+    readBook(dir / "book.xml");
+    FAIL("no error");
+  } catch (const InputError& error) {
+    CHECK(error.loc().line == 4);
+    CHECK(std::string(error.what()).find("unknown attribute 'nuber' in <page> (did you mean 'number'?)") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("a panels.xml of another version is refused") {
+  const auto dir = testing::scratchDir("panels-version");
+  writeFileAtomically(dir / "panels.xml", "<panels format=\"gamecomic-panels\" version=\"7\"/>\n");
+  CHECK_THROWS_WITH(readPanelSet(dir / "panels.xml"),
+                    Catch::Contains("panels.xml:1: panels format version 7 is not supported"));
+}
+
+TEST_CASE("a panel image path that leaves the panels folder is refused") {
+  const auto dir = testing::scratchDir("panels-escape");
+  writeFileAtomically(dir / "panels.xml",
+                      "<panels format=\"gamecomic-panels\" version=\"1\">\n"
+                      "<panel id=\"a\" image=\"../../etc/passwd\" width=\"10\" height=\"10\"/>\n</panels>\n");
+  CHECK_THROWS_WITH(readPanelSet(dir / "panels.xml"), Catch::Contains("panels.xml:2: image '../../etc/passwd'"));
+}
+
+TEST_CASE("every shipped style sheet loads") {
+  for (const std::string name : {"classic", "a4", "web", "manga"}) {
+    INFO(name);
+    const StyleSheet sheet = StyleSheet::load(name, {kStyles});
+    CHECK(sheet.name() == name);
+    CHECK_NOTHROW(layout::readLayoutStyle(sheet));
+  }
+}
+
+TEST_CASE("a style sheet inherits what it extends and overrides key by key") {
+  const LayoutStyle classic = styleNamed("classic");
+  const LayoutStyle manga = styleNamed("manga");
+  CHECK(manga.geometry.rightToLeft);
+  CHECK(manga.geometry.grayscale);
+  CHECK(manga.geometry.width == Approx(125 * 72 / 25.4));
+  CHECK(manga.tries == classic.tries);          // inherited
+  CHECK(manga.bigMax == classic.bigMax);
+  CHECK(classic.geometry.width == Approx(6.625 * 72));
+  CHECK(classic.geometry.bleed == Approx(9));
+}
+
+TEST_CASE("an unknown section in a style sheet is an error with its line and a suggestion") {
+  CHECK_THROWS_WITH(StyleSheet::parse("extends = \"classic\"\n\n[layuot]\nrows-per-page = 3\n", "mine.toml", {kStyles}),
+                    Catch::Contains("mine.toml:3: unknown key 'layuot' (did you mean 'layout'?)"));
+}
+
+TEST_CASE("an unknown key in a section is an error with its line and a suggestion") {
+  const StyleSheet sheet =
+      StyleSheet::parse("extends = \"classic\"\n[layout]\ngutter = \"2mm\"\npanels-per-rows = 3\n", "mine.toml", {kStyles});
+  CHECK_THROWS_WITH(layout::readLayoutStyle(sheet),
+                    Catch::Contains("mine.toml:4: unknown key 'layout.panels-per-rows' (did you mean 'panels-per-row'?)"));
+}
+
+TEST_CASE("a bad length in a style sheet names the key and its line") {
+  const StyleSheet sheet = StyleSheet::parse("[page]\nsize = \"A4\"\nbleed = \"3 mm\"\n", "mine.toml", {kStyles});
+  CHECK_THROWS_WITH(layout::readLayoutStyle(sheet), Catch::Contains("mine.toml:3: 'page.bleed'"));
+}
+
+TEST_CASE("style sheets that extend each other in a circle are refused") {
+  const auto dir = testing::scratchDir("style-cycle");
+  writeFileAtomically(dir / "a.toml", "extends = \"b.toml\"\n");
+  writeFileAtomically(dir / "b.toml", "extends = \"a.toml\"\n");
+  CHECK_THROWS_WITH(StyleSheet::load((dir / "a.toml").string(), {kStyles}), Catch::Contains("in a circle"));
+}
+
+TEST_CASE("extending a style that does not exist names the nearest shipped one") {
+  CHECK_THROWS_WITH(StyleSheet::parse("extends = \"clasic\"\n", "mine.toml", {kStyles}),
+                    Catch::Contains("mine.toml:1: no style sheet named 'clasic' (did you mean 'classic'?)"));
+}
+
+}  // namespace gamecomic

@@ -1,0 +1,138 @@
+// Loads a page of the HTML gallery in headless Chromium over the DevTools pipe and reports
+// what a reader would meet: console errors, exceptions, failed loads, images without alt text
+// or size, and where arrow keys lead.
+//   node check_reader.js CHROMIUM URL [KEY...]
+// Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
+// "images: N", "at: URL" and, per key, "after KEY: URL".
+'use strict';
+const { spawn } = require('child_process');
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+
+const [chromium, startUrl, ...keys] = process.argv.slice(2);
+const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'gamecomic-chromium-'));
+const browser = spawn(chromium, [
+  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--allow-file-access-from-files', '--user-data-dir=' + profile, '--remote-debugging-pipe',
+  'about:blank',
+], { stdio: ['ignore', 'ignore', 'ignore', 'pipe', 'pipe'] });
+
+let buffer = '';
+let nextId = 1;
+const pending = new Map();
+const listeners = [];
+browser.stdio[4].on('data', (chunk) => {
+  buffer += chunk.toString('utf8');
+  let end;
+  while ((end = buffer.indexOf('\0')) >= 0) {
+    const message = JSON.parse(buffer.slice(0, end));
+    buffer = buffer.slice(end + 1);
+    if (message.id && pending.has(message.id)) {
+      pending.get(message.id)(message);
+      pending.delete(message.id);
+    } else {
+      for (const listener of listeners) listener(message);
+    }
+  }
+});
+
+function send(method, params = {}, sessionId = undefined) {
+  const id = nextId++;
+  const message = { id, method, params };
+  if (sessionId) message.sessionId = sessionId;
+  browser.stdio[3].write(JSON.stringify(message) + '\0');
+  return new Promise((resolve, reject) => {
+    pending.set(id, (reply) => (reply.error ? reject(new Error(method + ': ' + reply.error.message))
+                                            : resolve(reply.result)));
+  });
+}
+
+function waitFor(method, sessionId, timeout = 10000) {
+  return new Promise((resolve) => {
+    const timer = setTimeout(() => resolve(null), timeout);
+    listeners.push(function listener(message) {
+      if (message.method === method && message.sessionId === sessionId) {
+        clearTimeout(timer);
+        listeners.splice(listeners.indexOf(listener), 1);
+        resolve(message.params);
+      }
+    });
+  });
+}
+
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+
+async function main() {
+  const { targetId } = await send('Target.createTarget', { url: 'about:blank' });
+  const { sessionId } = await send('Target.attachToTarget', { targetId, flatten: true });
+  listeners.push((message) => {
+    if (message.sessionId !== sessionId) return;
+    const p = message.params;
+    if (message.method === 'Runtime.exceptionThrown') {
+      console.log('error: exception ' + (p.exceptionDetails.exception?.description || p.exceptionDetails.text));
+    } else if (message.method === 'Runtime.consoleAPICalled' && (p.type === 'error' || p.type === 'assert')) {
+      console.log('error: console ' + p.args.map((a) => a.value ?? a.description).join(' '));
+    } else if (message.method === 'Log.entryAdded' && p.entry.level === 'error') {
+      console.log('error: log ' + p.entry.text + ' ' + (p.entry.url || ''));
+    } else if (message.method === 'Network.loadingFailed' && !p.canceled) {
+      console.log('error: load failed ' + p.errorText);
+    }
+  });
+  for (const domain of ['Runtime', 'Log', 'Page', 'Network']) await send(domain + '.enable', {}, sessionId);
+  const evaluate = async (expression) =>
+    (await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true }, sessionId)).result.value;
+  const load = async (url) => {
+    const loaded = waitFor('Page.loadEventFired', sessionId);
+    await send('Page.navigate', { url }, sessionId);
+    await loaded;
+    await sleep(300);  // a redirect (the level switch) starts a second load
+  };
+
+  await load(startUrl);
+  const report = await evaluate(`(async () => {
+    const images = [...document.images];
+    const out = [];
+    for (const image of images) {
+      const src = image.getAttribute('src');
+      if (!image.hasAttribute('alt') || image.getAttribute('alt').trim() === '') out.push('image-without-alt: ' + src);
+      if (!image.getAttribute('width') || !image.getAttribute('height')) out.push('image-without-size: ' + src);
+      image.loading = 'eager';
+      try { await image.decode(); } catch (e) { out.push('broken-image: ' + src); }
+    }
+    out.push('images: ' + images.length);
+    out.push('at: ' + location.href);
+    return out;
+  })()`);
+  for (const line of report) console.log(line);
+
+  for (const key of keys) {
+    await load(startUrl);
+    const moved = waitFor('Page.loadEventFired', sessionId, 3000);
+    const code = { ArrowRight: 39, ArrowLeft: 37 }[key] || 0;
+    for (const type of ['keyDown', 'keyUp']) {
+      await send('Input.dispatchKeyEvent', { type, key, code: key, windowsVirtualKeyCode: code }, sessionId);
+    }
+    await moved;
+    console.log('after ' + key + ': ' + (await evaluate('location.href')));
+  }
+}
+
+main()
+  .catch((error) => console.log('error: ' + error.message))
+  .finally(async () => {
+    const exited = new Promise((resolve) => browser.once('exit', resolve));
+    browser.kill();
+    await exited;
+    // Chromium's helper processes may still be writing to the profile for a moment.
+    for (let attempt = 0; attempt < 20; attempt++) {
+      try {
+        fs.rmSync(profile, { recursive: true, force: true });
+        break;
+      } catch (error) {
+        await sleep(250);
+      }
+    }
+    process.exit(0);
+  });

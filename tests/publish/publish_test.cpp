@@ -1,0 +1,477 @@
+// Publishing: the PDF, SVG, PNG, HTML and CBZ of a book of generated panels, checked with the
+// tools a person would use (qpdf, poppler, rsvg-convert, xmllint, headless Chromium).
+#include <catch2/catch.hpp>
+#include <zip.h>
+
+#include <array>
+#include <cctype>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/hash.h"
+#include "core/style_sheet.h"
+#include "layout/layout.h"
+#include "layout/synthetic_panels.h"
+#include "publish/publish.h"
+#include "support/test_paths.h"
+
+namespace gamecomic {
+namespace {
+
+const std::filesystem::path kStyles = testing::sourceDir() / "styles";
+const std::filesystem::path kTemplates = testing::sourceDir() / "templates" / "html";
+constexpr int64_t kEpoch = 1767225600;  // 2026-01-01
+
+struct Shell {
+  int status = 0;
+  std::string output;
+};
+
+Shell shell(const std::string& command) {
+  Shell result;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> chunk;
+  size_t read;
+  while ((read = std::fread(chunk.data(), 1, chunk.size(), pipe)) > 0) result.output.append(chunk.data(), read);
+  const int status = ::pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  return result;
+}
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+// The value of a "Name:   value" line of pdfinfo.
+std::string field(const std::string& output, const std::string& name) {
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(name + ":", 0) != 0) continue;
+    const size_t start = line.find_first_not_of(' ', name.size() + 1);
+    return start == std::string::npos ? "" : line.substr(start);
+  }
+  return "(no " + name + ")";
+}
+
+std::string lower(std::string text) {
+  for (auto& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+struct Published {
+  std::filesystem::path root;
+  std::filesystem::path bookDir;
+  PanelSet panels;
+  Book book;
+  publish::PublishedBook result;
+};
+
+Published publishWith(const std::string& styleName, const std::string& scratch, bool hostile = false,
+                      int lod = 2, const std::vector<publish::LevelLink>& levels = {}) {
+  Published out;
+  out.root = testing::scratchDir(scratch);
+  out.panels = testing::makeSyntheticPanels(out.root / "panels", {.panels = 26, .scenes = 3, .hostileText = hostile});
+  out.panels.levelOfDetail = lod;
+  const StyleSheet sheet = StyleSheet::load(styleName, {kStyles});
+  out.book = layout::layoutBook(out.panels, layout::readLayoutStyle(sheet), 1);
+  out.book.panelsFile = "panels/panels.xml";
+  out.book.styleSheet = styleName;
+  publish::PublishOptions options;
+  options.outDir = out.root / "out";
+  options.bookId = publish::bookIdFor(out.book);
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  options.levels = levels;
+  out.result = publish::publishBook(out.book, out.panels, out.root / "panels",
+                                    publish::readPublishStyle(sheet), options);
+  publish::writeGallery({out.result}, publish::readPublishStyle(sheet), kTemplates, options.outDir);
+  out.bookDir = options.outDir / options.bookId;
+  return out;
+}
+
+// Each style's book is published once per test case, in a folder of the test case's own:
+// ctest runs the test cases as parallel processes.
+const Published& published(const std::string& style) {
+  static std::map<std::string, Published> books;
+  const std::string test = Catch::getResultCapture().getCurrentTestName();
+  const std::string key = "publish-" + style + "-" + ContentHash().add(test).hex().substr(0, 8);
+  auto found = books.find(key);
+  if (found == books.end()) found = books.emplace(key, publishWith(style, key)).first;
+  return found->second;
+}
+
+std::filesystem::path pdfOf(const Published& p) { return p.bookDir / (p.result.id + ".pdf"); }
+
+std::string zipEntry(const std::filesystem::path& archivePath, const char* name) {
+  int error = 0;
+  zip_t* archive = zip_open(archivePath.c_str(), ZIP_RDONLY, &error);
+  REQUIRE(archive);
+  zip_stat_t info;
+  REQUIRE(zip_stat(archive, name, 0, &info) == 0);
+  std::string bytes(static_cast<size_t>(info.size), '\0');
+  zip_file_t* file = zip_fopen(archive, name, 0);
+  REQUIRE(file);
+  REQUIRE(zip_fread(file, bytes.data(), info.size) == static_cast<zip_int64_t>(info.size));
+  zip_fclose(file);
+  zip_close(archive);
+  return bytes;
+}
+
+// Width and height from a PNG's header.
+std::pair<int, int> pngSize(const std::filesystem::path& path) {
+  const std::string bytes = readWholeFile(path);
+  REQUIRE(bytes.size() > 24);
+  auto word = [&](size_t at) {
+    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+  };
+  return {word(16), word(20)};
+}
+
+const std::vector<std::string> kShippedStyles = {"classic", "a4", "web", "manga"};
+
+}  // namespace
+
+TEST_CASE("the PDF of every shipped style passes qpdf --check") {
+  for (const auto& style : kShippedStyles) {
+    INFO(style);
+    const Shell check = shell("qpdf --check " + quoted(pdfOf(published(style))));
+    INFO(check.output);
+    CHECK(check.status == 0);
+    CHECK(check.output.find("No syntax or stream encoding errors found") != std::string::npos);
+  }
+}
+
+TEST_CASE("pdfinfo shows the page count, the title and the print boxes") {
+  const Published& p = published("classic");
+  const Shell info = shell("pdfinfo -box " + quoted(pdfOf(p)));
+  INFO(info.output);
+  REQUIRE(info.status == 0);
+  CHECK(field(info.output, "Pages") == std::to_string(p.book.pages.size()));
+  CHECK(field(info.output, "Title") == "Green in MAP01");
+  CHECK(field(info.output, "Author") == "GameComic");
+  CHECK(field(info.output, "CreationDate") == "Thu Jan  1 00:00:00 2026 UTC");
+  // 6.625 x 10.25 in with 0.125 in bleed and 0.25 in slug: media 531 x 792 pt.
+  CHECK(field(info.output, "MediaBox") == "0.00     0.00   531.00   792.00");
+  CHECK(field(info.output, "TrimBox") == "27.00    27.00   504.00   765.00");
+  CHECK(field(info.output, "BleedBox") == "18.00    18.00   513.00   774.00");
+}
+
+TEST_CASE("every font in the PDF is embedded") {
+  for (const auto& style : kShippedStyles) {
+    const Shell fonts = shell("pdffonts " + quoted(pdfOf(published(style))));
+    INFO(style << "\n" << fonts.output);
+    REQUIRE(fonts.status == 0);
+    std::istringstream lines(fonts.output);
+    std::string line;
+    int count = 0;
+    for (int skip = 0; skip < 2 && std::getline(lines, line); ++skip) {}
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::vector<std::string> columns;
+      for (std::string word; words >> word;) columns.push_back(word);
+      if (columns.size() < 6) continue;
+      CHECK(columns[columns.size() - 5] == "yes");  // emb
+      ++count;
+    }
+    CHECK(count >= 1);
+    CHECK(lower(fonts.output).find("comicneue") != std::string::npos);
+  }
+}
+
+TEST_CASE("the PDF's text holds every balloon's words") {
+  const Published& p = published("classic");
+  const Shell text = shell("pdftotext " + quoted(pdfOf(p)) + " -");
+  REQUIRE(text.status == 0);
+  const std::string found = lower(text.output);
+  // pdftotext keeps the letterer's line breaks: compare word by word.
+  int words = 0;
+  for (const auto& panel : p.panels.panels) {
+    for (const auto& balloon : panel.balloons) {
+      std::istringstream in(lower(balloon.text));
+      for (std::string word; in >> word;) {
+        while (!word.empty() && std::ispunct(static_cast<unsigned char>(word.back()))) word.pop_back();
+        if (word.empty()) continue;
+        INFO(word);
+        CHECK(found.find(word) != std::string::npos);
+        ++words;
+      }
+    }
+  }
+  CHECK(words > 20);
+  CHECK(found.find("green in map01") != std::string::npos);  // the title page's real text
+}
+
+TEST_CASE("the PDF has an outline entry per scene and page labels") {
+  const Published& p = published("classic");
+  const Shell outline = shell("qpdf --json=2 --json-key=outlines " + quoted(pdfOf(p)));
+  REQUIRE(outline.status == 0);
+  for (const auto& scene : p.panels.scenes) {
+    CHECK(outline.output.find("\"title\": \"" + scene.title + "\"") != std::string::npos);
+  }
+  const Shell labels = shell("qpdf --json=2 --json-key=pagelabels " + quoted(pdfOf(p)));
+  INFO(labels.output);
+  CHECK(labels.output.find("\"/P\": \"u:Cover\"") != std::string::npos);
+  CHECK(labels.output.find("\"/S\": \"/D\"") != std::string::npos);
+}
+
+TEST_CASE("a right-to-left book says so to PDF viewers and comic readers") {
+  const Published& p = published("manga");
+  const Shell root = shell("qpdf --show-object=trailer " + quoted(pdfOf(p)) + " && qpdf --json=2 --json-key=qpdf " +
+                           quoted(pdfOf(p)));
+  CHECK(root.output.find("/R2L") != std::string::npos);
+}
+
+TEST_CASE("the same book gives the same PDF, CBZ and HTML bytes") {
+  const Published& first = published("classic");
+  const Published second = publishWith("classic", "publish-classic-again");
+  REQUIRE(first.result.files == second.result.files);
+  int compared = 0;
+  for (const auto& file : first.result.files) {
+    const auto extension = std::filesystem::path(file).extension();
+    if (extension != ".pdf" && extension != ".cbz" && extension != ".html" && extension != ".png") continue;
+    INFO(file);
+    CHECK(readWholeFile(first.root / "out" / file) == readWholeFile(second.root / "out" / file));
+    ++compared;
+  }
+  CHECK(compared > 10);
+}
+
+TEST_CASE("every SVG page renders with rsvg-convert") {
+  for (const auto& style : {"classic", "manga"}) {
+    const Published& p = published(style);
+    int pages = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(p.bookDir / "svg")) {
+      const auto out = p.root / (entry.path().stem().string() + "-svg.png");
+      const Shell render = shell("rsvg-convert -o " + quoted(out) + " " + quoted(entry.path()));
+      INFO(entry.path() << "\n" << render.output);
+      CHECK(render.status == 0);
+      CHECK(std::filesystem::file_size(out) > 1000);
+      ++pages;
+    }
+    CHECK(pages == static_cast<int>(p.book.pages.size()));
+  }
+}
+
+TEST_CASE("the PNG pages have the page size at the style's resolution") {
+  const Published& p = published("web");
+  CHECK(pngSize(p.bookDir / "png" / "0002.png") == std::pair<int, int>{1600, 2400});  // 800 x 1200 px at 2x
+}
+
+TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the schema accepts") {
+  for (const auto& style : kShippedStyles) {
+    INFO(style);
+    const Published& p = published(style);
+    const auto cbz = p.bookDir / (p.result.id + ".cbz");
+    int error = 0;
+    zip_t* archive = zip_open(cbz.c_str(), ZIP_RDONLY, &error);
+    REQUIRE(archive);
+    const zip_int64_t entries = zip_get_num_entries(archive, 0);
+    REQUIRE(entries == static_cast<zip_int64_t>(p.book.pages.size() + 1));
+    for (zip_int64_t i = 0; i + 1 < entries; ++i) {
+      zip_stat_t stat;
+      REQUIRE(zip_stat_index(archive, static_cast<zip_uint64_t>(i), 0, &stat) == 0);
+      char expected[32];
+      std::snprintf(expected, sizeof expected, "%04lld.png", static_cast<long long>(i + 1));
+      CHECK(std::string(stat.name) == expected);
+      CHECK(stat.comp_method == ZIP_CM_STORE);
+    }
+    zip_close(archive);
+    const std::string xml = zipEntry(cbz, "ComicInfo.xml");
+    const auto extracted = p.root / "ComicInfo.xml";
+    writeFileAtomically(extracted, xml);
+    const Shell valid = shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") +
+                              " " + quoted(extracted));
+    INFO(xml << "\n" << valid.output);
+    CHECK(valid.status == 0);
+    CHECK(xml.find("<Page Image=\"0\" Type=\"FrontCover\"") != std::string::npos);
+    CHECK(xml.find("<PageCount>" + std::to_string(p.book.pages.size()) + "</PageCount>") != std::string::npos);
+    CHECK(xml.find(style == "manga" ? "<Manga>YesAndRightToLeft</Manga>" : "<Manga>No</Manga>") != std::string::npos);
+  }
+}
+
+TEST_CASE("the test schema refuses ComicInfo elements out of order") {
+  const auto dir = testing::scratchDir("comicinfo-order");
+  writeFileAtomically(dir / "bad.xml", "<?xml version=\"1.0\"?>\n<ComicInfo><Series>s</Series><Title>t</Title></ComicInfo>\n");
+  const Shell valid = shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") +
+                            " " + quoted(dir / "bad.xml"));
+  CHECK(valid.status != 0);
+}
+
+TEST_CASE("the HTML reader loads in Chromium with no errors, alt on every image, and arrow keys turn pages") {
+  REQUIRE(shell("command -v chromium").status == 0);
+  REQUIRE(shell("command -v node").status == 0);
+  const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
+  for (const auto& [style, forward, backward] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{{"classic", "ArrowRight", "ArrowLeft"},
+                                                                      {"manga", "ArrowLeft", "ArrowRight"}}) {
+    const Published& p = published(style);
+    const auto page = p.bookDir / "reader" / "0002.html";
+    const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "' " + forward + " " + backward);
+    INFO(style << "\n" << run.output);
+    REQUIRE(run.status == 0);
+    CHECK(run.output.find("error:") == std::string::npos);
+    CHECK(run.output.find("image-without-") == std::string::npos);
+    CHECK(run.output.find("broken-image") == std::string::npos);
+    CHECK(run.output.find("images: 0\n") == std::string::npos);
+    CHECK(run.output.find("after " + forward + ": file://" + (p.bookDir / "reader" / "0003.html").string()) != std::string::npos);
+    CHECK(run.output.find("after " + backward + ": file://" + (p.bookDir / "reader" / "0001.html").string()) != std::string::npos);
+  }
+}
+
+TEST_CASE("the gallery index and the transcript load in Chromium with alt on every image") {
+  const Published& p = published("web");
+  const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
+  for (const auto& page : {p.root / "out" / "index.html", p.bookDir / "reader" / "transcript.html"}) {
+    const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "'");
+    INFO(run.output);
+    CHECK(run.output.find("error:") == std::string::npos);
+    CHECK(run.output.find("image-without-") == std::string::npos);
+    CHECK(run.output.find("broken-image") == std::string::npos);
+  }
+  const std::string index = readWholeFile(p.root / "out" / "index.html");
+  CHECK(index.find("loading=\"lazy\"") != std::string::npos);
+}
+
+TEST_CASE("a reader page prefetches the next page and offers two resolutions") {
+  const Published& p = published("classic");
+  const std::string html = readWholeFile(p.bookDir / "reader" / "0002.html");
+  CHECK(html.find("<link rel=\"next prefetch\" href=\"0003.html\">") != std::string::npos);
+  CHECK(html.find("srcset=\"tiles/0002-01-1x.jpg 1x, tiles/0002-01.jpg 2x\"") != std::string::npos);
+  CHECK(html.find("loading=\"lazy\"") != std::string::npos);
+  CHECK(html.find("class=\"transcript\"") != std::string::npos);
+  CHECK(html.find("prefers-color-scheme") == std::string::npos);  // dark mode lives in the CSS
+  CHECK(readWholeFile(p.root / "out" / "assets" / "gallery.css").find("prefers-color-scheme: dark") != std::string::npos);
+}
+
+TEST_CASE("the level switch lands on the same scene in the other book") {
+  const std::vector<publish::LevelLink> levels = {{"green-lod1", 1}, {"green-lod2", 2}};
+  const auto root = testing::scratchDir("publish-levels");
+  std::vector<publish::PublishedBook> books;
+  const StyleSheet sheet = StyleSheet::load("web", {kStyles});
+  const auto style = publish::readPublishStyle(sheet);
+  for (const int lod : {1, 2}) {
+    PanelSet panels = testing::makeSyntheticPanels(root / ("panels" + std::to_string(lod)),
+                                                   {.panels = lod == 1 ? 12 : 30, .scenes = 3});
+    panels.levelOfDetail = lod;
+    Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+    publish::PublishOptions options;
+    options.formats = {"html"};
+    options.outDir = root / "out";
+    options.bookId = publish::bookIdFor(book);
+    options.templatesDir = kTemplates;
+    options.levels = levels;
+    books.push_back(publish::publishBook(book, panels, root / ("panels" + std::to_string(lod)), style, options));
+    publish::writeGallery(books, style, kTemplates, root / "out");
+    if (lod == 2) {
+      // Where scene 2 starts in the detailed book.
+      for (size_t i = 0; i < book.pages.size(); ++i) {
+        for (const int scene : book.pages[i].scenesStarting) {
+          if (scene != 2) continue;
+          char file[32];
+          std::snprintf(file, sizeof file, "%04zu.html", i + 1);
+          const auto link = "file://" + (root / "out" / "green-lod2" / "reader" / "0001.html").string() + "?scene=2";
+          const Shell run = shell("node " + quoted(testing::sourceDir() / "tests/publish/check_reader.js") +
+                                  " chromium '" + link + "'");
+          INFO(run.output);
+          CHECK(run.output.find("at: file://" + (root / "out" / "green-lod2" / "reader" / file).string()) !=
+                std::string::npos);
+          CHECK(run.output.find("error:") == std::string::npos);
+        }
+      }
+    }
+  }
+  const std::string html = readWholeFile(root / "out" / "green-lod1" / "reader" / "0002.html");
+  CHECK(html.find("href=\"../../green-lod2/reader/0001.html?scene=") != std::string::npos);
+  CHECK(html.find("aria-current=\"page\">Level 1</a>") != std::string::npos);
+}
+
+TEST_CASE("text from the log stays inert in the HTML, the SVG and the PDF metadata") {
+  const Published p = publishWith("classic", "publish-hostile", true);
+  const std::string hostile = " <script>alert('x')</script> (a \\ b) & \"q\"";
+  for (const auto& file : p.result.files) {
+    if (std::filesystem::path(file).extension() != ".html") continue;
+    const std::string html = readWholeFile(p.root / "out" / file);
+    INFO(file);
+    CHECK(html.find("<script>alert") == std::string::npos);
+  }
+  const std::string page = readWholeFile(p.bookDir / "reader" / "0002.html");
+  CHECK(page.find("&lt;script&gt;alert(") != std::string::npos);
+  const Shell info = shell("pdfinfo " + quoted(pdfOf(p)));
+  CHECK(field(info.output, "Title") == "Green in MAP01" + hostile);
+  CHECK(shell("qpdf --check " + quoted(pdfOf(p))).status == 0);
+  const Shell svg = shell("xmllint --noout " + quoted(p.bookDir / "svg" / "0001.svg"));
+  CHECK(svg.status == 0);
+  writeFileAtomically(p.root / "ComicInfo.xml", zipEntry(p.bookDir / (p.result.id + ".cbz"), "ComicInfo.xml"));
+  CHECK(shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
+              quoted(p.root / "ComicInfo.xml")).status == 0);
+}
+
+TEST_CASE("a missing panel image is an input error naming the file") {
+  const auto root = testing::scratchDir("publish-missing");
+  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6});
+  std::filesystem::remove(root / "panels" / "p0003.png");
+  const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
+  const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  publish::PublishOptions options;
+  options.outDir = root / "out";
+  options.bookId = "book";
+  options.templatesDir = kTemplates;
+  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options),
+                    Catch::Contains("p0003.png"));
+}
+
+TEST_CASE("a font family that is not installed is a warning naming it") {
+  const auto root = testing::scratchDir("publish-font");
+  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 4});
+  const StyleSheet sheet =
+      StyleSheet::parse("extends = \"a4\"\n[lettering]\nfont = \"No Such Lettering\"\n", "mine.toml", {kStyles});
+  const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  publish::PublishOptions options;
+  options.formats = {"png"};
+  options.outDir = root / "out";
+  options.bookId = "book";
+  options.templatesDir = kTemplates;
+  const auto done = publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  REQUIRE(done.warnings.size() == 1);
+  CHECK(done.warnings[0].find("'No Such Lettering'") != std::string::npos);
+}
+
+TEST_CASE("gamecomic layout and publish make a book from panels.xml") {
+  const auto root = testing::scratchDir("cli-publish");
+  testing::makeSyntheticPanels(root / "panels", {.panels = 10});
+  const auto layoutRun = testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet a4 --seed 5 -o " +
+                                             quoted(root / "book" / "book.xml"));
+  INFO(layoutRun.output);
+  REQUIRE(layoutRun.status == 0);
+  const auto publishRun = testing::runProgram("publish " + quoted(root / "book" / "book.xml") + " --formats pdf,html,cbz -o " +
+                                              quoted(root / "out"));
+  INFO(publishRun.output);
+  REQUIRE(publishRun.status == 0);
+  CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.pdf"));
+  CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.cbz"));
+  CHECK(std::filesystem::exists(root / "out" / "index.html"));
+  CHECK(!std::filesystem::exists(root / "out" / "green-lod2" / "svg"));
+}
+
+TEST_CASE("gamecomic layout with a misspelt style key exits 1 naming the file and line") {
+  const auto root = testing::scratchDir("cli-bad-style");
+  testing::makeSyntheticPanels(root / "panels", {.panels = 3});
+  writeFileAtomically(root / "mine.toml", "extends = \"classic\"\n[layout]\nrows-per-pag = 3\n");
+  const auto run = testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet " + quoted(root / "mine.toml") +
+                                       " -o " + quoted(root / "book.xml"));
+  CHECK(run.status == 1);
+  CHECK(run.output.find("mine.toml:3: unknown key 'layout.rows-per-pag' (did you mean 'rows-per-page'?)") !=
+        std::string::npos);
+  CHECK(!std::filesystem::exists(root / "book.xml"));
+}
+
+TEST_CASE("gamecomic publish with an unknown format exits 2") {
+  const auto root = testing::scratchDir("cli-bad-format");
+  const auto run = testing::runProgram("publish " + quoted(root / "book.xml") + " --formats pdf,epub -o " + quoted(root / "out"));
+  CHECK(run.status == 2);
+  CHECK(run.output.find("unknown format 'epub'") != std::string::npos);
+}
+
+}  // namespace gamecomic
