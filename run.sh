@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # GameComic's one entry point: installs what is missing, builds, then runs the demo or the tests.
-#   ./run.sh demo      make the demo books under out/demo
+#   ./run.sh demo      simulate the demo session and make its books under out/demo
 #   ./run.sh test      run the whole test suite
 #   ./run.sh build     only build (build/gamecomic)
 #   ./run.sh bench     build and run the benchmarks
@@ -16,7 +16,7 @@ PACKAGES=(
   libcairo2-dev libpango1.0-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-photo-dev
   libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev
-  libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev libpng-dev
+  libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
@@ -73,8 +73,8 @@ case "$command" in
   demo)
     install_missing_packages
     build build
-    echo "The pipeline so far: validating the sample session log."
-    build/gamecomic validate samples/logs/courtyard.xml
+    build/gamecomic demo -o out/demo
+    echo "The books are in out/demo: open out/demo/index.html, or out/demo/green-lod2/green-lod2.pdf."
     ;;
   *)
     echo "usage: ./run.sh demo|test|build|bench|sanitize" >&2

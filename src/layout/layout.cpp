@@ -249,14 +249,16 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     title.kind = PageKind::kTitle;
     title.label = "Cover";
     if (!panels.panels.empty()) {
-      // The cover art: the first big panel (an exposition or a crowded moment), without its
-      // balloons, in the middle of the page.
+      // The cover art: the panel that shows the most of its characters, a big one (an
+      // exposition or a crowded moment) first, without its balloons, in the middle of the page.
       const Panel* art = &panels.panels.front();
+      auto shown = [](const Panel& panel) {
+        const double area = panel.foreground.empty() ? 0 : panel.foreground.width * panel.foreground.height;
+        return area / std::max(1.0, static_cast<double>(panel.width) * panel.height) +
+               (panel.type == PanelType::kBig ? 0.05 : 0.0);
+      };
       for (const auto& panel : panels.panels) {
-        if (panel.type == PanelType::kBig) {
-          art = &panel;
-          break;
-        }
+        if (shown(panel) > shown(*art)) art = &panel;
       }
       Panel clean = *art;
       clean.balloons.clear();

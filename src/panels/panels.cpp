@@ -211,7 +211,7 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
   std::filesystem::create_directories(outputDir);
   const Session& session = views.session();
   PanelSet set;
-  set.session = script.logPath;
+  set.session = std::filesystem::path(script.logPath).filename().string();
   set.map = session.world.map;
   set.pov = script.pov;
   const int pov = session.findEntity(script.pov);

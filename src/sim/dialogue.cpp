@@ -36,7 +36,12 @@ const Lines& linesFor(Situation situation) {
   static const Lines shielded{
       {"I'm shielded, {name}! Follow me!", "Nothing can touch me now!"},
       {"Go, go, go!", "Make it count."}};
+  static const Lines quiet{
+      {"Quiet. Too quiet.", "Where is everybody?", "I don't like this, {name}.", "Do you hear that?",
+       "Which way now, {name}?"},
+      {"Keep your eyes open.", "Stay sharp.", "This way, I think.", "Just keep moving."}};
   switch (situation) {
+    case Situation::kQuiet: return quiet;
     case Situation::kGreeting: return greeting;
     case Situation::kWarning: return warning;
     case Situation::kTaunt: return taunt;

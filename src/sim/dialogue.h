@@ -18,6 +18,7 @@ enum class Situation {
   kPartnerDown,   // a team mate died
   kFragged,       // deathmatch: after killing another player
   kShielded,      // picked up a protecting power-up
+  kQuiet,         // nothing has happened for a while
 };
 
 // A line for the situation, with {name} and {kind} filled in.

@@ -83,7 +83,8 @@ struct Actor {
   int goalItem = -1;
   int goalZone = -1;
   int replanAt = 0;
-  int stuck = 0;
+  double closest = 1e18;          // nearest it came to the next node of its path
+  int closerSince = 0;            // when it last came nearer
   double lastGoalDistance = 1e18;
   std::set<int> visited;
   std::set<int> unreachable;
@@ -582,8 +583,11 @@ class Simulation {
     for (size_t i = 0; i < actors_.size(); ++i) {
       Actor& monster = actors_[i];
       if (monster.role != Role::kMonster || !monster.alive || monster.awake || monster.ambush) continue;
-      if (glm::distance(flat(monster.pos), flat(shooter.pos)) > 1000) continue;
-      if (monster.zone == shooter.zone || spatial_.lineOfSight(eye(monster), eye(shooter))) {
+      // Doom's sound floods through open sectors; ours reaches the shooter's zone and whoever
+      // stands in sight close by, so a map's monsters are met as the players explore it.
+      const double distance = glm::distance(flat(monster.pos), flat(shooter.pos));
+      if (distance > 1000) continue;
+      if (monster.zone == shooter.zone || (distance < 600 && spatial_.lineOfSight(eye(monster), eye(shooter)))) {
         wake(static_cast<int>(i), shooterIndex);
       }
     }
@@ -679,6 +683,10 @@ class Simulation {
           if (scenario_.mode == Mode::kCoop && (reunion || firstTime)) {
             talk(static_cast<int>(i), static_cast<int>(j), Situation::kGreeting, "");
           }
+        } else if (scenario_.mode == Mode::kCoop && a.seeing.empty() && b.seeing.empty() &&
+                   tick_ - std::max(a.lastFiredTick, b.lastFiredTick) > 20 * kTicsPerSecond && rng_.chance(0.002)) {
+          // A quiet stretch together: they talk about it.
+          talk(static_cast<int>(i), static_cast<int>(j), Situation::kQuiet, "");
         }
         a.met.insert(static_cast<int>(j));
         b.met.insert(static_cast<int>(i));
@@ -726,6 +734,10 @@ class Simulation {
     if (actor.health < 35 && actor.spec->personality != Personality::kReckless && tick_ >= actor.talkAfter) {
       const int partner = partnerOf(index);
       if (partner >= 0 && rng_.chance(0.01)) talk(index, partner, Situation::kHurt, "");
+    }
+    if (actor.step >= actor.path.size() && actor.goalItem >= 0) {
+      actor.unreachable.insert(actor.goalItem);  // at the end of the path and still not in reach
+      actor.goalItem = -1;
     }
     if (actor.step >= actor.path.size() && actor.goalZone >= 0) {
       actor.visited.insert(actor.goalZone);  // reached its middle, whichever zone that lies in
@@ -1019,7 +1031,8 @@ class Simulation {
     }
     actor.path = std::move(path);
     actor.step = 0;
-    actor.stuck = 0;
+    actor.closest = 1e18;
+    actor.closerSince = tick_;
     actor.lastGoalDistance = 1e18;
     return true;
   }
@@ -1059,7 +1072,7 @@ class Simulation {
     }
     // In a team, stay within reach of the partner.
     const int partner = partnerOf(index);
-    if (partner >= 0 && glm::distance(actor.pos, actors_[partner].pos) > 900 &&
+    if (partner >= 0 && glm::distance(actor.pos, actors_[partner].pos) > 600 &&
         actor.spec->personality != Personality::kReckless && planTo(actor, actors_[partner].pos)) {
       return;
     }
@@ -1118,6 +1131,8 @@ class Simulation {
     while (actor.step < actor.path.size() &&
            glm::distance(flat(actor.pos), flat(nodes[actor.path[actor.step]].position)) < 20) {
       ++actor.step;
+      actor.closest = 1e18;
+      actor.closerSince = tick_;
     }
     if (actor.step >= actor.path.size()) {
       actor.angle = normalized(actor.angle + 3);
@@ -1141,15 +1156,19 @@ class Simulation {
       // Caught on a corner or another body: sidestep, as a player would.
       const double side = radians(heading + ((tick_ / 12) % 2 ? 90 : -90));
       walk(actor, dvec2(std::cos(side), std::sin(side)) * speed * 0.5);
-      if (++actor.stuck > 35) {
-        actor.badNodes.insert(actor.path[actor.step]);
-        if (actor.goalItem >= 0) actor.unreachable.insert(actor.goalItem);
-        if (actor.goalZone >= 0) actor.unreachable.insert(-1 - actor.goalZone);
-        actor.replanAt = tick_;
-        actor.stuck = 0;
-      }
-    } else {
-      actor.stuck = 0;
+    }
+    // No headway toward the next node for two seconds: that way is blocked (a closed door, a
+    // lift that is up, a ledge); find another goal.
+    if (distance < actor.closest - 8) {
+      actor.closest = distance;
+      actor.closerSince = tick_;
+    } else if (tick_ - actor.closerSince > 2 * kTicsPerSecond) {
+      actor.badNodes.insert(actor.path[actor.step]);
+      if (actor.goalItem >= 0) actor.unreachable.insert(actor.goalItem);
+      if (actor.goalZone >= 0) actor.unreachable.insert(-1 - actor.goalZone);
+      actor.replanAt = tick_;
+      actor.closest = 1e18;
+      actor.closerSince = tick_;
     }
   }
 

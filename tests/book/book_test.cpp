@@ -1,0 +1,85 @@
+// From a short simulated session to every format, in one call, twice: the same bytes.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "book/book.h"
+#include "core/atomic_file.h"
+#include "log/writer.h"
+#include "sim/simulator.h"
+#include "support/test_paths.h"
+#include "world/wad.h"
+#include "world/world.h"
+
+using namespace gamecomic;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path simulatedLog(const fs::path& dir) {
+  static const world::World world = world::loadWorld(world::kFreedoom2Path, "MAP01");
+  sim::Scenario scenario;
+  scenario.map = "MAP01";
+  scenario.seconds = 25;
+  scenario.seed = 2;
+  scenario.players = sim::defaultPlayers({"green", "blue"});
+  const fs::path log = dir / "session.xml";
+  writeSessionFile(sim::simulate(scenario, world, "freedoom2.wad").session, log);
+  return log;
+}
+
+book::BookRequest requestFor(const fs::path& log, const fs::path& output) {
+  book::BookRequest request;
+  request.log = log;
+  request.povs = {"green"};
+  request.levels = {1, 3};
+  request.output = output;
+  request.jobs = 2;
+  return request;
+}
+
+int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
+
+}  // namespace
+
+TEST_CASE("a simulated session becomes books in every format, the same bytes twice") {
+  const fs::path dir = testing::scratchDir("book-end-to-end");
+  const fs::path log = simulatedLog(dir);
+  const book::BookSummary first = book::makeBooks(requestFor(log, dir / "first"));
+  REQUIRE(first.books.size() == 2);
+  CHECK(first.books[0].id == "green-lod1");
+  CHECK(first.books[0].frames > 0);
+  CHECK(first.books[1].frames >= first.books[0].frames);
+  // The second level needs the pictures of the first again: they are made once.
+  CHECK(first.panelsShared > 0);
+  for (const char* file : {"green-lod1/green-lod1.pdf", "green-lod1/green-lod1.cbz", "green-lod3/green-lod3.pdf",
+                           "index.html", "stages/green/scened.xml", "stages/green/figure3.svg",
+                           "stages/green-lod3/directing.xml", "stages/green-lod3/figure6.svg",
+                           "stages/green-lod3/panels/panels.xml", "stages/green-lod3/book.xml"}) {
+    INFO(file);
+    CHECK(fs::exists(dir / "first" / file));
+  }
+  CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+
+  book::makeBooks(requestFor(log, dir / "second"));
+  for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html",
+                           "stages/green-lod3/panels/panels.xml"}) {
+    INFO(file);
+    CHECK(readWholeFile(dir / "first" / file) == readWholeFile(dir / "second" / file));
+  }
+}
+
+TEST_CASE("a book request that does not fit is refused before any work") {
+  const fs::path dir = testing::scratchDir("book-refused");
+  book::BookRequest request = requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {5};
+  CHECK_THROWS_AS(book::makeBooks(request), UsageError);
+  request.levels = {1};
+  request.povs = {"nobody"};
+  CHECK_THROWS_AS(book::makeBooks(request), InputError);
+  request.povs = {"green"};
+  request.formats = {"docx"};
+  CHECK_THROWS_WITH(book::makeBooks(request), Catch::Contains("unknown format 'docx'"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
