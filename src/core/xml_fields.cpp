@@ -14,6 +14,11 @@ XmlFields::XmlFields(const tinyxml2::XMLElement& element, const std::string& fil
 
 void XmlFields::fail(const std::string& message) const { throw InputError(loc_, message); }
 
+std::string XmlFields::badValue(const char* name, const std::string& value, const std::string& expected) const {
+  return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " + expected + ", not '" +
+         value + "'";
+}
+
 const char* XmlFields::find(const char* name) {
   claimed_.emplace_back(name);
   return element_.Attribute(name);
@@ -39,8 +44,7 @@ double XmlFields::parseNumber(const char* name, const char* value, double min, d
     } else if (min > -1e300) {
       range = "a number of at least " + formatNumber(min);
     }
-    fail(std::string("<") + element_.Name() + "> attribute '" + name + "' is '" + value +
-         "', expected " + range);
+    fail(badValue(name, value, range));
   }
   return *parsed;
 }
@@ -66,8 +70,7 @@ long long XmlFields::integer(const char* name, long long fallback, long long min
   if (!value) return fallback;
   const auto parsed = parseInteger(value);
   if (!parsed || *parsed < min || *parsed > max) {
-    fail(std::string("<") + element_.Name() + "> attribute '" + name + "' is '" + value +
-         "', expected a whole number from " + std::to_string(min) + " to " + std::to_string(max));
+    fail(badValue(name, value, "a whole number from " + std::to_string(min) + " to " + std::to_string(max)));
   }
   return *parsed;
 }
@@ -83,8 +86,7 @@ bool XmlFields::flag(const char* name, bool fallback) {
   const std::string text(value);
   if (text == "1") return true;
   if (text == "0") return false;
-  fail(std::string("<") + element_.Name() + "> attribute '" + name + "' is '" + text +
-       "', expected 0 or 1");
+  fail(badValue(name, text, "0 or 1"));
 }
 
 int XmlFields::choice(const char* name, const std::vector<std::string>& allowed, int fallback) {
@@ -92,8 +94,7 @@ int XmlFields::choice(const char* name, const std::vector<std::string>& allowed,
   if (!value) return fallback;
   const auto found = std::find(allowed.begin(), allowed.end(), value);
   if (found == allowed.end()) {
-    fail(std::string("<") + element_.Name() + "> attribute '" + name + "' is '" + value +
-         "', expected one of " + join(allowed, ", ") + didYouMean(value, allowed));
+    fail(badValue(name, value, "one of " + join(allowed, ", ")) + didYouMean(value, allowed));
   }
   return static_cast<int>(found - allowed.begin());
 }
@@ -116,6 +117,38 @@ void rejectUnknownChildren(const tinyxml2::XMLElement& parent, const std::string
                      "unknown element <" + name + "> in <" + parent.Name() + ">" +
                          didYouMean(name, allowed));
   }
+}
+
+
+namespace {
+
+std::string xmlErrorText(tinyxml2::XMLError error) {
+  switch (error) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "an element that starts here is not closed, or closed by the wrong tag";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "an element that starts here is cut off or badly formed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "an attribute here is badly formed (unquoted, unterminated or repeated)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT: return "text here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_CDATA: return "a CDATA section here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "a comment here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "the XML declaration here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "a tag here cannot be parsed";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the document holds no element";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
+    default: return "the XML cannot be parsed";
+  }
+}
+
+}  // namespace
+
+const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document, const std::string& text,
+                                             const std::string& file) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError({file, 0}, "the file is empty");
+  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    throw InputError({file, document.ErrorLineNum()}, "malformed XML: " + xmlErrorText(document.ErrorID()));
+  }
+  const tinyxml2::XMLElement* root = document.RootElement();
+  if (!root) throw InputError({file, 0}, "no root element");
+  return *root;
 }
 
 }  // namespace gamecomic

@@ -275,13 +275,7 @@ DirectingScript readDirecting(const std::filesystem::path& path) {
 
 DirectingScript parseDirecting(const std::string& text, const std::string& name) {
   tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw InputError(FileLoc{name, document.ErrorLineNum()},
-                     std::string("not well-formed XML: ") + document.ErrorStr());
-  }
-  const XMLElement* root = document.RootElement();
-  if (!root) throw InputError(FileLoc{name, 0}, "no root element");
-  return Reader(name).read(*root);
+  return Reader(name).read(parseXmlDocument(document, text, name));
 }
 
 std::filesystem::path resolveNamedPath(const std::string& named,

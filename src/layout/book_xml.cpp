@@ -188,13 +188,9 @@ Book readBook(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string text = readWholeFile(path);
   tinyxml2::XMLDocument document;
-  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw InputError(FileLoc{file, document.ErrorLineNum()},
-                     std::string("not well-formed XML: ") + document.ErrorStr());
-  }
-  const tinyxml2::XMLElement* root = document.RootElement();
-  if (!root || std::string(root->Name()) != "book") {
-    throw InputError(FileLoc{file, root ? root->GetLineNum() : 0}, "expected a <book> document");
+  const tinyxml2::XMLElement* root = &parseXmlDocument(document, text, file);
+  if (std::string(root->Name()) != "book") {
+    throw InputError(FileLoc{file, root->GetLineNum()}, "expected a <book> document");
   }
   XmlFields fields(*root, file);
   if (fields.required("format") != "gamecomic-book") fields.fail("format must be 'gamecomic-book'");

@@ -254,8 +254,9 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       const Panel* art = &panels.panels.front();
       auto shown = [](const Panel& panel) {
         const double area = panel.foreground.empty() ? 0 : panel.foreground.width * panel.foreground.height;
-        return area / std::max(1.0, static_cast<double>(panel.width) * panel.height) +
-               (panel.type == PanelType::kBig ? 0.05 : 0.0);
+        const double share = area / std::max(1.0, static_cast<double>(panel.width) * panel.height);
+        // A figure that fills the frame is a close-up, not a cover: the share counts up to a third.
+        return std::min(share, 0.33) - std::max(0.0, share - 0.5) + (panel.type == PanelType::kBig ? 0.05 : 0.0);
       };
       for (const auto& panel : panels.panels) {
         if (shown(panel) > shown(*art)) art = &panel;

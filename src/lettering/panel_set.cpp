@@ -145,13 +145,9 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string text = readWholeFile(path);
   tinyxml2::XMLDocument document;
-  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw InputError(FileLoc{file, document.ErrorLineNum()},
-                     std::string("not well-formed XML: ") + document.ErrorStr());
-  }
-  const tinyxml2::XMLElement* root = document.RootElement();
-  if (!root || std::string(root->Name()) != "panels") {
-    throw InputError(FileLoc{file, root ? root->GetLineNum() : 0},
+  const tinyxml2::XMLElement* root = &parseXmlDocument(document, text, file);
+  if (std::string(root->Name()) != "panels") {
+    throw InputError(FileLoc{file, root->GetLineNum()},
                      "expected a <panels> document");
   }
   XmlFields fields(*root, file);

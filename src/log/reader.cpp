@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/text.h"
+#include "core/xml_fields.h"
 
 namespace gamecomic {
 namespace {
@@ -117,22 +118,6 @@ class Attributes {
   int claimedCount_ = 0;
 };
 
-std::string xmlErrorText(tinyxml2::XMLError error) {
-  switch (error) {
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "an element that starts here is not closed, or closed by the wrong tag";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "an element that starts here is cut off or badly formed";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "an attribute here is badly formed (unquoted, unterminated or repeated)";
-    case tinyxml2::XML_ERROR_PARSING_TEXT: return "text here is badly formed";
-    case tinyxml2::XML_ERROR_PARSING_CDATA: return "a CDATA section here is not closed";
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "a comment here is not closed";
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "the XML declaration here is badly formed";
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "a tag here cannot be parsed";
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the document holds no element";
-    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
-    default: return "the XML cannot be parsed";
-  }
-}
-
 double normalizedAngle(double degrees) {
   double angle = std::fmod(degrees, 360.0);
   if (angle < 0) angle += 360.0;
@@ -149,12 +134,7 @@ class SessionParser {
       throw InputError({file_, 0}, "the file is empty, not a session log");
     }
     tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      throw InputError({file_, document.ErrorLineNum()}, "malformed XML: " + xmlErrorText(document.ErrorID()));
-    }
-    const tinyxml2::XMLElement* root = document.RootElement();
-    if (!root) throw InputError({file_, 0}, "no root element");
-    return parseRoot(*root);
+    return parseRoot(parseXmlDocument(document, text, file_));
   }
 
  private:

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/text.h"
+#include "core/xml_fields.h"
 
 namespace gamecomic::scener {
 namespace {
@@ -58,69 +59,18 @@ class Writer {
 
 // ---- reading ----
 
-// One element's attributes: each is claimed by name, and any left unclaimed is an error.
-class Attributes {
+// One element's attributes, as XmlFields reads them, with the scened log's convention that an
+// attribute is required unless said otherwise.
+class Attributes : public XmlFields {
  public:
-  Attributes(const XMLElement& element, const std::string& file)
-      : element_(element), loc_{file, element.GetLineNum()} {}
-
-  const FileLoc& loc() const { return loc_; }
-  [[noreturn]] void fail(const std::string& message) const { throw InputError(loc_, message); }
-
-  const char* find(const char* name) {
-    claimed_.emplace_back(name);
-    return element_.Attribute(name);
-  }
-  std::string text(const char* name) {
-    const char* value = find(name);
-    if (!value) fail(std::string("missing attribute '") + name + "' in <" + element_.Name() + ">");
-    return value;
-  }
-  std::string optionalText(const char* name) {
-    const char* value = find(name);
-    return value ? std::string(value) : std::string();
-  }
-  double number(const char* name) {
-    const std::string value = text(name);
-    const auto parsed = parseFiniteNumber(value);
-    if (!parsed) fail(badValue(name, value, "a finite number"));
-    return *parsed;
-  }
+  using XmlFields::XmlFields;
+  std::string text(const char* name) { return required(name); }
+  std::string optionalText(const char* name) { return XmlFields::text(name, ""); }
+  double number(const char* name) { return requiredNumber(name); }
   int integer(const char* name, long long min, long long max) {
-    const std::string value = text(name);
-    const auto parsed = parseInteger(value);
-    if (!parsed || *parsed < min || *parsed > max) {
-      fail(badValue(name, value,
-                    "a whole number from " + std::to_string(min) + " to " + std::to_string(max)));
-    }
-    return static_cast<int>(*parsed);
+    return static_cast<int>(requiredInteger(name, min, max));
   }
-  bool flag(const char* name) {
-    const char* value = find(name);
-    if (!value) return false;
-    const std::string_view text(value);
-    if (text != "0" && text != "1") fail(badValue(name, value, "0 or 1"));
-    return text == "1";
-  }
-  void finish() const {
-    for (const auto* attribute = element_.FirstAttribute(); attribute;
-         attribute = attribute->Next()) {
-      if (std::find(claimed_.begin(), claimed_.end(), attribute->Name()) == claimed_.end()) {
-        fail(std::string("unknown attribute '") + attribute->Name() + "' in <" + element_.Name() +
-             ">" + didYouMean(attribute->Name(), claimed_));
-      }
-    }
-  }
-
- private:
-  std::string badValue(const char* name, const std::string& value,
-                       const std::string& expected) const {
-    return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " +
-           expected + ", not '" + value + "'";
-  }
-  const XMLElement& element_;
-  FileLoc loc_;
-  std::vector<std::string> claimed_;
+  bool flag(const char* name) { return XmlFields::flag(name, false); }
 };
 
 class Reader {
@@ -501,13 +451,7 @@ ScenedStory readScened(const std::filesystem::path& path) {
 
 ScenedStory parseScened(const std::string& text, const std::string& name) {
   tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw InputError(FileLoc{name, document.ErrorLineNum()},
-                     std::string("not well-formed XML: ") + document.ErrorStr());
-  }
-  const XMLElement* root = document.RootElement();
-  if (!root) throw InputError(FileLoc{name, 0}, "no root element");
-  return Reader(name).read(*root);
+  return Reader(name).read(parseXmlDocument(document, text, name));
 }
 
 }  // namespace gamecomic::scener

@@ -90,7 +90,7 @@ TEST_CASE("a frame that goes back in time is refused") {
 
 TEST_CASE("a frame outside its scene is refused") {
   CHECK_THROWS_WITH(parseDirecting(withReplaced("tick=\"100\"", "tick=\"99\""), "d.xml"),
-                    Catch::Contains("'tick' is '99'"));
+                    Catch::Contains("attribute 'tick' of <frame> must be a whole number from 100 to 900, not '99'"));
 }
 
 TEST_CASE("a frame with neither a main entity nor a point is refused") {

@@ -106,7 +106,7 @@ TEST_CASE("a scened log is refused, with its line, when") {
     CHECK(errorOf(bad).find("scene 1 must run from tick 0 to") != std::string::npos);
   }
   SECTION("it is not XML") {
-    CHECK(errorOf("<scened").rfind("s.xml:1: not well-formed XML", 0) == 0);
+    CHECK(errorOf("<scened").rfind("s.xml:1: malformed XML: ", 0) == 0);
   }
   SECTION("an element is unknown") {
     const std::string bad = replaced(good, "<cuts>", "<cut/><cuts>");
