@@ -73,6 +73,18 @@ std::string didYouMean(std::string_view name, const std::vector<std::string>& ca
   return nearest.empty() ? std::string() : " (did you mean '" + nearest + "'?)";
 }
 
+bool isIsoDate(const std::string& text) {
+  const std::string pattern = "dddd-dd-ddTdd:dd:dd";
+  if (text.size() != 10 && text.size() != pattern.size()) return false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const bool digit = text[i] >= '0' && text[i] <= '9';
+    if (pattern[i] == 'd' ? !digit : text[i] != pattern[i]) return false;
+  }
+  const int month = std::stoi(text.substr(5, 2));
+  const int day = std::stoi(text.substr(8, 2));
+  return month >= 1 && month <= 12 && day >= 1 && day <= 31;
+}
+
 std::string join(const std::vector<std::string>& parts, std::string_view separator) {
   std::string out;
   for (size_t i = 0; i < parts.size(); ++i) {

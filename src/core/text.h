@@ -23,6 +23,9 @@ std::string nearestName(std::string_view name, const std::vector<std::string>& c
 // " (did you mean 'x'?)" or "" when nothing is close.
 std::string didYouMean(std::string_view name, const std::vector<std::string>& candidates);
 
+// True for a date "2026-12-13" or a time "2026-12-13T10:20:30" (no zone), as artifacts write them.
+bool isIsoDate(const std::string& text);
+
 // Joins with a separator: join({"a","b"}, ", ") == "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 

@@ -36,18 +36,6 @@ bool isSafeRelativePath(const std::string& path) {
   return true;
 }
 
-bool isIsoDate(const std::string& text) {
-  const std::string pattern = "dddd-dd-ddTdd:dd:dd";
-  if (text.size() != 10 && text.size() != pattern.size()) return false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const bool digit = text[i] >= '0' && text[i] <= '9';
-    if (pattern[i] == 'd' ? !digit : text[i] != pattern[i]) return false;
-  }
-  const int month = std::stoi(text.substr(5, 2));
-  const int day = std::stoi(text.substr(8, 2));
-  return month >= 1 && month <= 12 && day >= 1 && day <= 31;
-}
-
 Rect readRect(XmlFields& fields, double limit) {
   Rect rect;
   rect.x = fields.requiredNumber("x", -limit, limit);
