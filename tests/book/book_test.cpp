@@ -63,7 +63,7 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
 
   book::makeBooks(requestFor(log, dir / "second"));
-  for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html",
+  for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html", "green-lod3/svg/0001.svg",
                            "stages/green-lod3/panels/panels.xml"}) {
     INFO(file);
     CHECK(readWholeFile(dir / "first" / file) == readWholeFile(dir / "second" / file));
