@@ -83,3 +83,28 @@ TEST_CASE("simulate refuses options that do not fit together") {
   CHECK(result.status == 2);
   CHECK(result.output.find("--map cannot be given with --scenario") != std::string::npos);
 }
+
+TEST_CASE("the stages run one by one from a simulated session to a published book, in the focus style") {
+  const auto dir = gamecomic::testing::scratchDir("cli-stages");
+  const std::string d = "'" + dir.string() + "/";
+  REQUIRE(runProgram("simulate --map MAP01 --seconds 25 --seed 2 -o " + d + "s.xml'").status == 0);
+  REQUIRE(runProgram("scene " + d + "s.xml' --pov green --no-cache -o " + d + "scened.xml'").status == 0);
+  REQUIRE(runProgram("direct " + d + "scened.xml' --lod 4 -o " + d + "directing.xml'").status == 0);
+  const auto rendered = runProgram("render " + d + "directing.xml' --style focus --jobs 2 -o " + d + "panels'");
+  REQUIRE(rendered.status == 0);
+  std::ifstream panels(dir / "panels/panels.xml");
+  const std::string xml((std::istreambuf_iterator<char>(panels)), {});
+  CHECK(xml.find("style=\"focus\"") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "panels/s01-f001.png"));
+  REQUIRE(runProgram("layout " + d + "panels' -o " + d + "book.xml'").status == 0);
+  REQUIRE(runProgram("publish " + d + "book.xml' --formats pdf,cbz -o " + d + "out'").status == 0);
+  CHECK(std::filesystem::exists(dir / "out/green-lod4/green-lod4.pdf"));
+}
+
+TEST_CASE("render refuses a directing script that is not there, exit 1, nothing written") {
+  const auto dir = gamecomic::testing::scratchDir("cli-render-missing");
+  const auto result = runProgram("render '" + (dir / "none.xml").string() + "' -o '" + (dir / "panels").string() + "'");
+  CHECK(result.status == 1);
+  CHECK(result.output.find("none.xml: cannot open file") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "panels"));
+}
