@@ -1,4 +1,5 @@
 #include "book/book.h"
+#include "book/report.h"
 
 #include <fmt/format.h>
 
@@ -160,6 +161,10 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     publish::PublishedBook done = publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
     for (const auto& warning : done.warnings) summary.warnings.push_back(warning);
     summary.books.push_back({entry.id, entry.frames, done.pageCount});
+    if (request.report) {
+      const BookFigures figures = measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
+      writeFileAtomically(request.output / entry.id / "report.json", reportJson(entry.id, entry.book, figures));
+    }
     published.push_back(std::move(done));
   }
   if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {

@@ -45,6 +45,7 @@ struct BookOptions {
   std::string wad;
   int jobs = 0;
   uint64_t seed = 1;
+  bool report = false;
   std::string output;
 };
 
@@ -65,6 +66,7 @@ book::BookRequest requestFrom(const BookOptions& options) {
   request.cacheDir = scener::defaultCacheDir();
   request.jobs = options.jobs;
   request.seed = options.seed;
+  request.report = options.report;
   request.output = options.output;
   return request;
 }
@@ -92,6 +94,9 @@ void addBookOptions(CLI::App* command, BookOptions& options) {
       ->check(CLI::IsMember({"cartoon", "focus"}));
   command->add_option("--formats", options.formats, "comma-separated: pdf,svg,png,html,cbz (default: all)");
   command->add_option("--jobs", options.jobs, "threads for the panels (default: every core)");
+  command->add_flag("--report", options.report,
+                    "also write each book's figures to <book>/report.json (frames, main entity seen, "
+                    "balloons over the foreground, foreground lost to pruning)");
 }
 
 }  // namespace

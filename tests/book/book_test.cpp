@@ -46,7 +46,9 @@ int run(const std::string& command) { return std::system((command + " > /dev/nul
 TEST_CASE("a simulated session becomes books in every format, the same bytes twice") {
   const fs::path dir = testing::scratchDir("book-end-to-end");
   const fs::path log = simulatedLog(dir);
-  const book::BookSummary first = book::makeBooks(requestFor(log, dir / "first"));
+  book::BookRequest reported = requestFor(log, dir / "first");
+  reported.report = true;
+  const book::BookSummary first = book::makeBooks(reported);
   REQUIRE(first.books.size() == 2);
   CHECK(first.books[0].id == "green-lod1");
   CHECK(first.books[0].frames > 0);
@@ -61,8 +63,13 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
     CHECK(fs::exists(dir / "first" / file));
   }
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+  const std::string report = readWholeFile(dir / "first/green-lod3/report.json");
+  CHECK(report.find("\"level\": 3") != std::string::npos);
+  CHECK(report.find("\"main_visible_share\": ") != std::string::npos);
 
-  book::makeBooks(requestFor(log, dir / "second"));
+  book::makeBooks(requestFor(log, dir / "second"));  // without a report this time
+  CHECK(fs::exists(dir / "second/green-lod3/green-lod3.pdf"));
+  CHECK_FALSE(fs::exists(dir / "second/green-lod3/report.json"));
   for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html", "green-lod3/svg/0001.svg",
                            "stages/green-lod3/panels/panels.xml"}) {
     INFO(file);

@@ -1,0 +1,95 @@
+#include "book/report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+
+namespace gamecomic::book {
+namespace {
+
+double overlapArea(const Rect& a, const Rect& b) {
+  const double w = std::min(a.right(), b.right()) - std::max(a.x, b.x);
+  const double h = std::min(a.bottom(), b.bottom()) - std::max(a.y, b.y);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+
+// Pixels of entities inside a box of the mask.
+double coveredPixels(const cv::Mat& mask, const Rect& box) {
+  const int x0 = std::clamp(static_cast<int>(box.x), 0, mask.cols);
+  const int y0 = std::clamp(static_cast<int>(box.y), 0, mask.rows);
+  const int x1 = std::clamp(static_cast<int>(box.right()), 0, mask.cols);
+  const int y1 = std::clamp(static_cast<int>(box.bottom()), 0, mask.rows);
+  if (x1 <= x0 || y1 <= y0) return 0;
+  return cv::countNonZero(mask(cv::Range(y0, y1), cv::Range(x0, x1)));
+}
+
+std::string jsonText(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", c);
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+BookFigures measureBook(const Book& book, const PanelSet& panels, const std::filesystem::path& panelsDir, int frames) {
+  BookFigures figures;
+  figures.frames = frames;
+  figures.pages = static_cast<int>(book.pages.size());
+  std::map<std::string, const Panel*> byId;
+  for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
+
+  int withMain = 0, mainSeen = 0;
+  double balloonArea = 0, balloonCovered = 0;
+  for (const Panel& panel : panels.panels) {
+    if (!panel.mainEntity.empty()) {
+      ++withMain;
+      mainSeen += std::any_of(panel.entities.begin(), panel.entities.end(),
+                              [&](const PanelEntity& e) { return e.id == panel.mainEntity; });
+    }
+    if (panel.balloons.empty() || panel.mask.empty()) continue;
+    const cv::Mat mask = cv::imread((panelsDir / panel.mask).string(), cv::IMREAD_UNCHANGED);
+    if (mask.empty()) continue;
+    for (const Balloon& balloon : panel.balloons) {
+      if (balloon.kind == BalloonKind::kSound) continue;  // sound effects belong over the action
+      balloonArea += balloon.box.width * balloon.box.height;
+      balloonCovered += coveredPixels(mask, balloon.box);
+    }
+  }
+  double foreground = 0, kept = 0;
+  for (const BookPage& page : book.pages) {
+    for (const BookRow& row : page.rows) {
+      for (const BookPanel& placed : row.panels) {
+        ++figures.panels;
+        const auto found = byId.find(placed.panel);
+        if (found == byId.end() || found->second->foreground.empty()) continue;
+        const Rect& box = found->second->foreground;
+        foreground += box.width * box.height;
+        kept += overlapArea(box, placed.crop);
+      }
+    }
+  }
+  figures.mainVisibleShare = withMain ? static_cast<double>(mainSeen) / withMain : 1;
+  figures.balloonOverForeground = balloonArea > 0 ? balloonCovered / balloonArea : 0;
+  figures.foregroundLostToPruning = foreground > 0 ? 1 - kept / foreground : 0;
+  return figures;
+}
+
+std::string reportJson(const std::string& bookId, const Book& book, const BookFigures& figures) {
+  return fmt::format(
+      "{{\n  \"book\": {},\n  \"pov\": {},\n  \"level\": {},\n  \"frames\": {},\n  \"panels\": {},\n"
+      "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": {:.4f},\n"
+      "  \"foreground_lost_to_pruning_share\": {:.4f}\n}}\n",
+      jsonText(bookId), jsonText(book.pov), book.levelOfDetail, figures.frames, figures.panels, figures.pages,
+      figures.mainVisibleShare, figures.balloonOverForeground, figures.foregroundLostToPruning);
+}
+
+}  // namespace gamecomic::book
