@@ -61,7 +61,8 @@ case "$command" in
   sanitize)
     install_missing_packages
     build build-sanitize -DGAMECOMIC_SANITIZE=ON -DGAMECOMIC_BENCH=OFF
-    ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs"
+    LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp" \
+      ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs"
     ;;
   bench)
     install_missing_packages

@@ -75,6 +75,11 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& style, const U
     // Big letters on one line; a little room for the tilt and the outline.
     balloon.box = Rect{0, 0, oneLine.width * 1.12 + style.size * 0.2,
                        oneLine.height * 1.1 + oneLine.width * 0.12};
+    // A sound effect is one word-picture: too big, it gets smaller letters, never split.
+    const double scale = std::min({1.0, maxBoxWidth / balloon.box.width, maxBoxHeight / balloon.box.height});
+    balloon.box.width *= scale;
+    balloon.box.height *= scale;
+    balloon.fontSize = style.size * scale;
     return balloon;
   }
 

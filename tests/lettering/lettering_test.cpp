@@ -385,3 +385,16 @@ TEST_CASE("a panel too small for any balloon still takes its first words") {
   CHECK(inside(lettered.balloons[0].box, view.width, view.height));
   CHECK(lettered.balloons[0].text.size() < std::string("Extraordinarily long words").size());
 }
+
+TEST_CASE("a sound effect too wide for a small panel gets smaller letters and is never split") {
+  using namespace gamecomic;
+  lettering::Letterer letterer(lettering::LetteringOptions{});
+  lettering::PanelView view;
+  view.width = 300;
+  view.height = 240;
+  const auto lettered = letterer.letterPanel(view, {{BalloonKind::kSound, "", "KA-BOOOOOOM!"}});
+  REQUIRE(lettered.balloons.size() == 1);
+  CHECK(lettered.balloons[0].text == "KA-BOOOOOOM!");
+  CHECK(lettered.carriedOver.empty());
+  CHECK(lettered.balloons[0].box.right() <= view.width);
+}
