@@ -41,18 +41,6 @@ std::string relativeTo(const fs::path& path, const fs::path& folder) {
   return fs::relative(fs::absolute(path), fs::absolute(folder)).generic_string();
 }
 
-std::vector<std::string> checkedFormats(const std::vector<std::string>& asked) {
-  const auto& known = publish::formatNames();
-  if (asked.empty()) return known;
-  for (const std::string& format : asked) {
-    if (std::find(known.begin(), known.end(), format) == known.end()) {
-      throw UsageError("--formats: unknown format '" + format + "'" + didYouMean(format, known) +
-                       "; formats: " + join(known, ","));
-    }
-  }
-  return asked;
-}
-
 struct Made {
   Book book;
   PanelSet panels;
@@ -69,7 +57,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     if (level < 1 || level > 4) throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
   }
   if (request.levels.empty()) throw UsageError("--lod: give at least one level of detail");
-  const std::vector<std::string> formats = checkedFormats(request.formats);
+  const std::vector<std::string> formats =
+      request.formats.empty() ? publish::formatNames() : publish::checkedFormats(request.formats);
   const auto epoch = publish::sourceDateEpoch();
   const std::string bytes = readWholeFile(request.log);
   const Session session = parseSession(bytes, request.log.string());

@@ -6,6 +6,8 @@
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/text.h"
+
 namespace gamecomic::book {
 namespace {
 
@@ -23,19 +25,6 @@ double coveredPixels(const cv::Mat& mask, const Rect& box) {
   const int y1 = std::clamp(static_cast<int>(box.bottom()), 0, mask.rows);
   if (x1 <= x0 || y1 <= y0) return 0;
   return cv::countNonZero(mask(cv::Range(y0, y1), cv::Range(x0, x1)));
-}
-
-std::string jsonText(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", c);
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
 }
 
 }  // namespace
@@ -88,7 +77,7 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       "{{\n  \"book\": {},\n  \"pov\": {},\n  \"level\": {},\n  \"frames\": {},\n  \"panels\": {},\n"
       "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": {:.4f},\n"
       "  \"foreground_lost_to_pruning_share\": {:.4f}\n}}\n",
-      jsonText(bookId), jsonText(book.pov), book.levelOfDetail, figures.frames, figures.panels, figures.pages,
+      jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels, figures.pages,
       figures.mainVisibleShare, figures.balloonOverForeground, figures.foregroundLostToPruning);
 }
 

@@ -25,19 +25,6 @@ struct PublishArguments {
   std::string output;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!item.empty()) out.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 struct LoadedBook {
   std::filesystem::path path;
   Book book;
@@ -58,15 +45,8 @@ void addPublishCommand(CLI::App& app) {
                       "publish with this style sheet instead of the book's own");
   command->add_option("-o,--output", args->output, "the output folder")->required();
   command->callback([args] {
-    const auto formats = splitList(args->formats);
+    const auto formats = publish::checkedFormats(splitList(args->formats));
     if (formats.empty()) throw UsageError("--formats names no format");
-    for (const auto& format : formats) {
-      const auto& known = publish::formatNames();
-      if (std::find(known.begin(), known.end(), format) == known.end()) {
-        throw UsageError("--formats: unknown format '" + format + "'" + didYouMean(format, known) +
-                         "; formats: " + join(known, ","));
-      }
-    }
     const auto epoch = publish::sourceDateEpoch();
     const auto stylesDir = publish::dataDir() / "styles";
     const auto templatesDir = publish::dataDir() / "templates" / "html";

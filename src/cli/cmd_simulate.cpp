@@ -28,19 +28,6 @@ struct SimulateOptions {
   std::string output;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> parts;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (!part.empty()) parts.push_back(part);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return parts;
-}
-
 void runSimulate(const SimulateOptions& options, CLI::App& command) {
   sim::Scenario scenario;
   if (!options.scenario.empty()) {

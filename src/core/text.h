@@ -26,6 +26,12 @@ std::string didYouMean(std::string_view name, const std::vector<std::string>& ca
 // True for a date "2026-12-13" or a time "2026-12-13T10:20:30" (no zone), as artifacts write them.
 bool isIsoDate(const std::string& text);
 
+// The non-empty parts of a comma-separated list: "green,,blue" -> {"green", "blue"}.
+std::vector<std::string> splitList(const std::string& text);
+
+// A JSON string literal, quotes included; <, > and & escaped too, so it is inert inside HTML.
+std::string jsonQuoted(const std::string& text);
+
 // Joins with a separator: join({"a","b"}, ", ") == "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 

@@ -234,7 +234,6 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
 
   const int total = static_cast<int>(script.frameCount());
   int done = 0;
-  std::mutex setMutex;
   Workers workers(config.jobs);
   std::vector<EntityState> state;
   for (size_t s = 0; s < script.scenes.size(); ++s) {
@@ -289,10 +288,7 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
             letterer.letterPanel({config.width, config.height, foreground.mask, foreground.entities}, utterances);
         panel.balloons = std::move(lettered.balloons);
         if (!panel.balloons.empty()) panel.type = PanelType::kFixed;
-        {
-          std::lock_guard lock(setMutex);
-          set.panels.push_back(std::move(panel));
-        }
+        set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
         // The next frame of the scene may be the equivalent frame that goes on with the words.
         const bool nextContinues = f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;

@@ -291,6 +291,17 @@ std::filesystem::path dataDir() {
   return GAMECOMIC_DEFAULT_DATA_DIR;
 }
 
+std::vector<std::string> checkedFormats(const std::vector<std::string>& asked) {
+  const auto& known = formatNames();
+  for (const std::string& format : asked) {
+    if (std::find(known.begin(), known.end(), format) == known.end()) {
+      throw UsageError("--formats: unknown format '" + format + "'" + didYouMean(format, known) +
+                       "; formats: " + join(known, ","));
+    }
+  }
+  return asked;
+}
+
 std::optional<int64_t> sourceDateEpoch() {
   const char* text = std::getenv("SOURCE_DATE_EPOCH");
   if (!text || !*text) return std::nullopt;

@@ -56,6 +56,8 @@ struct PublishedBook {
 
 // The formats publishBook knows.
 const std::vector<std::string>& formatNames();
+// Returns the formats asked for; throws UsageError naming the first one publishBook does not know.
+std::vector<std::string> checkedFormats(const std::vector<std::string>& asked);
 
 // Throws InputError for a panel image that cannot be read or does not match panels.xml.
 PublishedBook publishBook(const Book& book, const PanelSet& panels,

@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/random.h"
+#include "core/text.h"
 #include "sim/arsenal.h"
 #include "sim/dialogue.h"
 
@@ -1413,24 +1414,6 @@ class Simulation {
   int nextProjectile_ = 1;
 };
 
-std::string jsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '<': out += "\\u003c"; break;
-      case '>': out += "\\u003e"; break;
-      case '&': out += "\\u0026"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", c);
-        else out += c;
-    }
-  }
-  return out + "\"";
-}
-
 }  // namespace
 
 SimulationResult simulate(const Scenario& scenario, const world::World& world, const std::string& wadLabel,
@@ -1447,11 +1430,11 @@ void writeTruthFile(const SimulationResult& result, const std::filesystem::path&
   std::string out = "{\n  \"tickrate\": " + std::to_string(result.session.tickrate) + ",\n  \"players\": {";
   bool firstPlayer = true;
   for (const auto& [player, beats] : byPlayer) {
-    out += std::string(firstPlayer ? "" : ",") + "\n    " + jsonString(player) + ": [";
+    out += std::string(firstPlayer ? "" : ",") + "\n    " + jsonQuoted(player) + ": [";
     firstPlayer = false;
     for (size_t i = 0; i < beats.size(); ++i) {
       out += fmt::format("{}\n      {{\"tick\": {}, \"kind\": {}, \"detail\": {}}}", i ? "," : "", beats[i]->tick,
-                         jsonString(beats[i]->kind), jsonString(beats[i]->detail));
+                         jsonQuoted(beats[i]->kind), jsonQuoted(beats[i]->detail));
     }
     out += beats.empty() ? "]" : "\n    ]";
   }
