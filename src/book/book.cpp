@@ -47,6 +47,7 @@ struct Made {
   fs::path panelsDir;
   std::string id;
   int frames = 0;
+  director::DirectingScript directing;
 };
 
 }  // namespace
@@ -70,6 +71,22 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     if (povs.empty()) throw InputError({request.log.string(), 0}, "the log has no player to tell the story of; give --pov");
   }
   for (const std::string& pov : povs) scener::findPointOfView(session, pov);
+  std::optional<sim::Truth> truth;
+  if (!request.truth.empty()) {
+    truth = sim::readTruthFile(request.truth);
+    if (truth->tickrate != session.tickrate) {
+      throw InputError({request.truth.string(), 0}, fmt::format("its tick rate is {}, the log's ({}) is {}",
+                                                                truth->tickrate, request.log.string(), session.tickrate));
+    }
+    for (const auto& [player, beats] : truth->players) {
+      const bool known = std::any_of(session.entities.begin(), session.entities.end(),
+                                     [&](const Entity& entity) { return entity.id == player; });
+      if (!known) {
+        throw InputError({request.truth.string(), 0},
+                         "the player '" + player + "' is not in " + request.log.string() + ": is it that session's truth?");
+      }
+    }
+  }
   const fs::path stylesDir = publish::dataDir() / "styles";
   const StyleSheet sheet = StyleSheet::load(request.styleSheet, {stylesDir});
   panels::PanelsConfig panelsConfig = panels::readPanelsConfig(sheet);
@@ -131,6 +148,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       entry.book.styleSheet = request.styleSheet;
       writeBook(entry.book, dir / "book.xml");
       entry.id = publish::bookIdFor(entry.book);
+      entry.directing = std::move(directing);
       made.push_back(std::move(entry));
       if (progress) progress(++step, steps);
     }
@@ -152,7 +170,10 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     summary.books.push_back({entry.id, entry.frames, done.pageCount});
     if (request.report) {
       const BookFigures figures = measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
-      writeFileAtomically(request.output / entry.id / "report.json", reportJson(entry.id, entry.book, figures));
+      std::optional<BeatCoverage> coverage;
+      if (truth) coverage = measureBeats(truth->players[entry.book.pov], entry.directing);
+      writeFileAtomically(request.output / entry.id / "report.json",
+                          reportJson(entry.id, entry.book, figures, coverage));
     }
     published.push_back(std::move(done));
   }

@@ -27,6 +27,7 @@ struct BookRequest {
   int jobs = 0;                        // threads; 0: every core
   uint64_t seed = 1;                   // layout's random choices
   bool report = false;                 // write <book>/report.json: book/report.h's figures
+  std::filesystem::path truth;         // the simulator's key beats (sim/truth.h); empty: unknown
   std::filesystem::path output;
 };
 
@@ -44,7 +45,8 @@ struct BookSummary {
 
 // Checks the whole request (the log, the points of view, the levels, the style sheet, the
 // formats) before any work, then writes: output/<book>/ for each book (PDF, SVG, PNG, HTML
-// reader, CBZ, and report.json when asked), output/index.html, and output/stages/ (the scened logs, directing scripts,
+// reader, CBZ, and report.json when asked, with the
+// share of the point of view's key beats shown when request.truth is given), output/index.html, and output/stages/ (the scened logs, directing scripts,
 // panels and books, with the Figure 3 plots and Figure 6 maps). progress gets (step, steps).
 BookSummary makeBooks(const BookRequest& request, const std::function<void(int, int)>& progress = {});
 

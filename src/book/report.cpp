@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 
@@ -27,7 +28,41 @@ double coveredPixels(const cv::Mat& mask, const Rect& box) {
   return cv::countNonZero(mask(cv::Range(y0, y1), cv::Range(x0, x1)));
 }
 
+bool inFrame(const director::FrameDirective& frame, const std::string& id) {
+  return frame.main == id || std::find(frame.secondary.begin(), frame.secondary.end(), id) != frame.secondary.end();
+}
+
+bool tells(const director::FrameDirective& frame, const sim::KeyBeat& beat, int tickrate) {
+  if (beat.kind == "conversation") {
+    return std::any_of(frame.balloons.begin(), frame.balloons.end(), [&](const director::BalloonDirective& balloon) {
+      return balloon.speaker == beat.player && balloon.text == beat.detail;
+    });
+  }
+  if (std::abs(frame.tick - beat.tick) > tickrate) return false;
+  const std::string& other = beat.with.empty() || beat.with == beat.player ? beat.player : beat.with;
+  return inFrame(frame, other);
+}
+
 }  // namespace
+
+BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const director::DirectingScript& script) {
+  BeatCoverage coverage;
+  for (const std::string& kind : sim::keyBeatKinds()) coverage.byKind[kind];
+  for (const sim::KeyBeat& beat : beats) {
+    bool shown = false;
+    for (const director::SceneDirective& scene : script.scenes) {
+      shown = std::any_of(scene.frames.begin(), scene.frames.end(),
+                          [&](const director::FrameDirective& frame) { return tells(frame, beat, script.tickrate); });
+      if (shown) break;
+    }
+    BeatCoverage::Count& count = coverage.byKind[beat.kind];
+    ++count.beats;
+    ++coverage.all.beats;
+    count.shown += shown;
+    coverage.all.shown += shown;
+  }
+  return coverage;
+}
 
 BookFigures measureBook(const Book& book, const PanelSet& panels, const std::filesystem::path& panelsDir, int frames) {
   BookFigures figures;
@@ -72,13 +107,23 @@ BookFigures measureBook(const Book& book, const PanelSet& panels, const std::fil
   return figures;
 }
 
-std::string reportJson(const std::string& bookId, const Book& book, const BookFigures& figures) {
-  return fmt::format(
+std::string reportJson(const std::string& bookId, const Book& book, const BookFigures& figures,
+                       const std::optional<BeatCoverage>& coverage) {
+  std::string out = fmt::format(
       "{{\n  \"book\": {},\n  \"pov\": {},\n  \"level\": {},\n  \"frames\": {},\n  \"panels\": {},\n"
       "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": {:.4f},\n"
-      "  \"foreground_lost_to_pruning_share\": {:.4f}\n}}\n",
+      "  \"foreground_lost_to_pruning_share\": {:.4f}",
       jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels, figures.pages,
       figures.mainVisibleShare, figures.balloonOverForeground, figures.foregroundLostToPruning);
+  if (coverage) {
+    out += fmt::format(",\n  \"truth\": {{\n    \"beats\": {},\n    \"shown\": {},\n    \"share\": {:.4f}",
+                       coverage->all.beats, coverage->all.shown, coverage->share());
+    for (const auto& [kind, count] : coverage->byKind) {
+      out += fmt::format(",\n    {}: {{\"beats\": {}, \"shown\": {}}}", jsonQuoted(kind), count.beats, count.shown);
+    }
+    out += "\n  }";
+  }
+  return out + "\n}\n";
 }
 
 }  // namespace gamecomic::book

@@ -32,6 +32,7 @@ struct BookOptions {
   int jobs = 0;
   uint64_t seed = 1;
   bool report = false;
+  std::string truth;
   std::string output;
 };
 
@@ -52,7 +53,8 @@ book::BookRequest requestFrom(const BookOptions& options) {
   request.cacheDir = scener::defaultCacheDir();
   request.jobs = options.jobs;
   request.seed = options.seed;
-  request.report = options.report;
+  request.report = options.report || !options.truth.empty();
+  request.truth = options.truth;
   request.output = options.output;
   return request;
 }
@@ -82,7 +84,7 @@ void addBookOptions(CLI::App* command, BookOptions& options) {
   command->add_option("--jobs", options.jobs, "threads for the panels (default: every core)");
   command->add_flag("--report", options.report,
                     "also write each book's figures to <book>/report.json (frames, main entity seen, "
-                    "balloons over the foreground, foreground lost to pruning)");
+                    "balloons over the foreground, foreground lost to pruning, key beats shown when the truth is known)");
 }
 
 }  // namespace
@@ -97,6 +99,9 @@ void addBookCommand(CLI::App& app) {
   addBookOptions(command, *options);
   command->add_option("--wad", options->wad, "the WAD (default: the one the log names)");
   command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")->capture_default_str();
+  command->add_option("--truth", options->truth,
+                      "the simulator's key beats (simulate --truth): the report also gives the share of them "
+                      "each book shows (implies --report)");
   command->add_option("-o,--output", options->output, "folder for the books and the gallery")->required();
   command->callback([options] {
     const auto request = requestFrom(*options);
@@ -124,8 +129,10 @@ void addDemoCommand(CLI::App& app) {
     bar.finish();
     const fs::path log = fs::path(options->output) / "session.xml";
     writeSessionFile(result.session, log);
-    sim::writeTruthFile(result, fs::path(options->output) / "truth.json");
+    const fs::path truth = fs::path(options->output) / "truth.xml";
+    sim::writeTruthFile(sim::truthOf(result.truth, result.session), truth);
     BookOptions books = *options;
+    books.truth = truth.string();
     books.log = log.string();
     books.povs = "green,blue";
     books.wad = wadPath.string();

@@ -70,7 +70,7 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
       });
   bar.finish();
   writeSessionFile(result.session, options.output);
-  if (!options.truth.empty()) sim::writeTruthFile(result, options.truth);
+  if (!options.truth.empty()) sim::writeTruthFile(sim::truthOf(result.truth, result.session), options.truth);
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ void addSimulateCommand(CLI::App& app) {
   command->add_option("--seed", options->seed, "random seed; the same seed gives the same log")->capture_default_str();
   command->add_flag("--no-monsters", options->noMonsters, "leave the map's monsters out");
   command->add_option("--mode", options->mode, "coop or deathmatch")->check(CLI::IsMember({"coop", "deathmatch"}))->capture_default_str();
-  command->add_option("--truth", options->truth, "also write the players' key beats (JSON) here");
+  command->add_option("--truth", options->truth, "also write the players' key beats (kills, deaths, power-ups, conversations) here, as XML");
   command->add_option("-o,--output", options->output, "session log to write")->required();
   command->callback([options, command] { runSimulate(*options, *command); });
 }

@@ -3,5 +3,6 @@ add_library(gc_sim
   arsenal.cpp
   dialogue.cpp
   scenario.cpp
-  simulator.cpp)
-target_link_libraries(gc_sim PUBLIC gc_log gc_world PRIVATE fmt::fmt gamecomic_warnings)
+  simulator.cpp
+  truth.cpp)
+target_link_libraries(gc_sim PUBLIC gc_log gc_world PRIVATE PkgConfig::TINYXML2 fmt::fmt gamecomic_warnings)

@@ -47,11 +47,12 @@ std::vector<PlayerSpec> defaultPlayers(const std::vector<std::string>& ids) {
   return players;
 }
 
-Scenario readScenario(const std::filesystem::path& path) {
-  const TomlDocument document = TomlDocument::load(path);
+namespace {
+
+Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
   StrictTable root = document.root();
   Scenario scenario;
-  scenario.source = path.string();
+  scenario.source = name;
   scenario.wad = root.string("wad", scenario.wad.string());
   scenario.map = root.string("map", scenario.map);
   scenario.wadLoc = root.loc(root.has("wad") ? "wad" : "");
@@ -102,6 +103,16 @@ Scenario readScenario(const std::filesystem::path& path) {
   }
   root.finish();
   return scenario;
+}
+
+}  // namespace
+
+Scenario readScenario(const std::filesystem::path& path) {
+  return scenarioFrom(TomlDocument::load(path), path.string());
+}
+
+Scenario parseScenario(const std::string& text, const std::string& name) {
+  return scenarioFrom(TomlDocument::parse(text, name), name);
 }
 
 }  // namespace gamecomic::sim

@@ -52,6 +52,8 @@ std::vector<PlayerSpec> defaultPlayers(const std::vector<std::string>& ids);
 // Reads a scenario file; unknown keys, bad values and players or lines that do not fit are
 // InputErrors with their line. The map is checked later, against the WAD.
 Scenario readScenario(const std::filesystem::path& path);
+// The same from text; name is used in messages and to find a WAD named relative to it.
+Scenario parseScenario(const std::string& text, const std::string& name);
 
 const char* modeName(Mode mode);
 

@@ -648,7 +648,7 @@ class Simulation {
       if (!speaker.alive || line.text.empty()) continue;
       const int b = line.to >= 0 ? actors_[line.to].entity : -1;
       logger_.event("say", speaker.entity, b).text = line.text;
-      beat(line.speaker, "conversation", line.text);
+      beat(line.speaker, "conversation", b, line.text);
       speaker.talkAfter = std::max(speaker.talkAfter, tick_ + kReplyDelay);
       if (!line.reply && line.to >= 0 && actors_[line.to].role == Role::kPlayer) {
         const std::string reply = replyFor(line.situation, rng_, speaker.name, line.kind);
@@ -886,12 +886,12 @@ class Simulation {
     }
     if (victim.role == Role::kPlayer) {
       victim.respawnAt = tick_ + kRespawnTics;
-      beat(victimIndex, "death", killer.role == Role::kPlayer ? killer.name : killer.kindName);
+      beat(victimIndex, "death", killer.entity, killer.role == Role::kPlayer ? killer.name : killer.kindName);
       const int partner = partnerOf(victimIndex);
       if (partner >= 0) talk(partner, victimIndex, Situation::kPartnerDown, "");
     }
     if (killer.role == Role::kPlayer && killerIndex != victimIndex) {
-      beat(killerIndex, "kill", victim.role == Role::kPlayer ? victim.name : victim.kindName);
+      beat(killerIndex, "kill", victim.entity, victim.role == Role::kPlayer ? victim.name : victim.kindName);
       if (victim.role == Role::kPlayer) {
         talk(killerIndex, victimIndex, Situation::kFragged, "");
       } else if (rng_.chance(0.35)) {
@@ -942,7 +942,7 @@ class Simulation {
       logger_.update(item.entity, gone);
       if (item.pickup->shieldSeconds > 0) {
         logger_.event("shield", actor.entity).on = true;
-        beat(index, "powerup", std::string(item.kind->name));
+        beat(index, "powerup", item.entity, std::string(item.kind->name));
         talk(index, partnerOf(index), Situation::kShielded, "");
       }
       if (item.pickup->weapon && item.pickup->weapon->rank > actor.weapon->rank) {
@@ -1391,10 +1391,13 @@ class Simulation {
     return state;
   }
 
-  void beat(int actorIndex, std::string kind, std::string detail) {
+  // with: the other party's entity, or -1.
+  void beat(int actorIndex, std::string kind, int with, std::string detail) {
     const Actor& actor = actors_[actorIndex];
     if (actor.role != Role::kPlayer) return;
-    result_.truth.push_back({tick_, actor.spec->id, std::move(kind), std::move(detail)});
+    const auto& entities = result_.session.entities;
+    result_.truth.push_back({tick_, actor.spec->id, std::move(kind),
+                             with >= 0 ? entities[static_cast<size_t>(with)].id : std::string(), std::move(detail)});
   }
 
   const Scenario& scenario_;
@@ -1419,27 +1422,6 @@ class Simulation {
 SimulationResult simulate(const Scenario& scenario, const world::World& world, const std::string& wadLabel,
                           const std::function<void(int, int)>& progress) {
   return Simulation(scenario, world, wadLabel).run(progress);
-}
-
-void writeTruthFile(const SimulationResult& result, const std::filesystem::path& path) {
-  std::map<std::string, std::vector<const KeyBeat*>> byPlayer;
-  for (const Entity& entity : result.session.entities) {
-    if (entity.entityClass == "player") byPlayer[entity.id];
-  }
-  for (const KeyBeat& beat : result.truth) byPlayer[beat.player].push_back(&beat);
-  std::string out = "{\n  \"tickrate\": " + std::to_string(result.session.tickrate) + ",\n  \"players\": {";
-  bool firstPlayer = true;
-  for (const auto& [player, beats] : byPlayer) {
-    out += std::string(firstPlayer ? "" : ",") + "\n    " + jsonQuoted(player) + ": [";
-    firstPlayer = false;
-    for (size_t i = 0; i < beats.size(); ++i) {
-      out += fmt::format("{}\n      {{\"tick\": {}, \"kind\": {}, \"detail\": {}}}", i ? "," : "", beats[i]->tick,
-                         jsonQuoted(beats[i]->kind), jsonQuoted(beats[i]->detail));
-    }
-    out += beats.empty() ? "]" : "\n    ]";
-  }
-  out += "\n  }\n}\n";
-  writeFileAtomically(path, out);
 }
 
 }  // namespace gamecomic::sim

@@ -13,23 +13,16 @@
 
 #include "log/session.h"
 #include "sim/scenario.h"
+#include "sim/truth.h"
 #include "world/world.h"
 
 namespace gamecomic::sim {
 
 inline constexpr int kTicsPerSecond = 35;
 
-// One key beat of a player's story, the ground truth a book is measured against.
-struct KeyBeat {
-  int tick = 0;
-  std::string player;  // entity id
-  std::string kind;    // kill, death, powerup, conversation
-  std::string detail;  // what was killed, the power-up, the first words said
-};
-
 struct SimulationResult {
   Session session;
-  std::vector<KeyBeat> truth;
+  std::vector<KeyBeat> truth;  // in tick order
 };
 
 // Plays the scenario. wadLabel is what the log's <world wad=…> records. progress, when set,
@@ -37,7 +30,5 @@ struct SimulationResult {
 SimulationResult simulate(const Scenario& scenario, const world::World& world, const std::string& wadLabel,
                           const std::function<void(int, int)>& progress = {});
 
-// The key beats as JSON: {"players": {"green": [{"tick":…, "kind":…, "detail":…}, …], …}}.
-void writeTruthFile(const SimulationResult& result, const std::filesystem::path& path);
 
 }  // namespace gamecomic::sim

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "book/book.h"
+#include "book/report.h"
 #include "core/atomic_file.h"
 #include "log/writer.h"
 #include "sim/simulator.h"
@@ -25,7 +26,9 @@ fs::path simulatedLog(const fs::path& dir) {
   scenario.seed = 2;
   scenario.players = sim::defaultPlayers({"green", "blue"});
   const fs::path log = dir / "session.xml";
-  writeSessionFile(sim::simulate(scenario, world, "freedoom2.wad").session, log);
+  const sim::SimulationResult result = sim::simulate(scenario, world, "freedoom2.wad");
+  writeSessionFile(result.session, log);
+  sim::writeTruthFile(sim::truthOf(result.truth, result.session), dir / "truth.xml");
   return log;
 }
 
@@ -48,6 +51,7 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
   const fs::path log = simulatedLog(dir);
   book::BookRequest reported = requestFor(log, dir / "first");
   reported.report = true;
+  reported.truth = dir / "truth.xml";
   const book::BookSummary first = book::makeBooks(reported);
   REQUIRE(first.books.size() == 2);
   CHECK(first.books[0].id == "green-lod1");
@@ -66,6 +70,8 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
   const std::string report = readWholeFile(dir / "first/green-lod3/report.json");
   CHECK(report.find("\"level\": 3") != std::string::npos);
   CHECK(report.find("\"main_visible_share\": ") != std::string::npos);
+  CHECK(report.find("\"truth\": {") != std::string::npos);
+  CHECK(report.find("\"conversation\": {\"beats\": ") != std::string::npos);
 
   book::makeBooks(requestFor(log, dir / "second"));  // without a report this time
   CHECK(fs::exists(dir / "second/green-lod3/green-lod3.pdf"));
@@ -88,5 +94,42 @@ TEST_CASE("a book request that does not fit is refused before any work") {
   request.povs = {"green"};
   request.formats = {"docx"};
   CHECK_THROWS_WITH(book::makeBooks(request), Catch::Contains("unknown format 'docx'"));
+  request.formats = {};
+  sim::Truth stranger;
+  stranger.players["red"] = {};
+  sim::writeTruthFile(stranger, dir / "truth.xml");
+  request.truth = dir / "truth.xml";
+  CHECK_THROWS_WITH(book::makeBooks(request), Catch::Contains("the player 'red' is not in"));
   CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("a key beat counts as shown when a frame tells it") {
+  director::DirectingScript script;
+  script.tickrate = 35;
+  director::SceneDirective scene;
+  director::FrameDirective firing;
+  firing.tick = 100;
+  firing.main = "green";
+  firing.secondary = {"m3"};
+  director::FrameDirective talking;
+  talking.tick = 400;
+  talking.main = "green";
+  talking.balloons.push_back({"green", "blue", "Behind you!", director::BalloonKind::kShout});
+  scene.frames = {firing, talking};
+  script.scenes = {scene};
+  const std::vector<sim::KeyBeat> beats{
+      {120, "green", "kill", "m3", "imp"},           // 20 ticks after a frame with the imp: shown
+      {300, "green", "kill", "m4", "imp"},           // no frame near it
+      {100, "green", "death", "m9", "zombieman"},    // near a frame, but the killer is not in it
+      {401, "green", "conversation", "blue", "Behind you!"},
+      {500, "green", "conversation", "blue", "Never mind."},
+  };
+  const book::BeatCoverage coverage = book::measureBeats(beats, script);
+  CHECK(coverage.all.beats == 5);
+  CHECK(coverage.all.shown == 2);
+  CHECK(coverage.byKind.at("kill").shown == 1);
+  CHECK(coverage.byKind.at("death").shown == 0);
+  CHECK(coverage.byKind.at("powerup").beats == 0);
+  CHECK(coverage.byKind.at("conversation").shown == 1);
+  CHECK(coverage.share() == Approx(0.4));
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/atomic_file.h"
 #include "support/test_paths.h"
 
 using gamecomic::testing::runProgram;
@@ -67,14 +68,16 @@ TEST_CASE("simulate writes the same log twice for the same seed, and a valid one
   const auto dir = gamecomic::testing::scratchDir("cli-simulate-twice");
   for (const char* name : {"a.xml", "b.xml"}) {
     const auto result = runProgram("simulate --map MAP01 --seconds 15 --seed 4 --truth '" +
-                                   (dir / (std::string(name) + ".json")).string() + "' -o '" + (dir / name).string() + "'");
+                                   (dir / (std::string(name) + ".truth")).string() + "' -o '" + (dir / name).string() + "'");
     REQUIRE(result.status == 0);
   }
   std::ifstream a(dir / "a.xml"), b(dir / "b.xml");
   const std::string first((std::istreambuf_iterator<char>(a)), {}), second((std::istreambuf_iterator<char>(b)), {});
   CHECK(first == second);
   CHECK(runProgram("validate '" + (dir / "a.xml").string() + "'").status == 0);
-  CHECK(std::filesystem::file_size(dir / "a.xml.json") > 20);
+  const std::string truth = gamecomic::readWholeFile(dir / "a.xml.truth");
+  CHECK(truth.find("<truth format=\"gamecomic-truth\"") != std::string::npos);
+  CHECK(truth.find("<player id=\"green\"") != std::string::npos);
 }
 
 TEST_CASE("simulate refuses options that do not fit together") {
