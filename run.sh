@@ -20,6 +20,7 @@ PACKAGES=(
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
+  clang libclang-rt-14-dev
 )
 
 install_missing_packages() {
@@ -46,6 +47,42 @@ build() {
   cmake --build "$dir" --parallel "$(nproc)"
 }
 
+# The fuzz targets of tests/fuzz as libFuzzer programs (clang), each run for $1 seconds on its
+# corpus under build-fuzz/corpus (kept between runs, started from the seed inputs). An input
+# that crashes is saved under build-fuzz/crashes/<target>/: copy it to
+# tests/fuzz/regressions/<target>/ once it is fixed, so the test suite keeps it.
+fuzz() {
+  local seconds=$1
+  if [ ! -f build-fuzz/build.ninja ]; then
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DGAMECOMIC_FUZZ=ON -DGAMECOMIC_TESTS=OFF \
+      -DGAMECOMIC_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  fi
+  cmake --build build-fuzz --parallel "$(nproc)" --target gamecomic_fuzzers
+  build-fuzz/tests/fuzz/make_fuzz_seeds build-fuzz/tests/fuzz/seeds/wad
+  local -A seeds=([log]=samples/logs [style_sheet]=styles [scenario]=samples/scenarios
+                  [wad]=build-fuzz/tests/fuzz/seeds/wad)
+  local status=0
+  for target in log style_sheet scenario wad; do
+    local corpus=build-fuzz/corpus/$target crashes=build-fuzz/crashes/$target
+    mkdir -p "$corpus" "$crashes"
+    local dict=()
+    [ -f "tests/fuzz/$target.dict" ] && dict=(-dict="tests/fuzz/$target.dict")
+    echo "fuzz_$target: $seconds s"
+    if ! UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
+        "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+        -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" \
+        "$corpus" "${seeds[$target]}" "tests/fuzz/regressions/$target" > "build-fuzz/fuzz_$target.log" 2>&1; then
+      echo "fuzz_$target found an input that fails: see build-fuzz/fuzz_$target.log and $crashes" >&2
+      tail -40 "build-fuzz/fuzz_$target.log" >&2
+      status=1
+    else
+      grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "build-fuzz/fuzz_$target.log" | tr '\n' ' '
+      echo
+    fi
+  done
+  return $status
+}
+
 jobs=$(nproc)
 command=${1:-}
 case "$command" in
@@ -57,6 +94,11 @@ case "$command" in
     install_missing_packages
     build build
     ctest --test-dir build --output-on-failure --parallel "$jobs"
+    fuzz 10  # a short fuzz run of each reader; ./run.sh fuzz runs longer
+    ;;
+  fuzz)
+    install_missing_packages
+    fuzz "${2:-300}"
     ;;
   sanitize)
     install_missing_packages
@@ -78,7 +120,7 @@ case "$command" in
     echo "The books are in out/demo: open out/demo/index.html, or out/demo/green-lod2/green-lod2.pdf."
     ;;
   *)
-    echo "usage: ./run.sh demo|test|build|bench|sanitize" >&2
+    echo "usage: ./run.sh demo|test|build|bench|sanitize|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

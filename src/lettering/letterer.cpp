@@ -55,6 +55,21 @@ TextStyle Letterer::styleFor(BalloonKind kind) const {
 
 namespace {
 
+std::vector<std::string> splitWords(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (const char c : text) {
+    if (c == ' ' || c == '\n' || c == '\t') {
+      if (!word.empty()) words.push_back(std::move(word));
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  if (!word.empty()) words.push_back(std::move(word));
+  return words;
+}
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 bool isEllipse(BalloonKind kind) {
@@ -89,8 +104,13 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& style, const U
   const double pad = u.kind == BalloonKind::kCaption ? options.captionPadding * style.size : 0;
   std::optional<Rect> bestFitting, bestAny;
   double bestFittingCost = kInfinity, bestAnyCost = kInfinity;
-  // Wrap widths from one line down to a few words' width.
-  const double narrowest = std::min(oneLine.width, style.size * 4);
+  // Wrap widths from one line down to a few words' width, never narrower than the longest
+  // word: a word is split only when it is wider than the balloon may be.
+  double longestWord = 0;
+  for (const std::string& word : splitWords(u.text)) {
+    longestWord = std::max(longestWord, measurer.measure(word, style, -1).width);
+  }
+  const double narrowest = std::min(oneLine.width, std::max(style.size * 4, longestWord + 1.0));
   constexpr int kSteps = 14;
   for (int step = 0; step <= kSteps; ++step) {
     const double wrap = oneLine.width * std::pow(narrowest / oneLine.width, step / double(kSteps));

@@ -98,6 +98,12 @@ const Pickup* pickupFor(std::string_view kind) {
   return nullptr;
 }
 
+std::vector<std::string> pickupKinds() {
+  std::vector<std::string> kinds;
+  for (const Pickup& pickup : kPickups) kinds.emplace_back(pickup.kind);
+  return kinds;
+}
+
 const MonsterAttack& monsterAttack(std::string_view kind) {
   for (const MonsterAttack& attack : kAttacks) {
     if (attack.kind == kind) return attack;

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace gamecomic::sim {
 
@@ -49,6 +50,8 @@ struct Pickup {
 
 // The pickup of a thing kind, nullptr for things nobody can pick up.
 const Pickup* pickupFor(std::string_view kind);
+// The kinds of every pickup, in the table's order ("shotgun", …, "invulnerability", …).
+std::vector<std::string> pickupKinds();
 
 // How a monster attacks.
 struct MonsterAttack {

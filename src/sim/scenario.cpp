@@ -5,6 +5,8 @@
 #include <set>
 
 #include "core/strict_toml.h"
+#include "core/text.h"
+#include "sim/arsenal.h"
 
 namespace gamecomic::sim {
 namespace {
@@ -100,6 +102,17 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
     }
     table.finish();
     scenario.lines.push_back(line);
+  }
+  for (StrictTable& table : root.tableArray("item")) {
+    PlacedItem item;
+    if (!table.has("kind")) table.fail("kind", "an [[item]] needs a kind, one of " + join(pickupKinds(), ", "));
+    item.kind = table.choice("kind", "", pickupKinds());
+    if (!table.has("x") || !table.has("y")) table.fail("", "an [[item]] needs x and y (map units)");
+    item.x = table.number("x", 0, {-32768, 32767});
+    item.y = table.number("y", 0, {-32768, 32767});
+    item.loc = table.loc("kind");
+    table.finish();
+    scenario.items.push_back(item);
   }
   root.finish();
   return scenario;

@@ -31,6 +31,13 @@ struct ScriptedLine {
   std::optional<double> atSeconds;  // unset: when speaker and addressee first meet
 };
 
+// A pickup the scenario adds to the map's own, say a power-up where the map has none.
+struct PlacedItem {
+  std::string kind;  // a pickup's thing kind: "invulnerability", "shotgun" …
+  double x = 0, y = 0;
+  FileLoc loc;       // for the message when the spot is not on the map
+};
+
 struct Scenario {
   std::string source;  // the file it came from, or "command line"
   std::filesystem::path wad = "freedoom2.wad";  // a path, or a file name looked up in the WAD folders
@@ -42,6 +49,7 @@ struct Scenario {
   uint64_t seed = 1;
   std::vector<PlayerSpec> players;
   std::vector<ScriptedLine> lines;
+  std::vector<PlacedItem> items;
   FileLoc wadLoc;  // where the scenario names the WAD and the map, for messages
   FileLoc mapLoc;
 };

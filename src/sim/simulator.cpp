@@ -36,6 +36,7 @@ constexpr double kDoorSpeed = 4;        // units a tic
 constexpr int kReplyDelay = 55;
 constexpr int kTalkCooldown = 6 * kTicsPerSecond;
 constexpr double kMeetDistance = 320;
+constexpr double kHearingRange = 1400;  // deathmatch: how far a player hears gunfire
 
 double degrees(double radians) { return radians * 180.0 / kPi; }
 double radians(double degrees) { return degrees * kPi / 180.0; }
@@ -112,6 +113,8 @@ struct Actor {
   int fightSince = 0;
   int lastHitTick = 0;            // when it last hurt that enemy
   std::map<int, int> ignoreUntil; // enemies given up on, until a tick
+  int heard = -1;                 // deathmatch: the player whose shots it last heard
+  int heardTick = -1000;
 };
 
 struct Item {
@@ -274,9 +277,34 @@ class Simulation {
     return starts;
   }
 
+  // A spot `ring` body widths from a start, inside the map, on about the start's floor.
+  dvec2 besideStart(const world::Thing& start, int ring) const {
+    const dvec2 at(start.x, start.y);
+    for (int k = 0; k < 8; ++k) {
+      const double heading = radians(90.0 + 45.0 * k);
+      const dvec2 spot = at + dvec2(std::cos(heading), std::sin(heading)) * (40.0 * ring);
+      if (spatial_.sectorAt(spot) == world::kNoIndex || !spatial_.lineOfSight(dvec3(at, floorAt(at) + 32),
+                                                                               dvec3(spot, floorAt(spot) + 32))) {
+        continue;
+      }
+      if (std::abs(floorAt(spot) - floorAt(at)) <= world::kMaxStep) return spot;
+    }
+    return at;  // nowhere beside it: on the start itself, as Doom's coop players may be
+  }
+
   void placePlayers() {
     auto starts = startsOfType(1, 4);
     deathmatchStarts_ = startsOfType(11, 11);
+    // A deathmatch start in a pit that a switch raises (MAP21's) leads nowhere for our bots,
+    // which use no switches: such starts are left out while others lead somewhere.
+    std::vector<const world::Thing*> open;
+    const int enough = std::min(200, static_cast<int>(world_.nav.nodes.size() / 4));
+    for (const world::Thing* start : deathmatchStarts_) {
+      const dvec2 at(start->x, start->y);
+      const int node = world_.nav.nearestNode(spatial_, dvec3(at, floorAt(at)));
+      if (node != world::kNoIndex && world_.nav.reachableCount(node, enough) >= enough) open.push_back(start);
+    }
+    if (!open.empty()) deathmatchStarts_ = std::move(open);
     if (scenario_.mode == Mode::kDeathmatch && !deathmatchStarts_.empty()) starts = deathmatchStarts_;
     for (size_t i = 0; i < scenario_.players.size(); ++i) {
       const PlayerSpec& spec = scenario_.players[i];
@@ -286,10 +314,10 @@ class Simulation {
       actor.name = spec.name;
       if (!starts.empty()) {
         const world::Thing& start = *starts[i % starts.size()];
-        // Players beyond the map's starts stand beside the last one.
-        const double offset = i >= starts.size() ? 40.0 * static_cast<double>(i - starts.size() + 1) : 0;
-        actor.start = dvec3(start.x + offset, start.y, 0);
-        actor.startAngle = start.angle;
+        actor.start = dvec3(start.x, start.y, 0);
+        // Players beyond the map's starts stand beside one, where there is floor to stand on.
+        if (i >= starts.size()) actor.start = dvec3(besideStart(start, static_cast<int>(i / starts.size())), 0);
+        actor.startAngle = normalized(start.angle);
       }
       actor.start.z = floorAt(flat(actor.start));
       actor.pos = actor.start;
@@ -326,7 +354,7 @@ class Simulation {
         actor.attack = &monsterAttack(kind->name);
         actor.body = {static_cast<double>(kind->radius), static_cast<double>(kind->height), world::kMaxStep, true};
         actor.pos = dvec3(at, floorAt(at));
-        actor.angle = thing.angle;
+        actor.angle = normalized(thing.angle);
         actor.health = kind->health;
         actor.ambush = (thing.flags & world::kThingAmbush) != 0;
         actor.zone = zoneAt(at);
@@ -339,23 +367,46 @@ class Simulation {
         actor.entity = logger_.addEntity(entity);
         actors_.push_back(std::move(actor));
       } else if (const Pickup* pickup = pickupFor(kind->name)) {
-        Item item;
-        item.kind = kind;
-        item.pickup = pickup;
-        item.pos = dvec3(at, floorAt(at));
-        Entity entity;
-        entity.id = fmt::format("i{}", i);
-        entity.entityClass = "item";
-        entity.kind = std::string(kind->name);
-        entity.initial.x = item.pos.x;
-        entity.initial.y = item.pos.y;
-        entity.initial.z = item.pos.z;
-        entity.initial.angle = thing.angle;
-        entity.initial.zone = zoneAt(at);
-        item.entity = logger_.addEntity(entity);
-        items_.push_back(item);
+        addItem(*kind, *pickup, at, normalized(thing.angle), fmt::format("i{}", i));
       }
     }
+    // The scenario's own items, after the map's.
+    for (size_t i = 0; i < scenario_.items.size(); ++i) {
+      const PlacedItem& placed = scenario_.items[i];
+      const dvec2 at(placed.x, placed.y);
+      if (spatial_.sectorAt(at) == world::kNoIndex) {
+        throw InputError(placed.loc, fmt::format("the {} at ({}, {}) is not inside any sector of {}", placed.kind,
+                                                 placed.x, placed.y, scenario_.map));
+      }
+      const world::ThingKind* kind = thingKindNamed(placed.kind);
+      if (!kind) throw InputError(placed.loc, "the map format has no thing called '" + placed.kind + "'");
+      addItem(*kind, *pickupFor(placed.kind), at, 0, fmt::format("s{}", i + 1));
+    }
+  }
+
+  static const world::ThingKind* thingKindNamed(const std::string& name) {
+    for (const world::ThingKind& kind : world::thingKinds()) {
+      if (kind.name == name) return &kind;
+    }
+    return nullptr;
+  }
+
+  void addItem(const world::ThingKind& kind, const Pickup& pickup, dvec2 at, double angle, std::string id) {
+    Item item;
+    item.kind = &kind;
+    item.pickup = &pickup;
+    item.pos = dvec3(at, floorAt(at));
+    Entity entity;
+    entity.id = std::move(id);
+    entity.entityClass = "item";
+    entity.kind = std::string(kind.name);
+    entity.initial.x = item.pos.x;
+    entity.initial.y = item.pos.y;
+    entity.initial.z = item.pos.z;
+    entity.initial.angle = angle;
+    entity.initial.zone = zoneAt(at);
+    item.entity = logger_.addEntity(entity);
+    items_.push_back(item);
   }
 
   void setUpMovers() {
@@ -523,6 +574,17 @@ class Simulation {
     return spatial_.lineOfSight(eye(from), centre(to));
   }
 
+  // Monsters that are awake know where their target is; players look ahead, and hear another
+  // player close by, or one whose shots they just heard.
+  double fieldOfView(const Actor& actor, const Actor& other) const {
+    if (actor.role == Role::kMonster) return 360;
+    if (other.role == Role::kPlayer && scenario_.mode == Mode::kDeathmatch) {
+      const bool heard = actor.heard >= 0 && &actors_[actor.heard] == &other && tick_ - actor.heardTick < kTicsPerSecond;
+      if (heard || glm::distance(flat(actor.pos), flat(other.pos)) < 256) return 360;
+    }
+    return 120;
+  }
+
   bool enemies(const Actor& a, const Actor& b) const {
     if (a.role != b.role) return true;
     return a.role == Role::kPlayer && scenario_.mode == Mode::kDeathmatch;
@@ -541,7 +603,7 @@ class Simulation {
               glm::distance(flat(actor.pos), flat(other.pos)) > 1200) {
             continue;
           }
-          if (canSee(actor, other, actor.role == Role::kPlayer ? 120 : 360)) now.insert(static_cast<int>(j));
+          if (canSee(actor, other, fieldOfView(actor, other))) now.insert(static_cast<int>(j));
         }
       }
       for (int j : now) {
@@ -579,8 +641,21 @@ class Simulation {
     monster.cooldown = static_cast<int>(rng_.uniformInt(10, 30));
   }
 
-  // A player fired: monsters that hear it wake, as Doom's sound propagation does, roughly.
+  // A player fired: monsters that hear it wake, as Doom's sound propagation does, roughly; in a
+  // deathmatch the other players hear it too and come to see.
   void noise(const Actor& shooter, int shooterIndex) {
+    if (scenario_.mode == Mode::kDeathmatch) {
+      for (size_t i = 0; i < actors_.size(); ++i) {
+        Actor& player = actors_[i];
+        if (player.role != Role::kPlayer || !player.alive || static_cast<int>(i) == shooterIndex) continue;
+        if (glm::distance(flat(player.pos), flat(shooter.pos)) > kHearingRange) continue;
+        if (player.heard != shooterIndex || tick_ - player.heardTick > 2 * kTicsPerSecond) {
+          player.replanAt = std::min(player.replanAt, tick_ + 5);  // soon, not all on one tick
+        }
+        player.heard = shooterIndex;
+        player.heardTick = tick_;
+      }
+    }
     for (size_t i = 0; i < actors_.size(); ++i) {
       Actor& monster = actors_[i];
       if (monster.role != Role::kMonster || !monster.alive || monster.awake || monster.ambush) continue;
@@ -918,7 +993,7 @@ class Simulation {
       const world::Thing& start = *deathmatchStarts_[static_cast<size_t>(
           rng_.uniformInt(0, static_cast<int64_t>(deathmatchStarts_.size()) - 1))];
       actor.pos = dvec3(start.x, start.y, floorAt({start.x, start.y}));
-      actor.angle = start.angle;
+      actor.angle = normalized(start.angle);
     } else {
       actor.pos = actor.start;
       actor.angle = actor.startAngle;
@@ -1038,10 +1113,40 @@ class Simulation {
     return true;
   }
 
+  // Deathmatch: go where shots were heard, or after the nearest other player now and then.
+  // armed: only when the bot feels ready for a fight (a good weapon, or plenty of health);
+  // otherwise it first gets what it needs.
+  bool hunt(int index, bool armed) {
+    Actor& actor = actors_[index];
+    const bool ready = actor.weapon->rank >= 4 || actor.health >= 80;  // a shotgun or better
+    if (armed && (!ready || actor.health < 40)) return false;
+    if (actor.heard >= 0 && tick_ - actor.heardTick < 3 * kTicsPerSecond && actors_[actor.heard].alive &&
+        planTo(actor, actors_[actor.heard].pos)) {
+      actor.replanAt = tick_ + kTicsPerSecond;
+      return true;
+    }
+    const double eagerness = actor.spec->personality == Personality::kCautious ? 0.4 : 0.75;
+    if (!rng_.chance(armed ? eagerness : eagerness / 2)) return false;
+    int prey = -1;
+    double nearest = 1e18;
+    for (size_t j = 0; j < actors_.size(); ++j) {
+      if (static_cast<int>(j) == index || actors_[j].role != Role::kPlayer || !actors_[j].alive) continue;
+      const double distance = glm::distance(actor.pos, actors_[j].pos);
+      if (distance < nearest) {
+        nearest = distance;
+        prey = static_cast<int>(j);
+      }
+    }
+    if (prey < 0 || !planTo(actor, actors_[prey].pos)) return false;
+    actor.replanAt = tick_ + 2 * kTicsPerSecond;  // the prey moves
+    return true;
+  }
+
   void chooseGoal(int index) {
     Actor& actor = actors_[index];
     actor.replanAt = tick_ + 4 * kTicsPerSecond;
     actor.goalItem = -1;
+    if (scenario_.mode == Mode::kDeathmatch && hunt(index, /*armed=*/true)) return;
     // Something worth picking up not too far away.
     std::vector<std::pair<double, const Item*>> wanted;
     for (const Item& item : items_) {
@@ -1057,20 +1162,7 @@ class Simulation {
       }
       actor.unreachable.insert(wanted[k].second->entity);
     }
-    // In a deathmatch, hunt the nearest other player now and then.
-    if (scenario_.mode == Mode::kDeathmatch && rng_.chance(actor.spec->personality == Personality::kCautious ? 0.3 : 0.6)) {
-      int prey = -1;
-      double nearest = 1e18;
-      for (size_t j = 0; j < actors_.size(); ++j) {
-        if (static_cast<int>(j) == index || actors_[j].role != Role::kPlayer || !actors_[j].alive) continue;
-        const double distance = glm::distance(actor.pos, actors_[j].pos);
-        if (distance < nearest) {
-          nearest = distance;
-          prey = static_cast<int>(j);
-        }
-      }
-      if (prey >= 0 && planTo(actor, actors_[prey].pos)) return;
-    }
+    if (scenario_.mode == Mode::kDeathmatch && hunt(index, /*armed=*/false)) return;
     // In a team, stay within reach of the partner.
     const int partner = partnerOf(index);
     if (partner >= 0 && glm::distance(actor.pos, actors_[partner].pos) > 600 &&
@@ -1123,20 +1215,28 @@ class Simulation {
   void followPath(int index, double speed) {
     Actor& actor = actors_[index];
     if (actor.step >= actor.path.size()) {
-      // Nowhere to go: look around.
-      actor.angle = normalized(actor.angle + 3);
+      roam(actor, speed);
       return;
     }
     const auto& nodes = world_.nav.nodes;
-    // Skip nodes already reached.
+    // Skip nodes already reached; a teleporter's node takes the walker to its destination.
     while (actor.step < actor.path.size() &&
            glm::distance(flat(actor.pos), flat(nodes[actor.path[actor.step]].position)) < 20) {
+      if (actor.step + 1 < actor.path.size()) {
+        const world::NavEdge* edge = edgeBetween(actor.path[actor.step], actor.path[actor.step + 1]);
+        if (edge && edge->link == world::NavLink::kTeleport) {
+          const dvec3 destination = nodes[actor.path[actor.step + 1]].position;
+          if (bumpsInto(actor, flat(destination))) break;  // someone stands on it: wait
+          actor.pos = dvec3(flat(destination), floorAt(flat(destination)));
+          ++actor.step;
+        }
+      }
       ++actor.step;
       actor.closest = 1e18;
       actor.closerSince = tick_;
     }
     if (actor.step >= actor.path.size()) {
-      actor.angle = normalized(actor.angle + 3);
+      roam(actor, speed);
       return;
     }
     // Open doors and call lifts on the way.
@@ -1170,6 +1270,17 @@ class Simulation {
       actor.replanAt = tick_;
       actor.closest = 1e18;
       actor.closerSince = tick_;
+    }
+  }
+
+  // No path anywhere (a start the navigation graph does not reach, say): walk ahead and turn
+  // away from walls until the graph takes over again.
+  void roam(Actor& actor, double speed) {
+    const dvec3 before = actor.pos;
+    const double heading = radians(actor.angle);
+    walk(actor, dvec2(std::cos(heading), std::sin(heading)) * speed * 0.6);
+    if (glm::distance(before, actor.pos) < 0.5) {
+      actor.angle = normalized(actor.angle + (rng_.chance(0.5) ? 1 : -1) * rng_.uniform(45, 135));
     }
   }
 

@@ -317,6 +317,22 @@ int NavGraph::nearestNode(const Spatial& spatial, glm::dvec3 feet) const {
   return best;
 }
 
+int NavGraph::reachableCount(int from, int limit) const {
+  if (from < 0 || from >= static_cast<int>(nodes.size())) return 0;
+  std::vector<char> seen(nodes.size(), 0);
+  std::vector<int> queue{from};
+  seen[static_cast<size_t>(from)] = 1;
+  for (size_t head = 0; head < queue.size() && static_cast<int>(queue.size()) < limit; ++head) {
+    for (uint32_t e = firstEdge[queue[head]]; e < firstEdge[queue[head] + 1]; ++e) {
+      const int to = edges[e].to;
+      if (seen[static_cast<size_t>(to)]) continue;
+      seen[static_cast<size_t>(to)] = 1;
+      queue.push_back(to);
+    }
+  }
+  return std::min(static_cast<int>(queue.size()), limit);
+}
+
 std::vector<int> NavGraph::path(int from, int to) const {
   const size_t n = nodes.size();
   if (from < 0 || to < 0 || static_cast<size_t>(from) >= n || static_cast<size_t>(to) >= n)

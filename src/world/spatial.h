@@ -175,6 +175,8 @@ struct NavGraph {
   int nearestNode(const Spatial& spatial, glm::dvec3 feet) const;
   // The shortest path of node indexes from one node to another (A*), empty when unreachable.
   std::vector<int> path(int from, int to) const;
+  // How many nodes a walker from `from` can reach (itself included), counting up to limit.
+  int reachableCount(int from, int limit) const;
 };
 
 NavGraph buildNavGraph(const Map& map, const std::vector<SectorMotion>& motions,

@@ -234,9 +234,14 @@ TextureSet loadTextures(const Wad& wad, const Map& map) {
   {
     LumpReader colormap(wad, "COLORMAP", wad.bytes("COLORMAP"));
     colormap.require(0, 32 * 256, "the 32 light maps");
-    set.colormaps.resize(std::min<size_t>(colormap.size() / 256, 34));
-    for (size_t m = 0; m < set.colormaps.size(); ++m)
+    const size_t present = std::min<size_t>(colormap.size() / 256, 34);
+    set.colormaps.resize(34);
+    for (size_t m = 0; m < present; ++m)
       for (int i = 0; i < 256; ++i) set.colormaps[m][i] = colormap.u8(m * 256 + i);
+    // A COLORMAP with only the light maps: the invulnerability map falls back to full light and
+    // the last map to the darkest one.
+    if (present < 33) set.colormaps[32] = set.colormaps[0];
+    if (present < 34) set.colormaps[33] = set.colormaps[31];
   }
 
   // Wall textures the sidedefs name, and the sky.

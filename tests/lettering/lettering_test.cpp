@@ -248,6 +248,22 @@ TEST_CASE("the text fits its balloon's inner box at the balloon's font size") {
   }
 }
 
+TEST_CASE("a balloon is at least as wide as its longest word, so no word is split") {
+  const LetteringOptions options;
+  Letterer letterer(options);
+  TextMeasurer measurer;
+  for (const std::string text : {"Scratch one shotgun guy!", "No promises!", "Unbelievable.",
+                                 "Watch out, Green, a heavy weapon dude!"}) {
+    const Balloon sized = letterer.sizeBalloon({BalloonKind::kSpeech, "green", text});
+    TextStyle style = options.text;
+    style.size = sized.fontSize;
+    for (const std::string& word : wordsOf(text)) {
+      INFO(text << ": " << word);
+      CHECK(measurer.measure(word, style, -1).width <= sized.box.width * options.speechInner + 0.01);
+    }
+  }
+}
+
 TEST_CASE("a long speech is split across frames with every word kept in order") {
   Letterer letterer(defaults());
   const std::string speech =

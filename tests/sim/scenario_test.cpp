@@ -60,3 +60,14 @@ TEST_CASE("bad scenario values are refused with their line") {
   CHECK(errorOf(writeScenario("speaker", "[[player]]\nid = \"a\"\n[[line]]\nspeaker = \"b\"\ntext = \"hi\"\nat = 1\n"))
             .find(":4: 'line.speaker': 'b' is not one of the players") != std::string::npos);
 }
+
+TEST_CASE("a scenario's own items are read, and a kind nobody can pick up is refused") {
+  const auto demo = sim::readScenario(testing::sourceDir() / "samples/scenarios/demo.toml");
+  REQUIRE(demo.items.size() == 1);
+  CHECK(demo.items[0].kind == "invulnerability");
+  CHECK(demo.items[0].loc.line > 0);
+  const std::string bad = errorOf(writeScenario("item-kind", "map = \"MAP01\"\n[[item]]\nkind = \"invulnerabilty\"\nx = 0\ny = 0\n"));
+  CHECK_THAT(bad, Catch::Contains("item-kind.toml:3:") && Catch::Contains("did you mean 'invulnerability'"));
+  const std::string nowhere = errorOf(writeScenario("item-place", "[[item]]\nkind = \"medikit\"\nx = 5\n"));
+  CHECK_THAT(nowhere, Catch::Contains("item-place.toml:") && Catch::Contains("needs x and y"));
+}

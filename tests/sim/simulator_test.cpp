@@ -1,6 +1,7 @@
 // Simulated sessions on real Freedoom maps: deterministic, eventful, and physically sound.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "log/replay.h"
 #include "log/writer.h"
 #include "sim/simulator.h"
+#include "world/map.h"
 #include "world/wad.h"
 #include "world/world.h"
 
@@ -184,3 +186,38 @@ TEST_CASE("the key beats name what each player did") {
   CHECK(kinds.count("kill"));
   CHECK(kinds.count("conversation"));
 }
+
+// Every map of both WADs: a short cooperative session with the monsters and a short
+// deathmatch, each sound (positions on a floor inside a sector), written as a log that reads
+// back the same, with players that get somewhere or fight.
+static void playEveryMap(const char* wadPath) {
+  const world::Wad wad = world::Wad::open(wadPath);
+  for (const std::string& map : world::mapNames(wad)) {
+    const world::World world = world::loadWorld(wad, map);
+    for (const sim::Mode mode : {sim::Mode::kCoop, sim::Mode::kDeathmatch}) {
+      INFO(wadPath << " " << map << " " << sim::modeName(mode));
+      auto scenario = scenarioFor(map, mode, 20, 11);
+      scenario.monsters = mode == sim::Mode::kCoop;
+      const auto result = sim::simulate(scenario, world, "w.wad");
+      checkPositions(result.session, world);
+      const std::string text = written(result.session);
+      CHECK(firstDifference(written(parseSession(text, "simulated.xml")), text) == "");
+      const auto last = Replay(result.session, 64).stateAt(result.session.lastTick());
+      double farthest = 0;
+      for (size_t e = 0; e < last.size(); ++e) {
+        const Entity& entity = result.session.entities[e];
+        if (entity.entityClass != "player") continue;
+        farthest = std::max(farthest, std::hypot(last[e].x - entity.initial.x, last[e].y - entity.initial.y));
+      }
+      // Either they got somewhere or they were in a fight where they stood.
+      const Tally t = tally(result.session);
+      int shots = 0;
+      for (const auto& [id, fired] : t.firedBy) shots += fired;
+      CHECK((farthest > 64 || shots > 0));
+    }
+  }
+}
+
+TEST_CASE("every map of Freedoom: Phase 1 plays, in both modes") { playEveryMap(world::kFreedoom1Path); }
+
+TEST_CASE("every map of Freedoom: Phase 2 plays, in both modes") { playEveryMap(world::kFreedoom2Path); }

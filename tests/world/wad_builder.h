@@ -112,4 +112,36 @@ struct SyntheticMap {
   }
 };
 
+// A 64x128 wall patch: one post a column.
+inline std::vector<uint8_t> wallPatch() {
+  Bytes patch;
+  patch.s16(64).s16(128).s16(0).s16(0);
+  const uint32_t columnBytes = 4 + 128 + 1;
+  for (uint32_t x = 0; x < 64; ++x) patch.u32(8 + 64 * 4 + x * columnBytes);
+  for (int x = 0; x < 64; ++x) {
+    patch.u8(0).u8(128).u8(0);
+    for (int y = 0; y < 128; ++y) patch.u8(160 + ((x / 16 + y / 16) % 2) * 16);
+    patch.u8(0).u8(0xff);
+  }
+  return patch.data;
+}
+
+// What a map needs around it to be drawn: a palette, the 32 light maps of
+// COLORMAP (not the last two), the WALL texture and the FLOOR and CEIL flats.
+inline std::vector<LumpBytes> drawableLumps() {
+  Bytes pnames, texture1;
+  pnames.u32(1).name("WALLP");
+  texture1.u32(1).u32(8).name("WALL").u32(0).s16(64).s16(128).u32(0).s16(1);
+  texture1.s16(0).s16(0).s16(0).s16(1).s16(0);
+  std::vector<uint8_t> palette, colormap, flat(4096);
+  for (int i = 0; i < 256; ++i) palette.insert(palette.end(), 3, static_cast<uint8_t>(i));
+  for (int light = 0; light < 32; ++light) {
+    for (int i = 0; i < 256; ++i) colormap.push_back(static_cast<uint8_t>(i * (32 - light) / 32));
+  }
+  for (size_t i = 0; i < flat.size(); ++i) flat[i] = static_cast<uint8_t>(96 + (i / 64 + i % 64) % 32);
+  return {{"PLAYPAL", palette}, {"COLORMAP", colormap}, {"PNAMES", pnames.data}, {"TEXTURE1", texture1.data},
+          {"P_START", {}}, {"WALLP", wallPatch()}, {"P_END", {}}, {"F_START", {}}, {"FLOOR", flat}, {"CEIL", flat},
+          {"F_END", {}}};
+}
+
 }  // namespace gamecomic::world::testing

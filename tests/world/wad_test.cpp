@@ -6,6 +6,7 @@
 #include "world/map.h"
 #include "world/textures.h"
 #include "world/wad_builder.h"
+#include "world/world.h"
 
 namespace gamecomic::world {
 namespace {
@@ -237,6 +238,17 @@ TEST_CASE("a truncated PLAYPAL is refused") {
   const Wad wad = Wad::fromBytes("pics.wad", makeWad(lumps));
   CHECK_THAT(errorOf([&] { loadTextures(wad, readMap(wad, "MAP01")); }),
              Catch::StartsWith("pics.wad: lump PLAYPAL: "));
+}
+
+TEST_CASE("a COLORMAP with only the 32 light maps still gives the renderer all 34") {
+  auto lumps = testing::drawableLumps();
+  const auto map = SyntheticMap().lumps();
+  lumps.insert(lumps.end(), map.begin(), map.end());
+  const World world = loadWorld(Wad::fromBytes("small.wad", makeWad(lumps)), "MAP01");
+  REQUIRE(world.textures.colormaps.size() == 34);
+  CHECK(world.textures.colormaps[32] == world.textures.colormaps[0]);
+  CHECK(world.textures.colormaps[33] == world.textures.colormaps[31]);
+  CHECK_FALSE(world.mesh.indices.empty());
 }
 
 }  // namespace
