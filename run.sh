@@ -20,7 +20,7 @@ PACKAGES=(
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev time
 )
 
 install_missing_packages() {
@@ -112,6 +112,7 @@ case "$command" in
     for benchmark in build/bench/bench_*; do
       [ -x "$benchmark" ] && "$benchmark"
     done
+    bench/bench_book.sh build/gamecomic
     ;;
   demo)
     install_missing_packages

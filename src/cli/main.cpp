@@ -2,15 +2,18 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "render/gl_context.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "GameComic turns a recorded session of a 3D game into comic books.\n"
-      "Exit status: 0 done, 1 bad input, 2 bad usage, 3 internal error.",
+      "Exit status: 0 done, 1 bad input, 2 bad usage, 3 internal error, 4 this machine cannot\n"
+      "render (no OpenGL through EGL).",
       "gamecomic"};
   app.set_version_flag("--version", std::string("gamecomic ") + gamecomic::kVersion);
   app.require_subcommand(1);
@@ -44,6 +47,12 @@ int main(int argc, char** argv) {
   } catch (const gamecomic::UsageError& e) {
     std::fprintf(stderr, "gamecomic: %s\n", e.what());
     return 2;
+  } catch (const gamecomic::render::GlUnavailableError& e) {
+    std::fprintf(stderr, "gamecomic: %s\n", e.what());
+    return 4;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "gamecomic: out of memory; a shorter session, fewer books or --jobs 1 need less\n");
+    return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gamecomic: internal error: %s\n", e.what());
     return 3;

@@ -32,7 +32,11 @@ std::optional<long long> parseInteger(std::string_view text) {
 std::string formatNumber(double value) {
   if (value == 0) return "0";  // also turns -0 into 0
   char buffer[64];
-  const auto [ptr, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  // The shortest digits that read back the same, never in exponent form where a plain number
+  // is short enough (a tick of 126000 is "126000", not "1.26e+05").
+  const double size = std::fabs(value);
+  const auto format = size >= 1e-5 && size < 1e15 ? std::chars_format::fixed : std::chars_format::general;
+  const auto [ptr, error] = std::to_chars(buffer, buffer + sizeof buffer, value, format);
   if (error != std::errc()) return "0";
   return std::string(buffer, ptr);
 }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sys/resource.h>
 
 #include "core/atomic_file.h"
 #include "support/test_paths.h"
@@ -110,4 +111,31 @@ TEST_CASE("render refuses a directing script that is not there, exit 1, nothing 
   CHECK(result.status == 1);
   CHECK(result.output.find("none.xml: cannot open file") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "panels"));
+}
+
+TEST_CASE("a one-hour session of four players and every monster is simulated and told in bounded memory") {
+  const auto dir = gamecomic::testing::scratchDir("cli-one-hour");
+  const std::string log = "'" + (dir / "hour.xml").string() + "'";
+  REQUIRE(runProgram("simulate --map MAP01 --players green,blue,brown,red --seconds 3600 --seed 9 -o " + log).status == 0);
+  CHECK(std::filesystem::file_size(dir / "hour.xml") > 10'000'000);
+  const auto made = runProgram("book " + log + " --pov green --lod 1 --formats pdf -o '" + (dir / "book").string() + "'");
+  INFO(made.output);
+  REQUIRE(made.status == 0);
+  CHECK(std::filesystem::exists(dir / "book/green-lod1/green-lod1.pdf"));
+  // The largest of the programs this test ran (the children it waited for, and theirs).
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  CHECK(usage.ru_maxrss < 1536L * 1024);  // kilobytes: the 1.5 GB the whole book may take
+}
+
+TEST_CASE("a machine with no OpenGL driver gets exit status 4 and what to install") {
+  const auto dir = gamecomic::testing::scratchDir("cli-no-gl");
+  // glvnd finds no EGL vendor library: as on a machine without Mesa's EGL.
+  const auto result = runProgram("snapshot --wad /usr/share/games/doom/freedoom2.wad --map MAP01 --start 1 -o '" +
+                                 (dir / "view.png").string() + "'",
+                                 "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
+  CHECK(result.status == 4);
+  CHECK(result.output.find("cannot render") != std::string::npos);
+  CHECK(result.output.find("libegl-mesa0") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "view.png"));
 }

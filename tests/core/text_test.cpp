@@ -23,6 +23,11 @@ TEST_CASE("numbers are written in their shortest exact form") {
   CHECK(formatNumber(0.1) == "0.1");
   CHECK(formatNumber(-0.0) == "0");
   CHECK(formatNumber(-192.25) == "-192.25");
+  CHECK(formatNumber(100000) == "100000");  // a tick an hour into a session, not "1e+05"
+  CHECK(formatNumber(126000) == "126000");
+  CHECK(formatNumber(-2.5e6) == "-2500000");
+  CHECK(parseFiniteNumber(formatNumber(1e-9)) == 1e-9);
+  CHECK(parseFiniteNumber(formatNumber(3e20)) == 3e20);
   const double third = 1.0 / 3.0;
   CHECK(parseFiniteNumber(formatNumber(third)) == third);
 }
