@@ -77,14 +77,15 @@ bool isEllipse(BalloonKind kind) {
 }
 
 // Sizes within limits; the best-shaped candidate that fits, else the best-shaped of all.
-Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& style, const Utterance& u,
+Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const Utterance& u,
                    const LetteringOptions& options, double maxBoxWidth, double maxBoxHeight) {
+  TextStyle style = baseStyle;
   Balloon balloon;
   balloon.kind = u.kind;
   balloon.speaker = u.speaker;
   balloon.text = u.text;
   balloon.fontSize = style.size;
-  const TextBlock oneLine = measurer.measure(u.text, style, -1);
+  TextBlock oneLine = measurer.measure(u.text, style, -1);
 
   if (u.kind == BalloonKind::kSound) {
     // Big letters on one line; a little room for the tilt and the outline.
@@ -101,15 +102,25 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& style, const U
   const double inner = u.kind == BalloonKind::kCaption ? 1.0
                        : u.kind == BalloonKind::kShout ? options.shoutInner
                                                        : options.speechInner;
+  // Wrap widths from one line down to a few words' width, never narrower than the longest
+  // word: a word is broken only when it is wider than the balloon may be, and before that it
+  // gets letters down to 70% of the size.
+  const auto longestWordAt = [&](const TextStyle& at) {
+    double longest = 0;
+    for (const std::string& word : splitWords(u.text)) longest = std::max(longest, measurer.measure(word, at, -1).width);
+    return longest;
+  };
+  double longestWord = longestWordAt(style);
+  const double room = maxBoxWidth * inner - (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+  if (longestWord + 1 > room && room > 0) {
+    style.size *= std::max(0.7, room / (longestWord + 1));
+    balloon.fontSize = style.size;
+    oneLine = measurer.measure(u.text, style, -1);
+    longestWord = longestWordAt(style);
+  }
   const double pad = u.kind == BalloonKind::kCaption ? options.captionPadding * style.size : 0;
   std::optional<Rect> bestFitting, bestAny;
   double bestFittingCost = kInfinity, bestAnyCost = kInfinity;
-  // Wrap widths from one line down to a few words' width, never narrower than the longest
-  // word: a word is split only when it is wider than the balloon may be.
-  double longestWord = 0;
-  for (const std::string& word : splitWords(u.text)) {
-    longestWord = std::max(longestWord, measurer.measure(word, style, -1).width);
-  }
   const double narrowest = std::min(oneLine.width, std::max(style.size * 4, longestWord + 1.0));
   constexpr int kSteps = 14;
   for (int step = 0; step <= kSteps; ++step) {

@@ -278,7 +278,8 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
         panel.type = panelType(frame.hint);
         panel.scene = static_cast<int>(s);
         panel.tick = frame.tick;
-        panel.mainEntity = frame.main;
+        // Through someone's eyes the picture shows what they see, not them.
+        panel.mainEntity = frame.shot == director::Shot::kFirstPerson ? std::string() : frame.main;
         panel.description = frame.description;
         panel.foreground = foreground.box;
         panel.entities = foreground.entities;

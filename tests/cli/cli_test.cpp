@@ -127,15 +127,3 @@ TEST_CASE("a one-hour session of four players and every monster is simulated and
   getrusage(RUSAGE_CHILDREN, &usage);
   CHECK(usage.ru_maxrss < 1536L * 1024);  // kilobytes: the 1.5 GB the whole book may take
 }
-
-TEST_CASE("a machine with no OpenGL driver gets exit status 4 and what to install") {
-  const auto dir = gamecomic::testing::scratchDir("cli-no-gl");
-  // glvnd finds no EGL vendor library: as on a machine without Mesa's EGL.
-  const auto result = runProgram("snapshot --wad /usr/share/games/doom/freedoom2.wad --map MAP01 --start 1 -o '" +
-                                 (dir / "view.png").string() + "'",
-                                 "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json");
-  CHECK(result.status == 4);
-  CHECK(result.output.find("cannot render") != std::string::npos);
-  CHECK(result.output.find("libegl-mesa0") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "view.png"));
-}

@@ -174,7 +174,7 @@ TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
   while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
   const int status = ::pclose(pipe);
   INFO(output);
-  CHECK(WEXITSTATUS(status) == 3);
+  CHECK(WEXITSTATUS(status) == 4);  // the machine cannot render: not bad input, not our bug
   CHECK_THAT(output, Catch::Contains("libegl-mesa0") && Catch::Contains("libgl1-mesa-dri"));
   CHECK_FALSE(fs::exists(dir / "none.png"));
 }

@@ -17,9 +17,8 @@ std::filesystem::path scratchDir(const std::string& name) {
   return dir;
 }
 
-CommandResult runProgram(const std::string& arguments, const std::string& environment) {
-  const std::string command =
-      (environment.empty() ? "" : environment + " ") + "'" + program().string() + "' " + arguments + " 2>&1";
+CommandResult runProgram(const std::string& arguments) {
+  const std::string command = "'" + program().string() + "' " + arguments + " 2>&1";
   CommandResult result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return {127, "cannot start " + command};

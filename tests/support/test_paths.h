@@ -15,8 +15,7 @@ struct CommandResult {
   int status = 0;
   std::string output;  // stdout and stderr together
 };
-// Runs the program with arguments (a shell-quoted string) and captures what it prints;
-// environment, when given, is put before it ("NAME=value …").
-CommandResult runProgram(const std::string& arguments, const std::string& environment = "");
+// Runs the program with arguments (a shell-quoted string) and captures what it prints.
+CommandResult runProgram(const std::string& arguments);
 
 }  // namespace gamecomic::testing
