@@ -225,6 +225,23 @@ std::vector<SpriteInstance> mapThingSprites(const world::World& world) {
   return sprites;
 }
 
+namespace {
+
+// The frame a monster lies still in, for monsters Doom has no corpse decoration for; 0 for
+// the others.
+char lastDeathFrame(std::string_view kind) {
+  static constexpr std::pair<std::string_view, char> kFrames[] = {
+      {"heavy weapon dude", 'N'}, {"baron of hell", 'O'}, {"hell knight", 'O'}, {"arachnotron", 'P'},
+      {"mancubus", 'T'},          {"revenant", 'Q'},      {"arch-vile", 'Z'},   {"spider mastermind", 'S'},
+      {"cyberdemon", 'P'},        {"spectre", 'N'},       {"wolfenstein ss", 'M'}, {"commander keen", 'L'}};
+  for (const auto& [name, frame] : kFrames) {
+    if (name == kind) return frame;
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
                                           const std::vector<EntityState>& state, int hiddenEntity, int tick) {
   std::vector<SpriteInstance> sprites;
@@ -237,10 +254,15 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     std::string sprite;
     char frame = 'A';
     if (dead) {
-      const world::ThingKind* corpse = kindNamed("dead " + (player ? std::string("player") : entity.kind));
-      if (!corpse) continue;
-      sprite = std::string(corpse->sprite);
-      frame = corpse->frame;
+      if (const world::ThingKind* corpse = kindNamed("dead " + (player ? std::string("player") : entity.kind))) {
+        sprite = std::string(corpse->sprite);
+        frame = corpse->frame;
+      } else if (const world::ThingKind* kind = kindNamed(entity.kind); kind && lastDeathFrame(entity.kind)) {
+        sprite = std::string(kind->sprite);  // no corpse decoration of its own: its last death frame
+        frame = lastDeathFrame(entity.kind);
+      } else {
+        continue;  // gone when dead (a lost soul, a pain elemental)
+      }
     } else if (player) {
       sprite = "PLAY";
     } else if (const std::string_view missile = projectileSprite(entity.kind);

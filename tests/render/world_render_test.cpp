@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -203,6 +205,30 @@ TEST_CASE("entities of a log become sprites: players in their colour, the follow
   }
   CHECK(sawBlue);
   CHECK(sawZombie);
+}
+
+TEST_CASE("a dead monster lies where it fell, also one with no corpse decoration of its own") {
+  if (!fs::exists(kFreedoom2)) return;
+  const world::World world = world::loadWorld(kFreedoom2, "MAP01");
+  Session session;
+  for (const char* kind : {"zombieman", "heavy weapon dude", "mancubus", "pain elemental"}) {
+    Entity monster;
+    monster.id = std::string("m") + std::to_string(session.entities.size());
+    monster.entityClass = "monster";
+    monster.kind = kind;
+    monster.initial.health = 0;
+    session.entities.push_back(monster);
+  }
+  std::vector<EntityState> state;
+  for (const Entity& entity : session.entities) state.push_back(entity.initial);
+  std::map<std::string, std::string> shown;  // kind -> sprite and frame
+  for (const SpriteInstance& sprite : entitySprites(world, session, state, -1)) {
+    shown[session.entities[static_cast<size_t>(sprite.entity)].kind] = sprite.sprite + sprite.frame;
+  }
+  CHECK(shown["zombieman"] == "POSSL");   // Doom's "dead zombieman"
+  CHECK(shown["heavy weapon dude"] == "CPOSN");
+  CHECK(shown["mancubus"] == "FATTT");
+  CHECK_FALSE(shown.count("pain elemental"));  // it bursts and is gone
 }
 
 TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
