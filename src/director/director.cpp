@@ -400,6 +400,16 @@ class StoryDirector {
     frames.push_back(std::move(frame));
   }
 
+  // Whom the speaker killed in the two seconds before the event at `order`, or -1.
+  int recentVictimOf(int speaker, size_t order) const {
+    const int since = occurrences_[order].tick - 2 * session_.tickrate;
+    for (size_t k = order; k-- > 0 && occurrences_[k].tick >= since;) {
+      const Event& event = *occurrences_[k].event;
+      if (event.kind == "kill" && event.a == speaker && event.b >= 0) return event.b;
+    }
+    return -1;
+  }
+
   void expandConversation(const Idiom& idiom, const Occurrence& trigger,
                           const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
     // Every line of the stretch of talk around the trigger, in speech order.
@@ -444,6 +454,12 @@ class StoryDirector {
         frame.continued = i > 0;
         frame.transition = i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
         frame.balloons.push_back({idOf(say.a), idOf(say.b), pieces[i], balloonKindOf(say)});
+        // Words just after a kill are about it ("Scratch one imp!"): the body is in the picture.
+        const int victim = recentVictimOf(say.a, line->order);
+        if (victim >= 0 && idOf(victim) != frame.main &&
+            std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) == frame.secondary.end()) {
+          frame.secondary.push_back(idOf(victim));
+        }
         frames.push_back(std::move(frame));
       }
       previousSpeaker = say.a;

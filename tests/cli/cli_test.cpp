@@ -125,5 +125,7 @@ TEST_CASE("a one-hour session of four players and every monster is simulated and
   // The largest of the programs this test ran (the children it waited for, and theirs).
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage);
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory and quarantine are not the program's
   CHECK(usage.ru_maxrss < 1536L * 1024);  // kilobytes: the 1.5 GB the whole book may take
+#endif
 }

@@ -1,6 +1,8 @@
 // The director on hand-made stories: idioms, exposition, time order, levels of detail.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <map>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -123,6 +125,24 @@ TEST_CASE("a conversation of n lines alternates the speakers and keeps every wor
   CHECK(said == expected);
   CHECK(frames[0]->balloons[0].kind == BalloonKind::kShout);
   CHECK(frames[2]->continued);
+}
+
+TEST_CASE("words said just after a kill show the body too") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(100, 120, 140, 45).bump(165, 180, 200, 45).bump(380, 400, 420, 45);
+  fixture.event(120, "kill", "green", "m1");
+  fixture.say(180, "green", "blue", "Scratch one imp!");
+  fixture.say(400, "green", "blue", "Onward.");  // long after: about nothing in particular
+  const DirectingScript script = direct(fixture, 4);
+  std::map<std::string, const FrameDirective*> byText;
+  for (const FrameDirective* frame : framesOf(script, "conversation")) byText[frame->balloons.at(0).text] = frame;
+  REQUIRE(byText.count("Scratch one imp!"));
+  const auto& secondary = byText["Scratch one imp!"]->secondary;
+  CHECK(std::find(secondary.begin(), secondary.end(), "m1") != secondary.end());
+  if (byText.count("Onward.")) {
+    const auto& later = byText["Onward."]->secondary;
+    CHECK(std::find(later.begin(), later.end(), "m1") == later.end());
+  }
 }
 
 TEST_CASE("balloon text is split on word boundaries within the limit and keeps every word") {
