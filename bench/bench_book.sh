@@ -16,8 +16,9 @@ measure() {
     cat "$work/stderr" >&2
     return 1
   }
-  read -r seconds kilobytes < "$work/time"
-  printf '%-44s %8.2f s %8d MB\n' "$label" "$seconds" $((kilobytes / 1024))
+  local wall kilobytes
+  read -r wall kilobytes < "$work/time"
+  printf '%-44s %8.2f s %8d MB\n' "$label" "$wall" $((kilobytes / 1024))
 }
 
 echo "== the demo (2 players, MAP01, 160 s, 8 books in every format)"
@@ -34,11 +35,16 @@ measure "render (render, stylize, letter)" "$program" render "$work/directing.xm
 measure "layout" "$program" layout "$work/panels/panels.xml" -o "$work/book.xml"
 measure "publish (pdf, svg, png, html, cbz)" "$program" publish "$work/book.xml" -o "$work/published"
 
-echo "== length: the same players and seed for 160 s and 320 s, all four levels"
+# A deathmatch keeps happening for as long as it lasts (MAP01's monsters are mostly dead after a
+# minute), so twice the session is about twice the story.
+echo "== length: a four-player deathmatch of 160 s and of 320 s, green's books at all four levels"
 for seconds in 160 320; do
-  "$program" simulate --map MAP01 --players green,blue --seconds "$seconds" --seed 2026 -o "$work/s$seconds.xml"
+  "$program" simulate --map MAP01 --mode deathmatch --no-monsters --players green,blue,brown,red \
+    --seconds "$seconds" --seed 2026 -o "$work/s$seconds.xml"
   printf '%-44s %8d KB\n' "log of $seconds s" $(($(stat -c %s "$work/s$seconds.xml") / 1024))
   measure "book green, $seconds s" "$program" book "$work/s$seconds.xml" --pov green -o "$work/b$seconds"
+  frames=$(cat "$work"/b"$seconds"/stages/green-lod*/directing.xml | grep -c "<frame ")
+  printf '%-44s %8d\n' "frames, all four levels" "$frames"
 done
 
 echo "== one hour (126,000 ticks), four players, every monster of MAP01"
