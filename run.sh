@@ -48,11 +48,12 @@ build() {
 }
 
 # The fuzz targets of tests/fuzz as libFuzzer programs (clang), each run for $1 seconds on its
-# corpus under build-fuzz/corpus (kept between runs, started from the seed inputs). An input
-# that crashes is saved under build-fuzz/crashes/<target>/: copy it to
-# tests/fuzz/regressions/<target>/ once it is fixed, so the test suite keeps it.
+# corpus under build-fuzz/corpus (kept between runs, started from the seed inputs), with the
+# random seed $2 (0: a new one each run). An input that crashes is saved under
+# build-fuzz/crashes/<target>/: copy it to tests/fuzz/regressions/<target>/ once it is fixed,
+# so the test suite keeps it.
 fuzz() {
-  local seconds=$1
+  local seconds=$1 seed=${2:-0}
   if [ ! -f build-fuzz/build.ninja ]; then
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DGAMECOMIC_FUZZ=ON -DGAMECOMIC_TESTS=OFF \
       -DGAMECOMIC_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -70,7 +71,7 @@ fuzz() {
     echo "fuzz_$target: $seconds s"
     if ! UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=0 \
         "build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
-        -max_len=65536 -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" \
+        -max_len=65536 -seed="$seed" -print_final_stats=1 -artifact_prefix="$crashes/" "${dict[@]}" \
         "$corpus" "${seeds[$target]}" "tests/fuzz/regressions/$target" > "build-fuzz/fuzz_$target.log" 2>&1; then
       echo "fuzz_$target found an input that fails: see build-fuzz/fuzz_$target.log and $crashes" >&2
       tail -40 "build-fuzz/fuzz_$target.log" >&2
@@ -94,7 +95,7 @@ case "$command" in
     install_missing_packages
     build build
     ctest --test-dir build --output-on-failure --parallel "$jobs"
-    fuzz 10  # a short fuzz run of each reader; ./run.sh fuzz runs longer
+    fuzz 10 1  # a short fuzz run of each reader, the same each time; ./run.sh fuzz runs longer
     ;;
   fuzz)
     install_missing_packages
