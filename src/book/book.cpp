@@ -47,7 +47,6 @@ struct Made {
   fs::path panelsDir;
   std::string id;
   int frames = 0;
-  director::DirectingScript directing;
 };
 
 }  // namespace
@@ -148,7 +147,6 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       entry.book.styleSheet = request.styleSheet;
       writeBook(entry.book, dir / "book.xml");
       entry.id = publish::bookIdFor(entry.book);
-      entry.directing = std::move(directing);
       made.push_back(std::move(entry));
       if (progress) progress(++step, steps);
     }
@@ -171,7 +169,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     if (request.report) {
       const BookFigures figures = measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
       std::optional<BeatCoverage> coverage;
-      if (truth) coverage = measureBeats(truth->players[entry.book.pov], entry.directing);
+      if (truth) coverage = measureBeats(truth->players[entry.book.pov], entry.book, entry.panels, session.tickrate);
       writeFileAtomically(request.output / entry.id / "report.json",
                           reportJson(entry.id, entry.book, figures, coverage));
     }

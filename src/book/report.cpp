@@ -28,33 +28,35 @@ double coveredPixels(const cv::Mat& mask, const Rect& box) {
   return cv::countNonZero(mask(cv::Range(y0, y1), cv::Range(x0, x1)));
 }
 
-bool inFrame(const director::FrameDirective& frame, const std::string& id) {
-  return frame.main == id || std::find(frame.secondary.begin(), frame.secondary.end(), id) != frame.secondary.end();
-}
-
-bool tells(const director::FrameDirective& frame, const sim::KeyBeat& beat, int tickrate) {
+bool tells(const Panel& panel, const sim::KeyBeat& beat, int tickrate) {
   if (beat.kind == "conversation") {
-    return std::any_of(frame.balloons.begin(), frame.balloons.end(), [&](const director::BalloonDirective& balloon) {
-      return balloon.speaker == beat.player && balloon.text == beat.detail;
+    return std::any_of(panel.balloons.begin(), panel.balloons.end(), [&](const Balloon& balloon) {
+      return balloon.speaker == beat.player && !balloon.text.empty() && beat.detail.find(balloon.text) != std::string::npos;
     });
   }
-  if (std::abs(frame.tick - beat.tick) > tickrate) return false;
+  if (std::abs(panel.tick - beat.tick) > tickrate) return false;
   const std::string& other = beat.with.empty() || beat.with == beat.player ? beat.player : beat.with;
-  return inFrame(frame, other);
+  return std::any_of(panel.entities.begin(), panel.entities.end(), [&](const PanelEntity& e) { return e.id == other; });
 }
 
 }  // namespace
 
-BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const director::DirectingScript& script) {
+BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book, const PanelSet& panels,
+                          int tickrate) {
+  std::map<std::string, const Panel*> byId;
+  for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
+  std::vector<const Panel*> placed;
+  for (const BookPage& page : book.pages) {
+    for (const BookRow& row : page.rows) {
+      for (const BookPanel& panel : row.panels) {
+        if (const auto found = byId.find(panel.panel); found != byId.end()) placed.push_back(found->second);
+      }
+    }
+  }
   BeatCoverage coverage;
   for (const std::string& kind : sim::keyBeatKinds()) coverage.byKind[kind];
   for (const sim::KeyBeat& beat : beats) {
-    bool shown = false;
-    for (const director::SceneDirective& scene : script.scenes) {
-      shown = std::any_of(scene.frames.begin(), scene.frames.end(),
-                          [&](const director::FrameDirective& frame) { return tells(frame, beat, script.tickrate); });
-      if (shown) break;
-    }
+    const bool shown = std::any_of(placed.begin(), placed.end(), [&](const Panel* panel) { return tells(*panel, beat, tickrate); });
     BeatCoverage::Count& count = coverage.byKind[beat.kind];
     ++count.beats;
     ++coverage.all.beats;

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "director/directing.h"
 #include "layout/book.h"
 #include "lettering/panel_set.h"
 #include "sim/truth.h"
@@ -35,12 +34,14 @@ struct BeatCoverage {
   double share() const { return all.beats ? static_cast<double>(all.shown) / all.beats : 1; }
 };
 
-// A beat is shown when the script tells it:
-// - a conversation line: a frame has a balloon of the player's with the same words;
-// - a kill, a death, a power-up: a frame within a second of the beat's tick has the other party
-//   (victim, killer, power-up) as its main or a secondary entity, or, when the other party is
-//   the player itself, has the player in it.
-BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const director::DirectingScript& script);
+// A beat is shown when a story panel of the book shows it:
+// - a line said: a balloon of the player's carries those words (or a piece of them, when the
+//   line goes on over several panels);
+// - a kill, a death, a power-up: a panel less than a second from the beat's tick has the other
+//   party (victim, killer, power-up), or for a suicide the player, in its picture, as the
+//   panel's entity ids (from the id buffer) say.
+BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book, const PanelSet& panels,
+                          int tickrate);
 
 // Measures a laid-out book from its panels (the entity masks are read from panelsDir).
 BookFigures measureBook(const Book& book, const PanelSet& panels, const std::filesystem::path& panelsDir, int frames);

@@ -103,33 +103,50 @@ TEST_CASE("a book request that does not fit is refused before any work") {
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 
-TEST_CASE("a key beat counts as shown when a frame tells it") {
-  director::DirectingScript script;
-  script.tickrate = 35;
-  director::SceneDirective scene;
-  director::FrameDirective firing;
+TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
+  PanelSet panels;
+  Panel firing;
+  firing.id = "p1";
   firing.tick = 100;
-  firing.main = "green";
-  firing.secondary = {"m3"};
-  director::FrameDirective talking;
+  firing.entities = {{"green", {}, {}}, {"m3", {}, {}}};  // seen in the picture
+  Panel talking;
+  talking.id = "p2";
   talking.tick = 400;
-  talking.main = "green";
-  talking.balloons.push_back({"green", "blue", "Behind you!", director::BalloonKind::kShout});
-  scene.frames = {firing, talking};
-  script.scenes = {scene};
+  talking.entities = {{"green", {}, {}}};
+  talking.balloons.push_back({BalloonKind::kShout, "green", "Behind you!", {}, std::nullopt, 0});
+  Panel goesOn;  // the rest of a long line, in the next panel
+  goesOn.id = "p3";
+  goesOn.tick = 600;
+  goesOn.balloons.push_back({BalloonKind::kSpeech, "green", "and then run.", {}, std::nullopt, 0});
+  Panel leftOut;  // made, but not laid out in the book
+  leftOut.id = "p4";
+  leftOut.tick = 300;
+  leftOut.entities = {{"m4", {}, {}}};
+  panels.panels = {firing, talking, goesOn, leftOut};
+  Book book;
+  BookPage page;
+  BookRow row;
+  for (const char* id : {"p1", "p2", "p3"}) {
+    BookPanel placed;
+    placed.panel = id;
+    row.panels.push_back(placed);
+  }
+  page.rows = {row};
+  book.pages = {page};
   const std::vector<sim::KeyBeat> beats{
-      {120, "green", "kill", "m3", "imp"},           // 20 ticks after a frame with the imp: shown
-      {300, "green", "kill", "m4", "imp"},           // no frame near it
-      {100, "green", "death", "m9", "zombieman"},    // near a frame, but the killer is not in it
+      {120, "green", "kill", "m3", "imp"},          // 20 ticks after a panel with the imp in it
+      {300, "green", "kill", "m4", "imp"},          // only in a panel the book left out
+      {100, "green", "death", "m9", "zombieman"},   // near a panel, but the killer is not in it
       {401, "green", "conversation", "blue", "Behind you!"},
-      {500, "green", "conversation", "blue", "Never mind."},
+      {590, "green", "conversation", "blue", "Take the shells and then run."},
+      {700, "green", "conversation", "blue", "Never mind."},
   };
-  const book::BeatCoverage coverage = book::measureBeats(beats, script);
-  CHECK(coverage.all.beats == 5);
-  CHECK(coverage.all.shown == 2);
+  const book::BeatCoverage coverage = book::measureBeats(beats, book, panels, 35);
+  CHECK(coverage.all.beats == 6);
+  CHECK(coverage.all.shown == 3);
   CHECK(coverage.byKind.at("kill").shown == 1);
   CHECK(coverage.byKind.at("death").shown == 0);
   CHECK(coverage.byKind.at("powerup").beats == 0);
-  CHECK(coverage.byKind.at("conversation").shown == 1);
-  CHECK(coverage.share() == Approx(0.4));
+  CHECK(coverage.byKind.at("conversation").shown == 2);
+  CHECK(coverage.share() == Approx(0.5));
 }
