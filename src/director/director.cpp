@@ -274,6 +274,12 @@ class StoryDirector {
     return -1;
   }
 
+  bool throughTheEyesNear(const std::vector<FrameDirective>& frames, int tick) const {
+    return std::any_of(frames.begin(), frames.end(), [&](const FrameDirective& frame) {
+      return frame.shot == Shot::kFirstPerson && std::abs(frame.tick - tick) < config_.firstPersonGap;
+    });
+  }
+
   void tellEvent(const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
     std::set<std::string> told;
     const std::vector<const Occurrence*> window = occurrencesIn(event.start - config_.eventLead, event.end);
@@ -281,6 +287,8 @@ class StoryDirector {
       if (static_cast<int>(told.size()) >= config_.idiomsPerEvent) break;
       if (told.count(idiom.name)) continue;
       if (!conditionHolds(idiom, event)) continue;
+      // Memory: a shield is seen through the eyes once in a while, not at every event it lasts.
+      if (idiom.condition == Condition::kShielded && throughTheEyesNear(frames, event.peak)) continue;
       const bool fallback = idiom.kind.empty() && idiom.condition == Condition::kNone;
       if (fallback && !told.empty()) continue;
       if (idiom.kind.empty()) {

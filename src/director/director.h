@@ -21,7 +21,8 @@ struct DirectorConfig {
   int level = 2;                    // level of detail 1..4, used when threshold is unset
   std::optional<double> threshold;  // an explicit threshold on the smoothed l
   std::vector<Idiom> idioms = defaultIdioms();
-  int idiomsPerEvent = 2;           // at most this many idioms tell one interesting event
+  int idiomsPerEvent = 3;           // at most this many idioms tell one interesting event
+  int firstPersonGap = 350;         // ticks between first-person looks at one shield
   int manyEntities = 3;             // others in an event that make it a melee (one wide frame)
   double participantShare = 0.15;   // of the largest participant's weight, to count as one
   size_t balloonCharacters = 90;    // longer text goes on in the next, equivalent frame

@@ -104,7 +104,7 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
                                                        : options.speechInner;
   // Wrap widths from one line down to a few words' width, never narrower than the longest
   // word: a word is broken only when it is wider than the balloon may be, and before that it
-  // gets letters down to 70% of the size.
+  // gets letters down to half the size.
   const auto longestWordAt = [&](const TextStyle& at) {
     double longest = 0;
     for (const std::string& word : splitWords(u.text)) longest = std::max(longest, measurer.measure(word, at, -1).width);
@@ -113,7 +113,7 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
   double longestWord = longestWordAt(style);
   const double room = maxBoxWidth * inner - (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
   if (longestWord + 1 > room && room > 0) {
-    style.size *= std::max(0.7, room / (longestWord + 1));
+    style.size *= std::max(0.5, 0.97 * room / (longestWord + 1));  // text does not scale quite linearly
     balloon.fontSize = style.size;
     oneLine = measurer.measure(u.text, style, -1);
     longestWord = longestWordAt(style);

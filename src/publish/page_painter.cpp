@@ -335,8 +335,15 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
                         lettering.weight == "bold", lettering.upperCase);
     pango_layout_set_alignment(layout.get(), boxed ? PANGO_ALIGN_LEFT : PANGO_ALIGN_CENTER);
     pango_layout_set_width(layout.get(), static_cast<int>(textWidth * PANGO_SCALE));
+    // Lines break between words; a word too wide shrinks the letters rather than being cut,
+    // and only at the smallest size may it be broken.
+    pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD);
     const Extent extent = extentOf(layout.get());
-    if ((extent.height <= textHeight && extent.width <= textWidth + 0.5) || size <= lettering.minSize) break;
+    if (extent.height <= textHeight && extent.width <= textWidth + 0.5) break;
+    if (size <= lettering.minSize) {
+      pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD_CHAR);
+      break;
+    }
     size = std::max(lettering.minSize, size - 0.5);
   }
   if (!boxed) balanceLines(layout.get(), textWidth);

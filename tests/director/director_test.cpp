@@ -273,6 +273,29 @@ TEST_CASE("a shielded point of view is shown in first person") {
   }
 }
 
+TEST_CASE("a long shield is seen through the eyes once in a while, and the fights in it as fights") {
+  StoryFixture fixture(1200);
+  fixture.scene(0, 1200, "z1", {"m1"}).bump(200, 250, 300, 45).bump(420, 450, 480, 45).bump(900, 950, 1000, 45);
+  fixture.event(180, "shield", "green").on = true;
+  fixture.event(450, "shoot", "green", "m1").weapon = "shotgun";
+  fixture.event(452, "hit", "green", "m1").damage = 30;
+  Change shielded;
+  shielded.entity = 0;
+  shielded.mark(Attribute::kShielded);
+  shielded.values.shielded = true;
+  Session session = fixture.session();
+  for (Tick& tick : session.ticks)
+    if (tick.t == 180) tick.changes.push_back(shielded);
+  DirectorConfig config;
+  config.level = 4;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  std::set<int> looks;  // peaks looked at through the eyes
+  for (const FrameDirective* frame : framesOf(script, "shielded")) looks.insert(frame->tick < 600 ? 0 : 1);
+  CHECK(looks == std::set<int>{0, 1});  // 250 and 450 are one look; 950 is ten seconds on
+  CHECK(framesOf(script, "shielded").size() == 4);
+  CHECK_FALSE(framesOf(script, "firing").empty());  // the shot at 450 is told as a shot
+}
+
 TEST_CASE("a peak with many entities is one wide frame of the point between them") {
   StoryFixture fixture(600);
   fixture.entity("m2", "monster", "imp", 100, 300).entity("m3", "monster", "imp", -100, 300);

@@ -203,6 +203,37 @@ TEST_CASE("the PDF's text holds every balloon's words") {
   CHECK(found.find("green in map01") != std::string::npos);  // the title page's real text
 }
 
+TEST_CASE("a word too wide for its balloon is drawn in smaller letters, never cut") {
+  const auto root = testing::scratchDir("publish-long-word");
+  PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 26, .scenes = 3});
+  Panel* speaking = nullptr;
+  for (Panel& panel : panels.panels) {
+    for (Balloon& balloon : panel.balloons) {
+      if (balloon.kind == BalloonKind::kCaption || balloon.kind == BalloonKind::kSound || speaking) continue;
+      balloon.text = "Unbelievably lucky!";
+      balloon.kind = BalloonKind::kSpeech;
+      balloon.fontSize = 33;      // the classic style's size: "UNBELIEVABLY" is about 235 pixels wide
+      balloon.box.width = 257;    // and the text inside this box about 190
+      balloon.box.height = 200;
+      speaking = &panel;
+    }
+  }
+  REQUIRE(speaking);
+  const StyleSheet sheet = StyleSheet::load("classic", {kStyles});
+  Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  book.panelsFile = "panels/panels.xml";
+  publish::PublishOptions options;
+  options.formats = {"pdf"};
+  options.outDir = root / "out";
+  options.bookId = "long-word";
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  const Shell text = shell("pdftotext " + quoted(options.outDir / "long-word" / "long-word.pdf") + " -");
+  REQUIRE(text.status == 0);
+  CHECK(lower(text.output).find("unbelievably") != std::string::npos);
+}
+
 TEST_CASE("the PDF has an outline entry per scene and page labels") {
   const Published& p = published("classic");
   const Shell outline = shell("qpdf --json=2 --json-key=outlines " + quoted(pdfOf(p)));
