@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,12 +21,20 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
   return target.parent_path() / name.str();
 }
 
+// A file that cannot be written is the user's to fix (a folder that does not exist, no
+// permission, a full disk): an input error naming the file, exit status 1.
+[[noreturn]] void cannotWrite(const std::filesystem::path& target, int error) {
+  throw InputError({target.string(), 0},
+                   std::string("cannot be written (") + (error ? std::strerror(error) : "write error") + ")");
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path target)
     : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
+  errno = 0;
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + temp_.string());
+  if (!out_) cannotWrite(target_, errno);
 }
 
 AtomicFile::~AtomicFile() {
@@ -36,13 +46,14 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   if (out_.is_open()) {
+    errno = 0;
     out_.flush();
-    if (!out_) throw std::runtime_error("cannot write " + target_.string());
+    if (!out_) cannotWrite(target_, errno);
     out_.close();
   }
   std::error_code error;
   std::filesystem::rename(temp_, target_, error);
-  if (error) throw std::runtime_error("cannot rename onto " + target_.string() + ": " + error.message());
+  if (error) throw InputError({target_.string(), 0}, "cannot be written (" + error.message() + ")");
   committed_ = true;
 }
 

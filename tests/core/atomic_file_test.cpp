@@ -29,3 +29,15 @@ TEST_CASE("a writer abandoned midway leaves nothing under the final name") {
 TEST_CASE("reading a missing file is an input error naming it") {
   CHECK_THROWS_WITH(readWholeFile("/nonexistent/session.xml"), "/nonexistent/session.xml: cannot open file");
 }
+
+TEST_CASE("a file that cannot be written is an input error naming it and why") {
+  const auto target = testing::scratchDir("atomic-unwritable") / "no-such-folder" / "out.xml";
+  try {
+    writeFileAtomically(target, "text");
+    FAIL("written");
+  } catch (const InputError& error) {
+    CHECK(error.loc().file == target.string());
+    CHECK_THAT(error.message(), Catch::Contains("cannot be written") && Catch::Contains("No such file or directory"));
+  }
+  CHECK_FALSE(std::filesystem::exists(target.parent_path()));
+}
