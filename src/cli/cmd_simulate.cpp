@@ -1,9 +1,11 @@
 // gamecomic simulate: plays a session of bots and monsters in a Doom map and writes its log.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
+#include "core/atomic_file.h"
 #include "core/progress.h"
 #include "core/text.h"
 #include "log/writer.h"
@@ -63,14 +65,20 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
                                           didYouMean(scenario.map, maps) + "; its maps are " + join(maps, ", "));
   }
   const world::World world = world::loadWorld(wad, scenario.map);
+  // Both files appear, or neither; each is opened (and so checked) before the session is played.
+  AtomicFile log(options.output);
+  std::optional<AtomicFile> truth;
+  if (!options.truth.empty()) truth.emplace(options.truth);
   ProgressBar bar("simulate", 1);
   const sim::SimulationResult result = sim::simulate(
       scenario, world, wadPath.filename().string(), [&bar](int done, int total) {
         bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
       });
   bar.finish();
-  writeSessionFile(result.session, options.output);
-  if (!options.truth.empty()) sim::writeTruthFile(sim::truthOf(result.truth, result.session), options.truth);
+  writeSession(result.session, log.stream());
+  if (truth) truth->stream() << sim::formatTruth(sim::truthOf(result.truth, result.session));
+  log.commit();
+  if (truth) truth->commit();
 }
 
 }  // namespace

@@ -81,6 +81,15 @@ TEST_CASE("simulate writes the same log twice for the same seed, and a valid one
   CHECK(truth.find("<player id=\"green\"") != std::string::npos);
 }
 
+TEST_CASE("simulate with a truth file it cannot write writes no log either and says why") {
+  const auto dir = gamecomic::testing::scratchDir("cli-simulate-unwritable");
+  const auto result = runProgram("simulate --map MAP01 --seconds 5 --truth '" + (dir / "missing" / "t.xml").string() +
+                                 "' -o '" + (dir / "s.xml").string() + "'");
+  CHECK(result.status == 1);
+  CHECK(result.output.find("t.xml: cannot be written (No such file or directory)") != std::string::npos);
+  CHECK(std::filesystem::is_empty(dir));
+}
+
 TEST_CASE("simulate refuses options that do not fit together") {
   const auto result = runProgram("simulate --scenario '" + (sourceDir() / "samples/scenarios/demo.toml").string() +
                                  "' --map MAP02 -o never.xml");
