@@ -28,6 +28,23 @@ double coveredPixels(const cv::Mat& mask, const Rect& box) {
   return cv::countNonZero(mask(cv::Range(y0, y1), cv::Range(x0, x1)));
 }
 
+// The story panels laid out in the book, in reading order, each with its panel from the set
+// (nullptr when the set lacks it).
+std::vector<std::pair<const BookPanel*, const Panel*>> placedPanels(const Book& book, const PanelSet& panels) {
+  std::map<std::string, const Panel*> byId;
+  for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
+  std::vector<std::pair<const BookPanel*, const Panel*>> placed;
+  for (const BookPage& page : book.pages) {
+    for (const BookRow& row : page.rows) {
+      for (const BookPanel& panel : row.panels) {
+        const auto found = byId.find(panel.panel);
+        placed.emplace_back(&panel, found == byId.end() ? nullptr : found->second);
+      }
+    }
+  }
+  return placed;
+}
+
 bool tells(const Panel& panel, const sim::KeyBeat& beat, int tickrate) {
   if (beat.kind == "conversation") {
     return std::any_of(panel.balloons.begin(), panel.balloons.end(), [&](const Balloon& balloon) {
@@ -43,20 +60,13 @@ bool tells(const Panel& panel, const sim::KeyBeat& beat, int tickrate) {
 
 BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book, const PanelSet& panels,
                           int tickrate) {
-  std::map<std::string, const Panel*> byId;
-  for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
-  std::vector<const Panel*> placed;
-  for (const BookPage& page : book.pages) {
-    for (const BookRow& row : page.rows) {
-      for (const BookPanel& panel : row.panels) {
-        if (const auto found = byId.find(panel.panel); found != byId.end()) placed.push_back(found->second);
-      }
-    }
-  }
+  const auto placed = placedPanels(book, panels);
   BeatCoverage coverage;
   for (const std::string& kind : sim::keyBeatKinds()) coverage.byKind[kind];
   for (const sim::KeyBeat& beat : beats) {
-    const bool shown = std::any_of(placed.begin(), placed.end(), [&](const Panel* panel) { return tells(*panel, beat, tickrate); });
+    const bool shown = std::any_of(placed.begin(), placed.end(), [&](const auto& entry) {
+      return entry.second && tells(*entry.second, beat, tickrate);
+    });
     BeatCoverage::Count& count = coverage.byKind[beat.kind];
     ++count.beats;
     ++coverage.all.beats;
@@ -70,8 +80,6 @@ BookFigures measureBook(const Book& book, const PanelSet& panels, const std::fil
   BookFigures figures;
   figures.frames = frames;
   figures.pages = static_cast<int>(book.pages.size());
-  std::map<std::string, const Panel*> byId;
-  for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
 
   int withMain = 0, mainSeen = 0;
   double balloonArea = 0, balloonCovered = 0;
@@ -91,17 +99,12 @@ BookFigures measureBook(const Book& book, const PanelSet& panels, const std::fil
     }
   }
   double foreground = 0, kept = 0;
-  for (const BookPage& page : book.pages) {
-    for (const BookRow& row : page.rows) {
-      for (const BookPanel& placed : row.panels) {
-        ++figures.panels;
-        const auto found = byId.find(placed.panel);
-        if (found == byId.end() || found->second->foreground.empty()) continue;
-        const Rect& box = found->second->foreground;
-        foreground += box.width * box.height;
-        kept += overlapArea(box, placed.crop);
-      }
-    }
+  for (const auto& [placed, panel] : placedPanels(book, panels)) {
+    ++figures.panels;
+    if (!panel || panel->foreground.empty()) continue;
+    const Rect& box = panel->foreground;
+    foreground += box.width * box.height;
+    kept += overlapArea(box, placed->crop);
   }
   figures.mainVisibleShare = withMain ? static_cast<double>(mainSeen) / withMain : 1;
   figures.balloonOverForeground = balloonArea > 0 ? balloonCovered / balloonArea : 0;

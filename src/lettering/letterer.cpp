@@ -55,25 +55,32 @@ TextStyle Letterer::styleFor(BalloonKind kind) const {
 
 namespace {
 
-std::vector<std::string> splitWords(const std::string& text) {
-  std::vector<std::string> words;
-  std::string word;
-  for (const char c : text) {
-    if (c == ' ' || c == '\n' || c == '\t') {
-      if (!word.empty()) words.push_back(std::move(word));
-      word.clear();
-    } else {
-      word += c;
-    }
-  }
-  if (!word.empty()) words.push_back(std::move(word));
-  return words;
-}
-
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 bool isEllipse(BalloonKind kind) {
   return kind != BalloonKind::kCaption && kind != BalloonKind::kSound;
+}
+
+using Token = SpeechToken;
+
+// The words of a text, each knowing whether a space came before it.
+std::vector<Token> words(const std::string& text) {
+  std::vector<Token> tokens;
+  size_t i = 0;
+  bool space = false;
+  while (i < text.size()) {
+    if (text[i] == ' ' || text[i] == '\t' || text[i] == '\n') {
+      space = !tokens.empty();
+      ++i;
+      continue;
+    }
+    size_t end = text.find_first_of(" \t\n", i);
+    if (end == std::string::npos) end = text.size();
+    tokens.push_back(Token{text.substr(i, end - i), space});
+    space = false;
+    i = end;
+  }
+  return tokens;
 }
 
 // Sizes within limits; the best-shaped candidate that fits, else the best-shaped of all.
@@ -107,7 +114,7 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
   // gets letters down to half the size.
   const auto longestWordAt = [&](const TextStyle& at) {
     double longest = 0;
-    for (const std::string& word : splitWords(u.text)) longest = std::max(longest, measurer.measure(word, at, -1).width);
+    for (const Token& word : words(u.text)) longest = std::max(longest, measurer.measure(word.text, at, -1).width);
     return longest;
   };
   double longestWord = longestWordAt(style);
@@ -165,28 +172,6 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
   }
   balloon.box = bestFitting ? *bestFitting : *bestAny;
   return balloon;
-}
-
-using Token = SpeechToken;
-
-// Words, and a word too long for any balloon split into its characters.
-std::vector<Token> words(const std::string& text) {
-  std::vector<Token> tokens;
-  size_t i = 0;
-  bool space = false;
-  while (i < text.size()) {
-    if (text[i] == ' ' || text[i] == '\t' || text[i] == '\n') {
-      space = !tokens.empty();
-      ++i;
-      continue;
-    }
-    size_t end = text.find_first_of(" \t\n", i);
-    if (end == std::string::npos) end = text.size();
-    tokens.push_back(Token{text.substr(i, end - i), space});
-    space = false;
-    i = end;
-  }
-  return tokens;
 }
 
 std::vector<Token> characters(const Token& word) {

@@ -24,16 +24,6 @@ IndexedPicture pictureOf(const world::Texture& texture) {
   return picture;
 }
 
-const world::ThingKind* kindNamed(std::string_view name) {
-  static const std::map<std::string_view, const world::ThingKind*> byName = [] {
-    std::map<std::string_view, const world::ThingKind*> table;
-    for (const world::ThingKind& kind : world::thingKinds()) table.emplace(kind.name, &kind);
-    return table;
-  }();
-  const auto found = byName.find(name);
-  return found == byName.end() ? nullptr : found->second;
-}
-
 int lightAt(const world::World& world, glm::dvec2 point) {
   const int sector = world.spatial.sectorAt(point);
   if (sector < 0 || static_cast<size_t>(sector) >= world.map.sectors.size()) return 255;
@@ -254,10 +244,10 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     std::string sprite;
     char frame = 'A';
     if (dead) {
-      if (const world::ThingKind* corpse = kindNamed("dead " + (player ? std::string("player") : entity.kind))) {
+      if (const world::ThingKind* corpse = world::thingKindNamed("dead " + (player ? std::string("player") : entity.kind))) {
         sprite = std::string(corpse->sprite);
         frame = corpse->frame;
-      } else if (const world::ThingKind* kind = kindNamed(entity.kind); kind && lastDeathFrame(entity.kind)) {
+      } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind); kind && lastDeathFrame(entity.kind)) {
         sprite = std::string(kind->sprite);  // no corpse decoration of its own: its last death frame
         frame = lastDeathFrame(entity.kind);
       } else {
@@ -268,7 +258,7 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     } else if (const std::string_view missile = projectileSprite(entity.kind);
                entity.entityClass == "projectile" && !missile.empty()) {
       sprite = std::string(missile);
-    } else if (const world::ThingKind* kind = kindNamed(entity.kind); kind && !kind->sprite.empty()) {
+    } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind); kind && !kind->sprite.empty()) {
       sprite = std::string(kind->sprite);
       frame = kind->frame;
     } else {

@@ -378,17 +378,10 @@ class Simulation {
         throw InputError(placed.loc, fmt::format("the {} at ({}, {}) is not inside any sector of {}", placed.kind,
                                                  placed.x, placed.y, scenario_.map));
       }
-      const world::ThingKind* kind = thingKindNamed(placed.kind);
+      const world::ThingKind* kind = world::thingKindNamed(placed.kind);
       if (!kind) throw InputError(placed.loc, "the map format has no thing called '" + placed.kind + "'");
       addItem(*kind, *pickupFor(placed.kind), at, 0, fmt::format("s{}", i + 1));
     }
-  }
-
-  static const world::ThingKind* thingKindNamed(const std::string& name) {
-    for (const world::ThingKind& kind : world::thingKinds()) {
-      if (kind.name == name) return &kind;
-    }
-    return nullptr;
   }
 
   void addItem(const world::ThingKind& kind, const Pickup& pickup, dvec2 at, double angle, std::string id) {

@@ -2,6 +2,7 @@
 #include "world/things.h"
 
 #include <algorithm>
+#include <map>
 #include <array>
 
 namespace gamecomic::world {
@@ -216,6 +217,16 @@ const ThingKind* thingKind(int doomednum) {
       std::lower_bound(kThings.begin(), kThings.end(), doomednum,
                        [](const ThingKind& kind, int n) { return kind.doomednum < n; });
   return found != kThings.end() && found->doomednum == doomednum ? &*found : nullptr;
+}
+
+const ThingKind* thingKindNamed(std::string_view name) {
+  static const std::map<std::string_view, const ThingKind*> byName = [] {
+    std::map<std::string_view, const ThingKind*> table;
+    for (const ThingKind& kind : kThings) table.emplace(kind.name, &kind);
+    return table;
+  }();
+  const auto found = byName.find(name);
+  return found == byName.end() ? nullptr : found->second;
 }
 
 }  // namespace gamecomic::world

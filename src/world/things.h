@@ -58,6 +58,8 @@ struct ThingKind {
 
 // The kind of a doomednum, or nullptr when the table does not know it.
 const ThingKind* thingKind(int doomednum);
+// The kind with this name ("imp", "dead zombieman", "invulnerability"), or nullptr.
+const ThingKind* thingKindNamed(std::string_view name);
 // The whole table, sorted by doomednum.
 std::span<const ThingKind> thingKinds();
 

@@ -23,6 +23,18 @@ std::vector<const FrameDirective*> framesOf(const DirectingScript& script, const
   return found;
 }
 
+// The fixture's session with green (entity 0) shielded from tick t on.
+Session shieldedFrom(const StoryFixture& fixture, int t) {
+  Change shielded;
+  shielded.entity = 0;
+  shielded.mark(Attribute::kShielded);
+  shielded.values.shielded = true;
+  Session session = fixture.session();
+  for (Tick& tick : session.ticks)
+    if (tick.t == t) tick.changes.push_back(shielded);
+  return session;
+}
+
 DirectingScript direct(const StoryFixture& fixture, int level) {
   DirectorConfig config;
   config.level = level;
@@ -255,13 +267,7 @@ TEST_CASE("a shielded point of view is shown in first person") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(200, 250, 300, 45);
   fixture.event(180, "shield", "green").on = true;
-  Change shielded;
-  shielded.entity = 0;
-  shielded.mark(Attribute::kShielded);
-  shielded.values.shielded = true;
-  Session session = fixture.session();
-  for (Tick& tick : session.ticks)
-    if (tick.t == 180) tick.changes.push_back(shielded);
+  const Session session = shieldedFrom(fixture, 180);
   DirectorConfig config;
   config.level = 1;
   const DirectingScript script = directStory(fixture.story(), session, config);
@@ -279,13 +285,7 @@ TEST_CASE("a long shield is seen through the eyes once in a while, and the fight
   fixture.event(180, "shield", "green").on = true;
   fixture.event(450, "shoot", "green", "m1").weapon = "shotgun";
   fixture.event(452, "hit", "green", "m1").damage = 30;
-  Change shielded;
-  shielded.entity = 0;
-  shielded.mark(Attribute::kShielded);
-  shielded.values.shielded = true;
-  Session session = fixture.session();
-  for (Tick& tick : session.ticks)
-    if (tick.t == 180) tick.changes.push_back(shielded);
+  const Session session = shieldedFrom(fixture, 180);
   DirectorConfig config;
   config.level = 4;
   const DirectingScript script = directStory(fixture.story(), session, config);
