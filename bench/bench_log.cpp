@@ -26,7 +26,8 @@ const std::string& paperSizedLog() {
 void countElements(const tinyxml2::XMLElement* element, long& count) {
   for (; element; element = element->NextSiblingElement()) {
     ++count;
-    for (const auto* a = element->FirstAttribute(); a; a = a->Next()) benchmark::DoNotOptimize(a->Value());
+    for (const auto* a = element->FirstAttribute(); a; a = a->Next())
+      benchmark::DoNotOptimize(a->Value());
     countElements(element->FirstChildElement(), count);
   }
 }

@@ -21,13 +21,14 @@ struct Fixture {
   PanelSet panels;
 };
 
-// Enough panels for kPages story pages in the classic style (about 8 a page, with room to spare), drawn once.
+// Enough panels for kPages story pages in the classic style (about 8 a page, with room to spare),
+// drawn once.
 const Fixture& fixture() {
   static const Fixture built = [] {
     Fixture f;
     f.root = testing::scratchDir("bench-publish");
-    f.panels = testing::makeSyntheticPanels(f.root / "panels",
-                                            {.panels = 11 * kPages, .scenes = 12, .width = 800, .height = 600});
+    f.panels = testing::makeSyntheticPanels(
+        f.root / "panels", {.panels = 11 * kPages, .scenes = 12, .width = 800, .height = 600});
     return f;
   }();
   return built;
@@ -37,7 +38,8 @@ Book layoutFor(const StyleSheet& sheet, const PanelSet& panels) {
   return layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
 }
 
-void publishOnce(benchmark::State& state, const std::string& styleName, std::vector<std::string> formats) {
+void publishOnce(benchmark::State& state, const std::string& styleName,
+                 std::vector<std::string> formats) {
   const Fixture& f = fixture();
   const auto styles = testing::sourceDir() / "styles";
   const auto templates = testing::sourceDir() / "templates" / "html";
@@ -62,9 +64,9 @@ void publishOnce(benchmark::State& state, const std::string& styleName, std::vec
     benchmark::DoNotOptimize(done.files.size());
   }
   state.counters["pages"] = static_cast<double>(pages);
-  state.counters["s_per_page"] = benchmark::Counter(static_cast<double>(pages),
-                                                    benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+  state.counters["s_per_page"] =
+      benchmark::Counter(static_cast<double>(pages), benchmark::Counter::kIsIterationInvariantRate |
+                                                         benchmark::Counter::kInvert);
 }
 
 void BM_LayoutOnly(benchmark::State& state) {
@@ -92,7 +94,9 @@ void BM_PublishOneFormat(benchmark::State& state, const char* format) {
 }  // namespace
 
 BENCHMARK(BM_LayoutOnly)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PublishEveryFormat, classic, "classic")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PublishEveryFormat, classic, "classic")
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, a4, "a4")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, web, "web")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, manga, "manga")->Unit(benchmark::kSecond)->Iterations(1);

@@ -78,11 +78,15 @@ void BM_FullFrame1024x768_NoAntialiasing(benchmark::State& state) {
 void BM_FullFrame1024x768_Multisample(benchmark::State& state) {
   frame(state, "MAP01", {1024, 768, render::kAllBuffers, Antialiasing::kMultisample});
 }
-void BM_IdFrame160x120(benchmark::State& state) { frame(state, "MAP01", {160, 120, render::kIdBuffer}); }
+void BM_IdFrame160x120(benchmark::State& state) {
+  frame(state, "MAP01", {160, 120, render::kIdBuffer});
+}
 void BM_FullFrame1024x768_MAP12(benchmark::State& state) {
   frame(state, "MAP12", {1024, 768, render::kAllBuffers, Antialiasing::kEdges});
 }
-void BM_IdFrame160x120_MAP12(benchmark::State& state) { frame(state, "MAP12", {160, 120, render::kIdBuffer}); }
+void BM_IdFrame160x120_MAP12(benchmark::State& state) {
+  frame(state, "MAP12", {160, 120, render::kIdBuffer});
+}
 
 void BM_SceneUpload_MAP12(benchmark::State& state) {
   if (!std::filesystem::exists(kWad)) {

@@ -1,5 +1,4 @@
 #include "book/book.h"
-#include "book/report.h"
 
 #include <fmt/format.h>
 
@@ -7,6 +6,7 @@
 #include <map>
 #include <thread>
 
+#include "book/report.h"
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/style_sheet.h"
@@ -54,7 +54,8 @@ struct Made {
 BookSummary makeBooks(const BookRequest& request, const std::function<void(int, int)>& progress) {
   // Everything that can be checked is checked before the work starts.
   for (const int level : request.levels) {
-    if (level < 1 || level > 4) throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
+    if (level < 1 || level > 4)
+      throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
   }
   if (request.levels.empty()) throw UsageError("--lod: give at least one level of detail");
   const std::vector<std::string> formats =
@@ -67,22 +68,26 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     for (const Entity& entity : session.entities) {
       if (entity.entityClass == "player") povs.push_back(entity.id);
     }
-    if (povs.empty()) throw InputError({request.log.string(), 0}, "the log has no player to tell the story of; give --pov");
+    if (povs.empty())
+      throw InputError({request.log.string(), 0},
+                       "the log has no player to tell the story of; give --pov");
   }
   for (const std::string& pov : povs) scener::findPointOfView(session, pov);
   std::optional<sim::Truth> truth;
   if (!request.truth.empty()) {
     truth = sim::readTruthFile(request.truth);
     if (truth->tickrate != session.tickrate) {
-      throw InputError({request.truth.string(), 0}, fmt::format("its tick rate is {}, the log's ({}) is {}",
-                                                                truth->tickrate, request.log.string(), session.tickrate));
+      throw InputError({request.truth.string(), 0},
+                       fmt::format("its tick rate is {}, the log's ({}) is {}", truth->tickrate,
+                                   request.log.string(), session.tickrate));
     }
     for (const auto& [player, beats] : truth->players) {
       const bool known = std::any_of(session.entities.begin(), session.entities.end(),
                                      [&](const Entity& entity) { return entity.id == player; });
       if (!known) {
-        throw InputError({request.truth.string(), 0},
-                         "the player '" + player + "' is not in " + request.log.string() + ": is it that session's truth?");
+        throw InputError({request.truth.string(), 0}, "the player '" + player + "' is not in " +
+                                                          request.log.string() +
+                                                          ": is it that session's truth?");
       }
     }
   }
@@ -90,14 +95,18 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   const StyleSheet sheet = StyleSheet::load(request.styleSheet, {stylesDir});
   panels::PanelsConfig panelsConfig = panels::readPanelsConfig(sheet);
   if (request.style) {
-    panelsConfig.stylize.style = *request.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
+    panelsConfig.stylize.style =
+        *request.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
   }
-  panelsConfig.jobs = request.jobs > 0 ? request.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  panelsConfig.jobs = request.jobs > 0
+                          ? request.jobs
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
-  const fs::path wad = !request.wad.empty() ? request.wad
-                                            : world::findWad(session.world.wad, request.log.parent_path(),
-                                                             session.locate(session.world.loc));
+  const fs::path wad = !request.wad.empty()
+                           ? request.wad
+                           : world::findWad(session.world.wad, request.log.parent_path(),
+                                            session.locate(session.world.loc));
   const world::World world = world::loadWorld(wad, session.world.map);
 
   // One interaction script for every point of view (paper §5), one renderer for every book.
@@ -105,7 +114,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   const ContentHash logHash = ContentHash().add(bytes);
   scener::CacheOptions cacheOptions;
   cacheOptions.dir = request.cacheDir;
-  const scener::ScriptResult script = scener::obtainInteractionScript(session, logHash.value(), profile, cacheOptions);
+  const scener::ScriptResult script =
+      scener::obtainInteractionScript(session, logHash.value(), profile, cacheOptions);
   BookSummary summary;
   if (!script.warning.empty()) summary.warnings.push_back(script.warning);
   render::GlContext context;
@@ -141,7 +151,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       Made entry;
       entry.frames = static_cast<int>(directing.frameCount());
       entry.panelsDir = dir / "panels";
-      entry.panels = panels::makePanels(directing, solver, panelsConfig, entry.panelsDir, &panelCache);
+      entry.panels =
+          panels::makePanels(directing, solver, panelsConfig, entry.panelsDir, &panelCache);
       entry.book = layout::layoutBook(entry.panels, layoutStyle, request.seed);
       entry.book.panelsFile = "panels/panels.xml";
       entry.book.styleSheet = request.styleSheet;
@@ -153,7 +164,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   }
 
   std::map<std::string, std::vector<publish::LevelLink>> levelsByPov;
-  for (const Made& entry : made) levelsByPov[entry.book.pov].push_back({entry.id, entry.book.levelOfDetail});
+  for (const Made& entry : made)
+    levelsByPov[entry.book.pov].push_back({entry.id, entry.book.levelOfDetail});
   std::vector<publish::PublishedBook> published;
   for (const Made& entry : made) {
     publish::PublishOptions options;
@@ -163,20 +175,25 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     options.templatesDir = publish::dataDir() / "templates" / "html";
     options.sourceDateEpoch = epoch;
     options.levels = levelsByPov[entry.book.pov];
-    publish::PublishedBook done = publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
+    publish::PublishedBook done =
+        publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
     for (const auto& warning : done.warnings) summary.warnings.push_back(warning);
     summary.books.push_back({entry.id, entry.frames, done.pageCount});
     if (request.report) {
-      const BookFigures figures = measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
+      const BookFigures figures =
+          measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
       std::optional<BeatCoverage> coverage;
-      if (truth) coverage = measureBeats(truth->players[entry.book.pov], entry.book, entry.panels, session.tickrate);
+      if (truth)
+        coverage = measureBeats(truth->players[entry.book.pov], entry.book, entry.panels,
+                                session.tickrate);
       writeFileAtomically(request.output / entry.id / "report.json",
                           reportJson(entry.id, entry.book, figures, coverage));
     }
     published.push_back(std::move(done));
   }
   if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
-    publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html", request.output);
+    publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
+                          request.output);
   }
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();

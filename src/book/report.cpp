@@ -30,7 +30,8 @@ double coveredPixels(const cv::Mat& mask, const Rect& box) {
 
 // The story panels laid out in the book, in reading order, each with its panel from the set
 // (nullptr when the set lacks it).
-std::vector<std::pair<const BookPanel*, const Panel*>> placedPanels(const Book& book, const PanelSet& panels) {
+std::vector<std::pair<const BookPanel*, const Panel*>> placedPanels(const Book& book,
+                                                                    const PanelSet& panels) {
   std::map<std::string, const Panel*> byId;
   for (const Panel& panel : panels.panels) byId[panel.id] = &panel;
   std::vector<std::pair<const BookPanel*, const Panel*>> placed;
@@ -48,18 +49,21 @@ std::vector<std::pair<const BookPanel*, const Panel*>> placedPanels(const Book& 
 bool tells(const Panel& panel, const sim::KeyBeat& beat, int tickrate) {
   if (beat.kind == "conversation") {
     return std::any_of(panel.balloons.begin(), panel.balloons.end(), [&](const Balloon& balloon) {
-      return balloon.speaker == beat.player && !balloon.text.empty() && beat.detail.find(balloon.text) != std::string::npos;
+      return balloon.speaker == beat.player && !balloon.text.empty() &&
+             beat.detail.find(balloon.text) != std::string::npos;
     });
   }
   if (std::abs(panel.tick - beat.tick) > tickrate) return false;
-  const std::string& other = beat.with.empty() || beat.with == beat.player ? beat.player : beat.with;
-  return std::any_of(panel.entities.begin(), panel.entities.end(), [&](const PanelEntity& e) { return e.id == other; });
+  const std::string& other =
+      beat.with.empty() || beat.with == beat.player ? beat.player : beat.with;
+  return std::any_of(panel.entities.begin(), panel.entities.end(),
+                     [&](const PanelEntity& e) { return e.id == other; });
 }
 
 }  // namespace
 
-BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book, const PanelSet& panels,
-                          int tickrate) {
+BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book,
+                          const PanelSet& panels, int tickrate) {
   const auto placed = placedPanels(book, panels);
   BeatCoverage coverage;
   for (const std::string& kind : sim::keyBeatKinds()) coverage.byKind[kind];
@@ -76,7 +80,8 @@ BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& bo
   return coverage;
 }
 
-BookFigures measureBook(const Book& book, const PanelSet& panels, const std::filesystem::path& panelsDir, int frames) {
+BookFigures measureBook(const Book& book, const PanelSet& panels,
+                        const std::filesystem::path& panelsDir, int frames) {
   BookFigures figures;
   figures.frames = frames;
   figures.pages = static_cast<int>(book.pages.size());
@@ -115,16 +120,21 @@ BookFigures measureBook(const Book& book, const PanelSet& panels, const std::fil
 std::string reportJson(const std::string& bookId, const Book& book, const BookFigures& figures,
                        const std::optional<BeatCoverage>& coverage) {
   std::string out = fmt::format(
-      "{{\n  \"book\": {},\n  \"pov\": {},\n  \"level\": {},\n  \"frames\": {},\n  \"panels\": {},\n"
-      "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": {:.4f},\n"
+      "{{\n  \"book\": {},\n  \"pov\": {},\n  \"level\": {},\n  \"frames\": {},\n  \"panels\": "
+      "{},\n"
+      "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": "
+      "{:.4f},\n"
       "  \"foreground_lost_to_pruning_share\": {:.4f}",
-      jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels, figures.pages,
-      figures.mainVisibleShare, figures.balloonOverForeground, figures.foregroundLostToPruning);
+      jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels,
+      figures.pages, figures.mainVisibleShare, figures.balloonOverForeground,
+      figures.foregroundLostToPruning);
   if (coverage) {
-    out += fmt::format(",\n  \"truth\": {{\n    \"beats\": {},\n    \"shown\": {},\n    \"share\": {:.4f}",
-                       coverage->all.beats, coverage->all.shown, coverage->share());
+    out += fmt::format(
+        ",\n  \"truth\": {{\n    \"beats\": {},\n    \"shown\": {},\n    \"share\": {:.4f}",
+        coverage->all.beats, coverage->all.shown, coverage->share());
     for (const auto& [kind, count] : coverage->byKind) {
-      out += fmt::format(",\n    {}: {{\"beats\": {}, \"shown\": {}}}", jsonQuoted(kind), count.beats, count.shown);
+      out += fmt::format(",\n    {}: {{\"beats\": {}, \"shown\": {}}}", jsonQuoted(kind),
+                         count.beats, count.shown);
     }
     out += "\n  }";
   }

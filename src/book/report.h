@@ -15,12 +15,12 @@
 namespace gamecomic::book {
 
 struct BookFigures {
-  int frames = 0;                       // frames of the directing script
-  int panels = 0;                       // panels laid out (continued text adds some)
+  int frames = 0;  // frames of the directing script
+  int panels = 0;  // panels laid out (continued text adds some)
   int pages = 0;
-  double mainVisibleShare = 0;          // panels whose main entity is in the picture
-  double balloonOverForeground = 0;     // share of balloon area that covers an entity
-  double foregroundLostToPruning = 0;   // share of the foreground boxes' area cut off by the crops
+  double mainVisibleShare = 0;         // panels whose main entity is in the picture
+  double balloonOverForeground = 0;    // share of balloon area that covers an entity
+  double foregroundLostToPruning = 0;  // share of the foreground boxes' area cut off by the crops
 };
 
 // How many of the point of view's key beats the book shows, by kind.
@@ -40,15 +40,16 @@ struct BeatCoverage {
 // - a kill, a death, a power-up: a panel less than a second from the beat's tick has the other
 //   party (victim, killer, power-up), or for a suicide the player, in its picture, as the
 //   panel's entity ids (from the id buffer) say.
-BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book, const PanelSet& panels,
-                          int tickrate);
+BeatCoverage measureBeats(const std::vector<sim::KeyBeat>& beats, const Book& book,
+                          const PanelSet& panels, int tickrate);
 
 // Measures a laid-out book from its panels (the entity masks are read from panelsDir).
-BookFigures measureBook(const Book& book, const PanelSet& panels, const std::filesystem::path& panelsDir, int frames);
+BookFigures measureBook(const Book& book, const PanelSet& panels,
+                        const std::filesystem::path& panelsDir, int frames);
 
 // {"book": …, "pov": …, "level": …, "frames": …, …}
-// With "truth": {"beats":…, "shown":…, "share":…, "kill": {"beats":…, "shown":…}, …} when coverage is
-// given.
+// With "truth": {"beats":…, "shown":…, "share":…, "kill": {"beats":…, "shown":…}, …} when coverage
+// is given.
 std::string reportJson(const std::string& bookId, const Book& book, const BookFigures& figures,
                        const std::optional<BeatCoverage>& coverage = std::nullopt);
 

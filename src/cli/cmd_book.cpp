@@ -60,49 +60,65 @@ book::BookRequest requestFrom(const BookOptions& options) {
 }
 
 void printSummary(const book::BookSummary& summary, const fs::path& output) {
-  for (const auto& warning : summary.warnings) std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+  for (const auto& warning : summary.warnings)
+    std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
   for (const auto& made : summary.books) {
-    std::printf("%s: %d frames on %d pages\n", (output / made.id).string().c_str(), made.frames, made.pages);
+    std::printf("%s: %d frames on %d pages\n", (output / made.id).string().c_str(), made.frames,
+                made.pages);
   }
-  std::printf("%d pictures rendered, %d shared between books; the gallery is %s\n", summary.panelsRendered,
-              summary.panelsShared, (output / "index.html").string().c_str());
+  std::printf("%d pictures rendered, %d shared between books; the gallery is %s\n",
+              summary.panelsRendered, summary.panelsShared,
+              (output / "index.html").string().c_str());
 }
 
 book::BookSummary runBooks(const book::BookRequest& request) {
   ProgressBar bar("book", 1000);
-  const auto summary = book::makeBooks(request, [&bar](int done, int total) { bar.update(1000L * done / total); });
+  const auto summary =
+      book::makeBooks(request, [&bar](int done, int total) { bar.update(1000L * done / total); });
   bar.finish();
   return summary;
 }
 
 void addBookOptions(CLI::App* command, BookOptions& options) {
-  command->add_option("--style-sheet", options.styleSheet, "a shipped style (classic, a4, web, manga) or a file")
+  command
+      ->add_option("--style-sheet", options.styleSheet,
+                   "a shipped style (classic, a4, web, manga) or a file")
       ->capture_default_str();
   command->add_option("--style", options.style, "cartoon or focus (default: the style sheet's)")
       ->check(CLI::IsMember({"cartoon", "focus"}));
-  command->add_option("--formats", options.formats, "comma-separated: pdf,svg,png,html,cbz (default: all)");
+  command->add_option("--formats", options.formats,
+                      "comma-separated: pdf,svg,png,html,cbz (default: all)");
   command->add_option("--jobs", options.jobs, "threads for the panels (default: every core)");
-  command->add_flag("--report", options.report,
-                    "also write each book's figures to <book>/report.json (frames, main entity seen, "
-                    "balloons over the foreground, foreground lost to pruning, key beats shown when the truth is known)");
+  command->add_flag(
+      "--report", options.report,
+      "also write each book's figures to <book>/report.json (frames, main entity seen, "
+      "balloons over the foreground, foreground lost to pruning, key beats shown when the truth is "
+      "known)");
 }
 
 }  // namespace
 
 void addBookCommand(CLI::App& app) {
   auto options = std::make_shared<BookOptions>();
-  CLI::App* command = app.add_subcommand("book", "Make the books of a session log: every stage, several points of view and levels");
+  CLI::App* command = app.add_subcommand(
+      "book", "Make the books of a session log: every stage, several points of view and levels");
   command->add_option("LOG", options->log, "session log (XML)")->required();
-  command->add_option("--pov", options->povs, "points of view, comma-separated (default: every player)");
-  command->add_option("--lod", options->levels, "levels of detail, comma-separated, 1 (highlights) to 4 (detailed)")
+  command->add_option("--pov", options->povs,
+                      "points of view, comma-separated (default: every player)");
+  command
+      ->add_option("--lod", options->levels,
+                   "levels of detail, comma-separated, 1 (highlights) to 4 (detailed)")
       ->capture_default_str();
   addBookOptions(command, *options);
   command->add_option("--wad", options->wad, "the WAD (default: the one the log names)");
-  command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")->capture_default_str();
-  command->add_option("--truth", options->truth,
-                      "the simulator's key beats (simulate --truth): the report also gives the share of them "
-                      "each book shows (implies --report)");
-  command->add_option("-o,--output", options->output, "folder for the books and the gallery")->required();
+  command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")
+      ->capture_default_str();
+  command->add_option(
+      "--truth", options->truth,
+      "the simulator's key beats (simulate --truth): the report also gives the share of them "
+      "each book shows (implies --report)");
+  command->add_option("-o,--output", options->output, "folder for the books and the gallery")
+      ->required();
   command->callback([options] {
     const auto request = requestFrom(*options);
     printSummary(runBooks(request), request.output);
@@ -112,20 +128,25 @@ void addBookCommand(CLI::App& app) {
 void addDemoCommand(CLI::App& app) {
   auto options = std::make_shared<BookOptions>();
   options->output = "out/demo";
-  CLI::App* command = app.add_subcommand(
-      "demo", "Simulate Green and Blue against the monsters of Freedoom's MAP01, then make all their books");
+  CLI::App* command = app.add_subcommand("demo",
+                                         "Simulate Green and Blue against the monsters of "
+                                         "Freedoom's MAP01, then make all their books");
   addBookOptions(command, *options);
-  command->add_option("-o,--output", options->output, "folder for the session, the books and the gallery")
+  command
+      ->add_option("-o,--output", options->output,
+                   "folder for the session, the books and the gallery")
       ->capture_default_str();
   command->callback([options] {
     const fs::path scenarioPath = publish::dataDir() / "samples" / "scenarios" / "demo.toml";
     const sim::Scenario scenario = sim::readScenario(scenarioPath);
-    const fs::path wadPath = world::findWad(scenario.wad, scenarioPath.parent_path(), scenario.wadLoc);
+    const fs::path wadPath =
+        world::findWad(scenario.wad, scenarioPath.parent_path(), scenario.wadLoc);
     const world::World world = world::loadWorld(wadPath, scenario.map);
     fs::create_directories(options->output);
     ProgressBar bar("simulate", 1000);
-    const sim::SimulationResult result = sim::simulate(scenario, world, wadPath.filename().string(),
-                                                       [&bar](int done, int total) { bar.update(1000L * done / total); });
+    const sim::SimulationResult result =
+        sim::simulate(scenario, world, wadPath.filename().string(),
+                      [&bar](int done, int total) { bar.update(1000L * done / total); });
     bar.finish();
     const fs::path log = fs::path(options->output) / "session.xml";
     writeSessionFile(result.session, log);

@@ -74,14 +74,16 @@ void runDirect(const DirectOptions& options) {
   if (!options.mapPicture.empty()) {
     const std::string extension = fs::path(options.mapPicture).extension().string();
     if (extension != ".svg" && extension != ".png")
-      throw UsageError("--map-picture " + options.mapPicture + ": the file must end in .svg or .png");
+      throw UsageError("--map-picture " + options.mapPicture +
+                       ": the file must end in .svg or .png");
     requireFolderOf(options.mapPicture, "--map-picture");
   }
   if (options.candidatesPicture.empty() != !options.frame.has_value())
     throw UsageError("--candidates-picture and --frame N go together");
   if (!options.candidatesPicture.empty()) {
     if (fs::path(options.candidatesPicture).extension() != ".png")
-      throw UsageError("--candidates-picture " + options.candidatesPicture + ": the file must end in .png");
+      throw UsageError("--candidates-picture " + options.candidatesPicture +
+                       ": the file must end in .png");
     requireFolderOf(options.candidatesPicture, "--candidates-picture");
   }
 
@@ -89,13 +91,13 @@ void runDirect(const DirectOptions& options) {
   const fs::path logPath =
       options.log.empty() ? scener::sessionLogPath(story, options.scened) : fs::path(options.log);
   if (!fs::exists(logPath)) {
-    throw InputError(FileLoc{options.scened, 0},
-                     "the session log " + logPath.string() + " it names does not exist; give --log LOG");
+    throw InputError(FileLoc{options.scened, 0}, "the session log " + logPath.string() +
+                                                     " it names does not exist; give --log LOG");
   }
   const std::string bytes = readWholeFile(logPath);
   if (!story.logHash.empty() && ContentHash().add(bytes).hex() != story.logHash) {
-    throw InputError(FileLoc{logPath.string(), 0},
-                     "this is not the session log " + options.scened + " was made from (its hash differs)");
+    throw InputError(FileLoc{logPath.string(), 0}, "this is not the session log " + options.scened +
+                                                       " was made from (its hash differs)");
   }
   const Session session = parseSession(bytes, logPath.string());
 
@@ -106,7 +108,8 @@ void runDirect(const DirectOptions& options) {
   config.logPath = pathFrom(logPath, options.output);
   director::DirectingScript script = director::directStory(story, session, config);
   script.source = options.output;
-  if (options.frame && (*options.frame < 1 || static_cast<size_t>(*options.frame) > script.frameCount())) {
+  if (options.frame &&
+      (*options.frame < 1 || static_cast<size_t>(*options.frame) > script.frameCount())) {
     throw UsageError("--frame " + std::to_string(*options.frame) + ": the script has frames 1 to " +
                      std::to_string(script.frameCount()));
   }
@@ -125,7 +128,8 @@ void runDirect(const DirectOptions& options) {
   }
   director::writeDirectingFile(script, options.output);
 
-  if (!options.mapPicture.empty()) director::drawDirectingMap(options.mapPicture, world, session, script);
+  if (!options.mapPicture.empty())
+    director::drawDirectingMap(options.mapPicture, world, session, script);
   if (options.frame) {
     // Solve the frame's scene again up to it, so that the 180° rule remembers what it did.
     int left = *options.frame;
@@ -137,11 +141,11 @@ void runDirect(const DirectOptions& options) {
       director::SceneMemory memory;
       memory.pov = script.pov;
       for (int i = 0; i < left; ++i) {
-        const director::CameraSolution solution =
-            solver.solve(directed.frames[static_cast<size_t>(i)], memory, FileLoc{options.output, 0});
+        const director::CameraSolution solution = solver.solve(
+            directed.frames[static_cast<size_t>(i)], memory, FileLoc{options.output, 0});
         if (i + 1 == left)
-          director::drawCandidateSheet(options.candidatesPicture, solver, directed.frames[static_cast<size_t>(i)],
-                                       solution);
+          director::drawCandidateSheet(options.candidatesPicture, solver,
+                                       directed.frames[static_cast<size_t>(i)], solution);
       }
       break;
     }
@@ -150,14 +154,16 @@ void runDirect(const DirectOptions& options) {
   size_t framed = 0, visible = 0;
   for (const director::SceneDirective& directed : script.scenes) {
     for (const director::FrameDirective& frame : directed.frames) {
-      if (frame.main.empty() || frame.shot == director::Shot::kFirstPerson || !frame.camera) continue;
+      if (frame.main.empty() || frame.shot == director::Shot::kFirstPerson || !frame.camera)
+        continue;
       ++framed;
       if (frame.camera->mainPixels > 0) ++visible;
     }
   }
-  std::printf("%s at threshold %s: %zu scenes, %zu frames; the main entity is seen in %zu of %zu frames\n",
-              script.pov.c_str(), formatNumber(script.threshold).c_str(), script.scenes.size(),
-              script.frameCount(), visible, framed);
+  std::printf(
+      "%s at threshold %s: %zu scenes, %zu frames; the main entity is seen in %zu of %zu frames\n",
+      script.pov.c_str(), formatNumber(script.threshold).c_str(), script.scenes.size(),
+      script.frameCount(), visible, framed);
 }
 
 }  // namespace
@@ -169,14 +175,16 @@ void addDirectCommand(CLI::App& app) {
   command->add_option("SCENED", options->scened, "scened log (XML)")->required();
   command->add_option("--lod", options->level, "level of detail, 1 (highlights) to 4 (detailed)");
   command->add_option("--threshold", options->threshold, "an explicit threshold on the smoothed l");
-  command->add_option("--log", options->log, "the session log (default: the one the scened log names)");
+  command->add_option("--log", options->log,
+                      "the session log (default: the one the scened log names)");
   command->add_option("--wad", options->wad, "the WAD (default: the one the session log names)");
   command->add_option("--map-picture", options->mapPicture,
                       "also draw the map with the path and the cameras (.svg or .png)");
   command->add_option("--candidates-picture", options->candidatesPicture,
                       "also draw the candidate cameras of frame N (.png)");
   command->add_option("--frame", options->frame, "the frame for --candidates-picture, from 1");
-  command->add_option("-o,--output", options->output, "the directing script to write (XML)")->required();
+  command->add_option("-o,--output", options->output, "the directing script to write (XML)")
+      ->required();
   command->callback([options] { runDirect(*options); });
 }
 

@@ -32,10 +32,12 @@ void addLayoutCommand(CLI::App& app) {
   auto args = std::make_shared<LayoutArguments>();
   CLI::App* command = app.add_subcommand("layout", "Lay panels out in rows and pages: book.xml");
   command->add_option("PANELS", args->panels, "panels.xml, or the folder holding it")->required();
-  command->add_option("--style-sheet", args->styleSheet,
-                      "a style sheet file, or a shipped style: classic, a4, web, manga")
+  command
+      ->add_option("--style-sheet", args->styleSheet,
+                   "a style sheet file, or a shipped style: classic, a4, web, manga")
       ->capture_default_str();
-  command->add_option("--seed", args->seed, "seed of the random panel sizes")->capture_default_str();
+  command->add_option("--seed", args->seed, "seed of the random panel sizes")
+      ->capture_default_str();
   command->add_option("-o,--output", args->output, "the book file to write (book.xml)")->required();
   command->callback([args] {
     const std::filesystem::path panelsPath = panelsFileOf(args->panels);
@@ -54,11 +56,13 @@ void addLayoutCommand(CLI::App& app) {
     // A style given as a file is recorded relative to the book, a shipped one by its name.
     const bool isFile = args->styleSheet.find('/') != std::string::npos ||
                         std::filesystem::path(args->styleSheet).extension() == ".toml";
-    book.styleSheet = isFile ? std::filesystem::relative(std::filesystem::absolute(args->styleSheet),
-                                                         std::filesystem::absolute(bookDir))
-                                   .generic_string()
-                             : args->styleSheet;
-    if (!bookPath.parent_path().empty()) std::filesystem::create_directories(bookPath.parent_path());
+    book.styleSheet = isFile
+                          ? std::filesystem::relative(std::filesystem::absolute(args->styleSheet),
+                                                      std::filesystem::absolute(bookDir))
+                                .generic_string()
+                          : args->styleSheet;
+    if (!bookPath.parent_path().empty())
+      std::filesystem::create_directories(bookPath.parent_path());
     writeBook(book, bookPath);
     size_t story = 0;
     for (const auto& page : book.pages) story += page.kind == PageKind::kStory;

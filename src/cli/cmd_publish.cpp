@@ -58,12 +58,14 @@ void addPublishCommand(CLI::App& app) {
       LoadedBook entry;
       entry.path = bookArgument;
       entry.book = readBook(entry.path);
-      const auto bookDir = entry.path.parent_path().empty() ? std::filesystem::path(".") : entry.path.parent_path();
+      const auto bookDir =
+          entry.path.parent_path().empty() ? std::filesystem::path(".") : entry.path.parent_path();
       const std::filesystem::path panelsPath = bookDir / entry.book.panelsFile;
       entry.panels = readPanelSet(panelsPath);
       entry.panelsDir = panelsPath.parent_path();
       std::string id = publish::bookIdFor(entry.book);
-      for (int n = 2; ids.count(id); ++n) id = publish::bookIdFor(entry.book) + "-" + std::to_string(n);
+      for (int n = 2; ids.count(id); ++n)
+        id = publish::bookIdFor(entry.book) + "-" + std::to_string(n);
       ids.insert(id);
       entry.id = id;
       loaded.push_back(std::move(entry));
@@ -98,7 +100,8 @@ void addPublishCommand(CLI::App& app) {
       options.levels = levelsByPov[entry.book.pov];
       publish::PublishedBook done =
           publish::publishBook(entry.book, entry.panels, entry.panelsDir, style, options);
-      for (const auto& warning : done.warnings) std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+      for (const auto& warning : done.warnings)
+        std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
       std::printf("%s: %d pages into %s\n", entry.path.string().c_str(), done.pageCount,
                   (outDir / entry.id).string().c_str());
       if (!galleryStyle) galleryStyle = style;

@@ -34,25 +34,31 @@ void runRender(const RenderOptions& options) {
   const StyleSheet sheet = StyleSheet::load(options.styleSheet, {publish::dataDir() / "styles"});
   panels::PanelsConfig config = panels::readPanelsConfig(sheet);
   if (!options.style.empty()) {
-    config.stylize.style = options.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
+    config.stylize.style =
+        options.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
   }
-  config.jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  config.jobs = options.jobs > 0
+                    ? options.jobs
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const fs::path logPath = !options.log.empty() ? fs::path(options.log)
                            : fs::path(script.logPath).is_absolute()
                                ? fs::path(script.logPath)
                                : fs::path(options.directing).parent_path() / script.logPath;
   const Session session = readSession(logPath);
   if (session.findEntity(script.pov) < 0) {
-    throw InputError({options.directing, 0}, "its point of view '" + script.pov + "' is not an entity of " + logPath.string());
+    throw InputError({options.directing, 0}, "its point of view '" + script.pov +
+                                                 "' is not an entity of " + logPath.string());
   }
-  const fs::path wad = !options.wad.empty() ? fs::path(options.wad)
-                                            : world::findWad(session.world.wad, logPath.parent_path(),
-                                                             session.locate(session.world.loc));
+  const fs::path wad = !options.wad.empty()
+                           ? fs::path(options.wad)
+                           : world::findWad(session.world.wad, logPath.parent_path(),
+                                            session.locate(session.world.loc));
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
   director::CameraSolver views(world, session, context);
   ProgressBar bar("render", static_cast<long>(script.frameCount()));
-  panels::makePanels(script, views, config, options.output, nullptr, [&bar](int done, int) { bar.update(done); });
+  panels::makePanels(script, views, config, options.output, nullptr,
+                     [&bar](int done, int) { bar.update(done); });
   bar.finish();
 }
 
@@ -60,16 +66,21 @@ void runRender(const RenderOptions& options) {
 
 void addRenderCommand(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* command = app.add_subcommand("render", "Render, stylize and letter the frames of a directing script into panels");
+  CLI::App* command = app.add_subcommand(
+      "render", "Render, stylize and letter the frames of a directing script into panels");
   command->add_option("DIRECTING", options->directing, "directing script (XML)")->required();
-  command->add_option("--log", options->log, "the session log (default: the one the directing script names)");
+  command->add_option("--log", options->log,
+                      "the session log (default: the one the directing script names)");
   command->add_option("--wad", options->wad, "the WAD (default: the one the session log names)");
   command->add_option("--style", options->style, "cartoon or focus (default: the style sheet's)")
       ->check(CLI::IsMember({"cartoon", "focus"}));
-  command->add_option("--style-sheet", options->styleSheet, "a shipped style (classic, a4, web, manga) or a file")
+  command
+      ->add_option("--style-sheet", options->styleSheet,
+                   "a shipped style (classic, a4, web, manga) or a file")
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "threads for stylization (default: all cores)");
-  command->add_option("-o,--output", options->output, "folder for the panels and panels.xml")->required();
+  command->add_option("-o,--output", options->output, "folder for the panels and panels.xml")
+      ->required();
   command->callback([options] { runRender(*options); });
 }
 

@@ -53,8 +53,10 @@ render::Camera parseCameraOption(const std::string& text) {
     numbers.push_back(*number);
     begin = end + 1;
   }
-  if (numbers.size() != 5) throw UsageError("--camera " + text + ": expected five numbers x,y,z,yaw,pitch");
-  if (numbers[4] <= -90 || numbers[4] >= 90) throw UsageError("--camera " + text + ": pitch must lie in (-90, 90)");
+  if (numbers.size() != 5)
+    throw UsageError("--camera " + text + ": expected five numbers x,y,z,yaw,pitch");
+  if (numbers[4] <= -90 || numbers[4] >= 90)
+    throw UsageError("--camera " + text + ": pitch must lie in (-90, 90)");
   render::Camera camera;
   camera.position = {numbers[0], numbers[1], numbers[2]};
   camera.yaw = numbers[3];
@@ -76,7 +78,8 @@ void parseSize(const std::string& text, int& width, int& height) {
 // view.png -> view.depth.png
 fs::path companionPath(const fs::path& output, const std::string& what) {
   fs::path path = output;
-  const std::string stem = output.extension() == ".png" ? output.stem().string() : output.filename().string();
+  const std::string stem =
+      output.extension() == ".png" ? output.stem().string() : output.filename().string();
   path.replace_filename(stem + "." + what + ".png");
   return path;
 }
@@ -84,7 +87,8 @@ fs::path companionPath(const fs::path& output, const std::string& what) {
 // The log's WAD: as written, next to the log, then in the system's WAD folder.
 fs::path resolveWad(const Session& session, const fs::path& logPath) {
   const fs::path named = session.world.wad;
-  if (named.empty()) throw InputError(session.locate(session.world.loc), "<world> names no wad; give --wad PATH");
+  if (named.empty())
+    throw InputError(session.locate(session.world.loc), "<world> names no wad; give --wad PATH");
   std::vector<fs::path> candidates{named};
   if (named.is_relative()) {
     candidates.push_back(logPath.parent_path() / named);
@@ -95,9 +99,11 @@ fs::path resolveWad(const Session& session, const fs::path& logPath) {
     if (fs::is_regular_file(candidate, error)) return candidate;
   }
   std::string looked;
-  for (const fs::path& candidate : candidates) looked += (looked.empty() ? "" : ", ") + candidate.string();
-  throw InputError(session.locate(session.world.loc), "the WAD '" + named.string() + "' is not found (looked at " + looked +
-                                          "); give --wad PATH");
+  for (const fs::path& candidate : candidates)
+    looked += (looked.empty() ? "" : ", ") + candidate.string();
+  throw InputError(
+      session.locate(session.world.loc),
+      "the WAD '" + named.string() + "' is not found (looked at " + looked + "); give --wad PATH");
 }
 
 // The Nth start of the map: 1..4 the player starts, then the deathmatch starts in map order.
@@ -110,10 +116,12 @@ render::Camera startCamera(const world::World& world, int n) {
   }
   const world::Thing* start = nullptr;
   if (n >= 1 && n <= 4) start = starts[static_cast<size_t>(n - 1)];
-  if (n > 4 && static_cast<size_t>(n - 4) <= deathmatch.size()) start = deathmatch[static_cast<size_t>(n - 5)];
+  if (n > 4 && static_cast<size_t>(n - 4) <= deathmatch.size())
+    start = deathmatch[static_cast<size_t>(n - 5)];
   if (!start) {
-    throw UsageError("--start " + std::to_string(n) + ": map " + world.map.name + " has no such start (1..4 are " +
-                     "the player starts, 5.." + std::to_string(4 + deathmatch.size()) + " its " +
+    throw UsageError("--start " + std::to_string(n) + ": map " + world.map.name +
+                     " has no such start (1..4 are " + "the player starts, 5.." +
+                     std::to_string(4 + deathmatch.size()) + " its " +
                      std::to_string(deathmatch.size()) + " deathmatch starts)");
   }
   const double floor = world.spatial.floorAt({start->x, start->y}).value_or(0.0);
@@ -131,13 +139,18 @@ double eyeHeightOf(const Entity& entity) {
 void runSnapshot(const SnapshotOptions& options) {
   // The command line first: which world, which camera, where the pictures go.
   const bool fromLog = !options.log.empty();
-  if (!fromLog && options.wad.empty()) throw UsageError("give a session LOG with --tick T, or --wad PATH with --map NAME");
+  if (!fromLog && options.wad.empty())
+    throw UsageError("give a session LOG with --tick T, or --wad PATH with --map NAME");
   if (fromLog && !options.tick) throw UsageError("a LOG needs --tick T");
-  if (fromLog && !options.map.empty()) throw UsageError("--map goes with --wad, not with a LOG (the log names its map)");
+  if (fromLog && !options.map.empty())
+    throw UsageError("--map goes with --wad, not with a LOG (the log names its map)");
   if (!fromLog && options.tick) throw UsageError("--tick goes with a LOG");
-  if (!fromLog && (options.wad.empty() || options.map.empty())) throw UsageError("--wad PATH needs --map NAME");
-  const int cameraChoices = !options.follow.empty() + options.start.has_value() + !options.camera.empty();
-  if (cameraChoices != 1) throw UsageError("give one of --follow ID, --start N and --camera x,y,z,yaw,pitch");
+  if (!fromLog && (options.wad.empty() || options.map.empty()))
+    throw UsageError("--wad PATH needs --map NAME");
+  const int cameraChoices =
+      !options.follow.empty() + options.start.has_value() + !options.camera.empty();
+  if (cameraChoices != 1)
+    throw UsageError("give one of --follow ID, --start N and --camera x,y,z,yaw,pitch");
   if (!options.follow.empty() && !fromLog) throw UsageError("--follow needs a session LOG");
   if (options.tick && *options.tick < 0) throw UsageError("--tick must be 0 or more");
   int width = 0, height = 0;
@@ -146,8 +159,8 @@ void runSnapshot(const SnapshotOptions& options) {
   if (!options.camera.empty()) camera = parseCameraOption(options.camera);
   const fs::path output = options.output;
   if (!fs::is_directory(fs::absolute(output).parent_path())) {
-    throw UsageError("-o " + options.output + ": the folder " + fs::absolute(output).parent_path().string() +
-                     " does not exist");
+    throw UsageError("-o " + options.output + ": the folder " +
+                     fs::absolute(output).parent_path().string() + " does not exist");
   }
 
   // A machine that cannot render is told so before the map is read.
@@ -183,20 +196,24 @@ void runSnapshot(const SnapshotOptions& options) {
       }
       const EntityState& now = state[static_cast<size_t>(followed)];
       if (!now.present) {
-        throw UsageError("--follow " + options.follow + ": the entity is not in the world at tick " +
+        throw UsageError("--follow " + options.follow +
+                         ": the entity is not in the world at tick " +
                          std::to_string(*options.tick));
       }
-      camera = render::firstPersonCamera({now.x, now.y, now.z}, now.angle,
-                                         eyeHeightOf(session->entities[static_cast<size_t>(followed)]));
+      camera =
+          render::firstPersonCamera({now.x, now.y, now.z}, now.angle,
+                                    eyeHeightOf(session->entities[static_cast<size_t>(followed)]));
     }
     sprites = render::entitySprites(world, *session, state, followed, *options.tick);
-    meshAtTick = world::buildMesh(render::mapAtTick(world, *session, *options.tick), world.textures);
+    meshAtTick =
+        world::buildMesh(render::mapAtTick(world, *session, *options.tick), world.textures);
   } else {
     sprites = render::mapThingSprites(world);
   }
   if (options.start) camera = startCamera(world, *options.start);
 
-  const render::RenderScene scene = render::sceneFromWorld(world, meshAtTick ? *meshAtTick : world.mesh);
+  const render::RenderScene scene =
+      render::sceneFromWorld(world, meshAtTick ? *meshAtTick : world.mesh);
   render::Renderer renderer(context, scene);
   render::FrameRequest request;
   request.width = width;
@@ -215,18 +232,23 @@ void runSnapshot(const SnapshotOptions& options) {
 
 void addSnapshotCommand(CLI::App& app) {
   auto options = std::make_shared<SnapshotOptions>();
-  CLI::App* command = app.add_subcommand("snapshot", "Render one view of a map (and its depth, ids and materials)");
+  CLI::App* command =
+      app.add_subcommand("snapshot", "Render one view of a map (and its depth, ids and materials)");
   command->add_option("LOG", options->log, "session log (XML); with --tick");
   command->add_option("--tick", options->tick, "the tick of the log to show");
-  command->add_option("--wad", options->wad, "a Doom WAD (instead of a LOG, or to override the log's)");
+  command->add_option("--wad", options->wad,
+                      "a Doom WAD (instead of a LOG, or to override the log's)");
   command->add_option("--map", options->map, "the map of --wad (E1M1, MAP01)");
-  command->add_option("--follow", options->follow, "look out of this entity's eyes (an id of the log)");
+  command->add_option("--follow", options->follow,
+                      "look out of this entity's eyes (an id of the log)");
   command->add_option("--start", options->start,
                       "look from the Nth start: 1..4 the player starts, 5.. the deathmatch starts");
-  command->add_option("--camera", options->camera, "x,y,z,yaw,pitch: eye position in map units, angles in degrees");
+  command->add_option("--camera", options->camera,
+                      "x,y,z,yaw,pitch: eye position in map units, angles in degrees");
   command->add_option("--size", options->size, "WIDTHxHEIGHT (default 1024x768)");
-  command->add_flag("--buffers", options->buffers,
-                    "also write OUT.depth.png (16-bit, 4 steps a map unit), OUT.ids.png, OUT.material.png");
+  command->add_flag(
+      "--buffers", options->buffers,
+      "also write OUT.depth.png (16-bit, 4 steps a map unit), OUT.ids.png, OUT.material.png");
   command->add_option("-o,--output", options->output, "the picture to write (PNG)")->required();
   command->callback([options] { runSnapshot(*options); });
 }

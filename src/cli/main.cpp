@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gamecomic: %s\n", e.what());
     return 4;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "gamecomic: out of memory; a shorter session, fewer books or --jobs 1 need less\n");
+    std::fprintf(
+        stderr, "gamecomic: out of memory; a shorter session, fewer books or --jobs 1 need less\n");
     return 3;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gamecomic: internal error: %s\n", e.what());

@@ -24,8 +24,8 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
 // A file that cannot be written is the user's to fix (a folder that does not exist, no
 // permission, a full disk): an input error naming the file, exit status 1.
 [[noreturn]] void cannotWrite(const std::filesystem::path& target, int error) {
-  throw InputError({target.string(), 0},
-                   std::string("cannot be written (") + (error ? std::strerror(error) : "write error") + ")");
+  throw InputError({target.string(), 0}, std::string("cannot be written (") +
+                                             (error ? std::strerror(error) : "write error") + ")");
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ double Rng::uniform(double lo, double hi) {
   const uint64_t high = next();
   const uint64_t low = next();
   const uint64_t bits = (high << 21) ^ (low >> 11);
-  const double unit = static_cast<double>(bits & ((1ULL << 53) - 1)) / static_cast<double>(1ULL << 53);
+  const double unit =
+      static_cast<double>(bits & ((1ULL << 53) - 1)) / static_cast<double>(1ULL << 53);
   return lo + (hi - lo) * unit;
 }
 

@@ -1,8 +1,9 @@
 #include "core/strict_toml.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
-#include <toml++/toml.h>
 
 #include "core/atomic_file.h"
 #include "core/text.h"

@@ -1,10 +1,11 @@
 // Style sheets: loading a chain of TOML files joined by `extends` and merging them by section.
 #include "core/style_sheet.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cassert>
 #include <map>
-#include <toml++/toml.h>
 
 #include "core/atomic_file.h"
 #include "core/text.h"
@@ -51,9 +52,8 @@ void mergeInto(toml::table& into, toml::table& from) {
       mergeInto(*existing->as_table(), *node.as_table());
       continue;
     }
-    node.visit([&, &k = key](auto& concrete) {
-      into.insert_or_assign(k.str(), std::move(concrete));
-    });
+    node.visit(
+        [&, &k = key](auto& concrete) { into.insert_or_assign(k.str(), std::move(concrete)); });
   }
 }
 
@@ -107,8 +107,8 @@ void loadChain(const std::string& text, const std::string& name,
                                          searchDirs, root.loc("extends"));
     const std::string parentName = parentPath.lexically_normal().string();
     if (std::find(visiting.begin(), visiting.end(), parentName) != visiting.end()) {
-      root.fail("extends", "style sheets extend each other in a circle: " +
-                               join(visiting, " -> ") + " -> " + parentName);
+      root.fail("extends", "style sheets extend each other in a circle: " + join(visiting, " -> ") +
+                               " -> " + parentName);
     }
     visiting.push_back(parentName);
     std::string parentText;
@@ -161,9 +161,7 @@ StyleSheet StyleSheet::load(const std::string& nameOrPath,
   return parse(readWholeFile(path), path.string(), searchDirs);
 }
 
-bool StyleSheet::hasSection(const std::string& name) const {
-  return data_->merged.contains(name);
-}
+bool StyleSheet::hasSection(const std::string& name) const { return data_->merged.contains(name); }
 
 StrictTable StyleSheet::section(const std::string& name) const {
   assert(std::find(kSections.begin(), kSections.end(), name) != kSections.end());

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 
 namespace gamecomic {
 
@@ -35,7 +35,8 @@ std::string formatNumber(double value) {
   // The shortest digits that read back the same, never in exponent form where a plain number
   // is short enough (a tick of 126000 is "126000", not "1.26e+05").
   const double size = std::fabs(value);
-  const auto format = size >= 1e-5 && size < 1e15 ? std::chars_format::fixed : std::chars_format::general;
+  const auto format =
+      size >= 1e-5 && size < 1e15 ? std::chars_format::fixed : std::chars_format::general;
   const auto [ptr, error] = std::to_chars(buffer, buffer + sizeof buffer, value, format);
   if (error != std::errc()) return "0";
   return std::string(buffer, ptr);
@@ -95,7 +96,8 @@ std::vector<std::string> splitList(const std::string& text) {
   size_t start = 0;
   for (;;) {
     const size_t comma = text.find(',', start);
-    std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!part.empty()) parts.push_back(std::move(part));
     if (comma == std::string::npos) return parts;
     start = comma + 1;
@@ -106,12 +108,24 @@ std::string jsonQuoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '<': out += "\\u003c"; break;
-      case '>': out += "\\u003e"; break;
-      case '&': out += "\\u0026"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '<':
+        out += "\\u003c";
+        break;
+      case '>':
+        out += "\\u003e";
+        break;
+      case '&':
+        out += "\\u0026";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char escaped[8];

@@ -14,9 +14,10 @@ XmlFields::XmlFields(const tinyxml2::XMLElement& element, const std::string& fil
 
 void XmlFields::fail(const std::string& message) const { throw InputError(loc_, message); }
 
-std::string XmlFields::badValue(const char* name, const std::string& value, const std::string& expected) const {
-  return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " + expected + ", not '" +
-         value + "'";
+std::string XmlFields::badValue(const char* name, const std::string& value,
+                                const std::string& expected) const {
+  return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " + expected +
+         ", not '" + value + "'";
 }
 
 const char* XmlFields::find(const char* name) {
@@ -70,7 +71,8 @@ long long XmlFields::integer(const char* name, long long fallback, long long min
   if (!value) return fallback;
   const auto parsed = parseInteger(value);
   if (!parsed || *parsed < min || *parsed > max) {
-    fail(badValue(name, value, "a whole number from " + std::to_string(min) + " to " + std::to_string(max)));
+    fail(badValue(name, value,
+                  "a whole number from " + std::to_string(min) + " to " + std::to_string(max)));
   }
   return *parsed;
 }
@@ -100,7 +102,8 @@ int XmlFields::choice(const char* name, const std::vector<std::string>& allowed,
 }
 
 void XmlFields::finish() const {
-  for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
+  for (const auto* attribute = element_.FirstAttribute(); attribute;
+       attribute = attribute->Next()) {
     const std::string name = attribute->Name();
     if (std::find(claimed_.begin(), claimed_.end(), name) != claimed_.end()) continue;
     fail("unknown attribute '" + name + "' in <" + element_.Name() + ">" +
@@ -113,38 +116,50 @@ void rejectUnknownChildren(const tinyxml2::XMLElement& parent, const std::string
   for (const auto* child = parent.FirstChildElement(); child; child = child->NextSiblingElement()) {
     const std::string name = child->Name();
     if (std::find(allowed.begin(), allowed.end(), name) != allowed.end()) continue;
-    throw InputError(FileLoc{file, child->GetLineNum()},
-                     "unknown element <" + name + "> in <" + parent.Name() + ">" +
-                         didYouMean(name, allowed));
+    throw InputError(
+        FileLoc{file, child->GetLineNum()},
+        "unknown element <" + name + "> in <" + parent.Name() + ">" + didYouMean(name, allowed));
   }
 }
-
 
 namespace {
 
 std::string xmlErrorText(tinyxml2::XMLError error) {
   switch (error) {
-    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT: return "an element that starts here is not closed, or closed by the wrong tag";
-    case tinyxml2::XML_ERROR_PARSING_ELEMENT: return "an element that starts here is cut off or badly formed";
-    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: return "an attribute here is badly formed (unquoted, unterminated or repeated)";
-    case tinyxml2::XML_ERROR_PARSING_TEXT: return "text here is badly formed";
-    case tinyxml2::XML_ERROR_PARSING_CDATA: return "a CDATA section here is not closed";
-    case tinyxml2::XML_ERROR_PARSING_COMMENT: return "a comment here is not closed";
-    case tinyxml2::XML_ERROR_PARSING_DECLARATION: return "the XML declaration here is badly formed";
-    case tinyxml2::XML_ERROR_PARSING_UNKNOWN: return "a tag here cannot be parsed";
-    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: return "the document holds no element";
-    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested too deeply";
-    default: return "the XML cannot be parsed";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "an element that starts here is not closed, or closed by the wrong tag";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "an element that starts here is cut off or badly formed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "an attribute here is badly formed (unquoted, unterminated or repeated)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "text here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+      return "a CDATA section here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      return "a comment here is not closed";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+      return "the XML declaration here is badly formed";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+      return "a tag here cannot be parsed";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the document holds no element";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      return "elements are nested too deeply";
+    default:
+      return "the XML cannot be parsed";
   }
 }
 
 }  // namespace
 
-const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document, const std::string& text,
-                                             const std::string& file) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError({file, 0}, "the file is empty");
+const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
+                                             const std::string& text, const std::string& file) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError({file, 0}, "the file is empty");
   if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    throw InputError({file, document.ErrorLineNum()}, "malformed XML: " + xmlErrorText(document.ErrorID()));
+    throw InputError({file, document.ErrorLineNum()},
+                     "malformed XML: " + xmlErrorText(document.ErrorID()));
   }
   const tinyxml2::XMLElement* root = document.RootElement();
   if (!root) throw InputError({file, 0}, "no root element");

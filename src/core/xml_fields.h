@@ -12,7 +12,7 @@
 namespace tinyxml2 {
 class XMLDocument;
 class XMLElement;
-}
+}  // namespace tinyxml2
 
 namespace gamecomic {
 
@@ -38,7 +38,8 @@ class XmlFields {
 
  private:
   const char* find(const char* name);
-  std::string badValue(const char* name, const std::string& value, const std::string& expected) const;
+  std::string badValue(const char* name, const std::string& value,
+                       const std::string& expected) const;
   double parseNumber(const char* name, const char* value, double min, double max) const;
 
   const tinyxml2::XMLElement& element_;
@@ -48,8 +49,8 @@ class XmlFields {
 
 // Parses a whole XML file into document and returns its root element. An empty file, malformed
 // XML (at the line tinyxml2 stopped) and a missing root are InputErrors naming file.
-const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document, const std::string& text,
-                                             const std::string& file);
+const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
+                                             const std::string& text, const std::string& file);
 
 // Throws an InputError for the first child element of parent not named in allowed.
 void rejectUnknownChildren(const tinyxml2::XMLElement& parent, const std::string& file,

@@ -17,22 +17,32 @@ constexpr double kDegrees = std::numbers::pi / 180.0;
 double centreHeight(Shot shot) { return shot == Shot::kCloseUp ? 42 : 32; }
 double elevationFor(Shot shot) {
   switch (shot) {
-    case Shot::kCloseUp: return 4;
-    case Shot::kMedium: return 14;
-    case Shot::kLong: return 36;
-    case Shot::kWide: return 90;
-    case Shot::kFirstPerson: return 0;
+    case Shot::kCloseUp:
+      return 4;
+    case Shot::kMedium:
+      return 14;
+    case Shot::kLong:
+      return 36;
+    case Shot::kWide:
+      return 90;
+    case Shot::kFirstPerson:
+      return 0;
   }
   return 14;
 }
 // The share of the picture the main entity should fill for its shot.
 double targetShare(Shot shot) {
   switch (shot) {
-    case Shot::kCloseUp: return 0.10;
-    case Shot::kMedium: return 0.035;
-    case Shot::kLong: return 0.012;
-    case Shot::kWide: return 0.005;
-    case Shot::kFirstPerson: return 0.01;
+    case Shot::kCloseUp:
+      return 0.10;
+    case Shot::kMedium:
+      return 0.035;
+    case Shot::kLong:
+      return 0.012;
+    case Shot::kWide:
+      return 0.005;
+    case Shot::kFirstPerson:
+      return 0.01;
   }
   return 0.035;
 }
@@ -70,7 +80,8 @@ CameraSolver::MapState& CameraSolver::stateAt(int tick) {
   world::Map map = render::mapAtTick(world_, session_, tick);
   std::vector<std::pair<int, int>> heights;
   heights.reserve(map.sectors.size());
-  for (const world::Sector& sector : map.sectors) heights.emplace_back(sector.floorHeight, sector.ceilingHeight);
+  for (const world::Sector& sector : map.sectors)
+    heights.emplace_back(sector.floorHeight, sector.ceilingHeight);
   if (!mapState_ || mapState_->heights != heights) {
     mapState_.reset();
     auto state = std::make_unique<MapState>();
@@ -87,11 +98,16 @@ CameraSolver::MapState& CameraSolver::stateAt(int tick) {
 
 double CameraSolver::distanceFor(Shot shot) const {
   switch (shot) {
-    case Shot::kCloseUp: return config_.closeUpDistance;
-    case Shot::kMedium: return config_.mediumDistance;
-    case Shot::kLong: return config_.longDistance;
-    case Shot::kWide: return config_.wideDistance;
-    case Shot::kFirstPerson: return 0;
+    case Shot::kCloseUp:
+      return config_.closeUpDistance;
+    case Shot::kMedium:
+      return config_.mediumDistance;
+    case Shot::kLong:
+      return config_.longDistance;
+    case Shot::kWide:
+      return config_.wideDistance;
+    case Shot::kFirstPerson:
+      return 0;
   }
   return config_.mediumDistance;
 }
@@ -100,7 +116,8 @@ double CameraSolver::distanceFor(Shot shot) const {
 // the way (and higher, where the centre lies below a ledge, as in a pit); false when no place on
 // the ray sees the centre.
 bool CameraSolver::placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle,
-                               double distance, double elevation, CandidateCamera& candidate) const {
+                               double distance, double elevation,
+                               CandidateCamera& candidate) const {
   const glm::dvec2 direction{std::cos(angle * kDegrees), std::sin(angle * kDegrees)};
   std::optional<glm::dvec3> inside;  // the nearest place inside the map
   for (double d = distance; d >= config_.nearest; d -= config_.advanceStep) {
@@ -141,12 +158,14 @@ FrameBuffers CameraSolver::renderView(const render::Camera& camera, int tick, in
   return map.renderer->render(camera, sprites, request);
 }
 
-CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& memory, const FileLoc& where) {
+CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& memory,
+                                   const FileLoc& where) {
   auto entityOf = [&](const std::string& id) {
     const int entity = session_.findEntity(id);
     if (entity < 0)
       throw InputError(where, "the frame at tick " + std::to_string(frame.tick) + " names '" + id +
-                                  "', which is not an entity of the session log " + session_.source);
+                                  "', which is not an entity of the session log " +
+                                  session_.source);
     return entity;
   };
   const int main = frame.main.empty() ? -1 : entityOf(frame.main);
@@ -212,8 +231,10 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
       if (std::find(shown.begin(), shown.end(), entity) == shown.end()) shown.push_back(entity);
     const int pov = session_.findEntity(memory.pov);
     int lineFrom = -1, lineTo = -1;
-    if (std::find(shown.begin(), shown.end(), pov) != shown.end()) lineFrom = pov;
-    else if (!shown.empty()) lineFrom = shown.front();
+    if (std::find(shown.begin(), shown.end(), pov) != shown.end())
+      lineFrom = pov;
+    else if (!shown.empty())
+      lineFrom = shown.front();
     for (int entity : shown) {
       if (entity != lineFrom && state[static_cast<size_t>(entity)].present) {
         lineTo = entity;
@@ -231,7 +252,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     }
     const auto remembered = lineKey.empty() ? memory.sides.end() : memory.sides.find(lineKey);
 
-    const std::vector<render::SpriteInstance> sprites = render::entitySprites(world_, session_, state);
+    const std::vector<render::SpriteInstance> sprites =
+        render::entitySprites(world_, session_, state);
     render::FrameRequest request;
     request.width = config_.scoreWidth;
     request.height = config_.scoreHeight;
@@ -271,11 +293,13 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
           candidate.secondaryPixels += seen;
           if (seen > 0) ++candidate.secondariesSeen;
         }
-        candidate.mainPixels = main >= 0 ? counts[static_cast<size_t>(main) + 1] : candidate.secondaryPixels;
+        candidate.mainPixels =
+            main >= 0 ? counts[static_cast<size_t>(main) + 1] : candidate.secondaryPixels;
         candidate.mainCut = cut;
         // Visibility of the main entity first, then of the secondaries.
         double score = 0;
-        if (candidate.mainPixels > 0) score += 100 + 40 * std::min(1.0, candidate.mainPixels / target);
+        if (candidate.mainPixels > 0)
+          score += 100 + 40 * std::min(1.0, candidate.mainPixels / target);
         if (cut) score -= 30;
         if (!secondaries.empty())
           score += 20.0 * candidate.secondariesSeen / static_cast<double>(secondaries.size()) +
@@ -296,7 +320,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
       for (size_t i = 0; i < solution.candidates.size(); ++i) {
         const CandidateCamera& candidate = solution.candidates[i];
         if (!candidate.usable || (keepSide && candidate.offSide)) continue;
-        if (solution.chosen < 0 || candidate.score > solution.candidates[static_cast<size_t>(solution.chosen)].score)
+        if (solution.chosen < 0 ||
+            candidate.score > solution.candidates[static_cast<size_t>(solution.chosen)].score)
           solution.chosen = static_cast<int>(i);
       }
       if (solution.chosen >= 0) break;

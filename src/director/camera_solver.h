@@ -5,8 +5,8 @@
 // that suits the shot, kept between the floor and the ceiling there; a camera that cannot see
 // the centre advances toward it until it does; the 180° rule removes those on the wrong side of
 // the scene's line of action (a ray with no place in sight of the centre keeps its nearest
-// place inside the map, penalized); the rest are scored on low-resolution id renders by the pixels of
-// the main entity (cut by the frame edge: penalized), then of the secondaries; the best wins,
+// place inside the map, penalized); the rest are scored on low-resolution id renders by the pixels
+// of the main entity (cut by the frame edge: penalized), then of the secondaries; the best wins,
 // the first on a tie. First-person shots are taken at the main entity's eyes.
 #pragma once
 
@@ -27,29 +27,29 @@
 namespace gamecomic::director {
 
 struct SolverConfig {
-  int candidates = 18;             // positions on the circle
-  int scoreWidth = 160;            // the id renders that score them
+  int candidates = 18;   // positions on the circle
+  int scoreWidth = 160;  // the id renders that score them
   int scoreHeight = 120;
-  double closeUpDistance = 72;     // map units from the centre, per shot
+  double closeUpDistance = 72;  // map units from the centre, per shot
   double mediumDistance = 150;
   double longDistance = 280;
   double wideDistance = 480;
-  double advanceStep = 16;         // how far a blocked camera moves toward the centre at a time
-  double nearest = 24;             // no camera nearer the centre than this
-  double headroom = 6;             // kept between a camera and its floor or ceiling
+  double advanceStep = 16;  // how far a blocked camera moves toward the centre at a time
+  double nearest = 24;      // no camera nearer the centre than this
+  double headroom = 6;      // kept between a camera and its floor or ceiling
 };
 
 // One sampled camera and how it fared.
 struct CandidateCamera {
   render::Camera camera;
-  double angle = 0;          // degrees around the centre, from east
-  bool usable = false;       // inside the map and in sight of the centre
-  bool advanced = false;     // it moved toward the centre past an obstacle
-  bool blind = false;        // no place on its ray sees the centre: the nearest place inside the
-                             // map, left to the id render to judge
-  bool offSide = false;      // on the far side of the 180° line
-  int mainPixels = 0;        // pixels of the main entity (of the secondaries for a point frame)
-  bool mainCut = false;      // the main entity touches the edge of the picture
+  double angle = 0;       // degrees around the centre, from east
+  bool usable = false;    // inside the map and in sight of the centre
+  bool advanced = false;  // it moved toward the centre past an obstacle
+  bool blind = false;     // no place on its ray sees the centre: the nearest place inside the
+                          // map, left to the id render to judge
+  bool offSide = false;   // on the far side of the 180° line
+  int mainPixels = 0;     // pixels of the main entity (of the secondaries for a point frame)
+  bool mainCut = false;   // the main entity touches the edge of the picture
   int secondaryPixels = 0;
   int secondariesSeen = 0;
   double score = 0;

@@ -5,40 +5,56 @@ namespace gamecomic::director {
 
 const char* shotName(Shot shot) {
   switch (shot) {
-    case Shot::kCloseUp: return "close-up";
-    case Shot::kMedium: return "medium";
-    case Shot::kLong: return "long";
-    case Shot::kWide: return "wide";
-    case Shot::kFirstPerson: return "first-person";
+    case Shot::kCloseUp:
+      return "close-up";
+    case Shot::kMedium:
+      return "medium";
+    case Shot::kLong:
+      return "long";
+    case Shot::kWide:
+      return "wide";
+    case Shot::kFirstPerson:
+      return "first-person";
   }
   return "medium";
 }
 
 const char* transitionName(Transition transition) {
   switch (transition) {
-    case Transition::kMoment: return "moment";
-    case Transition::kAction: return "action";
-    case Transition::kSubject: return "subject";
-    case Transition::kScene: return "scene";
+    case Transition::kMoment:
+      return "moment";
+    case Transition::kAction:
+      return "action";
+    case Transition::kSubject:
+      return "subject";
+    case Transition::kScene:
+      return "scene";
   }
   return "action";
 }
 
 const char* layoutHintName(LayoutHint hint) {
   switch (hint) {
-    case LayoutHint::kBig: return "B";
-    case LayoutHint::kSmall: return "S";
-    case LayoutHint::kFixed: return "F";
-    case LayoutHint::kNeutral: return "N";
+    case LayoutHint::kBig:
+      return "B";
+    case LayoutHint::kSmall:
+      return "S";
+    case LayoutHint::kFixed:
+      return "F";
+    case LayoutHint::kNeutral:
+      return "N";
   }
   return "N";
 }
 
 const char* balloonKindName(BalloonKind kind) {
   switch (kind) {
-    case BalloonKind::kSpeech: return "speech";
-    case BalloonKind::kShout: return "shout";
-    case BalloonKind::kWhisper: return "whisper";
+    case BalloonKind::kSpeech:
+      return "speech";
+    case BalloonKind::kShout:
+      return "shout";
+    case BalloonKind::kWhisper:
+      return "whisper";
   }
   return "speech";
 }

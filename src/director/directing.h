@@ -39,10 +39,10 @@ struct BalloonDirective {
 // Where the camera is: Doom map units and degrees (render::Camera's conventions).
 struct CameraPose {
   double x = 0, y = 0, z = 0;
-  double yaw = 0;    // degrees, counter-clockwise from east
-  double pitch = 0;  // degrees, positive looks up
-  double fov = 0;    // vertical field of view, degrees
-  int mainPixels = 0;  // pixels of the main entity in the solver's low-resolution id render
+  double yaw = 0;        // degrees, counter-clockwise from east
+  double pitch = 0;      // degrees, positive looks up
+  double fov = 0;        // vertical field of view, degrees
+  int mainPixels = 0;    // pixels of the main entity in the solver's low-resolution id render
   bool mainCut = false;  // the main entity touches the edge of that render
 
   bool operator==(const CameraPose&) const = default;
@@ -62,8 +62,8 @@ struct FrameDirective {
   Shot shot = Shot::kMedium;
   Transition transition = Transition::kAction;
   LayoutHint hint = LayoutHint::kNeutral;
-  bool frontView = false;    // the camera should face the main entity (conversations)
-  bool continued = false;    // the same picture as the frame before, for text that goes on
+  bool frontView = false;  // the camera should face the main entity (conversations)
+  bool continued = false;  // the same picture as the frame before, for text that goes on
   std::vector<BalloonDirective> balloons;  // in speech order
   std::string caption;
   std::string soundEffect;
@@ -74,10 +74,10 @@ struct FrameDirective {
 };
 
 struct SceneDirective {
-  int number = 0;  // the scene's number in the scened log
-  int start = 0;   // first tick
-  int end = 0;     // last tick (inclusive)
-  std::string zone;  // zone id where it opens; empty when unknown
+  int number = 0;                      // the scene's number in the scened log
+  int start = 0;                       // first tick
+  int end = 0;                         // last tick (inclusive)
+  std::string zone;                    // zone id where it opens; empty when unknown
   std::vector<FrameDirective> frames;  // ticks never decrease
 
   bool operator==(const SceneDirective&) const = default;

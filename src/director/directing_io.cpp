@@ -29,7 +29,9 @@ class Writer {
   explicit Writer(XMLPrinter& printer) : printer_(printer) {}
   void open(const char* name) { printer_.OpenElement(name); }
   void close() { printer_.CloseElement(); }
-  void text(const char* name, const std::string& value) { printer_.PushAttribute(name, value.c_str()); }
+  void text(const char* name, const std::string& value) {
+    printer_.PushAttribute(name, value.c_str());
+  }
   void textIfAny(const char* name, const std::string& value) {
     if (!value.empty()) text(name, value);
   }
@@ -128,7 +130,8 @@ class Reader {
 
     bool haveScened = false, haveLog = false;
     int lastNumber = 0;
-    for (const XMLElement* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    for (const XMLElement* child = root.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
       const std::string name = child->Name();
       XmlFields childFields(*child, file_);
       if (name == "scened" || name == "log") {
@@ -165,11 +168,13 @@ class Reader {
     fields.finish();
     rejectUnknownChildren(element, file_, {"frame"});
     int lastTick = scene.start;
-    for (const XMLElement* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    for (const XMLElement* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
       FrameDirective frame = readFrame(*child, scene);
       if (frame.tick < lastTick) {
         throw InputError(FileLoc{file_, child->GetLineNum()},
-                         "frame tick " + std::to_string(frame.tick) + " goes back in time (the frame before is at " +
+                         "frame tick " + std::to_string(frame.tick) +
+                             " goes back in time (the frame before is at " +
                              std::to_string(lastTick) + ")");
       }
       lastTick = frame.tick;
@@ -194,7 +199,8 @@ class Reader {
     frame.description = fields.required("description");
     fields.finish();
     rejectUnknownChildren(element, file_, {"point", "secondary", "balloon", "camera"});
-    for (const XMLElement* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    for (const XMLElement* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
       const std::string name = child->Name();
       XmlFields childFields(*child, file_);
       if (name == "point") {
@@ -219,7 +225,8 @@ class Reader {
         camera.yaw = childFields.requiredNumber("yaw", -360, 360);
         camera.pitch = childFields.requiredNumber("pitch", -89, 89);
         camera.fov = childFields.requiredNumber("fov", 1, 179);
-        camera.mainPixels = static_cast<int>(childFields.integer("main-pixels", 0, 0, 1'000'000'000));
+        camera.mainPixels =
+            static_cast<int>(childFields.integer("main-pixels", 0, 0, 1'000'000'000));
         camera.mainCut = childFields.flag("main-cut", false);
         frame.camera = camera;
       }

@@ -46,20 +46,22 @@ BalloonKind balloonKindOf(const Event& event) {
     return BalloonKind::kSpeech;
   }
   const std::string& text = event.text;
-  if (text.size() >= 3 && text.compare(text.size() - 3, 3, "...") == 0) return BalloonKind::kWhisper;
+  if (text.size() >= 3 && text.compare(text.size() - 3, 3, "...") == 0)
+    return BalloonKind::kWhisper;
   if (!text.empty() && text.back() == '!') return BalloonKind::kShout;
   return BalloonKind::kSpeech;
 }
 
 class StoryDirector {
  public:
-  StoryDirector(const scener::ScenedStory& story, const Session& session, const DirectorConfig& config)
+  StoryDirector(const scener::ScenedStory& story, const Session& session,
+                const DirectorConfig& config)
       : story_(story), session_(session), config_(config), replay_(session) {
     pov_ = session.findEntity(story.pov);
     if (pov_ < 0) {
-      throw InputError(FileLoc{story.source, 0},
-                       "the point of view '" + story.pov + "' is not an entity of the session log " +
-                           session.source);
+      throw InputError(FileLoc{story.source, 0}, "the point of view '" + story.pov +
+                                                     "' is not an entity of the session log " +
+                                                     session.source);
     }
     for (const Tick& tick : session.ticks)
       for (const Event& event : tick.events)
@@ -117,8 +119,9 @@ class StoryDirector {
           tellEvent(event, frames);
         }
       }
-      std::stable_sort(frames.begin(), frames.end(),
-                       [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
+      std::stable_sort(
+          frames.begin(), frames.end(),
+          [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
       directive.frames.push_back(expositionFrame(scene, script.scenes.empty(), previousZone));
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
       varyShots(directive.frames);
@@ -143,9 +146,12 @@ class StoryDirector {
     std::vector<std::pair<std::string, int>> counted;
     for (int entity : entities) {
       const std::string name = nameOf(entity);
-      auto found = std::find_if(counted.begin(), counted.end(), [&](const auto& c) { return c.first == name; });
-      if (found == counted.end()) counted.push_back({name, 1});
-      else ++found->second;
+      auto found = std::find_if(counted.begin(), counted.end(),
+                                [&](const auto& c) { return c.first == name; });
+      if (found == counted.end())
+        counted.push_back({name, 1});
+      else
+        ++found->second;
     }
     static const char* const kCounts[] = {"", "", "two", "three", "four", "five", "six"};
     std::string text;
@@ -153,8 +159,10 @@ class StoryDirector {
       auto [name, count] = counted[i];
       if (count > 1 && name.rfind("the ", 0) == 0) {
         name = name.substr(4);
-        if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0) name.replace(name.size() - 3, 3, "men");
-        else name += "s";
+        if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0)
+          name.replace(name.size() - 3, 3, "men");
+        else
+          name += "s";
         name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
       }
       text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
@@ -187,7 +195,8 @@ class StoryDirector {
 
   // ---- exposition ----
 
-  FrameDirective expositionFrame(const scener::Scene& scene, bool first, const std::string& previousZone) const {
+  FrameDirective expositionFrame(const scener::Scene& scene, bool first,
+                                 const std::string& previousZone) const {
     FrameDirective frame;
     frame.tick = scene.start;
     frame.idiom = "exposition";
@@ -232,9 +241,12 @@ class StoryDirector {
 
   bool povRoleFits(const Idiom& idiom, const Event& event) const {
     switch (idiom.pov) {
-      case PovRole::kActor: return event.a == pov_;
-      case PovRole::kTarget: return event.b == pov_;
-      case PovRole::kAny: return event.a == pov_ || event.b == pov_;
+      case PovRole::kActor:
+        return event.a == pov_;
+      case PovRole::kTarget:
+        return event.b == pov_;
+      case PovRole::kAny:
+        return event.a == pov_ || event.b == pov_;
     }
     return false;
   }
@@ -252,7 +264,8 @@ class StoryDirector {
 
   bool conditionHolds(const Idiom& idiom, const scener::InterestingEvent& event) const {
     switch (idiom.condition) {
-      case Condition::kNone: return true;
+      case Condition::kNone:
+        return true;
       case Condition::kManyEntities:
         return static_cast<int>(crowdOf(event).size()) >= config_.manyEntities;
       case Condition::kShielded:
@@ -265,30 +278,38 @@ class StoryDirector {
 
   int roleEntity(Role role, const Cast& cast) const {
     switch (role) {
-      case Role::kNone: return -1;
-      case Role::kActor: return cast.actor;
-      case Role::kTarget: return cast.target;
-      case Role::kPov: return pov_;
-      case Role::kOther: return cast.actor == pov_ ? cast.target : cast.actor;
+      case Role::kNone:
+        return -1;
+      case Role::kActor:
+        return cast.actor;
+      case Role::kTarget:
+        return cast.target;
+      case Role::kPov:
+        return pov_;
+      case Role::kOther:
+        return cast.actor == pov_ ? cast.target : cast.actor;
     }
     return -1;
   }
 
   bool throughTheEyesNear(const std::vector<FrameDirective>& frames, int tick) const {
     return std::any_of(frames.begin(), frames.end(), [&](const FrameDirective& frame) {
-      return frame.shot == Shot::kFirstPerson && std::abs(frame.tick - tick) < config_.firstPersonGap;
+      return frame.shot == Shot::kFirstPerson &&
+             std::abs(frame.tick - tick) < config_.firstPersonGap;
     });
   }
 
   void tellEvent(const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
     std::set<std::string> told;
-    const std::vector<const Occurrence*> window = occurrencesIn(event.start - config_.eventLead, event.end);
+    const std::vector<const Occurrence*> window =
+        occurrencesIn(event.start - config_.eventLead, event.end);
     for (const Idiom& idiom : config_.idioms) {
       if (static_cast<int>(told.size()) >= config_.idiomsPerEvent) break;
       if (told.count(idiom.name)) continue;
       if (!conditionHolds(idiom, event)) continue;
       // Memory: a shield is seen through the eyes once in a while, not at every event it lasts.
-      if (idiom.condition == Condition::kShielded && throughTheEyesNear(frames, event.peak)) continue;
+      if (idiom.condition == Condition::kShielded && throughTheEyesNear(frames, event.peak))
+        continue;
       const bool fallback = idiom.kind.empty() && idiom.condition == Condition::kNone;
       if (fallback && !told.empty()) continue;
       if (idiom.kind.empty()) {
@@ -305,7 +326,8 @@ class StoryDirector {
       for (const Occurrence* occurrence : window) {
         if (occurrence->event->kind != idiom.kind || used_.count(occurrence->order)) continue;
         if (!povRoleFits(idiom, *occurrence->event)) continue;
-        if (!trigger || std::abs(occurrence->tick - event.peak) < std::abs(trigger->tick - event.peak))
+        if (!trigger ||
+            std::abs(occurrence->tick - event.peak) < std::abs(trigger->tick - event.peak))
           trigger = occurrence;
       }
       if (!trigger) continue;
@@ -325,14 +347,23 @@ class StoryDirector {
   void expand(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
               const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
     switch (idiom.form) {
-      case IdiomForm::kFrames: expandFrames(idiom, cast, trigger, event, frames); break;
-      case IdiomForm::kConversation: expandConversation(idiom, *trigger, event, frames); break;
-      case IdiomForm::kMomentToMoment: expandMoments(idiom, cast, frames); break;
-      case IdiomForm::kWide: expandWide(idiom, cast, event, frames); break;
+      case IdiomForm::kFrames:
+        expandFrames(idiom, cast, trigger, event, frames);
+        break;
+      case IdiomForm::kConversation:
+        expandConversation(idiom, *trigger, event, frames);
+        break;
+      case IdiomForm::kMomentToMoment:
+        expandMoments(idiom, cast, frames);
+        break;
+      case IdiomForm::kWide:
+        expandWide(idiom, cast, event, frames);
+        break;
     }
   }
 
-  FrameDirective fromTemplate(const Idiom& idiom, const FrameTemplate& look, const Cast& cast, int tick) const {
+  FrameDirective fromTemplate(const Idiom& idiom, const FrameTemplate& look, const Cast& cast,
+                              int tick) const {
     FrameDirective frame;
     frame.tick = clampTick(tick);
     frame.idiom = idiom.name;
@@ -358,7 +389,8 @@ class StoryDirector {
         const Event& e = *next->event;
         if (next->order <= trigger->order) continue;
         if (e.a != cast.actor || e.b != cast.target) continue;
-        if (std::find(idiom.outcomeKinds.begin(), idiom.outcomeKinds.end(), e.kind) == idiom.outcomeKinds.end())
+        if (std::find(idiom.outcomeKinds.begin(), idiom.outcomeKinds.end(), e.kind) ==
+            idiom.outcomeKinds.end())
           continue;
         outcome = next->tick;
         break;
@@ -377,7 +409,8 @@ class StoryDirector {
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
     const int count = std::max(1, idiom.moments);
     for (int i = 0; i < count; ++i) {
-      const int tick = count == 1 ? cast.tick : cast.tick - idiom.span + idiom.span * i / (count - 1);
+      const int tick =
+          count == 1 ? cast.tick : cast.tick - idiom.span + idiom.span * i / (count - 1);
       FrameDirective frame = fromTemplate(idiom, look, cast, tick);
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
       frames.push_back(std::move(frame));
@@ -400,7 +433,8 @@ class StoryDirector {
       centre.z += s.z / static_cast<double>(shown.size());
     }
     centre.z += 28;  // the middle of a body
-    centre = {std::round(centre.x * 100) / 100, std::round(centre.y * 100) / 100, std::round(centre.z * 100) / 100};
+    centre = {std::round(centre.x * 100) / 100, std::round(centre.y * 100) / 100,
+              std::round(centre.z * 100) / 100};
     frame.main.clear();
     frame.point = centre;
     frame.secondary.clear();
@@ -419,7 +453,8 @@ class StoryDirector {
   }
 
   void expandConversation(const Idiom& idiom, const Occurrence& trigger,
-                          const scener::InterestingEvent& event, std::vector<FrameDirective>& frames) {
+                          const scener::InterestingEvent& event,
+                          std::vector<FrameDirective>& frames) {
     // Every line of the stretch of talk around the trigger, in speech order.
     std::vector<const Occurrence*> lines;
     auto isLine = [&](const Occurrence& o) {
@@ -438,7 +473,9 @@ class StoryDirector {
     lines.push_back(&trigger);
     int latest = trigger.tick;
     for (auto it = at + 1; it != occurrences_.end(); ++it) {
-      if (it->tick > scene_->end || it->tick > std::max(latest, event.end) + config_.conversationGap) break;
+      if (it->tick > scene_->end ||
+          it->tick > std::max(latest, event.end) + config_.conversationGap)
+        break;
       if (isLine(*it)) {
         lines.push_back(&*it);
         latest = it->tick;
@@ -460,12 +497,14 @@ class StoryDirector {
         frame.frontView = true;
         frame.hint = LayoutHint::kFixed;
         frame.continued = i > 0;
-        frame.transition = i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
+        frame.transition =
+            i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
         frame.balloons.push_back({idOf(say.a), idOf(say.b), pieces[i], balloonKindOf(say)});
         // Words just after a kill are about it ("Scratch one imp!"): the body is in the picture.
         const int victim = recentVictimOf(say.a, line->order);
         if (victim >= 0 && idOf(victim) != frame.main &&
-            std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) == frame.secondary.end()) {
+            std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==
+                frame.secondary.end()) {
           frame.secondary.push_back(idOf(victim));
         }
         frames.push_back(std::move(frame));
@@ -480,15 +519,25 @@ class StoryDirector {
     for (size_t i = 1; i < frames.size(); ++i) {
       FrameDirective& frame = frames[i];
       const FrameDirective& before = frames[i - 1];
-      if (frame.continued || frame.transition == Transition::kMoment || frame.shot == Shot::kFirstPerson)
+      if (frame.continued || frame.transition == Transition::kMoment ||
+          frame.shot == Shot::kFirstPerson)
         continue;
       if (frame.shot != before.shot || frame.main != before.main) continue;
       switch (frame.shot) {
-        case Shot::kCloseUp: frame.shot = Shot::kMedium; break;
-        case Shot::kMedium: frame.shot = Shot::kLong; break;
-        case Shot::kLong: frame.shot = Shot::kMedium; break;
-        case Shot::kWide: frame.shot = Shot::kLong; break;
-        case Shot::kFirstPerson: break;
+        case Shot::kCloseUp:
+          frame.shot = Shot::kMedium;
+          break;
+        case Shot::kMedium:
+          frame.shot = Shot::kLong;
+          break;
+        case Shot::kLong:
+          frame.shot = Shot::kMedium;
+          break;
+        case Shot::kWide:
+          frame.shot = Shot::kLong;
+          break;
+        case Shot::kFirstPerson:
+          break;
       }
     }
   }

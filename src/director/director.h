@@ -21,16 +21,16 @@ struct DirectorConfig {
   int level = 2;                    // level of detail 1..4, used when threshold is unset
   std::optional<double> threshold;  // an explicit threshold on the smoothed l
   std::vector<Idiom> idioms = defaultIdioms();
-  int idiomsPerEvent = 3;           // at most this many idioms tell one interesting event
-  int firstPersonGap = 350;         // ticks between first-person looks at one shield
-  int manyEntities = 3;             // others in an event that make it a melee (one wide frame)
-  double participantShare = 0.15;   // of the largest participant's weight, to count as one
-  size_t balloonCharacters = 90;    // longer text goes on in the next, equivalent frame
-  int conversationGap = 105;        // ticks: lines this close belong to one conversation
-  int eventLead = 35;               // ticks before an interesting event where its cause is sought
-                                    // (the smoothed l rises after the shot that raises it)
-  std::string scenedPath;           // written into the script
-  std::string logPath;              // written into the script
+  int idiomsPerEvent = 3;          // at most this many idioms tell one interesting event
+  int firstPersonGap = 350;        // ticks between first-person looks at one shield
+  int manyEntities = 3;            // others in an event that make it a melee (one wide frame)
+  double participantShare = 0.15;  // of the largest participant's weight, to count as one
+  size_t balloonCharacters = 90;   // longer text goes on in the next, equivalent frame
+  int conversationGap = 105;       // ticks: lines this close belong to one conversation
+  int eventLead = 35;              // ticks before an interesting event where its cause is sought
+                                   // (the smoothed l rises after the shot that raises it)
+  std::string scenedPath;          // written into the script
+  std::string logPath;             // written into the script
 };
 
 // Throws InputError (at the story) when the story's point of view is not an entity of the

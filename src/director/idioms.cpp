@@ -53,11 +53,10 @@ std::vector<Idiom> makeIdioms() {
   Idiom shielded;
   shielded.name = "shielded";
   shielded.condition = Condition::kShielded;
-  shielded.frames = {
-      frame(kPeak, -8, kPov, kNone, Shot::kFirstPerson, Transition::kSubject, LayoutHint::kNeutral,
-            "Through {actor}'s eyes, shielded"),
-      frame(kPeak, 8, kPov, kNone, Shot::kFirstPerson, Transition::kAction, LayoutHint::kSmall,
-            "{actor} charges on, untouchable")};
+  shielded.frames = {frame(kPeak, -8, kPov, kNone, Shot::kFirstPerson, Transition::kSubject,
+                           LayoutHint::kNeutral, "Through {actor}'s eyes, shielded"),
+                     frame(kPeak, 8, kPov, kNone, Shot::kFirstPerson, Transition::kAction,
+                           LayoutHint::kSmall, "{actor} charges on, untouchable")};
   idioms.push_back(shielded);
 
   // A peak with many entities: one wide shot (frame 10 of Figure 11).
@@ -76,15 +75,14 @@ std::vector<Idiom> makeIdioms() {
     firing.kind = "shoot";
     firing.pov = role;
     firing.outcomeKinds = {"hit", "kill"};
-    firing.frames = {
-        frame(kEvent, -3, kActor, kTarget, Shot::kMedium, Transition::kSubject, LayoutHint::kSmall,
-              "{actor} aims the {weapon} at {target}"),
-        frame(kOutcome, 2, kActor, kTarget, Shot::kMedium, Transition::kAction, LayoutHint::kSmall,
-              "{actor} fires the {weapon} at {target}", true),
-        frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kSubject, LayoutHint::kSmall,
-              "{target} is hit"),
-        frame(kOutcome, 14, kTarget, kActor, Shot::kCloseUp, Transition::kAction, LayoutHint::kSmall,
-              "{target} reels from the blow")};
+    firing.frames = {frame(kEvent, -3, kActor, kTarget, Shot::kMedium, Transition::kSubject,
+                           LayoutHint::kSmall, "{actor} aims the {weapon} at {target}"),
+                     frame(kOutcome, 2, kActor, kTarget, Shot::kMedium, Transition::kAction,
+                           LayoutHint::kSmall, "{actor} fires the {weapon} at {target}", true),
+                     frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kSubject,
+                           LayoutHint::kSmall, "{target} is hit"),
+                     frame(kOutcome, 14, kTarget, kActor, Shot::kCloseUp, Transition::kAction,
+                           LayoutHint::kSmall, "{target} reels from the blow")};
     firing.frames[2].deadDescription = "{target} goes down";
     firing.frames[3].deadDescription = "{target} lies still";
     idioms.push_back(firing);

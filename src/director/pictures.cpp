@@ -30,16 +30,21 @@ void finishSurface(cairo_surface_t* surface, bool png, std::string& bytes,
   const cairo_status_t status = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error("cannot draw " + path.string() + ": " + cairo_status_to_string(status));
+    throw std::runtime_error("cannot draw " + path.string() + ": " +
+                             cairo_status_to_string(status));
   writeFileAtomically(path, bytes);
 }
 
 // Colours of Doom's players, for the path.
 void setPlayerColour(cairo_t* cr, const std::string& colour) {
-  if (colour == "indigo" || colour == "blue") cairo_set_source_rgb(cr, 0.25, 0.3, 0.85);
-  else if (colour == "brown") cairo_set_source_rgb(cr, 0.55, 0.35, 0.15);
-  else if (colour == "red") cairo_set_source_rgb(cr, 0.85, 0.15, 0.1);
-  else cairo_set_source_rgb(cr, 0.1, 0.65, 0.2);
+  if (colour == "indigo" || colour == "blue")
+    cairo_set_source_rgb(cr, 0.25, 0.3, 0.85);
+  else if (colour == "brown")
+    cairo_set_source_rgb(cr, 0.55, 0.35, 0.15);
+  else if (colour == "red")
+    cairo_set_source_rgb(cr, 0.85, 0.15, 0.1);
+  else
+    cairo_set_source_rgb(cr, 0.1, 0.65, 0.2);
 }
 
 }  // namespace
@@ -66,7 +71,8 @@ void drawDirectingMap(const std::filesystem::path& path, const world::World& wor
   std::string bytes;
   const bool png = extension == ".png";
   cairo_surface_t* surface =
-      png ? cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width), static_cast<int>(height))
+      png ? cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width),
+                                       static_cast<int>(height))
           : cairo_svg_surface_create_for_stream(appendBytes, &bytes, width, height);
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -112,8 +118,10 @@ void drawDirectingMap(const std::filesystem::path& path, const world::World& wor
           drawing = false;
           continue;
         }
-        if (drawing) cairo_line_to(cr, toX(s.x), toY(s.y));
-        else cairo_move_to(cr, toX(s.x), toY(s.y));
+        if (drawing)
+          cairo_line_to(cr, toX(s.x), toY(s.y));
+        else
+          cairo_move_to(cr, toX(s.x), toY(s.y));
         drawing = true;
       }
       setPlayerColour(cr, session.entities[static_cast<size_t>(pov)].color);
@@ -139,8 +147,10 @@ void drawDirectingMap(const std::filesystem::path& path, const world::World& wor
       cairo_line_to(cr, x + size * std::cos(yaw - half), y - size * std::sin(yaw - half));
       cairo_line_to(cr, x + size * std::cos(yaw + half), y - size * std::sin(yaw + half));
       cairo_close_path(cr);
-      if (frame.shot == Shot::kFirstPerson) cairo_set_source_rgba(cr, 0.9, 0.5, 0.0, 0.55);
-      else cairo_set_source_rgba(cr, 0.1, 0.55, 0.15, 0.45);
+      if (frame.shot == Shot::kFirstPerson)
+        cairo_set_source_rgba(cr, 0.9, 0.5, 0.0, 0.55);
+      else
+        cairo_set_source_rgba(cr, 0.1, 0.55, 0.15, 0.45);
       cairo_fill_preserve(cr);
       cairo_set_source_rgb(cr, 0.05, 0.3, 0.05);
       cairo_set_line_width(cr, 0.8);
@@ -177,11 +187,13 @@ void drawCandidateSheet(const std::filesystem::path& path, CameraSolver& solver,
   cairo_set_font_size(cr, 12);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_move_to(cr, pad, 15);
-  const std::string title = "tick " + std::to_string(frame.tick) + ", " + shotName(frame.shot) + " of " +
-                            (frame.main.empty() ? std::string("a point") : frame.main) + ": " + frame.description;
+  const std::string title = "tick " + std::to_string(frame.tick) + ", " + shotName(frame.shot) +
+                            " of " + (frame.main.empty() ? std::string("a point") : frame.main) +
+                            ": " + frame.description;
   cairo_show_text(cr, title.c_str());
 
-  const int hidden = frame.shot == Shot::kFirstPerson ? solver.session().findEntity(frame.main) : -1;
+  const int hidden =
+      frame.shot == Shot::kFirstPerson ? solver.session().findEntity(frame.main) : -1;
   render::FrameRequest request;
   request.width = w;
   request.height = h;
@@ -203,7 +215,8 @@ void drawCandidateSheet(const std::filesystem::path& path, CameraSolver& solver,
       }
     }
     cairo_surface_mark_dirty(image);
-    const double x = pad + (i % columns) * (w + pad), y = header + (i / columns) * (h + label + pad);
+    const double x = pad + (i % columns) * (w + pad),
+                 y = header + (i / columns) * (h + label + pad);
     cairo_set_source_surface(cr, image, x, y);
     cairo_paint(cr);
     cairo_surface_destroy(image);
@@ -219,10 +232,15 @@ void drawCandidateSheet(const std::filesystem::path& path, CameraSolver& solver,
       cairo_stroke(cr);
     }
     char text[96];
-    if (!candidate.usable) std::snprintf(text, sizeof text, "%d: blocked", i);
+    if (!candidate.usable)
+      std::snprintf(text, sizeof text, "%d: blocked", i);
     else
-      std::snprintf(text, sizeof text, "%d: %.0f%s%s  %d px", i, candidate.score, candidate.offSide ? " 180" : "",
-                    candidate.blind ? " blind" : candidate.advanced ? " adv" : "", candidate.mainPixels);
+      std::snprintf(text, sizeof text, "%d: %.0f%s%s  %d px", i, candidate.score,
+                    candidate.offSide ? " 180" : "",
+                    candidate.blind      ? " blind"
+                    : candidate.advanced ? " adv"
+                                         : "",
+                    candidate.mainPixels);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_move_to(cr, x, y + h + 11);
     cairo_show_text(cr, text);

@@ -30,12 +30,12 @@ struct PageGeometry {
 
 // A panel placed on a page.
 struct BookPanel {
-  std::string panel;          // the panel's id in panels.xml
+  std::string panel;  // the panel's id in panels.xml
   PanelType type = PanelType::kNeutral;
-  double ratio = 1;           // width in regular panel widths (1 = regular)
-  Rect rect;                  // where it is drawn, page coordinates
-  Rect crop;                  // the part of the image shown, image pixels; may reach outside
-                              // the image where balloons had to be kept (filled with paper)
+  double ratio = 1;               // width in regular panel widths (1 = regular)
+  Rect rect;                      // where it is drawn, page coordinates
+  Rect crop;                      // the part of the image shown, image pixels; may reach outside
+                                  // the image where balloons had to be kept (filled with paper)
   std::vector<Balloon> balloons;  // in page coordinates, font size in points
   int scene = 0;
   std::string description;
@@ -60,11 +60,11 @@ enum class PageKind { kTitle, kStory };
 
 struct BookPage {
   PageKind kind = PageKind::kStory;
-  int number = 0;         // printed folio; 0 for none (the title page)
-  std::string label;      // PDF page label: "Cover", "1", "2"...
+  int number = 0;                   // printed folio; 0 for none (the title page)
+  std::string label;                // PDF page label: "Cover", "1", "2"...
   std::vector<int> scenesStarting;  // scene indices whose first panel is on this page
   std::vector<BookRow> rows;
-  std::vector<BookPanel> art;       // the title page's cover art
+  std::vector<BookPanel> art;  // the title page's cover art
 };
 
 struct Book {
@@ -77,7 +77,7 @@ struct Book {
   std::string pov;
   std::string povName;
   int levelOfDetail = 0;
-  std::string date;        // the session's date from panels.xml; may be empty
+  std::string date;  // the session's date from panels.xml; may be empty
   PageGeometry geometry;
   int panelsPerRow = 4;
   double regularWidth = 0;  // one unit of the row, gutter included

@@ -73,12 +73,14 @@ BookPanel readPanel(const tinyxml2::XMLElement& element, const std::string& file
   panel.ratio = fields.number("ratio", 1, 0.01, 100);
   panel.rect = readRect(fields, "");
   panel.crop = readRect(fields, "crop-");
-  if (panel.rect.empty() || panel.crop.empty()) fields.fail("a panel needs a non-empty rectangle and crop");
+  if (panel.rect.empty() || panel.crop.empty())
+    fields.fail("a panel needs a non-empty rectangle and crop");
   panel.scene = static_cast<int>(fields.integer("scene", 0, 0, 1'000'000));
   panel.description = fields.text("description");
   fields.finish();
   rejectUnknownChildren(element, file, {"balloon"});
-  for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+  for (const auto* child = element.FirstChildElement(); child;
+       child = child->NextSiblingElement()) {
     XmlFields b(*child, file);
     Balloon balloon;
     balloon.kind = static_cast<BalloonKind>(b.choice("kind", kBalloonKinds, 0));
@@ -234,19 +236,22 @@ Book readBook(const std::filesystem::path& path) {
       scene.title = s.text("title");
       scene.zone = s.text("zone");
       scene.startTick = static_cast<int>(s.integer("start", 0, 0, 2'000'000'000));
-      scene.endTick = static_cast<int>(s.integer("end", scene.startTick, scene.startTick, 2'000'000'000));
+      scene.endTick =
+          static_cast<int>(s.integer("end", scene.startTick, scene.startTick, 2'000'000'000));
       s.finish();
       book.scenes.push_back(std::move(scene));
     } else if (name == "page") {
       XmlFields p(*child, file);
       BookPage page;
-      page.kind = p.choice("kind", {"title", "story"}, 1) == 0 ? PageKind::kTitle : PageKind::kStory;
+      page.kind =
+          p.choice("kind", {"title", "story"}, 1) == 0 ? PageKind::kTitle : PageKind::kStory;
       page.number = static_cast<int>(p.integer("number", 0, 0, 1'000'000));
       page.label = p.text("label", std::to_string(page.number));
       std::istringstream scenes(p.text("scenes"));
       for (std::string word; scenes >> word;) {
         const auto index = parseInteger(word);
-        if (!index || *index < 0 || *index > 1'000'000) p.fail("scenes: '" + word + "' is not a scene index");
+        if (!index || *index < 0 || *index > 1'000'000)
+          p.fail("scenes: '" + word + "' is not a scene index");
         page.scenesStarting.push_back(static_cast<int>(*index));
       }
       p.finish();
@@ -263,7 +268,8 @@ Book readBook(const std::filesystem::path& path) {
         row.fit = static_cast<RowFit>(r.choice("fit", kFits, 0));
         r.finish();
         rejectUnknownChildren(*part, file, {"panel"});
-        for (const auto* panel = part->FirstChildElement(); panel; panel = panel->NextSiblingElement()) {
+        for (const auto* panel = part->FirstChildElement(); panel;
+             panel = panel->NextSiblingElement()) {
           row.panels.push_back(readPanel(*panel, file));
         }
         page.rows.push_back(std::move(row));
@@ -275,7 +281,8 @@ Book readBook(const std::filesystem::path& path) {
     for (const int scene : page.scenesStarting) {
       if (!book.scenes.empty() && scene >= static_cast<int>(book.scenes.size())) {
         throw InputError(FileLoc{file, 0}, "page " + page.label + " starts scene " +
-                                               std::to_string(scene) + ", which the book does not have");
+                                               std::to_string(scene) +
+                                               ", which the book does not have");
       }
     }
   }

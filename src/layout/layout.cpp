@@ -14,7 +14,8 @@ double spread(std::vector<double*>& values, double excess, double low, double hi
   for (int round = 0; round < 8 && std::abs(excess) > 1e-12; ++round) {
     std::vector<double*> movable;
     for (double* value : values) {
-      if ((excess > 0 && *value < high - 1e-12) || (excess < 0 && *value > low + 1e-12)) movable.push_back(value);
+      if ((excess > 0 && *value < high - 1e-12) || (excess < 0 && *value > low + 1e-12))
+        movable.push_back(value);
     }
     if (movable.empty()) break;
     const double share = excess / static_cast<double>(movable.size());
@@ -79,8 +80,8 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
   assert(!window.empty());
   const size_t k = static_cast<size_t>(style.panelsPerRow);
   const size_t n = std::min(window.size(), k);
-  const auto firstBig = std::find(window.begin(), window.begin() + static_cast<long>(n),
-                                  PanelType::kBig);
+  const auto firstBig =
+      std::find(window.begin(), window.begin() + static_cast<long>(n), PanelType::kBig);
 
   // A short window (a scene or the book ends before k panels): the B and N panels stretch to
   // fill the row, as an artist widens the last panel of a sequence; S panels only when there
@@ -92,7 +93,8 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
         return type == PanelType::kNeutral || type == PanelType::kBig ||
                (smallToo && type == PanelType::kSmall);
       };
-      const auto stretchable = std::count_if(window.begin(), window.begin() + static_cast<long>(n), stretches);
+      const auto stretchable =
+          std::count_if(window.begin(), window.begin() + static_cast<long>(n), stretches);
       if (stretchable == 0) continue;
       const double share = 1 + double(k - n) / static_cast<double>(stretchable);
       for (size_t i = 0; i < n; ++i) {
@@ -253,10 +255,12 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       // exposition or a crowded moment) first, without its balloons, in the middle of the page.
       const Panel* art = &panels.panels.front();
       auto shown = [](const Panel& panel) {
-        const double area = panel.foreground.empty() ? 0 : panel.foreground.width * panel.foreground.height;
+        const double area =
+            panel.foreground.empty() ? 0 : panel.foreground.width * panel.foreground.height;
         const double share = area / std::max(1.0, static_cast<double>(panel.width) * panel.height);
         // A figure that fills the frame is a close-up, not a cover: the share counts up to a third.
-        return std::min(share, 0.33) - std::max(0.0, share - 0.5) + (panel.type == PanelType::kBig ? 0.05 : 0.0);
+        return std::min(share, 0.33) - std::max(0.0, share - 0.5) +
+               (panel.type == PanelType::kBig ? 0.05 : 0.0);
       };
       for (const auto& panel : panels.panels) {
         if (shown(panel) > shown(*art)) art = &panel;
@@ -278,7 +282,8 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     // The window: the next k panels, cut at a scene break when scenes start rows.
     std::vector<PanelType> window;
     const int scene = panels.panels[next].scene;
-    for (size_t i = next; i < panels.panels.size() && window.size() < size_t(style.panelsPerRow); ++i) {
+    for (size_t i = next; i < panels.panels.size() && window.size() < size_t(style.panelsPerRow);
+         ++i) {
       if (style.sceneStartsRow && panels.panels[i].scene != scene) break;
       window.push_back(panels.panels[i].type);
     }
@@ -305,8 +310,8 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       }
       const double cell = plan.ratios[static_cast<size_t>(i)] * book.regularWidth;
       const double width = cell - style.gutter;
-      const double x = style.geometry.rightToLeft ? live.x + live.width - offset - width
-                                                  : live.x + offset;
+      const double x =
+          style.geometry.rightToLeft ? live.x + live.width - offset - width : live.x + offset;
       row.panels.push_back(placePanel(panel, Rect{x, row.y, width, row.height},
                                       plan.ratios[static_cast<size_t>(i)]));
       offset += cell;

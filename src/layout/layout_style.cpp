@@ -74,8 +74,9 @@ void readSize(StrictTable& page, PageGeometry& geometry) {
   } else if (!parts.empty() && parts.size() <= 2) {
     const auto found = namedSizes().find(lower(parts[0]));
     if (found == namedSizes().end()) {
-      page.fail("size", "unknown page size '" + parts[0] + "'" + didYouMean(lower(parts[0]), names) +
-                            "; known: " + join(names, ", ") + ", or two lengths");
+      page.fail("size", "unknown page size '" + parts[0] + "'" +
+                            didYouMean(lower(parts[0]), names) + "; known: " + join(names, ", ") +
+                            ", or two lengths");
     }
     width = found->second.width;
     height = found->second.height;
@@ -98,10 +99,11 @@ void readSize(StrictTable& page, PageGeometry& geometry) {
 
 bool parseLength(const std::string& text, double& points) {
   static const std::vector<std::pair<std::string, double>> units = {
-      {"in", kPointsPerInch}, {"mm", kPointsPerMm}, {"cm", 10 * kPointsPerMm},
-      {"pt", 1.0},            {"pc", 12.0},         {"px", kPointsPerInch / 96.0}};
+      {"in", kPointsPerInch}, {"mm", kPointsPerMm},         {"cm", 10 * kPointsPerMm}, {"pt", 1.0},
+      {"pc", 12.0},           {"px", kPointsPerInch / 96.0}};
   for (const auto& [unit, scale] : units) {
-    if (text.size() > unit.size() && text.compare(text.size() - unit.size(), unit.size(), unit) == 0) {
+    if (text.size() > unit.size() &&
+        text.compare(text.size() - unit.size(), unit.size(), unit) == 0) {
       const auto number = parseFiniteNumber(text.substr(0, text.size() - unit.size()));
       if (!number) return false;
       points = *number * scale;

@@ -9,20 +9,20 @@
 namespace gamecomic::layout {
 
 struct LayoutStyle {
-  PageGeometry geometry;      // trim, bleed, live area, marks, direction
-  int panelsPerRow = 4;       // k: a row is k regular panels long (§8)
-  int rowsPerPage = 4;        // rows of equal height per page
-  double gutter = 9;          // points between panels and rows
-  double bigMin = 1.2;        // B expansion ratio range
+  PageGeometry geometry;  // trim, bleed, live area, marks, direction
+  int panelsPerRow = 4;   // k: a row is k regular panels long (§8)
+  int rowsPerPage = 4;    // rows of equal height per page
+  double gutter = 9;      // points between panels and rows
+  double bigMin = 1.2;    // B expansion ratio range
   double bigMax = 2.0;
-  double smallMin = 0.7;      // S condensation ratio range
+  double smallMin = 0.7;  // S condensation ratio range
   double smallMax = 1.0;
-  double neutralMin = 0.7;    // how far N panels may give or take to make a row fit
+  double neutralMin = 0.7;  // how far N panels may give or take to make a row fit
   double neutralMax = 2.0;
-  int tries = 8;              // random draws per row before falling back to regular sizes
-  bool sceneStartsRow = true; // a new scene begins on a new row
-  bool titlePage = true;      // a title page before the story
-  bool pageNumbers = true;    // folios on story pages
+  int tries = 8;               // random draws per row before falling back to regular sizes
+  bool sceneStartsRow = true;  // a new scene begins on a new row
+  bool titlePage = true;       // a title page before the story
+  bool pageNumbers = true;     // folios on story pages
 };
 
 // Reads [page] and [layout]; InputError for a bad or unknown key.

@@ -99,7 +99,8 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
     balloon.box = Rect{0, 0, oneLine.width * 1.12 + style.size * 0.2,
                        oneLine.height * 1.1 + oneLine.width * 0.12};
     // A sound effect is one word-picture: too big, it gets smaller letters, never split.
-    const double scale = std::min({1.0, maxBoxWidth / balloon.box.width, maxBoxHeight / balloon.box.height});
+    const double scale =
+        std::min({1.0, maxBoxWidth / balloon.box.width, maxBoxHeight / balloon.box.height});
     balloon.box.width *= scale;
     balloon.box.height *= scale;
     balloon.fontSize = style.size * scale;
@@ -114,13 +115,17 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
   // gets letters down to half the size.
   const auto longestWordAt = [&](const TextStyle& at) {
     double longest = 0;
-    for (const Token& word : words(u.text)) longest = std::max(longest, measurer.measure(word.text, at, -1).width);
+    for (const Token& word : words(u.text))
+      longest = std::max(longest, measurer.measure(word.text, at, -1).width);
     return longest;
   };
   double longestWord = longestWordAt(style);
-  const double room = maxBoxWidth * inner - (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+  const double room =
+      maxBoxWidth * inner -
+      (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
   if (longestWord + 1 > room && room > 0) {
-    style.size *= std::max(0.5, 0.97 * room / (longestWord + 1));  // text does not scale quite linearly
+    style.size *=
+        std::max(0.5, 0.97 * room / (longestWord + 1));  // text does not scale quite linearly
     balloon.fontSize = style.size;
     oneLine = measurer.measure(u.text, style, -1);
     longestWord = longestWordAt(style);

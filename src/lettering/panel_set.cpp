@@ -82,15 +82,16 @@ Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, in
   panel.width = static_cast<int>(fields.requiredInteger("width", 1, kMaxImageSide));
   panel.height = static_cast<int>(fields.requiredInteger("height", 1, kMaxImageSide));
   panel.type = static_cast<PanelType>(fields.choice("type", kTypeLetters, 3));
-  panel.scene = static_cast<int>(
-      fields.integer("scene", 0, 0, sceneCount > 0 ? sceneCount - 1 : 1'000'000));
+  panel.scene =
+      static_cast<int>(fields.integer("scene", 0, 0, sceneCount > 0 ? sceneCount - 1 : 1'000'000));
   panel.tick = static_cast<int>(fields.integer("tick", 0, 0, 2'000'000'000));
   panel.mainEntity = fields.text("main");
   panel.description = fields.text("description");
   fields.finish();
   rejectUnknownChildren(element, file, {"foreground", "entity", "balloon"});
   const double limit = 4.0 * kMaxImageSide;
-  for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+  for (const auto* child = element.FirstChildElement(); child;
+       child = child->NextSiblingElement()) {
     const std::string name = child->Name();
     if (name == "foreground") {
       XmlFields box(*child, file);
@@ -135,8 +136,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
   tinyxml2::XMLDocument document;
   const tinyxml2::XMLElement* root = &parseXmlDocument(document, text, file);
   if (std::string(root->Name()) != "panels") {
-    throw InputError(FileLoc{file, root->GetLineNum()},
-                     "expected a <panels> document");
+    throw InputError(FileLoc{file, root->GetLineNum()}, "expected a <panels> document");
   }
   XmlFields fields(*root, file);
   if (fields.required("format") != "gamecomic-panels") {
@@ -177,8 +177,8 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
       entry.title = scene.text("title");
       entry.zone = scene.text("zone");
       entry.startTick = static_cast<int>(scene.integer("start", 0, 0, 2'000'000'000));
-      entry.endTick = static_cast<int>(scene.integer("end", entry.startTick, entry.startTick,
-                                                     2'000'000'000));
+      entry.endTick =
+          static_cast<int>(scene.integer("end", entry.startTick, entry.startTick, 2'000'000'000));
       scene.finish();
       rejectUnknownChildren(*child, file, {});
       set.scenes.push_back(std::move(entry));
@@ -250,7 +250,8 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
         out.PushAttribute("tail-x", formatNumber(balloon.tail->x).c_str());
         out.PushAttribute("tail-y", formatNumber(balloon.tail->y).c_str());
       }
-      if (balloon.fontSize > 0) out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
+      if (balloon.fontSize > 0)
+        out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
       out.PushText(balloon.text.c_str());
       out.CloseElement(true);
     }

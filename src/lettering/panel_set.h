@@ -36,11 +36,11 @@ enum class BalloonKind { kSpeech, kShout, kWhisper, kThought, kCaption, kSound }
 // that text stays real text in the PDF.
 struct Balloon {
   BalloonKind kind = BalloonKind::kSpeech;
-  std::string speaker;   // entity id; empty for captions and sound effects
-  std::string text;      // as said; the style sheet decides letter case
-  Rect box;              // the balloon's body
+  std::string speaker;        // entity id; empty for captions and sound effects
+  std::string text;           // as said; the style sheet decides letter case
+  Rect box;                   // the balloon's body
   std::optional<Point> tail;  // tip of the tail, at the speaker's mouth
-  double fontSize = 0;   // in image pixels; 0 lets the style sheet decide
+  double fontSize = 0;        // in image pixels; 0 lets the style sheet decide
 };
 
 // B, S, F, N of the paper's §8.
@@ -49,15 +49,15 @@ enum class PanelType { kBig, kSmall, kFixed, kNeutral };
 // An entity seen in the panel.
 struct PanelEntity {
   std::string id;
-  Point head;        // projected head point
-  Rect box;          // bounding box of its pixels
+  Point head;  // projected head point
+  Rect box;    // bounding box of its pixels
 };
 
 struct Panel {
-  std::string id;           // unique in the set, also the image's base name
-  std::string image;        // file name, relative to the panels folder
-  std::string mask;         // file of entity ids per pixel (16-bit PNG), optional
-  int width = 0;            // pixels
+  std::string id;     // unique in the set, also the image's base name
+  std::string image;  // file name, relative to the panels folder
+  std::string mask;   // file of entity ids per pixel (16-bit PNG), optional
+  int width = 0;      // pixels
   int height = 0;
   PanelType type = PanelType::kNeutral;
   int scene = 0;            // index of the scene it tells
@@ -78,10 +78,10 @@ struct PanelScene {
 };
 
 struct PanelSet {
-  std::string title;      // the book's title
-  std::string session;    // the session log it came from
-  std::string map;        // MAP01
-  std::string pov;        // point of view entity id
+  std::string title;    // the book's title
+  std::string session;  // the session log it came from
+  std::string map;      // MAP01
+  std::string pov;      // point of view entity id
   std::string povName;
   int levelOfDetail = 0;  // 1..4, 0 for a threshold given directly
   std::string style;      // cartoon, focus

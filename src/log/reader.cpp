@@ -16,8 +16,8 @@ namespace {
 
 constexpr long long kMaxFileBytes = 4LL << 30;  // a log beyond 4 GiB is refused up front
 
-const std::vector<std::string> kPassageKinds = {"door", "stairs", "lift", "outdoor", "opening",
-                                                "teleport"};
+const std::vector<std::string> kPassageKinds = {"door",    "stairs",  "lift",
+                                                "outdoor", "opening", "teleport"};
 
 // Walks one element's attributes: each is claimed by name, and any left unclaimed is an error.
 class Attributes {
@@ -80,7 +80,8 @@ class Attributes {
   }
   // Throws for the first attribute nobody claimed.
   void rejectUnclaimed() const {
-    for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
+    for (const auto* attribute = element_.FirstAttribute(); attribute;
+         attribute = attribute->Next()) {
       if (!isClaimed(attribute->Name())) {
         fail(std::string("unknown attribute '") + attribute->Name() + "' in <" + element_.Name() +
              ">" + didYouMean(attribute->Name(), claimedNames()));
@@ -90,7 +91,8 @@ class Attributes {
   // The attributes nobody claimed, for open elements.
   std::map<std::string, std::string> unclaimed() const {
     std::map<std::string, std::string> out;
-    for (const auto* attribute = element_.FirstAttribute(); attribute; attribute = attribute->Next()) {
+    for (const auto* attribute = element_.FirstAttribute(); attribute;
+         attribute = attribute->Next()) {
       if (!isClaimed(attribute->Name())) out.emplace(attribute->Name(), attribute->Value());
     }
     return out;
@@ -127,7 +129,8 @@ double normalizedAngle(double degrees) {
 
 class SessionParser {
  public:
-  SessionParser(std::string file, const LogLimits& limits) : file_(std::move(file)), limits_(limits) {}
+  SessionParser(std::string file, const LogLimits& limits)
+      : file_(std::move(file)), limits_(limits) {}
 
   Session parse(const std::string& text) {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -155,8 +158,10 @@ class SessionParser {
     if (!versionText) attributes.fail("missing attribute 'version' in <gamelog>");
     const long long version = attributes.integer("version", versionText, 0, 1'000'000);
     if (version != kLogFormatVersion) {
-      attributes.fail("log format version " + std::to_string(version) + " is not supported (this "
-                      "program reads version " + std::to_string(kLogFormatVersion) + ")");
+      attributes.fail("log format version " + std::to_string(version) +
+                      " is not supported (this "
+                      "program reads version " +
+                      std::to_string(kLogFormatVersion) + ")");
     }
     session_.source = file_;
     session_.tickrate = static_cast<int>(attributes.integer("tickrate", 1, 1000).value_or(35));
@@ -177,7 +182,10 @@ class SessionParser {
         if (inTicks) fail(*child, "<zone> after the first <tick>; zones come before ticks");
         parseZone(*child);
       } else if (name == "entity") {
-        if (inTicks) fail(*child, "<entity> after the first <tick>; later entities go inside the <tick> where they appear");
+        if (inTicks)
+          fail(*child,
+               "<entity> after the first <tick>; later entities go inside the <tick> where they "
+               "appear");
         parseEntity(*child, 0);
       } else if (name == "tick") {
         if (!haveWorld) fail(*child, "<tick> before <world>");
@@ -250,10 +258,12 @@ class SessionParser {
     state.y = attributes.number("y").value_or(0);
     state.z = attributes.number("z").value_or(0);
     state.angle = normalizedAngle(attributes.number("angle").value_or(0));
-    state.health = static_cast<int>(attributes.integer("health", -1'000'000, 1'000'000).value_or(0));
+    state.health =
+        static_cast<int>(attributes.integer("health", -1'000'000, 1'000'000).value_or(0));
     state.armor = static_cast<int>(attributes.integer("armor", 0, 1'000'000).value_or(0));
     state.weapon = attributes.text("weapon");
-    if (const char* zone = attributes.find("zone")) state.zone = zoneReference(attributes, "zone", zone);
+    if (const char* zone = attributes.find("zone"))
+      state.zone = zoneReference(attributes, "zone", zone);
     state.present = attributes.flag("present").value_or(true);
     state.shielded = attributes.flag("shielded").value_or(false);
     entity.loc = attributes.line();
@@ -285,14 +295,16 @@ class SessionParser {
     tick.t = t;
     tick.loc = attributes.line();
     size_t sets = 0, events = 0;
-    for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    for (const auto* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
       const char first = child->Name()[0];
       sets += first == 's';
       events += first == 'e';
     }
     tick.changes.reserve(sets);
     tick.events.reserve(events);
-    for (const auto* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    for (const auto* child = element.FirstChildElement(); child;
+         child = child->NextSiblingElement()) {
       const std::string_view name = child->Name();
       if (name == "set") {
         tick.changes.push_back(parseSet(*child));
@@ -312,7 +324,8 @@ class SessionParser {
     Attributes attributes(element, file_);
     Change change;
     change.loc = attributes.line();
-    for (const auto* attribute = element.FirstAttribute(); attribute; attribute = attribute->Next()) {
+    for (const auto* attribute = element.FirstAttribute(); attribute;
+         attribute = attribute->Next()) {
       const std::string_view name = attribute->Name();
       const char* value = attribute->Value();
       EntityState& v = change.values;
@@ -370,18 +383,23 @@ class SessionParser {
     event.a = entityReference(attributes, "a", attributes.required("a").c_str());
     if (const char* b = attributes.find("b")) event.b = entityReference(attributes, "b", b);
     event.on = attributes.flag("on");
-    if (const char* zone = attributes.find("zone")) event.zone = zoneReference(attributes, "zone", zone);
-    if (const char* from = attributes.find("from")) event.from = zoneReference(attributes, "from", from);
+    if (const char* zone = attributes.find("zone"))
+      event.zone = zoneReference(attributes, "zone", zone);
+    if (const char* from = attributes.find("from"))
+      event.from = zoneReference(attributes, "from", from);
     event.via = attributes.text("via");
-    if (!event.via.empty() && std::find(kPassageKinds.begin(), kPassageKinds.end(), event.via) == kPassageKinds.end()) {
-      attributes.fail(attributes.badValue("via", event.via.c_str(), "one of " + join(kPassageKinds, ", ")) +
-                      didYouMean(event.via, kPassageKinds));
+    if (!event.via.empty() &&
+        std::find(kPassageKinds.begin(), kPassageKinds.end(), event.via) == kPassageKinds.end()) {
+      attributes.fail(
+          attributes.badValue("via", event.via.c_str(), "one of " + join(kPassageKinds, ", ")) +
+          didYouMean(event.via, kPassageKinds));
     }
     event.weapon = attributes.text("weapon");
     event.damage = attributes.number("damage");
     event.text = attributes.text("text");
     event.extra = attributes.unclaimed();
-    if (event.kind == "enter" && event.zone < 0) attributes.fail("an 'enter' event needs the attribute 'zone'");
+    if (event.kind == "enter" && event.zone < 0)
+      attributes.fail("an 'enter' event needs the attribute 'zone'");
     rejectChildren(element);
     return event;
   }

@@ -10,7 +10,7 @@
 namespace gamecomic {
 
 struct LogLimits {
-  long maxTicks = 2'000'000;    // about 16 hours at 35 ticks a second
+  long maxTicks = 2'000'000;  // about 16 hours at 35 ticks a second
   long maxEntities = 200'000;
   long maxZones = 100'000;
 };

@@ -21,7 +21,8 @@ void applyTick(const Session& session, const Tick& tick, std::vector<EntityState
   for (const Change& change : tick.changes) change.applyTo(state[change.entity]);
 }
 
-Replay::Replay(const Session& session, int interval) : session_(session), interval_(std::max(1, interval)) {
+Replay::Replay(const Session& session, int interval)
+    : session_(session), interval_(std::max(1, interval)) {
   std::vector<EntityState> state = initialState(session);
   keyframes_.push_back(state);
   for (size_t i = 0; i < session.ticks.size(); ++i) {
@@ -40,12 +41,14 @@ void Replay::stateAt(int t, std::vector<EntityState>& out) const {
   const auto& ticks = session_.ticks;
   // How many logged ticks have happened by t.
   const size_t done = static_cast<size_t>(
-      std::upper_bound(ticks.begin(), ticks.end(), t, [](int value, const Tick& tick) { return value < tick.t; }) -
+      std::upper_bound(ticks.begin(), ticks.end(), t,
+                       [](int value, const Tick& tick) { return value < tick.t; }) -
       ticks.begin());
   const size_t keyframe = done / static_cast<size_t>(interval_);
   assert(keyframe < keyframes_.size());
   out = keyframes_[keyframe];
-  for (size_t i = keyframe * static_cast<size_t>(interval_); i < done; ++i) applyTick(session_, ticks[i], out);
+  for (size_t i = keyframe * static_cast<size_t>(interval_); i < done; ++i)
+    applyTick(session_, ticks[i], out);
 }
 
 }  // namespace gamecomic

@@ -42,13 +42,13 @@ struct Zone {
 
 // The changing part of an entity. Absent fields in a <set> leave the value as it was.
 struct EntityState {
-  bool present = true;    // false before it spawns and after it is gone (an item picked up)
+  bool present = true;         // false before it spawns and after it is gone (an item picked up)
   double x = 0, y = 0, z = 0;  // Doom map units; z is the height of the feet
-  double angle = 0;       // degrees, counter-clockwise from east, in [0, 360)
+  double angle = 0;            // degrees, counter-clockwise from east, in [0, 360)
   int health = 0;
   int armor = 0;
   std::string weapon;
-  int zone = -1;          // index into Session::zones, -1 when unknown
+  int zone = -1;  // index into Session::zones, -1 when unknown
   bool shielded = false;
 
   bool operator==(const EntityState&) const = default;
@@ -97,13 +97,13 @@ struct Change {
 
 // An event: a durative interaction (on set) or an action (its outset only, on unset).
 struct Event {
-  std::string kind;  // see, shoot, hit, kill, die, pickup, say, enter, shield, … (open)
-  int a = -1;        // the entity doing it (index), always set
-  int b = -1;        // the entity it is done to, -1 when none
+  std::string kind;        // see, shoot, hit, kill, die, pickup, say, enter, shield, … (open)
+  int a = -1;              // the entity doing it (index), always set
+  int b = -1;              // the entity it is done to, -1 when none
   std::optional<bool> on;  // durative: true at the start, false at the end
-  int zone = -1;     // enter: the zone entered
-  int from = -1;     // enter: the zone left, -1 when unknown
-  std::string via;   // enter: door, stairs, lift, outdoor, opening
+  int zone = -1;           // enter: the zone entered
+  int from = -1;           // enter: the zone left, -1 when unknown
+  std::string via;         // enter: door, stairs, lift, outdoor, opening
   std::string weapon;
   std::optional<double> damage;
   std::string text;  // say

@@ -34,11 +34,14 @@ std::string summarizeSession(const Session& session) {
     zones += fmt::format("{}{} ({}{})", zones.empty() ? "" : ", ", zone.id, zone.name,
                          zone.outdoor ? ", outdoors" : "");
   }
-  if (session.zones.size() > kZonesListed) zones += fmt::format(", and {} more", session.zones.size() - kZonesListed);
+  if (session.zones.size() > kZonesListed)
+    zones += fmt::format(", and {} more", session.zones.size() - kZonesListed);
   std::string out = fmt::format("{}: a valid session log\n", session.source);
-  out += fmt::format("world:    {} {} in {}\n", session.world.engine, session.world.map, session.world.wad);
+  out += fmt::format("world:    {} {} in {}\n", session.world.engine, session.world.map,
+                     session.world.wad);
   out += fmt::format("time:     {} ticks at {} a second, {:.1f} s ({} ticks logged, {} changes)\n",
-                     session.lastTick(), session.tickrate, session.seconds(), session.ticks.size(), changes);
+                     session.lastTick(), session.tickrate, session.seconds(), session.ticks.size(),
+                     changes);
   out += fmt::format("entities: {} ({})\n", session.entities.size(), counts(entitiesByClass));
   long events = 0;
   for (const auto& [kind, count] : eventsByKind) events += count;

@@ -22,19 +22,26 @@ namespace {
 
 PanelType panelType(director::LayoutHint hint) {
   switch (hint) {
-    case director::LayoutHint::kBig: return PanelType::kBig;
-    case director::LayoutHint::kSmall: return PanelType::kSmall;
-    case director::LayoutHint::kFixed: return PanelType::kFixed;
-    case director::LayoutHint::kNeutral: return PanelType::kNeutral;
+    case director::LayoutHint::kBig:
+      return PanelType::kBig;
+    case director::LayoutHint::kSmall:
+      return PanelType::kSmall;
+    case director::LayoutHint::kFixed:
+      return PanelType::kFixed;
+    case director::LayoutHint::kNeutral:
+      return PanelType::kNeutral;
   }
   return PanelType::kNeutral;
 }
 
 BalloonKind balloonKind(director::BalloonKind kind) {
   switch (kind) {
-    case director::BalloonKind::kShout: return BalloonKind::kShout;
-    case director::BalloonKind::kWhisper: return BalloonKind::kWhisper;
-    case director::BalloonKind::kSpeech: return BalloonKind::kSpeech;
+    case director::BalloonKind::kShout:
+      return BalloonKind::kShout;
+    case director::BalloonKind::kWhisper:
+      return BalloonKind::kWhisper;
+    case director::BalloonKind::kSpeech:
+      return BalloonKind::kSpeech;
   }
   return BalloonKind::kSpeech;
 }
@@ -45,7 +52,8 @@ std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& f
   for (const auto& balloon : frame.balloons) {
     utterances.push_back({balloonKind(balloon.kind), balloon.speaker, balloon.text});
   }
-  if (!frame.soundEffect.empty()) utterances.push_back({BalloonKind::kSound, frame.main, frame.soundEffect});
+  if (!frame.soundEffect.empty())
+    utterances.push_back({BalloonKind::kSound, frame.main, frame.soundEffect});
   return utterances;
 }
 
@@ -165,7 +173,8 @@ PanelsConfig readPanelsConfig(const StyleSheet& sheet) {
   config.lettering.text.upperCase = letteringTable.string("case", "upper") == "upper";
   config.lettering.text.bold = letteringTable.string("weight", "bold") == "bold";
   StrictTable page = sheet.section("page");
-  if (page.string("direction", "ltr") == "rtl") config.lettering.direction = lettering::ReadingDirection::kRightToLeft;
+  if (page.string("direction", "ltr") == "rtl")
+    config.lettering.direction = lettering::ReadingDirection::kRightToLeft;
   return config;
 }
 
@@ -190,24 +199,25 @@ int PanelCache::misses() const { return data_->misses; }
 
 namespace {
 
-uint64_t pictureKey(const director::FrameDirective& frame, const render::Camera& camera, const PanelsConfig& config,
-                    int hidden) {
+uint64_t pictureKey(const director::FrameDirective& frame, const render::Camera& camera,
+                    const PanelsConfig& config, int hidden) {
   ContentHash hash;
   hash.add(static_cast<uint64_t>(frame.tick)).add(static_cast<uint64_t>(hidden + 1));
-  for (const double value : {camera.position.x, camera.position.y, camera.position.z, camera.yaw, camera.pitch,
-                             camera.verticalFov}) {
+  for (const double value : {camera.position.x, camera.position.y, camera.position.z, camera.yaw,
+                             camera.pitch, camera.verticalFov}) {
     hash.add(formatNumber(value));
   }
   hash.add(static_cast<uint64_t>(config.width)).add(static_cast<uint64_t>(config.height));
-  hash.add(stylize::styleName(config.stylize.style)).add(static_cast<uint64_t>(config.stylize.seed));
+  hash.add(stylize::styleName(config.stylize.style))
+      .add(static_cast<uint64_t>(config.stylize.seed));
   return hash.value();
 }
 
 }  // namespace
 
 PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
-                    const PanelsConfig& config, const std::filesystem::path& outputDir, PanelCache* cache,
-                    const std::function<void(int, int)>& progress) {
+                    const PanelsConfig& config, const std::filesystem::path& outputDir,
+                    PanelCache* cache, const std::function<void(int, int)>& progress) {
   std::filesystem::create_directories(outputDir);
   const Session& session = views.session();
   PanelSet set;
@@ -219,8 +229,8 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
   set.levelOfDetail = script.level;
   set.style = stylize::styleName(config.stylize.style);
   set.title = !config.title.empty() ? config.title
-              : script.level > 0   ? fmt::format("{}'s story, level {}", set.povName, script.level)
-                                   : fmt::format("{}'s story", set.povName);
+              : script.level > 0    ? fmt::format("{}'s story, level {}", set.povName, script.level)
+                                    : fmt::format("{}'s story", set.povName);
 
   std::vector<std::string> entityIds;
   for (const Entity& entity : session.entities) entityIds.push_back(entity.id);
@@ -238,7 +248,8 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
   std::vector<EntityState> state;
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const director::SceneDirective& sceneDirective = script.scenes[s];
-    set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone, sceneDirective.start, sceneDirective.end});
+    set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone,
+                          sceneDirective.start, sceneDirective.end});
     letterer.resetSides();
     std::vector<lettering::Utterance> carried;
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
@@ -256,13 +267,15 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
       if (cache) {
         std::lock_guard lock(cache->data_->mutex);
         const auto found = cache->data_->entries.find(key);
-        if (found != cache->data_->entries.end() && found->second.call < call) cached = &found->second;
+        if (found != cache->data_->entries.end() && found->second.call < call)
+          cached = &found->second;
       }
       if (cached) {
         ++cache->data_->hits;
         foreground = cached->foreground;
       } else {
-        buffers = std::make_shared<FrameBuffers>(views.renderView(camera, frame.tick, hidden, request));
+        buffers =
+            std::make_shared<FrameBuffers>(views.renderView(camera, frame.tick, hidden, request));
         foreground = lettering::findPanelForeground(*buffers, entityIds);
       }
 
@@ -272,7 +285,8 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
       // The frame, then as many equivalent frames as its words need.
       for (int copy = 0;; ++copy) {
         Panel panel;
-        panel.id = fmt::format("s{:02}-f{:03}{}", s + 1, f + 1, copy ? fmt::format("-{}", copy) : std::string());
+        panel.id = fmt::format("s{:02}-f{:03}{}", s + 1, f + 1,
+                               copy ? fmt::format("-{}", copy) : std::string());
         panel.width = config.width;
         panel.height = config.height;
         panel.type = panelType(frame.hint);
@@ -285,14 +299,15 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
         panel.entities = foreground.entities;
         panel.image = base + ".png";
         panel.mask = base + ".ids.png";
-        lettering::LetteredPanel lettered =
-            letterer.letterPanel({config.width, config.height, foreground.mask, foreground.entities}, utterances);
+        lettering::LetteredPanel lettered = letterer.letterPanel(
+            {config.width, config.height, foreground.mask, foreground.entities}, utterances);
         panel.balloons = std::move(lettered.balloons);
         if (!panel.balloons.empty()) panel.type = PanelType::kFixed;
         set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
         // The next frame of the scene may be the equivalent frame that goes on with the words.
-        const bool nextContinues = f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
+        const bool nextContinues =
+            f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
         if (utterances.empty() || nextContinues || copy >= 8) break;
       }
       carried = std::move(utterances);
@@ -306,7 +321,8 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
         if (cache) {
           std::lock_guard lock(cache->data_->mutex);
           ++cache->data_->misses;
-          cache->data_->entries.try_emplace(key, PanelCache::Data::Entry{image, mask, foreground, call});
+          cache->data_->entries.try_emplace(key,
+                                            PanelCache::Data::Entry{image, mask, foreground, call});
         }
         workers.add([buffers, image, mask, &config] {
           const cv::Mat picture = stylize::stylizePanel(*buffers, config.stylize);

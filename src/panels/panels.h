@@ -21,11 +21,11 @@
 namespace gamecomic::panels {
 
 struct PanelsConfig {
-  int width = 1024;   // panel image, pixels ([render] width)
-  int height = 768;   // ([render] height)
-  stylize::StylizeOptions stylize;     // [stylize]
+  int width = 1024;                       // panel image, pixels ([render] width)
+  int height = 768;                       // ([render] height)
+  stylize::StylizeOptions stylize;        // [stylize]
   lettering::LetteringOptions lettering;  // [placement], text from [lettering]
-  int jobs = 2;       // threads for stylization and image writing
+  int jobs = 2;                           // threads for stylization and image writing
   std::string title;  // the book's title; empty: made from the point of view and level
 };
 
@@ -44,7 +44,8 @@ class PanelCache;
 // each frame's tick). REQUIRES: script was directed from a story of views.session().
 // cache may be null. progress, when set, gets (frames done, frames in all).
 PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
-                    const PanelsConfig& config, const std::filesystem::path& outputDir, PanelCache* cache = nullptr,
+                    const PanelsConfig& config, const std::filesystem::path& outputDir,
+                    PanelCache* cache = nullptr,
                     const std::function<void(int, int)>& progress = {});
 
 class PanelCache {
@@ -55,8 +56,8 @@ class PanelCache {
   int misses() const;
 
  private:
-  friend PanelSet makePanels(const director::DirectingScript&, director::CameraSolver&, const PanelsConfig&,
-                             const std::filesystem::path&, PanelCache*,
+  friend PanelSet makePanels(const director::DirectingScript&, director::CameraSolver&,
+                             const PanelsConfig&, const std::filesystem::path&, PanelCache*,
                              const std::function<void(int, int)>&);
   struct Data;
   std::unique_ptr<Data> data_;

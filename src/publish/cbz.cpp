@@ -54,7 +54,8 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
       }
     }
   }
-  for (const auto& scene : book.scenes) locations.push_back(scene.zone.empty() ? scene.title : scene.zone);
+  for (const auto& scene : book.scenes)
+    locations.push_back(scene.zone.empty() ? scene.title : scene.zone);
 
   tinyxml2::XMLPrinter out;
   out.PushHeader(false, true);
@@ -64,9 +65,10 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
   element(out, "Title", book.title.empty() ? "A GameComic" : book.title);
   element(out, "Series", book.map.empty() ? std::string("GameComic") : "GameComic: " + book.map);
   if (book.levelOfDetail > 0) element(out, "Number", std::to_string(book.levelOfDetail));
-  element(out, "Summary", who + "'s story of " + (book.session.empty() ? "a game session" : book.session) +
-                              (book.map.empty() ? "" : " on " + book.map) + ", " +
-                              levelOfDetailWords(book.levelOfDetail) + ".");
+  element(out, "Summary",
+          who + "'s story of " + (book.session.empty() ? "a game session" : book.session) +
+              (book.map.empty() ? "" : " on " + book.map) + ", " +
+              levelOfDetailWords(book.levelOfDetail) + ".");
   element(out, "Year", date.year);
   element(out, "Month", date.month);
   element(out, "Day", date.day);
@@ -89,9 +91,10 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
     out.PushAttribute("ImageSize", static_cast<int64_t>(pages[i].png.size()));
     if (!page.scenesStarting.empty()) {
       const int scene = page.scenesStarting.front();
-      const std::string mark = scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()
-                                   ? book.scenes[size_t(scene)].title
-                                   : "Scene " + std::to_string(scene + 1);
+      const std::string mark =
+          scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()
+              ? book.scenes[size_t(scene)].title
+              : "Scene " + std::to_string(scene + 1);
       out.PushAttribute("Bookmark", mark.c_str());
     }
     out.PushAttribute("ImageWidth", pages[i].width);

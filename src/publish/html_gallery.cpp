@@ -1,9 +1,8 @@
 // The HTML gallery: a reader page per book page, a transcript per book and an index of every
 // book, from mustache templates. Every text from the log goes through {{...}}, which escapes.
-#include <kainjow/mustache.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <kainjow/mustache.hpp>
 #include <map>
 
 #include "core/atomic_file.h"
@@ -16,14 +15,13 @@ namespace {
 
 namespace mustache = kainjow::mustache;
 
-std::string percent(double value) {
-  return formatNumber(std::round(value * 1000) / 1000 + 0.0);
-}
+std::string percent(double value) { return formatNumber(std::round(value * 1000) / 1000 + 0.0); }
 
 std::string cssColor(const Color& color) {
   char text[8];
   std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(color.r * 255)),
-                static_cast<int>(std::lround(color.g * 255)), static_cast<int>(std::lround(color.b * 255)));
+                static_cast<int>(std::lround(color.g * 255)),
+                static_cast<int>(std::lround(color.b * 255)));
   return text;
 }
 
@@ -62,9 +60,10 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
         words.set("who", "Sound:");
       } else {
         words.set("who", speakerName(book, balloon.speaker) +
-                             (balloon.kind == BalloonKind::kThought ? " thinks:" :
-                              balloon.kind == BalloonKind::kWhisper ? " whispers:" :
-                              balloon.kind == BalloonKind::kShout ? " shouts:" : ":"));
+                             (balloon.kind == BalloonKind::kThought   ? " thinks:"
+                              : balloon.kind == BalloonKind::kWhisper ? " whispers:"
+                              : balloon.kind == BalloonKind::kShout   ? " shouts:"
+                                                                      : ":"));
       }
       words.set("text", balloon.text);
       said.push_back(words);
@@ -74,10 +73,11 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
   };
   if (page.kind == PageKind::kTitle) {
     mustache::data line;
-    line.set("seen", "The title page: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
-                         ". " + speakerName(book, book.pov) + "'s story" +
-                         (book.map.empty() ? "" : " on " + book.map) + ", " +
-                         levelOfDetailWords(book.levelOfDetail) + ".");
+    line.set("seen",
+             "The title page: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
+                 ". " + speakerName(book, book.pov) + "'s story" +
+                 (book.map.empty() ? "" : " on " + book.map) + ", " +
+                 levelOfDetailWords(book.levelOfDetail) + ".");
     line.set("said", mustache::data{mustache::data::type::list});
     lines.push_back(line);
   }
@@ -118,8 +118,9 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     }
   }
   std::vector<LevelLink> levels = options.levels;
-  std::sort(levels.begin(), levels.end(),
-            [](const LevelLink& a, const LevelLink& b) { return a.levelOfDetail < b.levelOfDetail; });
+  std::sort(levels.begin(), levels.end(), [](const LevelLink& a, const LevelLink& b) {
+    return a.levelOfDetail < b.levelOfDetail;
+  });
 
   for (size_t i = 0; i < pages.size(); ++i) {
     const ReaderPage& page = pages[i];
@@ -161,15 +162,16 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
                                                   : level.bookId);
         const bool current = level.bookId == options.bookId;
         item.set("href", current ? page.file
-                                 : "../../" + level.bookId + "/reader/0001.html?scene=" +
-                                       std::to_string(page.scene));
+                                 : "../../" + level.bookId +
+                                       "/reader/0001.html?scene=" + std::to_string(page.scene));
         item.set("current", current);
         levelList.push_back(item);
       }
     }
     data.set("levels", levelList);
     data.set("lines", transcriptLines(book, *page.page));
-    writeFileAtomically(readerDir / page.file, render(options.templatesDir, "reader.mustache", data));
+    writeFileAtomically(readerDir / page.file,
+                        render(options.templatesDir, "reader.mustache", data));
     files.push_back(prefix + page.file);
   }
 
@@ -177,8 +179,9 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
   setCommon(data, book, style);
   data.set("firstPage", pages.front().file);
   data.set("about", "Everything the book shows and says, page by page, in reading order. " +
-                        speakerName(book, book.pov) + "'s story" + (book.map.empty() ? "" : " on " + book.map) +
-                        ", " + levelOfDetailWords(book.levelOfDetail) + ".");
+                        speakerName(book, book.pov) + "'s story" +
+                        (book.map.empty() ? "" : " on " + book.map) + ", " +
+                        levelOfDetailWords(book.levelOfDetail) + ".");
   mustache::data pageList{mustache::data::type::list};
   for (const auto& page : pages) {
     mustache::data item;
@@ -187,7 +190,8 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     mustache::data scenes{mustache::data::type::list};
     for (const int scene : page.page->scenesStarting) {
       std::string title = "Scene " + std::to_string(scene + 1);
-      if (scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()) {
+      if (scene < static_cast<int>(book.scenes.size()) &&
+          !book.scenes[size_t(scene)].title.empty()) {
         title += ": " + book.scenes[size_t(scene)].title;
       }
       scenes.push_back(mustache::data(title));
@@ -197,7 +201,8 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     pageList.push_back(item);
   }
   data.set("pages", pageList);
-  writeFileAtomically(readerDir / "transcript.html", render(options.templatesDir, "transcript.mustache", data));
+  writeFileAtomically(readerDir / "transcript.html",
+                      render(options.templatesDir, "transcript.mustache", data));
   files.push_back(prefix + "transcript.html");
 }
 
@@ -221,7 +226,8 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
       return a->levelOfDetail < b->levelOfDetail;
     });
     mustache::data section;
-    section.set("name", list.front()->povName.empty() ? (pov.empty() ? "Books" : pov) : list.front()->povName);
+    section.set("name", list.front()->povName.empty() ? (pov.empty() ? "Books" : pov)
+                                                      : list.front()->povName);
     mustache::data items{mustache::data::type::list};
     for (const PublishedBook* book : list) {
       mustache::data item;
@@ -233,8 +239,9 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
       item.set("thumbnail", book->thumbnail);
       item.set("thumbnailWidth", std::to_string(book->thumbnailWidth));
       item.set("thumbnailHeight", std::to_string(book->thumbnailHeight));
-      item.set("alt", "Cover of " + (book->title.empty() ? std::string("A GameComic") : book->title) +
-                          ", " + levelOfDetailWords(book->levelOfDetail));
+      item.set("alt", "Cover of " +
+                          (book->title.empty() ? std::string("A GameComic") : book->title) + ", " +
+                          levelOfDetailWords(book->levelOfDetail));
       if (!book->pdf.empty()) item.set("pdf", book->pdf);
       if (!book->cbz.empty()) item.set("cbz", book->cbz);
       items.push_back(item);

@@ -14,7 +14,8 @@ namespace gamecomic::publish {
 namespace {
 
 void appendPng(png_structp png, png_bytep data, png_size_t length) {
-  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), length);
+  static_cast<std::string*>(png_get_io_ptr(png))
+      ->append(reinterpret_cast<const char*>(data), length);
 }
 
 void flushPng(png_structp) {}
@@ -59,7 +60,8 @@ std::string encodePng(cairo_surface_t* surface) {
   png_write_info(png, info);
   // Cairo's pixels are native-endian 32-bit xRGB words.
   for (int y = 0; y < height; ++y) {
-    const auto* source = reinterpret_cast<const uint32_t*>(pixels + static_cast<ptrdiff_t>(y) * stride);
+    const auto* source =
+        reinterpret_cast<const uint32_t*>(pixels + static_cast<ptrdiff_t>(y) * stride);
     for (int x = 0; x < width; ++x) {
       const uint32_t p = source[x];
       row[static_cast<size_t>(x) * 3] = static_cast<png_byte>(p >> 16);
@@ -129,7 +131,8 @@ void attachJpeg(cairo_surface_t* surface, int quality, bool gray) {
   auto* data = static_cast<unsigned char*>(std::malloc(jpeg.size()));
   if (!data) throw std::bad_alloc();
   std::memcpy(data, jpeg.data(), jpeg.size());
-  const cairo_status_t status = cairo_surface_set_mime_data(surface, CAIRO_MIME_TYPE_JPEG, data, jpeg.size(), std::free, data);
+  const cairo_status_t status = cairo_surface_set_mime_data(surface, CAIRO_MIME_TYPE_JPEG, data,
+                                                            jpeg.size(), std::free, data);
   if (status != CAIRO_STATUS_SUCCESS) {
     std::free(data);
     throw std::runtime_error(std::string("attaching JPEG data: ") + cairo_status_to_string(status));

@@ -26,8 +26,8 @@ std::string finishPdf(const std::string& cairoPdf, const Book& book);
 
 // One page as the CBZ and the HTML reader see it.
 struct PageImage {
-  std::string name;   // "0001.png"
-  std::string png;    // the bytes
+  std::string name;  // "0001.png"
+  std::string png;   // the bytes
   int width = 0;
   int height = 0;
 };
@@ -39,9 +39,9 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
 
 // A panel of the HTML reader: an image of its own, placed over the page in percent.
 struct ReaderPanel {
-  std::string src;    // 2x, relative to the reader page
+  std::string src;  // 2x, relative to the reader page
   std::string src1x;
-  int width = 0;      // 1x pixels
+  int width = 0;  // 1x pixels
   int height = 0;
   double left = 0, top = 0, widthPercent = 0, heightPercent = 0;
   std::string alt;
@@ -49,9 +49,9 @@ struct ReaderPanel {
 
 struct ReaderPage {
   const BookPage* page = nullptr;
-  std::string file;                // "0001.html"
+  std::string file;                 // "0001.html"
   std::vector<ReaderPanel> panels;  // the cover is one panel of the whole page
-  int scene = 0;                   // the scene the page is in, for the level switch
+  int scene = 0;                    // the scene the page is in, for the level switch
 };
 
 // The reader pages, the transcript and the book's thumbnail reference; appends to files.

@@ -21,12 +21,14 @@ struct LayoutDeleter {
 };
 using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
 
-void setColor(cairo_t* cr, const Color& color) { cairo_set_source_rgb(cr, color.r, color.g, color.b); }
+void setColor(cairo_t* cr, const Color& color) {
+  cairo_set_source_rgb(cr, color.r, color.g, color.b);
+}
 
 // A layout at 72 dpi (user space is points) with unhinted metrics, so that the PDF, the SVG
 // and the PNG break lines in the same places.
-LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families,
-                     double size, bool bold, bool upper) {
+LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families, double size,
+                     bool bold, bool upper) {
   PangoContext* context = pango_cairo_create_context(cr);
   pango_cairo_context_set_resolution(context, 72);
   cairo_font_options_t* options = cairo_font_options_create();
@@ -45,7 +47,9 @@ LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& fa
 
   PangoAttrList* attributes = pango_attr_list_new();
 #if PANGO_VERSION_CHECK(1, 50, 0)
-  if (upper) pango_attr_list_insert(attributes, pango_attr_text_transform_new(PANGO_TEXT_TRANSFORM_UPPERCASE));
+  if (upper)
+    pango_attr_list_insert(attributes,
+                           pango_attr_text_transform_new(PANGO_TEXT_TRANSFORM_UPPERCASE));
   pango_layout_set_text(layout.get(), text.data(), static_cast<int>(text.size()));
 #else
   if (upper) {
@@ -155,7 +159,8 @@ void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Co
   pango_layout_get_extents(layout, nullptr, &logical);
   cairo_save(cr);
   setColor(cr, ink);
-  cairo_move_to(cr, cx - extent.width / 2 - logical.x / double(PANGO_SCALE), cy - extent.height / 2);
+  cairo_move_to(cr, cx - extent.width / 2 - logical.x / double(PANGO_SCALE),
+                cy - extent.height / 2);
   pango_cairo_show_layout(cr, layout);
   cairo_restore(cr);
 }
@@ -164,11 +169,16 @@ void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Co
 
 std::string levelOfDetailWords(int level) {
   switch (level) {
-    case 1: return "level 1 of 4: the highlights";
-    case 2: return "level 2 of 4: a short telling";
-    case 3: return "level 3 of 4: the full story";
-    case 4: return "level 4 of 4: in every detail";
-    default: return "a threshold of its own";
+    case 1:
+      return "level 1 of 4: the highlights";
+    case 2:
+      return "level 2 of 4: a short telling";
+    case 3:
+      return "level 3 of 4: the full story";
+    case 4:
+      return "level 4 of 4: in every detail";
+    default:
+      return "a threshold of its own";
   }
 }
 
@@ -187,7 +197,9 @@ PagePainter::PagePainter(const Book& book, const PublishStyle& style) : book_(bo
     std::string got;
     if (font) {
       PangoFontDescription* described = pango_font_describe(font);
-      got = pango_font_description_get_family(described) ? pango_font_description_get_family(described) : "";
+      got = pango_font_description_get_family(described)
+                ? pango_font_description_get_family(described)
+                : "";
       pango_font_description_free(described);
       g_object_unref(font);
     }
@@ -218,7 +230,8 @@ cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, d
     cairo_scale(cr, width / panel.crop.width, height / panel.crop.height);
     cairo_set_source_surface(cr, image, -panel.crop.x, -panel.crop.y);
     // Bilinear is sharp enough down to half size and much cheaper than GOOD's convolution.
-    cairo_pattern_set_filter(cairo_get_source(cr), scale >= 0.5 ? CAIRO_FILTER_BILINEAR : CAIRO_FILTER_GOOD);
+    cairo_pattern_set_filter(cairo_get_source(cr),
+                             scale >= 0.5 ? CAIRO_FILTER_BILINEAR : CAIRO_FILTER_GOOD);
   }
   cairo_paint(cr);
   cairo_destroy(cr);
@@ -230,7 +243,8 @@ cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, d
       auto* row = reinterpret_cast<uint32_t*>(data + static_cast<ptrdiff_t>(y) * stride);
       for (int x = 0; x < width; ++x) {
         const uint32_t p = row[x];
-        const uint32_t luma = (((p >> 16) & 0xff) * 77 + ((p >> 8) & 0xff) * 150 + (p & 0xff) * 29) >> 8;
+        const uint32_t luma =
+            (((p >> 16) & 0xff) * 77 + ((p >> 8) & 0xff) * 150 + (p & 0xff) * 29) >> 8;
         row[x] = 0xff000000u | (luma << 16) | (luma << 8) | luma;
       }
     }
@@ -303,8 +317,9 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
                                   true, lettering.upperCase);
     const Extent extent = extentOf(layout.get());
     const double tilt = -0.12;
-    const double fit = std::min(box.width / (extent.width * std::cos(-tilt) + extent.height * std::sin(-tilt)),
-                                box.height / (extent.height * std::cos(-tilt) + extent.width * std::sin(-tilt)));
+    const double fit =
+        std::min(box.width / (extent.width * std::cos(-tilt) + extent.height * std::sin(-tilt)),
+                 box.height / (extent.height * std::cos(-tilt) + extent.width * std::sin(-tilt)));
     cairo_translate(cr, cx, cy);
     cairo_rotate(cr, tilt);
     cairo_scale(cr, fit, fit);
@@ -397,7 +412,8 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
           const double t = (i + 1) / 3.5;
           const double radius = std::min(rx, ry) * (0.16 - 0.04 * i);
           cairo_new_path(cr);
-          cairo_arc(cr, edge.x + (tip.x - edge.x) * t, edge.y + (tip.y - edge.y) * t, radius, 0, 2 * kPi);
+          cairo_arc(cr, edge.x + (tip.x - edge.x) * t, edge.y + (tip.y - edge.y) * t, radius, 0,
+                    2 * kPi);
           inkShape(cr, lettering, lettering.balloon, false);
         }
       }
@@ -429,13 +445,15 @@ void PagePainter::paintFolio(cairo_t* cr, const BookPage& page) const {
   const double bottomMargin = g.height - g.live.bottom();
   if (bottomMargin < 8) return;
   const double size = std::min(9.0, bottomMargin * 0.45);
-  LayoutPtr layout = makeLayout(cr, std::to_string(page.number), familyList(style_.lettering, style_.lettering.font),
-                                size, true, false);
+  LayoutPtr layout =
+      makeLayout(cr, std::to_string(page.number),
+                 familyList(style_.lettering, style_.lettering.font), size, true, false);
   paintLines(cr, layout.get(), g.live.x + g.live.width / 2, g.live.bottom() + bottomMargin / 2,
              style_.lettering.ink);
 }
 
-void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const {
+void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
+                                 const PanelRaster& raster) const {
   const PageGeometry& g = book_.geometry;
   const Rect& live = g.live;
   const std::string families = familyList(style_.lettering, style_.titleFont);
@@ -455,7 +473,8 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page, const PanelR
     pango_font_description_free(d);
     pango_layout_set_width(logo.get(), static_cast<int>(live.width * PANGO_SCALE));
     const Extent e = extentOf(logo.get());
-    if ((e.height <= titleBand * 0.9 && pango_layout_get_line_count(logo.get()) <= 3) || size <= 10) break;
+    if ((e.height <= titleBand * 0.9 && pango_layout_get_line_count(logo.get()) <= 3) || size <= 10)
+      break;
     size -= 2;
   }
   const Extent logoExtent = extentOf(logo.get());
@@ -486,7 +505,8 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page, const PanelR
     cairo_rotate(cr, -0.02);
     cairo_translate(cr, -(r.x + r.width / 2), -(r.y + r.height / 2));
     const double frame = std::max(3.0, r.width * 0.015);
-    cairo_rectangle(cr, r.x - frame + frame, r.y - frame + frame, r.width + 2 * frame, r.height + 2 * frame);
+    cairo_rectangle(cr, r.x - frame + frame, r.y - frame + frame, r.width + 2 * frame,
+                    r.height + 2 * frame);
     cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
     cairo_fill(cr);
     cairo_rectangle(cr, r.x - frame, r.y - frame, r.width + 2 * frame, r.height + 2 * frame);

@@ -9,7 +9,6 @@
 #include <qpdf/QPDFPageDocumentHelper.hh>
 #include <qpdf/QPDFPageObjectHelper.hh>
 #include <qpdf/QPDFWriter.hh>
-
 #include <stdexcept>
 
 #include "publish/outputs.h"
@@ -55,11 +54,13 @@ std::string finishPdf(const std::string& cairoPdf, const Book& book) {
   for (auto& page : QPDFPageDocumentHelper(pdf).getAllPages()) {
     QPDFObjectHandle object = page.getObjectHandle();
     object.replaceKey("/TrimBox", box(trim, trim, trim + g.width, trim + g.height));
-    object.replaceKey("/BleedBox", box(g.slug, g.slug, g.mediaWidth() - g.slug, g.mediaHeight() - g.slug));
+    object.replaceKey("/BleedBox",
+                      box(g.slug, g.slug, g.mediaWidth() - g.slug, g.mediaHeight() - g.slug));
   }
   QPDFObjectHandle root = pdf.getRoot();
   root.replaceKey("/PageLabels", pageLabels(book));
-  root.replaceKey("/PageMode", QPDFObjectHandle::newName(book.scenes.empty() ? "/UseNone" : "/UseOutlines"));
+  root.replaceKey("/PageMode",
+                  QPDFObjectHandle::newName(book.scenes.empty() ? "/UseNone" : "/UseOutlines"));
   if (g.rightToLeft) {
     QPDFObjectHandle preferences = QPDFObjectHandle::newDictionary();
     preferences.replaceKey("/Direction", QPDFObjectHandle::newName("/R2L"));

@@ -57,7 +57,6 @@ std::string canonicalSvgIds(const std::string& svg) {
   return out;
 }
 
-
 cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
@@ -145,8 +144,8 @@ class PanelImages {
   Job job(const std::string& id, const std::string& bookFile) const {
     const auto found = byId_.find(id);
     if (found == byId_.end()) {
-      throw InputError(FileLoc{bookFile, 0}, "the book places panel '" + id +
-                                                 "', which panels.xml does not have");
+      throw InputError(FileLoc{bookFile, 0},
+                       "the book places panel '" + id + "', which panels.xml does not have");
     }
     const Panel& panel = *found->second;
     return Job{id, dir_ / panel.image, panel.image, panel.width, panel.height, panel.loc};
@@ -181,7 +180,11 @@ class RasterCache {
   // jpegQuality > 0: JPEG data is attached for vector surfaces to embed as it is.
   RasterCache(PanelImages& images, double dpi, const PublishStyle& style, const Book& book,
               std::string bookFile, int jpegQuality)
-      : images_(images), dpi_(dpi), style_(style), book_(book), bookFile_(std::move(bookFile)),
+      : images_(images),
+        dpi_(dpi),
+        style_(style),
+        book_(book),
+        bookFile_(std::move(bookFile)),
         jpegQuality_(jpegQuality) {}
 
   cairo_surface_t* operator()(const BookPanel& panel) {
@@ -222,8 +225,10 @@ ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, d
   const int surfaceHeight = cairo_image_surface_get_height(page);
   const int x0 = std::clamp(static_cast<int>(std::floor(area.x * scale)), 0, surfaceWidth - 1);
   const int y0 = std::clamp(static_cast<int>(std::floor(area.y * scale)), 0, surfaceHeight - 1);
-  const int x1 = std::clamp(static_cast<int>(std::ceil(area.right() * scale)), x0 + 1, surfaceWidth);
-  const int y1 = std::clamp(static_cast<int>(std::ceil(area.bottom() * scale)), y0 + 1, surfaceHeight);
+  const int x1 =
+      std::clamp(static_cast<int>(std::ceil(area.right() * scale)), x0 + 1, surfaceWidth);
+  const int y1 =
+      std::clamp(static_cast<int>(std::ceil(area.bottom() * scale)), y0 + 1, surfaceHeight);
   const int width = x1 - x0;
   const int height = y1 - y0;
 
@@ -331,9 +336,11 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
                        "; formats: " + join(formatNames(), ","));
     }
   }
-  if (!isSafeId(options.bookId)) throw UsageError("book id '" + options.bookId + "' is not a folder name");
+  if (!isSafeId(options.bookId))
+    throw UsageError("book id '" + options.bookId + "' is not a folder name");
   auto wants = [&](const char* format) {
-    return std::find(options.formats.begin(), options.formats.end(), format) != options.formats.end();
+    return std::find(options.formats.begin(), options.formats.end(), format) !=
+           options.formats.end();
   };
   const bool pdf = wants("pdf"), svg = wants("svg"), png = wants("png"), html = wants("html"),
              cbz = wants("cbz");
@@ -378,7 +385,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
 
   PanelImages images(panels, panelsDir);
   RasterCache printRasters(images, style.printDpi, style, book, bookFile, style.jpegQuality);
-  RasterCache screenRasters(images, style.pngDpi, style, book, bookFile, svg ? style.jpegQuality : 0);
+  RasterCache screenRasters(images, style.pngDpi, style, book, bookFile,
+                            svg ? style.jpegQuality : 0);
   const PanelRaster printRaster = [&](const BookPanel& panel) { return printRasters(panel); };
   const PanelRaster screenRaster = [&](const BookPanel& panel) { return screenRasters(panel); };
   const double scale = style.pngDpi / 72.0;
@@ -391,7 +399,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   ProgressBar progress("publish " + options.bookId, static_cast<long>(book.pages.size()));
   for (size_t index = 0; index < book.pages.size(); ++index) {
     const BookPage& page = book.pages[index];
-    images.beginPage(&page, index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr, bookFile);
+    images.beginPage(&page, index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr,
+                     bookFile);
     if (pdf) {
       ContextPtr cr(cairo_create(pdfSurface.get()));
       cairo_translate(cr.get(), g.bleed + g.slug, g.bleed + g.slug);
@@ -399,7 +408,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       painter.paintCropMarks(cr.get());
       cairo_show_page(cr.get());
       for (const int scene : page.scenesStarting) {
-        const std::string name = scene < static_cast<int>(book.scenes.size()) && !book.scenes[size_t(scene)].title.empty()
+        const std::string name = scene < static_cast<int>(book.scenes.size()) &&
+                                         !book.scenes[size_t(scene)].title.empty()
                                      ? book.scenes[size_t(scene)].title
                                      : "Scene " + std::to_string(scene + 1);
         const std::string link = "page=" + std::to_string(index + 1);
@@ -435,11 +445,13 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         const std::string stem = pageStem.substr(0, pageStem.size() - 2);
         if (index == 0) {
           const int thumbWidth = style.thumbnailWidth;
-          const int thumbHeight = std::max(1, static_cast<int>(std::lround(thumbWidth * g.height / g.width)));
+          const int thumbHeight =
+              std::max(1, static_cast<int>(std::lround(thumbWidth * g.height / g.width)));
           SurfacePtr thumb(cairo_image_surface_create(CAIRO_FORMAT_RGB24, thumbWidth, thumbHeight));
           {
             ContextPtr cr(cairo_create(thumb.get()));
-            cairo_scale(cr.get(), double(thumbWidth) / pixelWidth, double(thumbHeight) / pixelHeight);
+            cairo_scale(cr.get(), double(thumbWidth) / pixelWidth,
+                        double(thumbHeight) / pixelHeight);
             cairo_set_source_surface(cr.get(), raster.get(), 0, 0);
             cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
             cairo_paint(cr.get());
@@ -479,7 +491,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     if (svg) {
       std::string svgBytes;
       {
-        SurfacePtr surface(cairo_svg_surface_create_for_stream(appendToString, &svgBytes, g.width, g.height));
+        SurfacePtr surface(
+            cairo_svg_surface_create_for_stream(appendToString, &svgBytes, g.width, g.height));
         cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
         {
           ContextPtr cr(cairo_create(surface.get()));
@@ -529,10 +542,12 @@ std::string BookDate::iso() const {
 BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoch) {
   BookDate date;
   if (sourceDateEpoch) {
-    const std::time_t seconds = static_cast<std::time_t>(std::max<int64_t>(*sourceDateEpoch, 315532800));
+    const std::time_t seconds =
+        static_cast<std::time_t>(std::max<int64_t>(*sourceDateEpoch, 315532800));
     std::tm utc{};
     gmtime_r(&seconds, &utc);
-    date = BookDate{utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour, utc.tm_min, utc.tm_sec};
+    date = BookDate{utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday,
+                    utc.tm_hour,        utc.tm_min,     utc.tm_sec};
   } else if (!book.date.empty()) {
     const std::string& d = book.date;
     date.year = std::stoi(d.substr(0, 4));

@@ -25,13 +25,13 @@ struct LevelLink {
 
 struct PublishOptions {
   std::vector<std::string> formats = {"pdf", "svg", "png", "html", "cbz"};
-  std::filesystem::path outDir;       // the gallery's root; the book goes to outDir/bookId
-  std::string bookId;                 // a folder name: letters, digits, '-', '_'
-  std::filesystem::path templatesDir; // templates/html
+  std::filesystem::path outDir;        // the gallery's root; the book goes to outDir/bookId
+  std::string bookId;                  // a folder name: letters, digits, '-', '_'
+  std::filesystem::path templatesDir;  // templates/html
   // Dates written into the outputs: SOURCE_DATE_EPOCH when set, else the book's date, else
   // 1980-01-01 (the earliest a ZIP archive can say). Never the clock.
   std::optional<int64_t> sourceDateEpoch;
-  std::vector<LevelLink> levels;      // every level of this point of view, this one included
+  std::vector<LevelLink> levels;  // every level of this point of view, this one included
 };
 
 // What the gallery's index needs to know of a published book.
@@ -42,9 +42,9 @@ struct PublishedBook {
   std::string povName;
   int levelOfDetail = 0;
   int pageCount = 0;
-  std::vector<std::string> files;     // written, relative to outDir, in a fixed order
+  std::vector<std::string> files;  // written, relative to outDir, in a fixed order
   // For the gallery, relative to outDir; empty when that format was not made.
-  std::string reader;                 // the first reader page
+  std::string reader;  // the first reader page
   std::string transcript;
   std::string thumbnail;
   int thumbnailWidth = 0;

@@ -19,7 +19,8 @@ Color readColor(StrictTable& table, const std::string& key, Color fallback) {
     return fallback;
   }
   const std::string text = table.string(key, "");
-  if (text.size() != 7 || text[0] != '#') table.fail(key, "'" + text + "' is not a colour like #1d2b53");
+  if (text.size() != 7 || text[0] != '#')
+    table.fail(key, "'" + text + "' is not a colour like #1d2b53");
   int values[6];
   for (int i = 0; i < 6; ++i) {
     values[i] = hexDigit(text[static_cast<size_t>(i) + 1]);
@@ -94,7 +95,8 @@ PublishStyle readPublishStyle(const StyleSheet& sheet) {
   png.finish();
 
   StrictTable html = sheet.section("html");
-  style.thumbnailWidth = static_cast<int>(html.integer("thumbnail-width", style.thumbnailWidth, {32, 1024}));
+  style.thumbnailWidth =
+      static_cast<int>(html.integer("thumbnail-width", style.thumbnailWidth, {32, 1024}));
   style.language = html.string("language", style.language);
   style.colorScheme = html.choice("color-scheme", style.colorScheme, {"auto", "light", "dark"});
   html.finish();

@@ -13,14 +13,14 @@ struct Color {
 };
 
 struct LetteringStyle {
-  std::string font = "Comic Neue";   // balloons and captions
+  std::string font = "Comic Neue";       // balloons and captions
   std::string fallback = "DejaVu Sans";  // for scripts the font lacks
-  double size = 8;                   // points, when the letterer left it to the style
-  double minSize = 5;                // text is shrunk down to this to fit its balloon
-  std::string weight = "bold";       // normal, bold
-  bool upperCase = true;             // comic lettering: all capitals
-  double padding = 4;                // inside the balloon
-  double line = 0.9;                 // outline width
+  double size = 8;                       // points, when the letterer left it to the style
+  double minSize = 5;                    // text is shrunk down to this to fit its balloon
+  std::string weight = "bold";           // normal, bold
+  bool upperCase = true;                 // comic lettering: all capitals
+  double padding = 4;                    // inside the balloon
+  double line = 0.9;                     // outline width
   Color ink{0, 0, 0};
   Color balloon{1, 1, 1};
   Color caption{1, 0.94, 0.66};
@@ -30,13 +30,13 @@ struct LetteringStyle {
 };
 
 struct PublishStyle {
-  std::string name;               // the style sheet's name
+  std::string name;  // the style sheet's name
   // [panel]
-  double border = 1.2;            // panel border width
+  double border = 1.2;  // panel border width
   Color borderColor{0, 0, 0};
   Color paper{1, 1, 1};
-  double printDpi = 300;          // panel images in the PDF are resampled to at most this
-  int jpegQuality = 90;           // panel pixels in the PDF and SVG are JPEG at this quality
+  double printDpi = 300;  // panel images in the PDF are resampled to at most this
+  int jpegQuality = 90;   // panel pixels in the PDF and SVG are JPEG at this quality
   LetteringStyle lettering;
   // [title]
   std::string titleFont = "Comic Neue";
@@ -48,13 +48,13 @@ struct PublishStyle {
   std::string subject = "A comic book of a recorded game session";
   std::string keywords = "comic, game, session";
   // [png]
-  double pngDpi = 192;            // PNG and CBZ pages; HTML panels at half of it are 1x
+  double pngDpi = 192;  // PNG and CBZ pages; HTML panels at half of it are 1x
   // [html]
-  int thumbnailWidth = 240;       // pixels
-  std::string language = "en";    // also the CBZ's LanguageISO
+  int thumbnailWidth = 240;          // pixels
+  std::string language = "en";       // also the CBZ's LanguageISO
   std::string colorScheme = "auto";  // light, dark, auto (follow the reader's system)
   // [cbz]
-  std::string publisher;          // ComicInfo Publisher, empty for none
+  std::string publisher;  // ComicInfo Publisher, empty for none
   std::string genre = "Action";
 };
 

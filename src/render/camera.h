@@ -15,9 +15,9 @@ inline constexpr double kPlayerEyeHeight = 41.0;
 inline constexpr double kDoomVerticalFov = 64.010820627834;
 
 struct Camera {
-  glm::dvec3 position{0.0};  // the eye, in map units
-  double yaw = 0;            // degrees, counter-clockwise from east
-  double pitch = 0;          // degrees, positive looks up; kept within (-89, 89)
+  glm::dvec3 position{0.0};               // the eye, in map units
+  double yaw = 0;                         // degrees, counter-clockwise from east
+  double pitch = 0;                       // degrees, positive looks up; kept within (-89, 89)
   double verticalFov = kDoomVerticalFov;  // degrees, top to bottom of the picture
   // Doom drew 320x200 pictures on 4:3 screens, so everything looked 1.2 times taller than it
   // is. 1.2 gives the game's look (pixels 1.2 times narrower than tall, in effect: the
@@ -34,7 +34,8 @@ struct Camera {
 // (z at its feet); angle in degrees as in the log.
 Camera firstPersonCamera(const glm::dvec3& feet, double angle, double eyeHeight = kPlayerEyeHeight);
 // A camera at eye looking at target (yaw and pitch from the direction between them).
-Camera lookAt(const glm::dvec3& eye, const glm::dvec3& target, double verticalFov = kDoomVerticalFov);
+Camera lookAt(const glm::dvec3& eye, const glm::dvec3& target,
+              double verticalFov = kDoomVerticalFov);
 
 // Where a point of the map appears in a picture of width x height pixels: x to the right and
 // y down from the top-left corner of the picture (pixel (i, j) covers [i, i+1) x [j, j+1)),

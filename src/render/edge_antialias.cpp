@@ -17,7 +17,8 @@ float luma(Rgb c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
 
 class Picture {
  public:
-  Picture(const uint8_t* rgba, int width, int height) : rgba_(rgba), width_(width), height_(height) {}
+  Picture(const uint8_t* rgba, int width, int height)
+      : rgba_(rgba), width_(width), height_(height) {}
 
   Rgb texel(int x, int y) const {
     x = std::clamp(x, 0, width_ - 1);
@@ -41,7 +42,9 @@ class Picture {
   int height_;
 };
 
-uint8_t toByte(float value) { return static_cast<uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f)); }
+uint8_t toByte(float value) {
+  return static_cast<uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
 
 }  // namespace
 
@@ -93,15 +96,18 @@ void antialiasEdges(FrameBuffers& frame, std::vector<uint8_t>& scratch) {
       const float lumaMax = std::max({lumaM, lumaNW, lumaNE, lumaSW, lumaSE});
       float dx = -((lumaNW + lumaNE) - (lumaSW + lumaSE));
       float dy = (lumaNW + lumaSW) - (lumaNE + lumaSE);
-      const float reduce = std::max((lumaNW + lumaNE + lumaSW + lumaSE) * (0.25f / 8.0f), 1.0f / 128.0f);
+      const float reduce =
+          std::max((lumaNW + lumaNE + lumaSW + lumaSE) * (0.25f / 8.0f), 1.0f / 128.0f);
       const float scale = 1.0f / (std::min(std::abs(dx), std::abs(dy)) + reduce);
       dx = std::clamp(dx * scale, -8.0f, 8.0f);
       dy = std::clamp(dy * scale, -8.0f, 8.0f);
-      const Rgb twoTaps = (picture.sample(cx + dx * (1.0f / 3.0f - 0.5f), cy + dy * (1.0f / 3.0f - 0.5f)) +
-                           picture.sample(cx + dx * (2.0f / 3.0f - 0.5f), cy + dy * (2.0f / 3.0f - 0.5f))) *
-                          0.5f;
-      const Rgb fourTaps =
-          twoTaps * 0.5f + (picture.sample(cx - dx * 0.5f, cy - dy * 0.5f) + picture.sample(cx + dx * 0.5f, cy + dy * 0.5f)) * 0.25f;
+      const Rgb twoTaps =
+          (picture.sample(cx + dx * (1.0f / 3.0f - 0.5f), cy + dy * (1.0f / 3.0f - 0.5f)) +
+           picture.sample(cx + dx * (2.0f / 3.0f - 0.5f), cy + dy * (2.0f / 3.0f - 0.5f))) *
+          0.5f;
+      const Rgb fourTaps = twoTaps * 0.5f + (picture.sample(cx - dx * 0.5f, cy - dy * 0.5f) +
+                                             picture.sample(cx + dx * 0.5f, cy + dy * 0.5f)) *
+                                                0.25f;
       const float lumaFour = luma(fourTaps);
       const Rgb result = (lumaFour < lumaMin || lumaFour > lumaMax) ? twoTaps : fourTaps;
       uint8_t* out = &frame.color[i * 4];

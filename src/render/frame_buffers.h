@@ -9,7 +9,14 @@
 
 namespace gamecomic {
 
-enum class Material : uint8_t { kNone = 0, kWall = 1, kFloor = 2, kCeiling = 3, kSky = 4, kSprite = 5 };
+enum class Material : uint8_t {
+  kNone = 0,
+  kWall = 1,
+  kFloor = 2,
+  kCeiling = 3,
+  kSky = 4,
+  kSprite = 5
+};
 
 // Every buffer is row-major with row 0 at the top of the picture, width * height pixels.
 struct FrameBuffers {

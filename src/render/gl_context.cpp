@@ -17,16 +17,26 @@ constexpr const char* kPackageAdvice =
 
 std::string eglErrorName(EGLint error) {
   switch (error) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    default: return "EGL error " + std::to_string(error);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    default:
+      return "EGL error " + std::to_string(error);
   }
 }
 
@@ -61,8 +71,8 @@ bool tryDisplay(EGLDisplay display, EGLContext& context, std::string& why) {
     return false;
   }
   // Pbuffer configs are what device and surfaceless displays offer; no surface is made.
-  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                     EGL_NONE};
+  const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configCount = 0;
   const bool noConfigOk = epoxy_has_egl_extension(display, "EGL_KHR_no_config_context");
@@ -73,9 +83,13 @@ bool tryDisplay(EGLDisplay display, EGLContext& context, std::string& why) {
     }
     config = EGL_NO_CONFIG_KHR;
   }
-  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+  const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
   context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttributes);
   if (context == EGL_NO_CONTEXT) {
     why = "no OpenGL 3.3 core context (" + eglErrorName(eglGetError()) + ")";
@@ -100,11 +114,13 @@ struct GlContext::State {
 
 GlContext::GlContext() : state_(std::make_unique<State>()) {
   if (!eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)) {
-    throw GlUnavailableError(std::string("cannot render: no EGL driver is installed; ") + kPackageAdvice);
+    throw GlUnavailableError(std::string("cannot render: no EGL driver is installed; ") +
+                             kPackageAdvice);
   }
   if (!hasClientExtension("EGL_EXT_platform_base")) {
     throw GlUnavailableError(
-        std::string("cannot render: the EGL library has no platform extension (EGL_EXT_platform_base); ") +
+        std::string(
+            "cannot render: the EGL library has no platform extension (EGL_EXT_platform_base); ") +
         kPackageAdvice);
   }
   std::vector<std::string> attempts;
@@ -112,8 +128,8 @@ GlContext::GlContext() : state_(std::make_unique<State>()) {
   // A GPU's EGL device first (hardware rendering where the machine has one), then Mesa's
   // surfaceless platform, then any other device (software ones).
   std::vector<EGLDeviceEXT> hardware, software;
-  if (hasClientExtension("EGL_EXT_device_enumeration") && hasClientExtension("EGL_EXT_device_query") &&
-      hasClientExtension("EGL_EXT_platform_device")) {
+  if (hasClientExtension("EGL_EXT_device_enumeration") &&
+      hasClientExtension("EGL_EXT_device_query") && hasClientExtension("EGL_EXT_platform_device")) {
     EGLint count = 0;
     eglQueryDevicesEXT(0, nullptr, &count);
     std::vector<EGLDeviceEXT> devices(static_cast<size_t>(count > 0 ? count : 0));
@@ -121,8 +137,9 @@ GlContext::GlContext() : state_(std::make_unique<State>()) {
     devices.resize(static_cast<size_t>(count > 0 ? count : 0));
     for (EGLDeviceEXT device : devices) {
       const char* extensions = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
-      const bool isSoftware = extensions && std::string_view(extensions).find("EGL_MESA_device_software") !=
-                                                std::string_view::npos;
+      const bool isSoftware =
+          extensions &&
+          std::string_view(extensions).find("EGL_MESA_device_software") != std::string_view::npos;
       (isSoftware ? software : hardware).push_back(device);
     }
     if (devices.empty()) attempts.push_back("EGL device platform: no device");
@@ -166,10 +183,11 @@ GlContext::GlContext() : state_(std::make_unique<State>()) {
   if (epoxy_gl_version() < 33) {
     eglMakeCurrent(state_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(state_->display, state_->context);
-    throw GlUnavailableError(std::string("cannot render: the OpenGL context is older than 3.3; ") + kPackageAdvice);
+    throw GlUnavailableError(std::string("cannot render: the OpenGL context is older than 3.3; ") +
+                             kPackageAdvice);
   }
-  description_ = std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) + ", " +
-                 reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ", " + platform;
+  description_ = std::string("OpenGL ") + reinterpret_cast<const char*>(glGetString(GL_VERSION)) +
+                 ", " + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ", " + platform;
 }
 
 GlContext::~GlContext() {

@@ -36,8 +36,9 @@ void writePng(const std::filesystem::path& path, int width, int height, int colo
     throw std::runtime_error("cannot write " + path.string());
   }
   png_set_write_fn(png, &file.stream(), writeToStream, flushStream);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bitDepth, colorType,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+               bitDepth, colorType, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, 3);
   png_text text{};
   std::string key = "Description", value = description ? description : "";
@@ -48,7 +49,8 @@ void writePng(const std::filesystem::path& path, int width, int height, int colo
     png_set_text(png, info, &text, 1);
   }
   png_write_info(png, info);
-  const int channels = colorType == PNG_COLOR_TYPE_GRAY ? 1 : (colorType == PNG_COLOR_TYPE_RGB ? 3 : 4);
+  const int channels =
+      colorType == PNG_COLOR_TYPE_GRAY ? 1 : (colorType == PNG_COLOR_TYPE_RGB ? 3 : 4);
   const size_t stride = static_cast<size_t>(width) * channels * (bitDepth / 8);
   for (int y = 0; y < height; ++y) {
     png_write_row(png, const_cast<png_bytep>(rows.data() + stride * static_cast<size_t>(y)));
@@ -79,12 +81,24 @@ void idColor(uint32_t id, uint8_t rgb[3]) {
   const double p = 0.15 * value, q = value * (1 - 0.85 * f), t = value * (0.15 + 0.85 * f);
   double r = 0, g = 0, b = 0;
   switch (sector % 6) {
-    case 0: r = value, g = t, b = p; break;
-    case 1: r = q, g = value, b = p; break;
-    case 2: r = p, g = value, b = t; break;
-    case 3: r = p, g = q, b = value; break;
-    case 4: r = t, g = p, b = value; break;
-    default: r = value, g = p, b = q; break;
+    case 0:
+      r = value, g = t, b = p;
+      break;
+    case 1:
+      r = q, g = value, b = p;
+      break;
+    case 2:
+      r = p, g = value, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = value;
+      break;
+    case 4:
+      r = t, g = p, b = value;
+      break;
+    default:
+      r = value, g = p, b = q;
+      break;
   }
   rgb[0] = static_cast<uint8_t>(std::lround(r * 255));
   rgb[1] = static_cast<uint8_t>(std::lround(g * 255));
@@ -140,13 +154,15 @@ void writeMaterialPng(const std::filesystem::path& path, const FrameBuffers& fra
     rows[3 * i + 1] = color[1];
     rows[3 * i + 2] = color[2];
   }
-  writePng(path, frame.width, frame.height, PNG_COLOR_TYPE_RGB, 8, rows,
-           "materials: black none, grey wall, brown floor, blue ceiling, light blue sky, red sprite");
+  writePng(
+      path, frame.width, frame.height, PNG_COLOR_TYPE_RGB, 8, rows,
+      "materials: black none, grey wall, brown floor, blue ceiling, light blue sky, red sprite");
 }
 
 void writeRgbaPng(const std::filesystem::path& path, const RgbaImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgba.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
+      image.rgba.size() !=
+          static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4) {
     throw std::invalid_argument("PNG output: malformed image");
   }
   writePng(path, image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, image.rgba, nullptr);

@@ -81,9 +81,11 @@ std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& m) {
   return {row3 + row0, row3 - row0, row3 + row1, row3 - row1, row3 + row2, row3 - row2};
 }
 
-bool boxInFrustum(const std::array<glm::vec4, 6>& planes, const glm::vec3& lo, const glm::vec3& hi) {
+bool boxInFrustum(const std::array<glm::vec4, 6>& planes, const glm::vec3& lo,
+                  const glm::vec3& hi) {
   for (const glm::vec4& plane : planes) {
-    const glm::vec3 far(plane.x >= 0 ? hi.x : lo.x, plane.y >= 0 ? hi.y : lo.y, plane.z >= 0 ? hi.z : lo.z);
+    const glm::vec3 far(plane.x >= 0 ? hi.x : lo.x, plane.y >= 0 ? hi.y : lo.y,
+                        plane.z >= 0 ? hi.z : lo.z);
     if (plane.x * far.x + plane.y * far.y + plane.z * far.z + plane.w < 0) return false;
   }
   return true;
@@ -104,8 +106,8 @@ std::vector<uint8_t> pictureTexels(const IndexedPicture& picture) {
 
 void checkPicture(const IndexedPicture& picture, const char* what) {
   const size_t count = static_cast<size_t>(picture.width) * static_cast<size_t>(picture.height);
-  if (picture.width <= 0 || picture.height <= 0 || picture.width > 65535 || picture.height > 65535 ||
-      picture.index.size() != count || picture.opaque.size() != count) {
+  if (picture.width <= 0 || picture.height <= 0 || picture.width > 65535 ||
+      picture.height > 65535 || picture.index.size() != count || picture.opaque.size() != count) {
     throw std::invalid_argument(std::string("renderer: malformed ") + what + " picture");
   }
 }
@@ -113,17 +115,23 @@ void checkPicture(const IndexedPicture& picture, const char* what) {
 void setVertexLayout() {
   const auto stride = static_cast<GLsizei>(sizeof(GpuVertex));
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, position)));
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(GpuVertex, position)));
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, texel)));
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(GpuVertex, texel)));
   glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, normal)));
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(GpuVertex, normal)));
   glEnableVertexAttribArray(3);
-  glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, stride, reinterpret_cast<void*>(offsetof(GpuVertex, rect)));
+  glVertexAttribIPointer(3, 4, GL_UNSIGNED_SHORT, stride,
+                         reinterpret_cast<void*>(offsetof(GpuVertex, rect)));
   glEnableVertexAttribArray(4);
-  glVertexAttribIPointer(4, 4, GL_UNSIGNED_BYTE, stride, reinterpret_cast<void*>(offsetof(GpuVertex, info)));
+  glVertexAttribIPointer(4, 4, GL_UNSIGNED_BYTE, stride,
+                         reinterpret_cast<void*>(offsetof(GpuVertex, info)));
   glEnableVertexAttribArray(5);
-  glVertexAttribIPointer(5, 1, GL_UNSIGNED_INT, stride, reinterpret_cast<void*>(offsetof(GpuVertex, entity)));
+  glVertexAttribIPointer(5, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<void*>(offsetof(GpuVertex, entity)));
 }
 
 // The attachments of the scene pass, in draw-buffer order.
@@ -132,7 +140,7 @@ struct AttachmentFormat {
   unsigned mask;
 };
 constexpr AttachmentFormat kAttachments[5] = {
-    {GL_RGBA8, kColorBuffer},   {GL_R32F, kDepthBuffer},     {GL_R32UI, kIdBuffer},
+    {GL_RGBA8, kColorBuffer},   {GL_R32F, kDepthBuffer},      {GL_R32UI, kIdBuffer},
     {GL_R8UI, kMaterialBuffer}, {GL_RGB10_A2, kNormalBuffer},
 };
 
@@ -147,7 +155,8 @@ PlayerTranslation translationForColor(const std::string& color) {
 
 int spriteRotation(const glm::dvec3& viewer, const glm::dvec3& thing, double angle) {
   // Doom: rot = (angle from viewer to thing - thing angle + 202.5 degrees) / 45 degrees.
-  const double seen = std::atan2(thing.y - viewer.y, thing.x - viewer.x) * 180.0 / 3.14159265358979323846;
+  const double seen =
+      std::atan2(thing.y - viewer.y, thing.x - viewer.x) * 180.0 / 3.14159265358979323846;
   double relative = std::fmod(seen - angle + 202.5, 360.0);
   if (relative < 0) relative += 360.0;
   return std::clamp(static_cast<int>(relative / 45.0), 0, 7);
@@ -206,9 +215,10 @@ struct Renderer::Impl {
 void Renderer::Impl::upload() {
   for (int pass = 0; pass < 2; ++pass) {
     ScenePass& program = scenePasses[pass];
-    program.program = linkProgram({shaders::kSceneVertex},
-                                  {"#version 330 core\n", pass ? "#define ALPHA_TEST 1\n" : "#define ALPHA_TEST 0\n",
-                                   shaders::kSceneFragment});
+    program.program = linkProgram(
+        {shaders::kSceneVertex},
+        {"#version 330 core\n", pass ? "#define ALPHA_TEST 1\n" : "#define ALPHA_TEST 0\n",
+         shaders::kSceneFragment});
     program.viewProjection = glGetUniformLocation(program.program, "uViewProjection");
     program.eye = glGetUniformLocation(program.program, "uEye");
     program.forward = glGetUniformLocation(program.program, "uForward");
@@ -221,7 +231,8 @@ void Renderer::Impl::upload() {
   glUseProgram(resolveProgram);
   resolveSamples = glGetUniformLocation(resolveProgram, "uSamples");
   const char* resolveInputs[5] = {"uColor", "uDepth", "uIds", "uMaterial", "uNormal"};
-  for (int i = 0; i < 5; ++i) glUniform1i(glGetUniformLocation(resolveProgram, resolveInputs[i]), i);
+  for (int i = 0; i < 5; ++i)
+    glUniform1i(glGetUniformLocation(resolveProgram, resolveInputs[i]), i);
 
   GLint maxColorSamples = 1, maxIntegerSamples = 1, maxTextureSize = 4096;
   glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &maxColorSamples);
@@ -230,7 +241,8 @@ void Renderer::Impl::upload() {
   maxSamples = std::max(1, std::min(maxColorSamples, maxIntegerSamples));
 
   // The colour of every (light level, palette index) pair.
-  if (scene.colormap.size() < 34 * 256) throw std::invalid_argument("renderer: COLORMAP needs 34 maps");
+  if (scene.colormap.size() < 34 * 256)
+    throw std::invalid_argument("renderer: COLORMAP needs 34 maps");
   std::vector<uint8_t> colormapColors(34 * 256 * 4);
   for (size_t level = 0; level < 34; ++level) {
     for (size_t i = 0; i < 256; ++i) {
@@ -247,7 +259,8 @@ void Renderer::Impl::upload() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 256, 34, 0, GL_RGBA, GL_UNSIGNED_BYTE, colormapColors.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 256, 34, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               colormapColors.data());
 
   // The world atlas: every picture, tallest first, in shelves 4096 texels wide (or narrower
   // where the GL allows less).
@@ -256,7 +269,8 @@ void Renderer::Impl::upload() {
   std::iota(order.begin(), order.end(), 0);
   for (const IndexedPicture& picture : scene.pictures) checkPicture(picture, "texture");
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return scene.pictures[static_cast<size_t>(a)].height > scene.pictures[static_cast<size_t>(b)].height;
+    return scene.pictures[static_cast<size_t>(a)].height >
+           scene.pictures[static_cast<size_t>(b)].height;
   });
   ShelfPacker packer(atlasWidth, maxTextureSize);
   std::vector<ShelfPacker::Place> places(scene.pictures.size());
@@ -272,20 +286,21 @@ void Renderer::Impl::upload() {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   std::vector<uint8_t> empty(static_cast<size_t>(atlasWidth) * atlasHeight * 2, 0);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, atlasWidth, atlasHeight, 0, GL_RG_INTEGER, GL_UNSIGNED_BYTE, empty.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, atlasWidth, atlasHeight, 0, GL_RG_INTEGER,
+               GL_UNSIGNED_BYTE, empty.data());
   for (size_t i = 0; i < scene.pictures.size(); ++i) {
     const IndexedPicture& picture = scene.pictures[i];
     const std::vector<uint8_t> texels = pictureTexels(picture);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, places[i].x, places[i].y, picture.width, picture.height, GL_RG_INTEGER,
-                    GL_UNSIGNED_BYTE, texels.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, places[i].x, places[i].y, picture.width, picture.height,
+                    GL_RG_INTEGER, GL_UNSIGNED_BYTE, texels.data());
   }
 
   glGenTextures(1, &spriteAtlas);
   glBindTexture(GL_TEXTURE_2D, spriteAtlas);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, kSpriteAtlasSide, kSpriteAtlasSide, 0, GL_RG_INTEGER, GL_UNSIGNED_BYTE,
-               nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, kSpriteAtlasSide, kSpriteAtlasSide, 0, GL_RG_INTEGER,
+               GL_UNSIGNED_BYTE, nullptr);
 
   // The mesh in the GPU layout. Each surface gets vertices of its own, since the atlas place,
   // light and material travel with the vertex.
@@ -318,7 +333,8 @@ void Renderer::Impl::upload() {
     v.entity = 0;
     for (uint32_t k = 0; k < surface.indexCount; ++k) {
       const uint32_t source = scene.indices[surface.firstIndex + k];
-      if (source >= scene.vertices.size()) throw std::invalid_argument("renderer: an index points outside the scene");
+      if (source >= scene.vertices.size())
+        throw std::invalid_argument("renderer: an index points outside the scene");
       if (emittedFor[source] != surfaceStamp) {
         const SceneVertex& from = scene.vertices[source];
         std::memcpy(v.position, &from.position, sizeof v.position);
@@ -336,10 +352,14 @@ void Renderer::Impl::upload() {
   std::map<std::pair<int, int>, int> cellOf;
   std::vector<std::vector<uint32_t>> cellTriangles[2];
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const GpuVertex* corner[3] = {&vertices[indices[t]], &vertices[indices[t + 1]], &vertices[indices[t + 2]]};
-    const float cx = (corner[0]->position[0] + corner[1]->position[0] + corner[2]->position[0]) / 3.0f;
-    const float cy = (corner[0]->position[1] + corner[1]->position[1] + corner[2]->position[1]) / 3.0f;
-    const std::pair<int, int> key(static_cast<int>(std::floor(cx / kCellSize)), static_cast<int>(std::floor(cy / kCellSize)));
+    const GpuVertex* corner[3] = {&vertices[indices[t]], &vertices[indices[t + 1]],
+                                  &vertices[indices[t + 2]]};
+    const float cx =
+        (corner[0]->position[0] + corner[1]->position[0] + corner[2]->position[0]) / 3.0f;
+    const float cy =
+        (corner[0]->position[1] + corner[1]->position[1] + corner[2]->position[1]) / 3.0f;
+    const std::pair<int, int> key(static_cast<int>(std::floor(cx / kCellSize)),
+                                  static_cast<int>(std::floor(cy / kCellSize)));
     const auto [it, added] = cellOf.emplace(key, static_cast<int>(cells.size()));
     if (added) {
       Cell cell;
@@ -373,13 +393,13 @@ void Renderer::Impl::upload() {
   glBindVertexArray(meshArray);
   glGenBuffers(1, &meshBuffer);
   glBindBuffer(GL_ARRAY_BUFFER, meshBuffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)), vertices.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)),
+               vertices.data(), GL_STATIC_DRAW);
   setVertexLayout();
   glGenBuffers(1, &meshIndexBuffer);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, meshIndexBuffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
 
   glGenVertexArrays(1, &spriteArray);
   glBindVertexArray(spriteArray);
@@ -413,17 +433,20 @@ void Renderer::Impl::makeTargets(int width, int height, int samples) {
   for (int i = 0; i < 5; ++i) {
     glBindTexture(target, sceneTextures[i]);
     if (multisampled) {
-      glTexImage2DMultisample(target, samples, kAttachments[i].internalFormat, width, height, GL_TRUE);
+      glTexImage2DMultisample(target, samples, kAttachments[i].internalFormat, width, height,
+                              GL_TRUE);
     } else {
       glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       glTexStorage2D(target, 1, kAttachments[i].internalFormat, width, height);
     }
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), target, sceneTextures[i], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), target,
+                           sceneTextures[i], 0);
   }
   glGenRenderbuffers(1, &sceneDepth);
   glBindRenderbuffer(GL_RENDERBUFFER, sceneDepth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, multisampled ? samples : 0, GL_DEPTH_COMPONENT24, width, height);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, multisampled ? samples : 0,
+                                   GL_DEPTH_COMPONENT24, width, height);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, sceneDepth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     throw std::runtime_error("renderer: the scene framebuffer is incomplete");
@@ -435,8 +458,8 @@ void Renderer::Impl::makeTargets(int width, int height, int samples) {
     for (int i = 0; i < 5; ++i) {
       glBindRenderbuffer(GL_RENDERBUFFER, resolveBuffers[i]);
       glRenderbufferStorage(GL_RENDERBUFFER, kAttachments[i].internalFormat, width, height);
-      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i), GL_RENDERBUFFER,
-                                resolveBuffers[i]);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i),
+                                GL_RENDERBUFFER, resolveBuffers[i]);
     }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
       throw std::runtime_error("renderer: the resolve framebuffer is incomplete");
@@ -448,7 +471,8 @@ void Renderer::Impl::makeTargets(int width, int height, int samples) {
 }
 
 ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
-  if (auto found = spritePlaces.find(pictureIndex); found != spritePlaces.end()) return found->second;
+  if (auto found = spritePlaces.find(pictureIndex); found != spritePlaces.end())
+    return found->second;
   const IndexedPicture& picture = scene.spritePictures[static_cast<size_t>(pictureIndex)];
   checkPicture(picture, "sprite");
   auto place = spritePacker.place(picture.width, picture.height);
@@ -458,13 +482,14 @@ ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
     spritePlaces.clear();
     ++spriteAtlasGeneration;
     place = spritePacker.place(picture.width, picture.height);
-    if (!place) throw std::invalid_argument("renderer: a sprite picture is larger than the sprite atlas");
+    if (!place)
+      throw std::invalid_argument("renderer: a sprite picture is larger than the sprite atlas");
   }
   const std::vector<uint8_t> texels = pictureTexels(picture);
   glBindTexture(GL_TEXTURE_2D, spriteAtlas);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, place->x, place->y, picture.width, picture.height, GL_RG_INTEGER,
-                  GL_UNSIGNED_BYTE, texels.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, place->x, place->y, picture.width, picture.height,
+                  GL_RG_INTEGER, GL_UNSIGNED_BYTE, texels.data());
   spritePlaces.emplace(pictureIndex, *place);
   return *place;
 }
@@ -478,10 +503,12 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     if (frame == scene.spriteFrames.end()) {
       throw std::invalid_argument("renderer: no sprite frame " + sprite.sprite + sprite.frame);
     }
-    const SpriteRotation& rotation =
-        frame->second[static_cast<size_t>(spriteRotation(camera.position, sprite.position, sprite.angle))];
-    if (rotation.picture < 0 || static_cast<size_t>(rotation.picture) >= scene.spritePictures.size()) {
-      throw std::invalid_argument("renderer: sprite frame " + sprite.sprite + sprite.frame + " lacks a rotation");
+    const SpriteRotation& rotation = frame->second[static_cast<size_t>(
+        spriteRotation(camera.position, sprite.position, sprite.angle))];
+    if (rotation.picture < 0 ||
+        static_cast<size_t>(rotation.picture) >= scene.spritePictures.size()) {
+      throw std::invalid_argument("renderer: sprite frame " + sprite.sprite + sprite.frame +
+                                  " lacks a rotation");
     }
     rotations.push_back(&rotation);
   }
@@ -492,7 +519,8 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     const int restarted = spriteAtlasGeneration;
     for (const SpriteRotation* rotation : rotations) spritePlace(rotation->picture);
     if (spriteAtlasGeneration != restarted) {
-      throw std::invalid_argument("renderer: the sprites of one frame do not fit in the sprite atlas");
+      throw std::invalid_argument(
+          "renderer: the sprites of one frame do not fit in the sprite atlas");
     }
   }
 
@@ -509,7 +537,8 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     const ShelfPacker::Place place = spritePlaces.at(rotation.picture);
     // Doom: the left edge is leftOffset left of the thing; mirrored, the picture turns over
     // about the thing's position.
-    const double left = rotation.mirrored ? -(picture.width - picture.leftOffset) : -picture.leftOffset;
+    const double left =
+        rotation.mirrored ? -(picture.width - picture.leftOffset) : -picture.leftOffset;
     const double top = sprite.position.z + picture.topOffset;
     const glm::dvec3 leftEdge = sprite.position + right * left;
     const glm::dvec3 rightEdge = leftEdge + right * static_cast<double>(picture.width);
@@ -522,7 +551,8 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     v.rect[3] = static_cast<uint16_t>(picture.height);
     v.info[0] = static_cast<uint8_t>(std::clamp(sprite.light, 0, 255));
     v.info[1] = static_cast<uint8_t>(Material::kSprite);
-    v.info[2] = static_cast<uint8_t>(shaders::kFlagSprite | (sprite.fullBright ? shaders::kFlagFullBright : 0u));
+    v.info[2] = static_cast<uint8_t>(shaders::kFlagSprite |
+                                     (sprite.fullBright ? shaders::kFlagFullBright : 0u));
     v.info[3] = static_cast<uint8_t>(sprite.translation);
     v.entity = static_cast<uint32_t>(sprite.entity + 1);
     std::memcpy(v.normal, &facing, sizeof v.normal);
@@ -545,7 +575,8 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
   }
 }
 
-Renderer::Renderer(GlContext& context, const RenderScene& scene) : impl_(std::make_unique<Impl>(scene)) {
+Renderer::Renderer(GlContext& context, const RenderScene& scene)
+    : impl_(std::make_unique<Impl>(scene)) {
   context.makeCurrent();
   impl_->upload();
 }
@@ -577,10 +608,11 @@ FrameBuffers Renderer::render(const Camera& camera, std::span<const SpriteInstan
   return out;
 }
 
-void Renderer::render(const Camera& camera, std::span<const SpriteInstance> sprites, const FrameRequest& request,
-                      FrameBuffers& out) {
+void Renderer::render(const Camera& camera, std::span<const SpriteInstance> sprites,
+                      const FrameRequest& request, FrameBuffers& out) {
   Impl& s = *impl_;
-  if (request.width < 1 || request.height < 1 || request.width > kMaxFrameSide || request.height > kMaxFrameSide) {
+  if (request.width < 1 || request.height < 1 || request.width > kMaxFrameSide ||
+      request.height > kMaxFrameSide) {
     throw std::invalid_argument("renderer: frame size " + std::to_string(request.width) + "x" +
                                 std::to_string(request.height) + " is outside 1..8192");
   }
@@ -596,7 +628,8 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   if (antialiasing == Antialiasing::kEdges) drawn |= kDepthBuffer | kIdBuffer | kMaterialBuffer;
   GLenum drawBuffers[5];
   for (int i = 0; i < 5; ++i) {
-    drawBuffers[i] = (drawn & kAttachments[i].mask) ? GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i) : GL_NONE;
+    drawBuffers[i] =
+        (drawn & kAttachments[i].mask) ? GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i) : GL_NONE;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, s.sceneFramebuffer);
   glDrawBuffers(5, drawBuffers);
@@ -617,7 +650,8 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   if (drawBuffers[4] != GL_NONE) glClearBufferfv(GL_COLOR, 4, zero);
   glClear(GL_DEPTH_BUFFER_BIT);
 
-  const glm::mat4 viewProjection = render::viewProjection(camera, request.width, request.height, true);
+  const glm::mat4 viewProjection =
+      render::viewProjection(camera, request.width, request.height, true);
   const glm::vec3 eye(camera.position);
   const glm::vec3 forward(camera.forward());
   glActiveTexture(GL_TEXTURE0);
@@ -661,7 +695,8 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   if (!s.spriteVertices.empty()) {
     glBindVertexArray(s.spriteArray);
     glBindBuffer(GL_ARRAY_BUFFER, s.spriteBuffer);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(s.spriteVertices.size() * sizeof(GpuVertex)),
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(s.spriteVertices.size() * sizeof(GpuVertex)),
                  s.spriteVertices.data(), GL_STREAM_DRAW);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(s.spriteVertices.size()));
   }
@@ -698,10 +733,12 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
     }
     return (drawn & mask) != 0;
   };
-  if (take(kColorBuffer, out.color, pixels * 4)) read(0, GL_RGBA, GL_UNSIGNED_BYTE, out.color.data());
+  if (take(kColorBuffer, out.color, pixels * 4))
+    read(0, GL_RGBA, GL_UNSIGNED_BYTE, out.color.data());
   if (take(kDepthBuffer, out.depth, pixels)) read(1, GL_RED, GL_FLOAT, out.depth.data());
   if (take(kIdBuffer, out.ids, pixels)) read(2, GL_RED_INTEGER, GL_UNSIGNED_INT, out.ids.data());
-  if (take(kMaterialBuffer, out.material, pixels)) read(3, GL_RED_INTEGER, GL_UNSIGNED_BYTE, out.material.data());
+  if (take(kMaterialBuffer, out.material, pixels))
+    read(3, GL_RED_INTEGER, GL_UNSIGNED_BYTE, out.material.data());
   if (take(kNormalBuffer, out.normals, pixels * 3)) {
     // Normals travel as 10 bits a component, n * 0.5 + 0.5.
     s.packedNormals.resize(pixels);
@@ -729,7 +766,8 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   const GLenum error = glGetError();
-  if (error != GL_NO_ERROR) throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
+  if (error != GL_NO_ERROR)
+    throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
   if (antialiasing == Antialiasing::kEdges) {
     antialiasEdges(out, s.edgeScratch);
     // The buffers edge finding needed but the caller did not ask for.

@@ -55,14 +55,14 @@ enum class PlayerTranslation : uint8_t { kNone = 0, kIndigo = 1, kBrown = 2, kRe
 PlayerTranslation translationForColor(const std::string& color);
 
 struct SpriteInstance {
-  int entity = -1;            // index into Session::entities; the id buffer gets entity + 1
-  glm::dvec3 position{0.0};   // its feet, map units
-  double angle = 0;           // where it faces, degrees counter-clockwise from east
-  std::string sprite;         // four-letter prefix: "PLAY", "TROO"
+  int entity = -1;           // index into Session::entities; the id buffer gets entity + 1
+  glm::dvec3 position{0.0};  // its feet, map units
+  double angle = 0;          // where it faces, degrees counter-clockwise from east
+  std::string sprite;        // four-letter prefix: "PLAY", "TROO"
   char frame = 'A';
   PlayerTranslation translation = PlayerTranslation::kNone;
-  int light = 160;            // light level of the sector it stands in, 0..255
-  bool fullBright = false;    // drawn unlit (muzzle flashes, fireballs)
+  int light = 160;          // light level of the sector it stands in, 0..255
+  bool fullBright = false;  // drawn unlit (muzzle flashes, fireballs)
 };
 
 // Doom's rotation (0..7, index into SpriteFrame) of a thing facing `angle` seen from `viewer`.

@@ -41,7 +41,7 @@ struct SceneSurface {
   Material material = Material::kWall;
   // 0..255: the sector's light level, with any fake contrast of walls already added.
   int light = 160;
-  bool masked = false;  // a two-sided middle texture: v does not repeat (Doom does not tile it)
+  bool masked = false;      // a two-sided middle texture: v does not repeat (Doom does not tile it)
   uint32_t firstIndex = 0;  // into RenderScene::indices
   uint32_t indexCount = 0;
 };

@@ -1,13 +1,13 @@
 // Conversion of a world::World into the renderer's plain scene data (see world_scene.h).
 #include "render/world_scene.h"
 
-#include "core/text.h"
-
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "core/text.h"
 
 namespace gamecomic::render {
 
@@ -33,9 +33,9 @@ int lightAt(const world::World& world, glm::dvec2 point) {
 // Sprites whose standing frames Doom draws unlit (FF_FULLBRIGHT in its state table): lamps,
 // candles, torches, burning barrels, the evil eye, and the glowing power-ups.
 bool fullBright(std::string_view sprite) {
-  static constexpr std::string_view kLit[] = {"CAND", "CBRA", "CEYE", "COLU", "FCAN", "FSKU", "MEGA", "PINS",
-                                              "PINV", "SMBT", "SMGT", "SMRT", "SOUL", "TBLU", "TGRN", "TLMP",
-                                              "TLP2", "TRED"};
+  static constexpr std::string_view kLit[] = {"CAND", "CBRA", "CEYE", "COLU", "FCAN", "FSKU",
+                                              "MEGA", "PINS", "PINV", "SMBT", "SMGT", "SMRT",
+                                              "SOUL", "TBLU", "TGRN", "TLMP", "TLP2", "TRED"};
   for (std::string_view lit : kLit) {
     if (sprite == lit) return true;
   }
@@ -46,9 +46,15 @@ bool fullBright(std::string_view sprite) {
 // drawn unlit).
 std::string_view projectileSprite(std::string_view kind) {
   static constexpr std::pair<std::string_view, std::string_view> kMissiles[] = {
-      {"imp fireball", "BAL1"},      {"cacodemon ball", "BAL2"},     {"baron ball", "BAL7"},
-      {"revenant missile", "FATB"},  {"mancubus fireball", "MANF"},  {"arachnotron plasma", "APLS"},
-      {"rocket", "MISL"},            {"plasma", "PLSS"},             {"bfg ball", "BFS1"},
+      {"imp fireball", "BAL1"},
+      {"cacodemon ball", "BAL2"},
+      {"baron ball", "BAL7"},
+      {"revenant missile", "FATB"},
+      {"mancubus fireball", "MANF"},
+      {"arachnotron plasma", "APLS"},
+      {"rocket", "MISL"},
+      {"plasma", "PLSS"},
+      {"bfg ball", "BFS1"},
   };
   for (const auto& [name, sprite] : kMissiles) {
     if (kind == name) return sprite;
@@ -65,11 +71,12 @@ struct Poses {
   char pain;
 };
 constexpr Poses kPoses[] = {
-    {"PLAY", 'E', 'F', 'G'}, {"POSS", 'E', 'F', 'G'}, {"SPOS", 'E', 'F', 'G'}, {"CPOS", 'E', 'F', 'G'},
-    {"SSWV", 'F', 'G', 'H'}, {"TROO", 'G', 0, 'H'},   {"SARG", 'F', 0, 'H'},   {"HEAD", 'C', 'D', 'E'},
-    {"SKUL", 'C', 0, 'E'},   {"BOSS", 'F', 0, 'H'},   {"BOS2", 'F', 0, 'H'},   {"SKEL", 'K', 0, 'L'},
-    {"FATT", 'H', 'H', 'J'}, {"BSPI", 'G', 'G', 'I'}, {"SPID", 'G', 'G', 'I'}, {"CYBR", 'F', 0, 'G'},
-    {"PAIN", 'E', 0, 'G'},   {"VILE", 'H', 0, 'Q'},
+    {"PLAY", 'E', 'F', 'G'}, {"POSS", 'E', 'F', 'G'}, {"SPOS", 'E', 'F', 'G'},
+    {"CPOS", 'E', 'F', 'G'}, {"SSWV", 'F', 'G', 'H'}, {"TROO", 'G', 0, 'H'},
+    {"SARG", 'F', 0, 'H'},   {"HEAD", 'C', 'D', 'E'}, {"SKUL", 'C', 0, 'E'},
+    {"BOSS", 'F', 0, 'H'},   {"BOS2", 'F', 0, 'H'},   {"SKEL", 'K', 0, 'L'},
+    {"FATT", 'H', 'H', 'J'}, {"BSPI", 'G', 'G', 'I'}, {"SPID", 'G', 'G', 'I'},
+    {"CYBR", 'F', 0, 'G'},   {"PAIN", 'E', 0, 'G'},   {"VILE", 'H', 0, 'Q'},
 };
 constexpr int kAttackTicks = 6;  // an attack pose lasts this long after the shot
 constexpr int kFlashTicks = 2;   // the muzzle flash this long
@@ -77,7 +84,8 @@ constexpr int kPainTicks = 4;
 
 // The last tick in (tick - within, tick] at which entity did (or suffered) an event of kind,
 // or nullopt.
-std::optional<int> lastEvent(const Session& session, int tick, int within, const char* kind, int entity, bool asA) {
+std::optional<int> lastEvent(const Session& session, int tick, int within, const char* kind,
+                             int entity, bool asA) {
   auto it = std::upper_bound(session.ticks.begin(), session.ticks.end(), tick,
                              [](int t, const Tick& logged) { return t < logged.t; });
   while (it != session.ticks.begin()) {
@@ -123,7 +131,8 @@ world::Map mapAtTick(const world::World& world, const Session& session, int tick
     const auto index = static_cast<size_t>(sector);
     if (index >= world.motions.size()) continue;
     const world::SectorMotion& motion = world.motions[index];
-    if (door && motion.door) map.sectors[index].ceilingHeight = static_cast<int>(motion.openCeiling);
+    if (door && motion.door)
+      map.sectors[index].ceilingHeight = static_cast<int>(motion.openCeiling);
     if (!door && motion.lift) map.sectors[index].floorHeight = static_cast<int>(motion.lowFloor);
   }
   return map;
@@ -136,13 +145,16 @@ RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh) {
     for (size_t c = 0; c < 3; ++c) scene.palette[i * 3 + c] = textures.palette[i][c];
   }
   scene.colormap.reserve(textures.colormaps.size() * 256);
-  for (const auto& map : textures.colormaps) scene.colormap.insert(scene.colormap.end(), map.begin(), map.end());
+  for (const auto& map : textures.colormaps)
+    scene.colormap.insert(scene.colormap.end(), map.begin(), map.end());
 
   // Only the pictures the mesh uses go into the world atlas.
   std::map<int, int> pictureOfTexture;
   auto pictureFor = [&](int texture) {
-    const auto [it, added] = pictureOfTexture.emplace(texture, static_cast<int>(scene.pictures.size()));
-    if (added) scene.pictures.push_back(pictureOf(textures.textures.at(static_cast<size_t>(texture))));
+    const auto [it, added] =
+        pictureOfTexture.emplace(texture, static_cast<int>(scene.pictures.size()));
+    if (added)
+      scene.pictures.push_back(pictureOf(textures.textures.at(static_cast<size_t>(texture))));
     return it->second;
   };
   scene.vertices.reserve(mesh.vertices.size());
@@ -180,7 +192,9 @@ RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh) {
         }
         const auto [it, added] =
             spritePictureOfTexture.emplace(texture, static_cast<int>(scene.spritePictures.size()));
-        if (added) scene.spritePictures.push_back(pictureOf(textures.textures.at(static_cast<size_t>(texture))));
+        if (added)
+          scene.spritePictures.push_back(
+              pictureOf(textures.textures.at(static_cast<size_t>(texture))));
         rotations[r] = {it->second, frame.mirrored[r]};
       }
       if (complete) scene.spriteFrames[sprite.prefix + static_cast<char>('A' + f)] = rotations;
@@ -221,9 +235,10 @@ namespace {
 // the others.
 char lastDeathFrame(std::string_view kind) {
   static constexpr std::pair<std::string_view, char> kFrames[] = {
-      {"heavy weapon dude", 'N'}, {"baron of hell", 'O'}, {"hell knight", 'O'}, {"arachnotron", 'P'},
-      {"mancubus", 'T'},          {"revenant", 'Q'},      {"arch-vile", 'Z'},   {"spider mastermind", 'S'},
-      {"cyberdemon", 'P'},        {"spectre", 'N'},       {"wolfenstein ss", 'M'}, {"commander keen", 'L'}};
+      {"heavy weapon dude", 'N'}, {"baron of hell", 'O'},     {"hell knight", 'O'},
+      {"arachnotron", 'P'},       {"mancubus", 'T'},          {"revenant", 'Q'},
+      {"arch-vile", 'Z'},         {"spider mastermind", 'S'}, {"cyberdemon", 'P'},
+      {"spectre", 'N'},           {"wolfenstein ss", 'M'},    {"commander keen", 'L'}};
   for (const auto& [name, frame] : kFrames) {
     if (name == kind) return frame;
   }
@@ -233,7 +248,8 @@ char lastDeathFrame(std::string_view kind) {
 }  // namespace
 
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
-                                          const std::vector<EntityState>& state, int hiddenEntity, int tick) {
+                                          const std::vector<EntityState>& state, int hiddenEntity,
+                                          int tick) {
   std::vector<SpriteInstance> sprites;
   for (size_t i = 0; i < session.entities.size() && i < state.size(); ++i) {
     const Entity& entity = session.entities[i];
@@ -244,11 +260,14 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     std::string sprite;
     char frame = 'A';
     if (dead) {
-      if (const world::ThingKind* corpse = world::thingKindNamed("dead " + (player ? std::string("player") : entity.kind))) {
+      if (const world::ThingKind* corpse =
+              world::thingKindNamed("dead " + (player ? std::string("player") : entity.kind))) {
         sprite = std::string(corpse->sprite);
         frame = corpse->frame;
-      } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind); kind && lastDeathFrame(entity.kind)) {
-        sprite = std::string(kind->sprite);  // no corpse decoration of its own: its last death frame
+      } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind);
+                 kind && lastDeathFrame(entity.kind)) {
+        sprite =
+            std::string(kind->sprite);  // no corpse decoration of its own: its last death frame
         frame = lastDeathFrame(entity.kind);
       } else {
         continue;  // gone when dead (a lost soul, a pain elemental)
@@ -258,7 +277,8 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     } else if (const std::string_view missile = projectileSprite(entity.kind);
                entity.entityClass == "projectile" && !missile.empty()) {
       sprite = std::string(missile);
-    } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind); kind && !kind->sprite.empty()) {
+    } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind);
+               kind && !kind->sprite.empty()) {
       sprite = std::string(kind->sprite);
       frame = kind->frame;
     } else {

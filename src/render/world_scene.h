@@ -36,7 +36,7 @@ std::vector<SpriteInstance> mapThingSprites(const world::World& world);
 // ticks after a "shoot" by them, the pain frame just after a "hit" on them; otherwise they
 // stand (frame A).
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
-                                          const std::vector<EntityState>& state, int hiddenEntity = -1,
-                                          int tick = -1);
+                                          const std::vector<EntityState>& state,
+                                          int hiddenEntity = -1, int tick = -1);
 
 }  // namespace gamecomic::render

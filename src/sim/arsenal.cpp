@@ -12,9 +12,9 @@ constexpr std::array kWeapons = {
     Weapon{"shotgun", Ammo::kShells, 1, 37, 7, 5, 3, 5.6, 2048, false, 0, 0, 4},
     Weapon{"chaingun", Ammo::kBullets, 1, 4, 1, 5, 3, 2.0, 2048, false, 0, 0, 5},
     Weapon{"super shotgun", Ammo::kShells, 2, 57, 20, 5, 3, 11.2, 2048, false, 0, 0, 6},
-    Weapon{"rocket launcher", Ammo::kRockets, 1, 20, 1, 20, 8, 0, 2048, false, 20, 128, 7},
-    Weapon{"plasma gun", Ammo::kCells, 1, 3, 1, 5, 8, 0, 2048, false, 25, 0, 8},
-    Weapon{"bfg9000", Ammo::kCells, 40, 60, 1, 100, 8, 0, 2048, false, 25, 0, 9},
+    Weapon{"rocket launcher", Ammo::kRockets, 1, 20, 1, 20, 8, 0, 2048, false, 20, 128, 7, "rocket"},
+    Weapon{"plasma gun", Ammo::kCells, 1, 3, 1, 5, 8, 0, 2048, false, 25, 0, 8, "plasma"},
+    Weapon{"bfg9000", Ammo::kCells, 40, 60, 1, 100, 8, 0, 2048, false, 25, 0, 9, "bfg ball"},
 };
 
 const Weapon& weapon(std::string_view name) { return *weaponNamed(name); }
@@ -57,27 +57,27 @@ const std::array kPickups = {
 };
 
 constexpr std::array kAttacks = {
-    MonsterAttack{"zombieman", 0, 8, 1, 0, 0, "", 60},
-    MonsterAttack{"shotgun guy", 0, 8, 3, 0, 0, "", 70},
-    MonsterAttack{"heavy weapon dude", 0, 8, 1, 0, 0, "", 12},
-    MonsterAttack{"wolfenstein ss", 0, 8, 1, 0, 0, "", 20},
-    MonsterAttack{"imp", 3, 8, 0, 3, 10, "imp fireball", 55},
-    MonsterAttack{"demon", 4, 10, 0, 0, 0, "", 30, 1200},
-    MonsterAttack{"spectre", 4, 10, 0, 0, 0, "", 30, 900},
-    MonsterAttack{"lost soul", 3, 8, 0, 0, 0, "", 45},
-    MonsterAttack{"cacodemon", 10, 6, 0, 5, 10, "cacodemon ball", 60},
-    MonsterAttack{"hell knight", 10, 8, 0, 8, 15, "baron ball", 60},
-    MonsterAttack{"baron of hell", 10, 8, 0, 8, 15, "baron ball", 60},
-    MonsterAttack{"revenant", 6, 10, 0, 10, 10, "revenant missile", 60},
-    MonsterAttack{"mancubus", 0, 8, 0, 8, 20, "mancubus fireball", 80},
-    MonsterAttack{"arachnotron", 0, 8, 0, 5, 25, "arachnotron plasma", 10},
-    MonsterAttack{"pain elemental", 3, 8, 0, 3, 10, "lost soul", 90},
-    MonsterAttack{"arch-vile", 0, 8, 2, 0, 0, "", 90},
-    MonsterAttack{"cyberdemon", 0, 8, 0, 20, 20, "rocket", 60, 3000},
-    MonsterAttack{"spider mastermind", 0, 8, 3, 0, 0, "", 8, 3000},
+    MonsterAttack{"zombieman", 0, 8, 1, 3, 5, 0, 8, 0, "", 60},
+    MonsterAttack{"shotgun guy", 0, 8, 3, 3, 5, 0, 8, 0, "", 70},
+    MonsterAttack{"heavy weapon dude", 0, 8, 1, 3, 5, 0, 8, 0, "", 12},
+    MonsterAttack{"wolfenstein ss", 0, 8, 1, 3, 5, 0, 8, 0, "", 20},
+    MonsterAttack{"imp", 3, 8, 0, 3, 5, 3, 8, 10, "imp fireball", 55},
+    MonsterAttack{"demon", 4, 10, 0, 3, 5, 0, 8, 0, "", 30, 1200},
+    MonsterAttack{"spectre", 4, 10, 0, 3, 5, 0, 8, 0, "", 30, 900},
+    MonsterAttack{"lost soul", 3, 8, 0, 3, 5, 0, 8, 0, "", 45},
+    MonsterAttack{"cacodemon", 10, 6, 0, 3, 5, 5, 8, 10, "cacodemon ball", 60},
+    MonsterAttack{"hell knight", 10, 8, 0, 3, 5, 8, 8, 15, "baron ball", 60},
+    MonsterAttack{"baron of hell", 10, 8, 0, 3, 5, 8, 8, 15, "baron ball", 60},
+    MonsterAttack{"revenant", 6, 10, 0, 3, 5, 10, 8, 10, "revenant missile", 60},
+    MonsterAttack{"mancubus", 0, 8, 0, 3, 5, 8, 8, 20, "mancubus fireball", 80},
+    MonsterAttack{"arachnotron", 0, 8, 0, 3, 5, 5, 8, 25, "arachnotron plasma", 10},
+    MonsterAttack{"pain elemental", 3, 8, 0, 3, 5, 3, 8, 10, "lost soul", 90},
+    MonsterAttack{"arch-vile", 0, 8, 2, 3, 5, 0, 8, 0, "", 90},
+    MonsterAttack{"cyberdemon", 0, 8, 0, 3, 5, 20, 8, 20, "rocket", 60, 3000},
+    MonsterAttack{"spider mastermind", 0, 8, 3, 3, 5, 0, 8, 0, "", 8, 3000},
 };
 
-constexpr MonsterAttack kClaw{"", 3, 8, 0, 0, 0, "", 50};
+constexpr MonsterAttack kClaw{"", 3, 8, 0, 3, 5, 0, 8, 0, "", 50};
 
 }  // namespace
 
@@ -113,11 +113,16 @@ const MonsterAttack& monsterAttack(std::string_view kind) {
 
 const char* ammoName(Ammo ammo) {
   switch (ammo) {
-    case Ammo::kBullets: return "bullets";
-    case Ammo::kShells: return "shells";
-    case Ammo::kRockets: return "rockets";
-    case Ammo::kCells: return "cells";
-    default: return "none";
+    case Ammo::kBullets:
+      return "bullets";
+    case Ammo::kShells:
+      return "shells";
+    case Ammo::kRockets:
+      return "rockets";
+    case Ammo::kCells:
+      return "cells";
+    default:
+      return "none";
   }
 }
 

@@ -15,16 +15,17 @@ struct Weapon {
   std::string_view name;  // as logged: "pistol", "shotgun", ...
   Ammo ammo = Ammo::kNone;
   int ammoPerShot = 0;
-  int refire = 14;         // tics between shots
-  int pellets = 1;         // bullets per shot (hitscan)
-  int damageUnit = 5;      // damage = unit * (1..damageRolls)
+  int refire = 14;     // tics between shots
+  int pellets = 1;     // bullets per shot (hitscan)
+  int damageUnit = 5;  // damage = unit * (1..damageRolls)
   int damageRolls = 3;
   double spreadDegrees = 0;  // half-width of the pellet spread
-  double range = 2048;     // hitscan range; melee reach for melee weapons
+  double range = 2048;       // hitscan range; melee reach for melee weapons
   bool melee = false;
   double projectileSpeed = 0;  // > 0: fires a projectile of this speed (units per tic)
   double splashRadius = 0;
-  int rank = 0;            // bots prefer higher ranks
+  int rank = 0;  // bots prefer higher ranks
+  std::string_view projectile;  // what a projectile weapon fires: "rocket", "plasma", ...
 };
 
 // The weapon of that name, nullptr when there is none.
@@ -34,12 +35,12 @@ const Weapon& pistol();
 
 // What an item does when picked up.
 struct Pickup {
-  std::string_view kind;      // the thing kind's name
+  std::string_view kind;  // the thing kind's name
   const Weapon* weapon = nullptr;
   Ammo ammo = Ammo::kNone;
   int ammoAmount = 0;
   int health = 0;
-  int healthLimit = 100;      // pickups do not heal past this
+  int healthLimit = 100;  // pickups do not heal past this
   int armor = 0;
   int armorLimit = 0;         // 0: sets armour to `armor` if that is more
   double armorFactor = 0;     // share of damage armour takes: 1/3 green, 1/2 blue
@@ -56,13 +57,16 @@ std::vector<std::string> pickupKinds();
 // How a monster attacks.
 struct MonsterAttack {
   std::string_view kind;
-  int meleeUnit = 0;          // melee damage unit (x 1..8 or 1..10), 0: no melee
+  int meleeUnit = 0;  // melee damage unit (x 1..8 or 1..10), 0: no melee
   int meleeRolls = 8;
-  int hitscanPellets = 0;     // > 0: shoots bullets, damage 3 x 1..5 each
-  int projectileUnit = 0;     // > 0: throws projectiles, damage unit x 1..8
+  int hitscanPellets = 0;  // > 0: shoots bullets, damage hitscanUnit x 1..hitscanRolls each
+  int hitscanUnit = 3;
+  int hitscanRolls = 5;
+  int projectileUnit = 0;  // > 0: throws projectiles, damage unit x 1..projectileRolls
+  int projectileRolls = 8;
   double projectileSpeed = 10;
   std::string_view projectile;  // the projectile's kind: "imp fireball", "rocket", ...
-  int refire = 50;            // tics between attacks at best
+  int refire = 50;              // tics between attacks at best
   double wakeDistance = 1600;
 };
 

@@ -16,10 +16,9 @@ const Lines& linesFor(Situation situation) {
       {"There you are, {name}!", "Good to see you, {name}.", "{name}! Stick with me.",
        "About time, {name}. This place is crawling."},
       {"Miss me?", "Right behind you.", "Let's clear this place out.", "Lead the way."}};
-  static const Lines warning{
-      {"Watch out, {name}, {a kind}!", "{kind} ahead!", "Contact! There's {a kind}!",
-       "Heads up, {name}, {kind} incoming!"},
-      {"I see it!", "Cover me!", "On it!", "I've got your back."}};
+  static const Lines warning{{"Watch out, {name}, {a kind}!", "{kind} ahead!",
+                              "Contact! There's {a kind}!", "Heads up, {name}, {kind} incoming!"},
+                             {"I see it!", "Cover me!", "On it!", "I've got your back."}};
   static const Lines taunt{
       {"Got it!", "That's one less {kind}.", "Rest in pieces!", "Scratch one {kind}."},
       {"Nice shot!", "Good one.", "Keep it up!"}};
@@ -33,48 +32,62 @@ const Lines& linesFor(Situation situation) {
   static const Lines fragged{
       {"Sorry, {name}!", "Too slow, {name}!", "Better luck next time, {name}."},
       {"Just wait till I respawn!", "Lucky shot.", "You'll pay for that!"}};
-  static const Lines shielded{
-      {"I'm shielded, {name}! Follow me!", "Nothing can touch me now!"},
-      {"Go, go, go!", "Make it count."}};
+  static const Lines shielded{{"I'm shielded, {name}! Follow me!", "Nothing can touch me now!"},
+                              {"Go, go, go!", "Make it count."}};
   static const Lines quiet{
-      {"Quiet. Too quiet.", "Where is everybody?", "I don't like this, {name}.", "Do you hear that?",
-       "Which way now, {name}?"},
+      {"Quiet. Too quiet.", "Where is everybody?", "I don't like this, {name}.",
+       "Do you hear that?", "Which way now, {name}?"},
       {"Keep your eyes open.", "Stay sharp.", "This way, I think.", "Just keep moving."}};
   switch (situation) {
-    case Situation::kQuiet: return quiet;
-    case Situation::kGreeting: return greeting;
-    case Situation::kWarning: return warning;
-    case Situation::kTaunt: return taunt;
-    case Situation::kHurt: return hurt;
-    case Situation::kNewWeapon: return newWeapon;
-    case Situation::kPartnerDown: return partnerDown;
-    case Situation::kFragged: return fragged;
-    case Situation::kShielded: return shielded;
+    case Situation::kQuiet:
+      return quiet;
+    case Situation::kGreeting:
+      return greeting;
+    case Situation::kWarning:
+      return warning;
+    case Situation::kTaunt:
+      return taunt;
+    case Situation::kHurt:
+      return hurt;
+    case Situation::kNewWeapon:
+      return newWeapon;
+    case Situation::kPartnerDown:
+      return partnerDown;
+    case Situation::kFragged:
+      return fragged;
+    case Situation::kShielded:
+      return shielded;
   }
   return greeting;
 }
 
 std::string withArticle(std::string_view kind) {
-  const bool vowel = !kind.empty() && std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
+  const bool vowel =
+      !kind.empty() && std::string_view("aeiou").find(kind[0]) != std::string_view::npos;
   return std::string(vowel ? "an " : "a ") + std::string(kind);
 }
 
 std::string fill(std::string text, std::string_view name, std::string_view kind) {
   const std::string articled = withArticle(kind);
   for (const auto& [key, value] : {std::pair<std::string_view, std::string_view>{"{name}", name},
-                                   {"{a kind}", articled}, {"{kind}", kind}}) {
-    for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) {
+                                   {"{a kind}", articled},
+                                   {"{kind}", kind}}) {
+    for (size_t at = text.find(key); at != std::string::npos;
+         at = text.find(key, at + value.size())) {
       text.replace(at, key.size(), value);
     }
   }
   // A line that starts with a filled-in word starts with a capital.
-  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 'a' + 'A');
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z')
+    text[0] = static_cast<char>(text[0] - 'a' + 'A');
   return text;
 }
 
-std::string pick(const std::vector<const char*>& lines, Rng& rng, std::string_view name, std::string_view kind) {
+std::string pick(const std::vector<const char*>& lines, Rng& rng, std::string_view name,
+                 std::string_view kind) {
   if (lines.empty()) return {};
-  return fill(lines[static_cast<size_t>(rng.uniformInt(0, static_cast<int64_t>(lines.size()) - 1))], name, kind);
+  return fill(lines[static_cast<size_t>(rng.uniformInt(0, static_cast<int64_t>(lines.size()) - 1))],
+              name, kind);
 }
 
 }  // namespace

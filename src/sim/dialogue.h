@@ -10,15 +10,15 @@
 namespace gamecomic::sim {
 
 enum class Situation {
-  kGreeting,      // two players meet (again)
-  kWarning,       // a player first sees a monster
-  kTaunt,         // after a kill
-  kHurt,          // health is low
-  kNewWeapon,     // picked up a better weapon
-  kPartnerDown,   // a team mate died
-  kFragged,       // deathmatch: after killing another player
-  kShielded,      // picked up a protecting power-up
-  kQuiet,         // nothing has happened for a while
+  kGreeting,     // two players meet (again)
+  kWarning,      // a player first sees a monster
+  kTaunt,        // after a kill
+  kHurt,         // health is low
+  kNewWeapon,    // picked up a better weapon
+  kPartnerDown,  // a team mate died
+  kFragged,      // deathmatch: after killing another player
+  kShielded,     // picked up a protecting power-up
+  kQuiet,        // nothing has happened for a while
 };
 
 // A line for the situation, with {name} and {kind} filled in.

@@ -59,7 +59,8 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
   scenario.map = root.string("map", scenario.map);
   scenario.wadLoc = root.loc(root.has("wad") ? "wad" : "");
   scenario.mapLoc = root.loc(root.has("map") ? "map" : "");
-  scenario.mode = root.choice("mode", "coop", {"coop", "deathmatch"}) == "coop" ? Mode::kCoop : Mode::kDeathmatch;
+  scenario.mode = root.choice("mode", "coop", {"coop", "deathmatch"}) == "coop" ? Mode::kCoop
+                                                                                : Mode::kDeathmatch;
   scenario.skill = static_cast<int>(root.integer("skill", scenario.skill, {1, 5}));
   scenario.monsters = root.boolean("monsters", scenario.monsters);
   scenario.seconds = root.number("seconds", scenario.seconds, {1, 3600});
@@ -72,30 +73,36 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
     PlayerSpec player;
     player.id = table.string("id", "");
     if (player.id.empty()) table.fail("id", "every [[player]] needs an id");
-    if (!ids.insert(player.id).second) table.fail("id", "a second player with id '" + player.id + "'");
+    if (!ids.insert(player.id).second)
+      table.fail("id", "a second player with id '" + player.id + "'");
     player.name = table.string("name", nameFor(player.id));
     player.color = table.choice("color", colorFor(player.id, i), kColors);
     player.skill = table.number("skill", player.skill, {0, 1});
-    player.personality = personalityFrom(
-        table.choice("personality", "steady", {"cautious", "steady", "reckless"}));
+    player.personality =
+        personalityFrom(table.choice("personality", "steady", {"cautious", "steady", "reckless"}));
     table.finish();
     scenario.players.push_back(player);
   }
   if (scenario.players.empty()) scenario.players = defaultPlayers({"green", "blue"});
-  if (scenario.players.size() > 4) root.fail("player", "at most 4 players, as Doom has 4 player starts");
+  if (scenario.players.size() > 4)
+    root.fail("player", "at most 4 players, as Doom has 4 player starts");
   for (const auto& player : scenario.players) ids.insert(player.id);
 
   for (StrictTable& table : root.tableArray("line")) {
     ScriptedLine line;
     line.speaker = table.string("speaker", "");
-    if (!ids.count(line.speaker)) table.fail("speaker", "'" + line.speaker + "' is not one of the players");
+    if (!ids.count(line.speaker))
+      table.fail("speaker", "'" + line.speaker + "' is not one of the players");
     line.to = table.string("to", "");
-    if (!line.to.empty() && !ids.count(line.to)) table.fail("to", "'" + line.to + "' is not one of the players");
+    if (!line.to.empty() && !ids.count(line.to))
+      table.fail("to", "'" + line.to + "' is not one of the players");
     line.text = table.string("text", "");
     if (line.text.empty()) table.fail("text", "a line needs some text");
     if (table.has("at")) line.atSeconds = table.number("at", 0, {0, scenario.seconds});
-    const std::string when = table.choice("when", line.atSeconds ? "time" : "meet", {"time", "meet"});
-    if (when == "time" && !line.atSeconds) table.fail("when", "a line said at a time needs 'at' (seconds)");
+    const std::string when =
+        table.choice("when", line.atSeconds ? "time" : "meet", {"time", "meet"});
+    if (when == "time" && !line.atSeconds)
+      table.fail("when", "a line said at a time needs 'at' (seconds)");
     if (when == "meet") {
       if (line.to.empty()) table.fail("when", "a line said on meeting needs 'to'");
       line.atSeconds.reset();
@@ -105,7 +112,8 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
   }
   for (StrictTable& table : root.tableArray("item")) {
     PlacedItem item;
-    if (!table.has("kind")) table.fail("kind", "an [[item]] needs a kind, one of " + join(pickupKinds(), ", "));
+    if (!table.has("kind"))
+      table.fail("kind", "an [[item]] needs a kind, one of " + join(pickupKinds(), ", "));
     item.kind = table.choice("kind", "", pickupKinds());
     if (!table.has("x") || !table.has("y")) table.fail("", "an [[item]] needs x and y (map units)");
     item.x = table.number("x", 0, {-32768, 32767});

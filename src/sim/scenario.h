@@ -16,10 +16,10 @@ enum class Mode { kCoop, kDeathmatch };
 enum class Personality { kCautious, kSteady, kReckless };
 
 struct PlayerSpec {
-  std::string id;                 // "green"
-  std::string name;               // "Green"
-  std::string color;              // green, indigo, brown, red
-  double skill = 0.6;             // 0 (poor aim, slow to react) .. 1 (sharp)
+  std::string id;      // "green"
+  std::string name;    // "Green"
+  std::string color;   // green, indigo, brown, red
+  double skill = 0.6;  // 0 (poor aim, slow to react) .. 1 (sharp)
   Personality personality = Personality::kSteady;
 };
 
@@ -35,15 +35,16 @@ struct ScriptedLine {
 struct PlacedItem {
   std::string kind;  // a pickup's thing kind: "invulnerability", "shotgun" …
   double x = 0, y = 0;
-  FileLoc loc;       // for the message when the spot is not on the map
+  FileLoc loc;  // for the message when the spot is not on the map
 };
 
 struct Scenario {
   std::string source;  // the file it came from, or "command line"
-  std::filesystem::path wad = "freedoom2.wad";  // a path, or a file name looked up in the WAD folders
+  std::filesystem::path wad =
+      "freedoom2.wad";  // a path, or a file name looked up in the WAD folders
   std::string map = "MAP01";
   Mode mode = Mode::kCoop;
-  int skill = 3;          // Doom's skill 1..5: which things appear
+  int skill = 3;  // Doom's skill 1..5: which things appear
   bool monsters = true;
   double seconds = 160;
   uint64_t seed = 1;

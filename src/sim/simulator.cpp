@@ -7,11 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <map>
 #include <set>
-
-#include <glm/geometric.hpp>
-#include <glm/common.hpp>
 
 #include "core/atomic_file.h"
 #include "core/random.h"
@@ -26,13 +25,13 @@ using glm::dvec2;
 using glm::dvec3;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kSightInterval = 5;       // tics between sight checks
+constexpr int kSightInterval = 5;  // tics between sight checks
 constexpr double kSightRange = 2048;
 constexpr double kPickupReach = 32;
 constexpr int kRespawnTics = 105;
 constexpr int kDoorOpenTics = 150;
 constexpr int kLiftWaitTics = 105;
-constexpr double kDoorSpeed = 4;        // units a tic
+constexpr double kDoorSpeed = 4;  // units a tic
 constexpr int kReplyDelay = 55;
 constexpr int kTalkCooldown = 6 * kTicsPerSecond;
 constexpr double kMeetDistance = 320;
@@ -51,16 +50,18 @@ double normalized(double angle) {
   angle = std::fmod(angle, 360.0);
   return angle < 0 ? angle + 360 : angle;
 }
-double headingTo(dvec2 from, dvec2 to) { return normalized(degrees(std::atan2(to.y - from.y, to.x - from.x))); }
+double headingTo(dvec2 from, dvec2 to) {
+  return normalized(degrees(std::atan2(to.y - from.y, to.x - from.x)));
+}
 dvec2 flat(dvec3 v) { return {v.x, v.y}; }
 
 enum class Role { kPlayer, kMonster };
 
 struct Actor {
   Role role = Role::kPlayer;
-  int entity = -1;                // index into the session's entities
-  std::string name;               // for lines
-  std::string kindName;           // monsters: "imp"
+  int entity = -1;       // index into the session's entities
+  std::string name;      // for lines
+  std::string kindName;  // monsters: "imp"
   const PlayerSpec* spec = nullptr;
   const world::ThingKind* kind = nullptr;
   const MonsterAttack* attack = nullptr;
@@ -76,7 +77,7 @@ struct Actor {
   std::array<int, static_cast<size_t>(Ammo::kCount)> ammo{};
   std::set<std::string> keys;
   int cooldown = 0;
-  int target = -1;                // actor index
+  int target = -1;  // actor index
   bool awake = false;
   bool ambush = false;
   // Navigation.
@@ -85,12 +86,12 @@ struct Actor {
   int goalItem = -1;
   int goalZone = -1;
   int replanAt = 0;
-  double closest = 1e18;          // nearest it came to the next node of its path
-  int closerSince = 0;            // when it last came nearer
+  double closest = 1e18;  // nearest it came to the next node of its path
+  int closerSince = 0;    // when it last came nearer
   double lastGoalDistance = 1e18;
   std::set<int> visited;
   std::set<int> unreachable;
-  std::set<int> badNodes;         // nav nodes it got stuck trying to reach
+  std::set<int> badNodes;  // nav nodes it got stuck trying to reach
   // Monster chase direction, Doom style.
   double moveDir = 0;
   int moveCount = 0;
@@ -104,16 +105,16 @@ struct Actor {
   int zoneCandidateTics = 0;
   dvec3 start{0, 0, 0};
   double startAngle = 0;
-  std::set<int> seeing;           // actors in sight
-  std::set<std::string> warnedOf; // monster kinds already warned about
-  std::set<int> met;              // players met
+  std::set<int> seeing;            // actors in sight
+  std::set<std::string> warnedOf;  // monster kinds already warned about
+  std::set<int> met;               // players met
   int lastMeetTick = -100000;
   int lastFiredTick = -1000;
-  int fighting = -1;              // the enemy being fought
+  int fighting = -1;  // the enemy being fought
   int fightSince = 0;
-  int lastHitTick = 0;            // when it last hurt that enemy
-  std::map<int, int> ignoreUntil; // enemies given up on, until a tick
-  int heard = -1;                 // deathmatch: the player whose shots it last heard
+  int lastHitTick = 0;             // when it last hurt that enemy
+  std::map<int, int> ignoreUntil;  // enemies given up on, until a tick
+  int heard = -1;                  // deathmatch: the player whose shots it last heard
   int heardTick = -1000;
 };
 
@@ -140,12 +141,12 @@ struct Projectile {
 struct Mover {  // a door (ceiling) or a lift (floor)
   int sector = -1;
   bool door = true;
-  double rest = 0;       // closed ceiling / raised floor
-  double away = 0;       // open ceiling / lowered floor
+  double rest = 0;  // closed ceiling / raised floor
+  double away = 0;  // open ceiling / lowered floor
   double current = 0;
-  int phase = 0;         // 0 at rest, 1 moving away, 2 away, 3 returning
+  int phase = 0;  // 0 at rest, 1 moving away, 2 away, 3 returning
   int awayUntil = 0;
-  int by = -1;           // actor that set it going
+  int by = -1;  // actor that set it going
   dvec2 boundsMin{0, 0}, boundsMax{0, 0};
 };
 
@@ -233,19 +234,25 @@ class Logger {
 class Simulation {
  public:
   Simulation(const Scenario& scenario, const world::World& world, const std::string& wadLabel)
-      : scenario_(scenario), world_(world), spatial_(world.spatial), rng_(scenario.seed), logger_(result_.session) {
+      : scenario_(scenario),
+        world_(world),
+        spatial_(world.spatial),
+        rng_(scenario.seed),
+        logger_(result_.session) {
     Session& session = result_.session;
     session.source = "simulated";
     session.tickrate = kTicsPerSecond;
     session.world = {"doom", wadLabel, "", world.map.name, {}};
-    for (const world::Zone& zone : world.zones.zones) session.zones.push_back({zone.id, zone.name, zone.outdoor, {}});
+    for (const world::Zone& zone : world.zones.zones)
+      session.zones.push_back({zone.id, zone.name, zone.outdoor, {}});
     placePlayers();
     placeThings();
     setUpMovers();
     for (const ScriptedLine& line : scenario.lines) {
       if (line.atSeconds) {
-        schedule({static_cast<int>(std::lround(*line.atSeconds * kTicsPerSecond)), actorOf(line.speaker),
-                  actorOf(line.to), line.text, Situation::kGreeting, "", true});
+        schedule({static_cast<int>(std::lround(*line.atSeconds * kTicsPerSecond)),
+                  actorOf(line.speaker), actorOf(line.to), line.text, Situation::kGreeting, "",
+                  true});
       }
     }
   }
@@ -273,7 +280,8 @@ class Simulation {
     for (const world::Thing& thing : world_.map.things) {
       if (thing.type >= lo && thing.type <= hi) starts.push_back(&thing);
     }
-    std::stable_sort(starts.begin(), starts.end(), [](auto* a, auto* b) { return a->type < b->type; });
+    std::stable_sort(starts.begin(), starts.end(),
+                     [](auto* a, auto* b) { return a->type < b->type; });
     return starts;
   }
 
@@ -283,8 +291,8 @@ class Simulation {
     for (int k = 0; k < 8; ++k) {
       const double heading = radians(90.0 + 45.0 * k);
       const dvec2 spot = at + dvec2(std::cos(heading), std::sin(heading)) * (40.0 * ring);
-      if (spatial_.sectorAt(spot) == world::kNoIndex || !spatial_.lineOfSight(dvec3(at, floorAt(at) + 32),
-                                                                               dvec3(spot, floorAt(spot) + 32))) {
+      if (spatial_.sectorAt(spot) == world::kNoIndex ||
+          !spatial_.lineOfSight(dvec3(at, floorAt(at) + 32), dvec3(spot, floorAt(spot) + 32))) {
         continue;
       }
       if (std::abs(floorAt(spot) - floorAt(at)) <= world::kMaxStep) return spot;
@@ -302,10 +310,12 @@ class Simulation {
     for (const world::Thing* start : deathmatchStarts_) {
       const dvec2 at(start->x, start->y);
       const int node = world_.nav.nearestNode(spatial_, dvec3(at, floorAt(at)));
-      if (node != world::kNoIndex && world_.nav.reachableCount(node, enough) >= enough) open.push_back(start);
+      if (node != world::kNoIndex && world_.nav.reachableCount(node, enough) >= enough)
+        open.push_back(start);
     }
     if (!open.empty()) deathmatchStarts_ = std::move(open);
-    if (scenario_.mode == Mode::kDeathmatch && !deathmatchStarts_.empty()) starts = deathmatchStarts_;
+    if (scenario_.mode == Mode::kDeathmatch && !deathmatchStarts_.empty())
+      starts = deathmatchStarts_;
     for (size_t i = 0; i < scenario_.players.size(); ++i) {
       const PlayerSpec& spec = scenario_.players[i];
       Actor actor;
@@ -316,7 +326,8 @@ class Simulation {
         const world::Thing& start = *starts[i % starts.size()];
         actor.start = dvec3(start.x, start.y, 0);
         // Players beyond the map's starts stand beside one, where there is floor to stand on.
-        if (i >= starts.size()) actor.start = dvec3(besideStart(start, static_cast<int>(i / starts.size())), 0);
+        if (i >= starts.size())
+          actor.start = dvec3(besideStart(start, static_cast<int>(i / starts.size())), 0);
         actor.startAngle = normalized(start.angle);
       }
       actor.start.z = floorAt(flat(actor.start));
@@ -352,7 +363,8 @@ class Simulation {
         actor.kindName = std::string(kind->name);
         actor.name = actor.kindName;
         actor.attack = &monsterAttack(kind->name);
-        actor.body = {static_cast<double>(kind->radius), static_cast<double>(kind->height), world::kMaxStep, true};
+        actor.body = {static_cast<double>(kind->radius), static_cast<double>(kind->height),
+                      world::kMaxStep, true};
         actor.pos = dvec3(at, floorAt(at));
         actor.angle = normalized(thing.angle);
         actor.health = kind->health;
@@ -375,16 +387,19 @@ class Simulation {
       const PlacedItem& placed = scenario_.items[i];
       const dvec2 at(placed.x, placed.y);
       if (spatial_.sectorAt(at) == world::kNoIndex) {
-        throw InputError(placed.loc, fmt::format("the {} at ({}, {}) is not inside any sector of {}", placed.kind,
-                                                 placed.x, placed.y, scenario_.map));
+        throw InputError(placed.loc,
+                         fmt::format("the {} at ({}, {}) is not inside any sector of {}",
+                                     placed.kind, placed.x, placed.y, scenario_.map));
       }
       const world::ThingKind* kind = world::thingKindNamed(placed.kind);
-      if (!kind) throw InputError(placed.loc, "the map format has no thing called '" + placed.kind + "'");
+      if (!kind)
+        throw InputError(placed.loc, "the map format has no thing called '" + placed.kind + "'");
       addItem(*kind, *pickupFor(placed.kind), at, 0, fmt::format("s{}", i + 1));
     }
   }
 
-  void addItem(const world::ThingKind& kind, const Pickup& pickup, dvec2 at, double angle, std::string id) {
+  void addItem(const world::ThingKind& kind, const Pickup& pickup, dvec2 at, double angle,
+               std::string id) {
     Item item;
     item.kind = &kind;
     item.pickup = &pickup;
@@ -403,7 +418,8 @@ class Simulation {
   }
 
   void setUpMovers() {
-    std::vector<dvec2> lo(world_.map.sectors.size(), dvec2(1e18)), hi(world_.map.sectors.size(), dvec2(-1e18));
+    std::vector<dvec2> lo(world_.map.sectors.size(), dvec2(1e18)),
+        hi(world_.map.sectors.size(), dvec2(-1e18));
     for (const world::Linedef& line : world_.map.linedefs) {
       for (int sector : {world_.map.frontSector(line), world_.map.backSector(line)}) {
         if (sector == world::kNoIndex) continue;
@@ -423,7 +439,8 @@ class Simulation {
       mover.sector = static_cast<int>(s);
       mover.door = motion.door;
       mover.rest = motion.door ? heights.ceiling : heights.floor;
-      mover.away = motion.door ? std::max(motion.openCeiling, heights.floor + 1) : std::min(motion.lowFloor, heights.floor);
+      mover.away = motion.door ? std::max(motion.openCeiling, heights.floor + 1)
+                               : std::min(motion.lowFloor, heights.floor);
       if (mover.away == mover.rest) continue;
       mover.current = mover.rest;
       mover.boundsMin = lo[s];
@@ -491,7 +508,8 @@ class Simulation {
     if (index < 0) return;
     Mover& mover = movers_[index];
     if (mover.phase == 1 || mover.phase == 2) {
-      mover.awayUntil = std::max(mover.awayUntil, tick_ + (mover.door ? kDoorOpenTics : kLiftWaitTics));
+      mover.awayUntil =
+          std::max(mover.awayUntil, tick_ + (mover.door ? kDoorOpenTics : kLiftWaitTics));
       return;
     }
     mover.phase = 1;
@@ -553,15 +571,20 @@ class Simulation {
   // ---- Sight --------------------------------------------------------------------------------
 
   dvec3 eye(const Actor& actor) const {
-    return actor.pos + dvec3(0, 0, actor.role == Role::kPlayer ? world::kPlayerEyeHeight : actor.body.height * 0.7);
+    return actor.pos +
+           dvec3(0, 0,
+                 actor.role == Role::kPlayer ? world::kPlayerEyeHeight : actor.body.height * 0.7);
   }
-  dvec3 centre(const Actor& actor) const { return actor.pos + dvec3(0, 0, actor.body.height * 0.5); }
+  dvec3 centre(const Actor& actor) const {
+    return actor.pos + dvec3(0, 0, actor.body.height * 0.5);
+  }
 
   bool canSee(const Actor& from, const Actor& to, double fieldOfView) const {
     const double distance = glm::distance(flat(from.pos), flat(to.pos));
     if (distance > kSightRange) return false;
     if (fieldOfView < 360 && distance > 64 &&
-        std::abs(angleDelta(from.angle, headingTo(flat(from.pos), flat(to.pos)))) > fieldOfView / 2) {
+        std::abs(angleDelta(from.angle, headingTo(flat(from.pos), flat(to.pos)))) >
+            fieldOfView / 2) {
       return false;
     }
     return spatial_.lineOfSight(eye(from), centre(to));
@@ -572,7 +595,8 @@ class Simulation {
   double fieldOfView(const Actor& actor, const Actor& other) const {
     if (actor.role == Role::kMonster) return 360;
     if (other.role == Role::kPlayer && scenario_.mode == Mode::kDeathmatch) {
-      const bool heard = actor.heard >= 0 && &actors_[actor.heard] == &other && tick_ - actor.heardTick < kTicsPerSecond;
+      const bool heard = actor.heard >= 0 && &actors_[actor.heard] == &other &&
+                         tick_ - actor.heardTick < kTicsPerSecond;
       if (heard || glm::distance(flat(actor.pos), flat(other.pos)) < 256) return 360;
     }
     return 120;
@@ -618,7 +642,8 @@ class Simulation {
       for (size_t j = 0; j < actors_.size(); ++j) {
         const Actor& player = actors_[j];
         if (player.role != Role::kPlayer || !player.alive) continue;
-        if (glm::distance(flat(monster.pos), flat(player.pos)) > monster.attack->wakeDistance) continue;
+        if (glm::distance(flat(monster.pos), flat(player.pos)) > monster.attack->wakeDistance)
+          continue;
         if (canSee(monster, player, monster.ambush ? 180 : 360)) {
           wake(static_cast<int>(i), static_cast<int>(j));
           break;
@@ -640,7 +665,8 @@ class Simulation {
     if (scenario_.mode == Mode::kDeathmatch) {
       for (size_t i = 0; i < actors_.size(); ++i) {
         Actor& player = actors_[i];
-        if (player.role != Role::kPlayer || !player.alive || static_cast<int>(i) == shooterIndex) continue;
+        if (player.role != Role::kPlayer || !player.alive || static_cast<int>(i) == shooterIndex)
+          continue;
         if (glm::distance(flat(player.pos), flat(shooter.pos)) > kHearingRange) continue;
         if (player.heard != shooterIndex || tick_ - player.heardTick > 2 * kTicsPerSecond) {
           player.replanAt = std::min(player.replanAt, tick_ + 5);  // soon, not all on one tick
@@ -651,12 +677,14 @@ class Simulation {
     }
     for (size_t i = 0; i < actors_.size(); ++i) {
       Actor& monster = actors_[i];
-      if (monster.role != Role::kMonster || !monster.alive || monster.awake || monster.ambush) continue;
+      if (monster.role != Role::kMonster || !monster.alive || monster.awake || monster.ambush)
+        continue;
       // Doom's sound floods through open sectors; ours reaches the shooter's zone and whoever
       // stands in sight close by, so a map's monsters are met as the players explore it.
       const double distance = glm::distance(flat(monster.pos), flat(shooter.pos));
       if (distance > 1000) continue;
-      if (monster.zone == shooter.zone || (distance < 600 && spatial_.lineOfSight(eye(monster), eye(shooter)))) {
+      if (monster.zone == shooter.zone ||
+          (distance < 600 && spatial_.lineOfSight(eye(monster), eye(shooter)))) {
         wake(static_cast<int>(i), shooterIndex);
       }
     }
@@ -679,7 +707,9 @@ class Simulation {
     int best = -1;
     double bestDistance = 1e18;
     for (size_t j = 0; j < actors_.size(); ++j) {
-      if (static_cast<int>(j) == playerIndex || actors_[j].role != Role::kPlayer || !actors_[j].alive) continue;
+      if (static_cast<int>(j) == playerIndex || actors_[j].role != Role::kPlayer ||
+          !actors_[j].alive)
+        continue;
       const double distance = glm::distance(actors_[playerIndex].pos, actors_[j].pos);
       if (distance < bestDistance) {
         bestDistance = distance;
@@ -701,7 +731,8 @@ class Simulation {
     if (tick_ < actor.talkAfter) return;
     actor.talkAfter = tick_ + kTalkCooldown;
     const std::string name = to >= 0 ? actors_[to].name : "";
-    schedule({tick_ + 1, speaker, to, lineFor(situation, rng_, name, kind), situation, kind, false});
+    schedule(
+        {tick_ + 1, speaker, to, lineFor(situation, rng_, name, kind), situation, kind, false});
   }
 
   void sayLines() {
@@ -721,8 +752,8 @@ class Simulation {
       if (!line.reply && line.to >= 0 && actors_[line.to].role == Role::kPlayer) {
         const std::string reply = replyFor(line.situation, rng_, speaker.name, line.kind);
         if (!reply.empty()) {
-          schedule({tick_ + kReplyDelay + static_cast<int>(rng_.uniformInt(0, 20)), line.to, line.speaker, reply,
-                    line.situation, line.kind, true});
+          schedule({tick_ + kReplyDelay + static_cast<int>(rng_.uniformInt(0, 20)), line.to,
+                    line.speaker, reply, line.situation, line.kind, true});
           actors_[line.to].talkAfter = tick_ + kTalkCooldown;
         }
       }
@@ -736,7 +767,8 @@ class Simulation {
       for (size_t j = i + 1; j < actors_.size(); ++j) {
         Actor& b = actors_[j];
         if (b.role != Role::kPlayer || !b.alive) continue;
-        const bool near = glm::distance(a.pos, b.pos) < kMeetDistance && spatial_.lineOfSight(eye(a), eye(b));
+        const bool near =
+            glm::distance(a.pos, b.pos) < kMeetDistance && spatial_.lineOfSight(eye(a), eye(b));
         if (!near) continue;
         const bool firstTime = !a.met.count(static_cast<int>(j));
         const bool reunion = tick_ - std::max(a.lastMeetTick, b.lastMeetTick) > 25 * kTicsPerSecond;
@@ -746,14 +778,16 @@ class Simulation {
             const int speaker = actorOf(line.speaker), to = actorOf(line.to);
             if ((speaker == static_cast<int>(i) && to == static_cast<int>(j)) ||
                 (speaker == static_cast<int>(j) && to == static_cast<int>(i))) {
-              if (firstTime) schedule({tick_ + 1, speaker, to, line.text, Situation::kGreeting, "", true});
+              if (firstTime)
+                schedule({tick_ + 1, speaker, to, line.text, Situation::kGreeting, "", true});
             }
           }
           if (scenario_.mode == Mode::kCoop && (reunion || firstTime)) {
             talk(static_cast<int>(i), static_cast<int>(j), Situation::kGreeting, "");
           }
         } else if (scenario_.mode == Mode::kCoop && a.seeing.empty() && b.seeing.empty() &&
-                   tick_ - std::max(a.lastFiredTick, b.lastFiredTick) > 20 * kTicsPerSecond && rng_.chance(0.002)) {
+                   tick_ - std::max(a.lastFiredTick, b.lastFiredTick) > 20 * kTicsPerSecond &&
+                   rng_.chance(0.002)) {
           // A quiet stretch together: they talk about it.
           talk(static_cast<int>(i), static_cast<int>(j), Situation::kQuiet, "");
         }
@@ -768,9 +802,12 @@ class Simulation {
 
   double moveSpeed(const Actor& actor) const {
     switch (actor.spec->personality) {
-      case Personality::kCautious: return 8;
-      case Personality::kSteady: return 9.5;
-      case Personality::kReckless: return 11;
+      case Personality::kCautious:
+        return 8;
+      case Personality::kSteady:
+        return 9.5;
+      case Personality::kReckless:
+        return 11;
     }
     return 9;
   }
@@ -800,7 +837,8 @@ class Simulation {
       fight(index, enemy);
       return;
     }
-    if (actor.health < 35 && actor.spec->personality != Personality::kReckless && tick_ >= actor.talkAfter) {
+    if (actor.health < 35 && actor.spec->personality != Personality::kReckless &&
+        tick_ >= actor.talkAfter) {
       const int partner = partnerOf(index);
       if (partner >= 0 && rng_.chance(0.01)) talk(index, partner, Situation::kHurt, "");
     }
@@ -858,10 +896,13 @@ class Simulation {
     dvec2 move(0, 0);
     if (distance > want + 64) move += direction;
     if (distance < want - 64) move -= direction;
-    if ((tick_ / 40 + index) % 2) move += dvec2(-direction.y, direction.x) * 0.6;
-    else move -= dvec2(-direction.y, direction.x) * 0.6;
+    if ((tick_ / 40 + index) % 2)
+      move += dvec2(-direction.y, direction.x) * 0.6;
+    else
+      move -= dvec2(-direction.y, direction.x) * 0.6;
     if (glm::length(move) > 0) walk(actor, glm::normalize(move) * (moveSpeed(actor) * 0.7));
-    if (actor.cooldown == 0 && std::abs(angleDelta(actor.angle, heading)) < 12) fire(index, enemyIndex);
+    if (actor.cooldown == 0 && std::abs(angleDelta(actor.angle, heading)) < 12)
+      fire(index, enemyIndex);
   }
 
   int& ammoOf(Actor& actor, Ammo ammo) { return actor.ammo[static_cast<size_t>(ammo)]; }
@@ -897,7 +938,9 @@ class Simulation {
     noise(actor, index);
     if (weapon.projectileSpeed > 0) {
       launch(index, targetIndex, weapon.projectileSpeed, weapon.damageUnit, weapon.splashRadius,
-             std::string(weapon.name) == "rocket launcher" ? "rocket" : std::string(weapon.name) == "plasma gun" ? "plasma" : "bfg ball",
+             std::string(weapon.name) == "rocket launcher" ? "rocket"
+             : std::string(weapon.name) == "plasma gun"    ? "plasma"
+                                                           : "bfg ball",
              std::string(weapon.name));
       return;
     }
@@ -907,7 +950,8 @@ class Simulation {
     const double halfWidth = degrees(std::atan2(target.body.radius, std::max(distance, 1.0)));
     int damage = 0;
     for (int p = 0; p < weapon.pellets; ++p) {
-      const double stray = rng_.uniform(-1, 1) * weapon.spreadDegrees + rng_.uniform(-1, 1) * aimError;
+      const double stray =
+          rng_.uniform(-1, 1) * weapon.spreadDegrees + rng_.uniform(-1, 1) * aimError;
       if (weapon.melee || std::abs(stray) < halfWidth) {
         damage += weapon.damageUnit * static_cast<int>(rng_.uniformInt(1, weapon.damageRolls));
       }
@@ -949,17 +993,20 @@ class Simulation {
     for (int j : victim.seeing) logger_.event("see", victim.entity, actors_[j].entity).on = false;
     victim.seeing.clear();
     for (Actor& other : actors_) {
-      if (other.seeing.erase(victimIndex)) logger_.event("see", other.entity, victim.entity).on = false;
+      if (other.seeing.erase(victimIndex))
+        logger_.event("see", other.entity, victim.entity).on = false;
       if (other.target == victimIndex) other.target = -1;
     }
     if (victim.role == Role::kPlayer) {
       victim.respawnAt = tick_ + kRespawnTics;
-      beat(victimIndex, "death", killer.entity, killer.role == Role::kPlayer ? killer.name : killer.kindName);
+      beat(victimIndex, "death", killer.entity,
+           killer.role == Role::kPlayer ? killer.name : killer.kindName);
       const int partner = partnerOf(victimIndex);
       if (partner >= 0) talk(partner, victimIndex, Situation::kPartnerDown, "");
     }
     if (killer.role == Role::kPlayer && killerIndex != victimIndex) {
-      beat(killerIndex, "kill", victim.entity, victim.role == Role::kPlayer ? victim.name : victim.kindName);
+      beat(killerIndex, "kill", victim.entity,
+           victim.role == Role::kPlayer ? victim.name : victim.kindName);
       if (victim.role == Role::kPlayer) {
         talk(killerIndex, victimIndex, Situation::kFragged, "");
       } else if (rng_.chance(0.35)) {
@@ -1082,7 +1129,9 @@ class Simulation {
   bool wants(const Actor& actor, const Item& item) const {
     const Pickup& pickup = *item.pickup;
     if (pickup.weapon) return !actor.weapons.count(pickup.weapon->name);
-    if (pickup.health > 0) return actor.health < std::min(pickup.healthLimit, actor.spec->personality == Personality::kCautious ? 80 : 60);
+    if (pickup.health > 0)
+      return actor.health < std::min(pickup.healthLimit,
+                                     actor.spec->personality == Personality::kCautious ? 80 : 60);
     if (pickup.armor > 0) return actor.armor < 50;
     if (pickup.shieldSeconds > 0) return true;
     if (pickup.ammo != Ammo::kNone) return actor.ammo[static_cast<size_t>(pickup.ammo)] < 20;
@@ -1113,8 +1162,8 @@ class Simulation {
     Actor& actor = actors_[index];
     const bool ready = actor.weapon->rank >= 4 || actor.health >= 80;  // a shotgun or better
     if (armed && (!ready || actor.health < 40)) return false;
-    if (actor.heard >= 0 && tick_ - actor.heardTick < 3 * kTicsPerSecond && actors_[actor.heard].alive &&
-        planTo(actor, actors_[actor.heard].pos)) {
+    if (actor.heard >= 0 && tick_ - actor.heardTick < 3 * kTicsPerSecond &&
+        actors_[actor.heard].alive && planTo(actor, actors_[actor.heard].pos)) {
       actor.replanAt = tick_ + kTicsPerSecond;
       return true;
     }
@@ -1123,7 +1172,8 @@ class Simulation {
     int prey = -1;
     double nearest = 1e18;
     for (size_t j = 0; j < actors_.size(); ++j) {
-      if (static_cast<int>(j) == index || actors_[j].role != Role::kPlayer || !actors_[j].alive) continue;
+      if (static_cast<int>(j) == index || actors_[j].role != Role::kPlayer || !actors_[j].alive)
+        continue;
       const double distance = glm::distance(actor.pos, actors_[j].pos);
       if (distance < nearest) {
         nearest = distance;
@@ -1169,7 +1219,8 @@ class Simulation {
       if (actor.unreachable.count(-1 - static_cast<int>(z))) continue;
       const double distance = glm::distance(flat(actor.pos), zones[z].centre);
       const bool fresh = !actor.visited.count(static_cast<int>(z));
-      candidates.emplace_back(distance + (fresh ? 0 : 1e6) + rng_.uniform(0, 200), static_cast<int>(z));
+      candidates.emplace_back(distance + (fresh ? 0 : 1e6) + rng_.uniform(0, 200),
+                              static_cast<int>(z));
     }
     std::sort(candidates.begin(), candidates.end());
     for (size_t k = 0; k < std::min<size_t>(candidates.size(), 4); ++k) {
@@ -1185,8 +1236,11 @@ class Simulation {
     // Nothing in particular: wander to some walkable spot.
     const auto& nodes = world_.nav.nodes;
     for (int attempt = 0; attempt < 6 && !nodes.empty(); ++attempt) {
-      const auto& node = nodes[static_cast<size_t>(rng_.uniformInt(0, static_cast<int64_t>(nodes.size()) - 1))];
-      if (glm::distance(flat(node.position), flat(actor.pos)) < 2000 && planTo(actor, node.position)) return;
+      const auto& node =
+          nodes[static_cast<size_t>(rng_.uniformInt(0, static_cast<int64_t>(nodes.size()) - 1))];
+      if (glm::distance(flat(node.position), flat(actor.pos)) < 2000 &&
+          planTo(actor, node.position))
+        return;
     }
     actor.path.clear();
     // What was out of reach may be reachable later (a door opened, a lift came down).
@@ -1216,7 +1270,8 @@ class Simulation {
     while (actor.step < actor.path.size() &&
            glm::distance(flat(actor.pos), flat(nodes[actor.path[actor.step]].position)) < 20) {
       if (actor.step + 1 < actor.path.size()) {
-        const world::NavEdge* edge = edgeBetween(actor.path[actor.step], actor.path[actor.step + 1]);
+        const world::NavEdge* edge =
+            edgeBetween(actor.path[actor.step], actor.path[actor.step + 1]);
         if (edge && edge->link == world::NavLink::kTeleport) {
           const dvec3 destination = nodes[actor.path[actor.step + 1]].position;
           if (bumpsInto(actor, flat(destination))) break;  // someone stands on it: wait
@@ -1347,24 +1402,29 @@ class Simulation {
       if (inReach && attack.meleeUnit > 0) {
         monster.angle = heading;
         logger_.event("shoot", monster.entity, target.entity).weapon = "claws";
-        hurt(monster.target, index, attack.meleeUnit * static_cast<int>(rng_.uniformInt(1, attack.meleeRolls)), "claws");
-        monster.cooldown = attack.refire / 2 + static_cast<int>(rng_.uniformInt(0, attack.refire / 2));
+        hurt(monster.target, index,
+             attack.meleeUnit * static_cast<int>(rng_.uniformInt(1, attack.meleeRolls)), "claws");
+        monster.cooldown =
+            attack.refire / 2 + static_cast<int>(rng_.uniformInt(0, attack.refire / 2));
         return;
       }
       // Ranged attacks come at random moments, more often close up.
-      if ((attack.hitscanPellets > 0 || attack.projectileUnit > 0) && rng_.chance(distance < 600 ? 0.12 : 0.05)) {
+      if ((attack.hitscanPellets > 0 || attack.projectileUnit > 0) &&
+          rng_.chance(distance < 600 ? 0.12 : 0.05)) {
         monster.angle = heading;
         monster.cooldown = attack.refire + static_cast<int>(rng_.uniformInt(0, attack.refire));
         if (attack.projectileUnit > 0) {
-          logger_.event("shoot", monster.entity, target.entity).weapon = std::string(attack.projectile);
-          launch(index, monster.target, attack.projectileSpeed, attack.projectileUnit, 0, std::string(attack.projectile),
-                 std::string(attack.projectile));
+          logger_.event("shoot", monster.entity, target.entity).weapon =
+              std::string(attack.projectile);
+          launch(index, monster.target, attack.projectileSpeed, attack.projectileUnit, 0,
+                 std::string(attack.projectile), std::string(attack.projectile));
         } else {
           logger_.event("shoot", monster.entity, target.entity).weapon = "bullets";
           int damage = 0;
           const double halfWidth = degrees(std::atan2(target.body.radius, std::max(distance, 1.0)));
           for (int p = 0; p < attack.hitscanPellets; ++p) {
-            if (std::abs(rng_.uniform(-22.5, 22.5)) < halfWidth * 2.5) damage += 3 * static_cast<int>(rng_.uniformInt(1, 5));
+            if (std::abs(rng_.uniform(-22.5, 22.5)) < halfWidth * 2.5)
+              damage += 3 * static_cast<int>(rng_.uniformInt(1, 5));
           }
           if (damage > 0) hurt(monster.target, index, damage, "bullets");
         }
@@ -1415,8 +1475,8 @@ class Simulation {
 
   // ---- Projectiles ------------------------------------------------------------------------
 
-  void launch(int ownerIndex, int targetIndex, double speed, int damageUnit, double splash, const std::string& kind,
-              const std::string& weapon) {
+  void launch(int ownerIndex, int targetIndex, double speed, int damageUnit, double splash,
+              const std::string& kind, const std::string& weapon) {
     const Actor& owner = actors_[ownerIndex];
     const Actor& target = actors_[targetIndex];
     Projectile projectile;
@@ -1456,12 +1516,13 @@ class Simulation {
       }
       const bool wall = victim < 0 && (!spatial_.lineOfSight(projectile.pos, next) ||
                                        spatial_.sectorAt(flat(next)) == world::kNoIndex);
-      const bool tooLong = tick_ - result_.session.entities[projectile.entity].spawnTick > 10 * kTicsPerSecond;
+      const bool tooLong =
+          tick_ - result_.session.entities[projectile.entity].spawnTick > 10 * kTicsPerSecond;
       if (victim >= 0 || wall || tooLong) {
         projectile.alive = false;
         if (victim >= 0) {
-          hurt(victim, projectile.owner, projectile.damageUnit * static_cast<int>(rng_.uniformInt(1, 8)),
-               projectile.weapon);
+          hurt(victim, projectile.owner,
+               projectile.damageUnit * static_cast<int>(rng_.uniformInt(1, 8)), projectile.weapon);
         }
         if (projectile.splash > 0) explode(projectile, victim);
         EntityState gone = currentState(projectile);
@@ -1478,10 +1539,12 @@ class Simulation {
   void explode(const Projectile& projectile, int spared) {
     for (size_t j = 0; j < actors_.size(); ++j) {
       if (static_cast<int>(j) == spared || !actors_[j].alive) continue;
-      const double distance = glm::distance(projectile.pos, centre(actors_[j])) - actors_[j].body.radius;
-      if (distance < projectile.splash && spatial_.lineOfSight(projectile.pos, centre(actors_[j]))) {
-        hurt(static_cast<int>(j), projectile.owner, static_cast<int>(projectile.splash - std::max(0.0, distance)),
-             projectile.weapon);
+      const double distance =
+          glm::distance(projectile.pos, centre(actors_[j])) - actors_[j].body.radius;
+      if (distance < projectile.splash &&
+          spatial_.lineOfSight(projectile.pos, centre(actors_[j]))) {
+        hurt(static_cast<int>(j), projectile.owner,
+             static_cast<int>(projectile.splash - std::max(0.0, distance)), projectile.weapon);
       }
     }
   }
@@ -1501,7 +1564,8 @@ class Simulation {
     if (actor.role != Role::kPlayer) return;
     const auto& entities = result_.session.entities;
     result_.truth.push_back({tick_, actor.spec->id, std::move(kind),
-                             with >= 0 ? entities[static_cast<size_t>(with)].id : std::string(), std::move(detail)});
+                             with >= 0 ? entities[static_cast<size_t>(with)].id : std::string(),
+                             std::move(detail)});
   }
 
   const Scenario& scenario_;
@@ -1523,7 +1587,8 @@ class Simulation {
 
 }  // namespace
 
-SimulationResult simulate(const Scenario& scenario, const world::World& world, const std::string& wadLabel,
+SimulationResult simulate(const Scenario& scenario, const world::World& world,
+                          const std::string& wadLabel,
                           const std::function<void(int, int)>& progress) {
   return Simulation(scenario, world, wadLabel).run(progress);
 }

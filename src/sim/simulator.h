@@ -27,8 +27,8 @@ struct SimulationResult {
 
 // Plays the scenario. wadLabel is what the log's <world wad=…> records. progress, when set,
 // is called with (tics done, tics in all) now and then.
-SimulationResult simulate(const Scenario& scenario, const world::World& world, const std::string& wadLabel,
+SimulationResult simulate(const Scenario& scenario, const world::World& world,
+                          const std::string& wadLabel,
                           const std::function<void(int, int)>& progress = {});
-
 
 }  // namespace gamecomic::sim

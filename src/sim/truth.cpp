@@ -61,17 +61,21 @@ Truth parseTruth(const std::string& text, const std::string& name) {
   tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
   const tinyxml2::XMLElement& root = parseXmlDocument(document, text, name);
   XmlFields fields(root, name);
-  if (std::string(root.Name()) != "truth") fields.fail("the root element is <" + std::string(root.Name()) + ">, not <truth>");
-  if (fields.required("format") != kFormatName) fields.fail("format is not \"" + std::string(kFormatName) + "\"");
+  if (std::string(root.Name()) != "truth")
+    fields.fail("the root element is <" + std::string(root.Name()) + ">, not <truth>");
+  if (fields.required("format") != kFormatName)
+    fields.fail("format is not \"" + std::string(kFormatName) + "\"");
   if (fields.requiredInteger("version", 1, 1000) != kTruthFormatVersion) {
-    fields.fail("version " + std::to_string(kTruthFormatVersion) + " is the only one this program reads");
+    fields.fail("version " + std::to_string(kTruthFormatVersion) +
+                " is the only one this program reads");
   }
   Truth truth;
   truth.source = name;
   truth.tickrate = static_cast<int>(fields.requiredInteger("tickrate", 1, 1000));
   fields.finish();
   rejectUnknownChildren(root, name, {"player"});
-  for (const tinyxml2::XMLElement* player = root.FirstChildElement(); player; player = player->NextSiblingElement()) {
+  for (const tinyxml2::XMLElement* player = root.FirstChildElement(); player;
+       player = player->NextSiblingElement()) {
     XmlFields playerFields(*player, name);
     const std::string id = playerFields.required("id");
     playerFields.finish();
@@ -91,7 +95,8 @@ Truth parseTruth(const std::string& text, const std::string& name) {
       beat.detail = beatFields.text("detail");
       beatFields.finish();
       if (!beats.empty() && beat.tick < beats.back().tick) {
-        beatFields.fail("tick " + std::to_string(beat.tick) + " comes after tick " + std::to_string(beats.back().tick));
+        beatFields.fail("tick " + std::to_string(beat.tick) + " comes after tick " +
+                        std::to_string(beats.back().tick));
       }
       beats.push_back(std::move(beat));
     }

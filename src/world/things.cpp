@@ -2,8 +2,8 @@
 #include "world/things.h"
 
 #include <algorithm>
-#include <map>
 #include <array>
+#include <map>
 
 namespace gamecomic::world {
 

@@ -1,10 +1,10 @@
 // From a short simulated session to every format, in one call, twice: the same bytes.
-#include <catch2/catch.hpp>
+#include "book/book.h"
 
+#include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
 
-#include "book/book.h"
 #include "book/report.h"
 #include "core/atomic_file.h"
 #include "log/writer.h"
@@ -59,10 +59,11 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
   CHECK(first.books[1].frames >= first.books[0].frames);
   // The second level needs the pictures of the first again: they are made once.
   CHECK(first.panelsShared > 0);
-  for (const char* file : {"green-lod1/green-lod1.pdf", "green-lod1/green-lod1.cbz", "green-lod3/green-lod3.pdf",
-                           "index.html", "stages/green/scened.xml", "stages/green/figure3.svg",
-                           "stages/green-lod3/directing.xml", "stages/green-lod3/figure6.svg",
-                           "stages/green-lod3/panels/panels.xml", "stages/green-lod3/book.xml"}) {
+  for (const char* file :
+       {"green-lod1/green-lod1.pdf", "green-lod1/green-lod1.cbz", "green-lod3/green-lod3.pdf",
+        "index.html", "stages/green/scened.xml", "stages/green/figure3.svg",
+        "stages/green-lod3/directing.xml", "stages/green-lod3/figure6.svg",
+        "stages/green-lod3/panels/panels.xml", "stages/green-lod3/book.xml"}) {
     INFO(file);
     CHECK(fs::exists(dir / "first" / file));
   }
@@ -76,8 +77,8 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
   book::makeBooks(requestFor(log, dir / "second"));  // without a report this time
   CHECK(fs::exists(dir / "second/green-lod3/green-lod3.pdf"));
   CHECK_FALSE(fs::exists(dir / "second/green-lod3/report.json"));
-  for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html", "green-lod3/svg/0001.svg",
-                           "stages/green-lod3/panels/panels.xml"}) {
+  for (const char* file : {"green-lod3/green-lod3.pdf", "green-lod3/green-lod3.cbz", "index.html",
+                           "green-lod3/svg/0001.svg", "stages/green-lod3/panels/panels.xml"}) {
     INFO(file);
     CHECK(readWholeFile(dir / "first" / file) == readWholeFile(dir / "second" / file));
   }
@@ -85,7 +86,8 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes twi
 
 TEST_CASE("a book request that does not fit is refused before any work") {
   const fs::path dir = testing::scratchDir("book-refused");
-  book::BookRequest request = requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  book::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
   request.levels = {5};
   CHECK_THROWS_AS(book::makeBooks(request), UsageError);
   request.levels = {1};
@@ -134,9 +136,9 @@ TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
   page.rows = {row};
   book.pages = {page};
   const std::vector<sim::KeyBeat> beats{
-      {120, "green", "kill", "m3", "imp"},          // 20 ticks after a panel with the imp in it
-      {300, "green", "kill", "m4", "imp"},          // only in a panel the book left out
-      {100, "green", "death", "m9", "zombieman"},   // near a panel, but the killer is not in it
+      {120, "green", "kill", "m3", "imp"},         // 20 ticks after a panel with the imp in it
+      {300, "green", "kill", "m4", "imp"},         // only in a panel the book left out
+      {100, "green", "death", "m9", "zombieman"},  // near a panel, but the killer is not in it
       {401, "green", "conversation", "blue", "Behind you!"},
       {590, "green", "conversation", "blue", "Take the shells and then run."},
       {700, "green", "conversation", "blue", "Never mind."},

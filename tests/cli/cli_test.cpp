@@ -1,9 +1,9 @@
 // The program's frame: help, version, exit statuses and messages.
-#include <catch2/catch.hpp>
+#include <sys/resource.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <sys/resource.h>
 
 #include "core/atomic_file.h"
 #include "support/test_paths.h"
@@ -30,7 +30,8 @@ TEST_CASE("an unknown subcommand or no subcommand is bad usage, exit 2") {
 }
 
 TEST_CASE("validate summarizes the sample log") {
-  const auto result = runProgram("validate '" + (sourceDir() / "samples/logs/courtyard.xml").string() + "'");
+  const auto result =
+      runProgram("validate '" + (sourceDir() / "samples/logs/courtyard.xml").string() + "'");
   CHECK(result.status == 0);
   CHECK(result.output.find("a valid session log") != std::string::npos);
   CHECK(result.output.find("350 ticks at 35 a second, 10.0 s") != std::string::npos);
@@ -42,8 +43,11 @@ TEST_CASE("validate refuses a bad log with file:line and exit 1") {
   const auto dir = gamecomic::testing::scratchDir("cli-validate");
   const auto bad = dir / "bad.xml";
   FILE* file = std::fopen(bad.c_str(), "w");
-  std::fputs("<gamelog format=\"gamecomic-log\" version=\"1\">\n<world engine=\"doom\" wad=\"w\" map=\"M\"/>\n"
-             "<tick t=\"x\"/>\n</gamelog>\n", file);
+  std::fputs(
+      "<gamelog format=\"gamecomic-log\" version=\"1\">\n<world engine=\"doom\" wad=\"w\" "
+      "map=\"M\"/>\n"
+      "<tick t=\"x\"/>\n</gamelog>\n",
+      file);
   std::fclose(file);
   const auto result = runProgram("validate '" + bad.string() + "'");
   CHECK(result.status == 1);
@@ -58,7 +62,8 @@ TEST_CASE("validate of a missing file is bad input, exit 1") {
 
 TEST_CASE("simulate refuses an unknown map, listing the maps of the WAD") {
   const auto dir = gamecomic::testing::scratchDir("cli-simulate-map");
-  const auto result = runProgram("simulate --map MAP99 --seconds 2 -o '" + (dir / "s.xml").string() + "'");
+  const auto result =
+      runProgram("simulate --map MAP99 --seconds 2 -o '" + (dir / "s.xml").string() + "'");
   CHECK(result.status == 1);
   CHECK(result.output.find("the map 'MAP99' is not in freedoom2.wad") != std::string::npos);
   CHECK(result.output.find("MAP01, MAP02") != std::string::npos);
@@ -69,11 +74,13 @@ TEST_CASE("simulate writes the same log twice for the same seed, and a valid one
   const auto dir = gamecomic::testing::scratchDir("cli-simulate-twice");
   for (const char* name : {"a.xml", "b.xml"}) {
     const auto result = runProgram("simulate --map MAP01 --seconds 15 --seed 4 --truth '" +
-                                   (dir / (std::string(name) + ".truth")).string() + "' -o '" + (dir / name).string() + "'");
+                                   (dir / (std::string(name) + ".truth")).string() + "' -o '" +
+                                   (dir / name).string() + "'");
     REQUIRE(result.status == 0);
   }
   std::ifstream a(dir / "a.xml"), b(dir / "b.xml");
-  const std::string first((std::istreambuf_iterator<char>(a)), {}), second((std::istreambuf_iterator<char>(b)), {});
+  const std::string first((std::istreambuf_iterator<char>(a)), {}),
+      second((std::istreambuf_iterator<char>(b)), {});
   CHECK(first == second);
   CHECK(runProgram("validate '" + (dir / "a.xml").string() + "'").status == 0);
   const std::string truth = gamecomic::readWholeFile(dir / "a.xml.truth");
@@ -83,27 +90,34 @@ TEST_CASE("simulate writes the same log twice for the same seed, and a valid one
 
 TEST_CASE("simulate with a truth file it cannot write writes no log either and says why") {
   const auto dir = gamecomic::testing::scratchDir("cli-simulate-unwritable");
-  const auto result = runProgram("simulate --map MAP01 --seconds 5 --truth '" + (dir / "missing" / "t.xml").string() +
-                                 "' -o '" + (dir / "s.xml").string() + "'");
+  const auto result =
+      runProgram("simulate --map MAP01 --seconds 5 --truth '" +
+                 (dir / "missing" / "t.xml").string() + "' -o '" + (dir / "s.xml").string() + "'");
   CHECK(result.status == 1);
-  CHECK(result.output.find("t.xml: cannot be written (No such file or directory)") != std::string::npos);
+  CHECK(result.output.find("t.xml: cannot be written (No such file or directory)") !=
+        std::string::npos);
   CHECK(std::filesystem::is_empty(dir));
 }
 
 TEST_CASE("simulate refuses options that do not fit together") {
-  const auto result = runProgram("simulate --scenario '" + (sourceDir() / "samples/scenarios/demo.toml").string() +
-                                 "' --map MAP02 -o never.xml");
+  const auto result =
+      runProgram("simulate --scenario '" + (sourceDir() / "samples/scenarios/demo.toml").string() +
+                 "' --map MAP02 -o never.xml");
   CHECK(result.status == 2);
   CHECK(result.output.find("--map cannot be given with --scenario") != std::string::npos);
 }
 
-TEST_CASE("the stages run one by one from a simulated session to a published book, in the focus style") {
+TEST_CASE(
+    "the stages run one by one from a simulated session to a published book, in the focus style") {
   const auto dir = gamecomic::testing::scratchDir("cli-stages");
   const std::string d = "'" + dir.string() + "/";
   REQUIRE(runProgram("simulate --map MAP01 --seconds 25 --seed 2 -o " + d + "s.xml'").status == 0);
-  REQUIRE(runProgram("scene " + d + "s.xml' --pov green --no-cache -o " + d + "scened.xml'").status == 0);
+  REQUIRE(
+      runProgram("scene " + d + "s.xml' --pov green --no-cache -o " + d + "scened.xml'").status ==
+      0);
   REQUIRE(runProgram("direct " + d + "scened.xml' --lod 4 -o " + d + "directing.xml'").status == 0);
-  const auto rendered = runProgram("render " + d + "directing.xml' --style focus --jobs 2 -o " + d + "panels'");
+  const auto rendered =
+      runProgram("render " + d + "directing.xml' --style focus --jobs 2 -o " + d + "panels'");
   REQUIRE(rendered.status == 0);
   std::ifstream panels(dir / "panels/panels.xml");
   const std::string xml((std::istreambuf_iterator<char>(panels)), {});
@@ -116,25 +130,33 @@ TEST_CASE("the stages run one by one from a simulated session to a published boo
 
 TEST_CASE("render refuses a directing script that is not there, exit 1, nothing written") {
   const auto dir = gamecomic::testing::scratchDir("cli-render-missing");
-  const auto result = runProgram("render '" + (dir / "none.xml").string() + "' -o '" + (dir / "panels").string() + "'");
+  const auto result = runProgram("render '" + (dir / "none.xml").string() + "' -o '" +
+                                 (dir / "panels").string() + "'");
   CHECK(result.status == 1);
   CHECK(result.output.find("none.xml: cannot open file") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "panels"));
 }
 
-TEST_CASE("a one-hour session of four players and every monster is simulated and told in bounded memory") {
+TEST_CASE(
+    "a one-hour session of four players and every monster is simulated and told in bounded "
+    "memory") {
   const auto dir = gamecomic::testing::scratchDir("cli-one-hour");
   const std::string log = "'" + (dir / "hour.xml").string() + "'";
-  REQUIRE(runProgram("simulate --map MAP01 --players green,blue,brown,red --seconds 3600 --seed 9 -o " + log).status == 0);
+  REQUIRE(
+      runProgram("simulate --map MAP01 --players green,blue,brown,red --seconds 3600 --seed 9 -o " +
+                 log)
+          .status == 0);
   CHECK(std::filesystem::file_size(dir / "hour.xml") > 10'000'000);
-  const auto made = runProgram("book " + log + " --pov green --lod 1 --formats pdf -o '" + (dir / "book").string() + "'");
+  const auto made = runProgram("book " + log + " --pov green --lod 1 --formats pdf -o '" +
+                               (dir / "book").string() + "'");
   INFO(made.output);
   REQUIRE(made.status == 0);
   CHECK(std::filesystem::exists(dir / "book/green-lod1/green-lod1.pdf"));
   // The largest of the programs this test ran (the children it waited for, and theirs).
   rusage usage{};
   getrusage(RUSAGE_CHILDREN, &usage);
-#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory and quarantine are not the program's
+#ifndef __SANITIZE_ADDRESS__  // AddressSanitizer's shadow memory and quarantine are not the
+                              // program's
   CHECK(usage.ru_maxrss < 1536L * 1024);  // kilobytes: the 1.5 GB the whole book may take
 #endif
 }

@@ -1,6 +1,7 @@
+#include "core/atomic_file.h"
+
 #include <catch2/catch.hpp>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 #include "support/test_paths.h"
 
@@ -27,7 +28,8 @@ TEST_CASE("a writer abandoned midway leaves nothing under the final name") {
 }
 
 TEST_CASE("reading a missing file is an input error naming it") {
-  CHECK_THROWS_WITH(readWholeFile("/nonexistent/session.xml"), "/nonexistent/session.xml: cannot open file");
+  CHECK_THROWS_WITH(readWholeFile("/nonexistent/session.xml"),
+                    "/nonexistent/session.xml: cannot open file");
 }
 
 TEST_CASE("a file that cannot be written is an input error naming it and why") {
@@ -37,7 +39,8 @@ TEST_CASE("a file that cannot be written is an input error naming it and why") {
     FAIL("written");
   } catch (const InputError& error) {
     CHECK(error.loc().file == target.string());
-    CHECK_THAT(error.message(), Catch::Contains("cannot be written") && Catch::Contains("No such file or directory"));
+    CHECK_THAT(error.message(), Catch::Contains("cannot be written") &&
+                                    Catch::Contains("No such file or directory"));
   }
   CHECK_FALSE(std::filesystem::exists(target.parent_path()));
 }

@@ -1,6 +1,6 @@
-#include <catch2/catch.hpp>
-
 #include "core/random.h"
+
+#include <catch2/catch.hpp>
 
 using gamecomic::Rng;
 

@@ -1,14 +1,14 @@
 // The camera solver on a real spot of Freedoom's MAP01: walls around the subject, the 180°
 // rule, first-person cameras, determinism.
-#include <catch2/catch.hpp>
+#include "director/camera_solver.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <numbers>
 #include <set>
 
-#include "director/camera_solver.h"
 #include "render/gl_context.h"
 #include "render/world_scene.h"
 #include "world/world.h"
@@ -39,7 +39,8 @@ Map01* map01() {
     loaded->world = world::loadWorld(kFreedoom2, "MAP01");
     for (const world::Thing& thing : loaded->world.map.things) {
       if (thing.type != 1) continue;
-      loaded->start = {thing.x, thing.y, loaded->world.spatial.floorAt({thing.x, thing.y}).value_or(0)};
+      loaded->start = {thing.x, thing.y,
+                       loaded->world.spatial.floorAt({thing.x, thing.y}).value_or(0)};
       loaded->startAngle = thing.angle;
       break;
     }
@@ -78,7 +79,8 @@ Session sessionAround(const Map01& map, double ahead) {
     for (; reach > 16; reach -= 8) {
       at = glm::dvec2(map.start) + reach * glm::dvec2(std::cos(angle), std::sin(angle));
       if (map.world.spatial.fits({at.x, at.y, map.start.z}, {}) &&
-          map.world.spatial.lineOfSight(map.start + glm::dvec3(0, 0, 32), {at.x, at.y, map.start.z + 32}))
+          map.world.spatial.lineOfSight(map.start + glm::dvec3(0, 0, 32),
+                                        {at.x, at.y, map.start.z + 32}))
         break;
     }
     Tick tick;
@@ -131,7 +133,8 @@ TEST_CASE("with walls around the subject the solver still finds a camera that se
     CHECK_FALSE(chosen.blind);
     CHECK(chosen.mainPixels > 0);
     CHECK(solution.pose.mainPixels == chosen.mainPixels);
-    CHECK(map->world.spatial.lineOfSight(chosen.camera.position, map->start + glm::dvec3(0, 0, 32)));
+    CHECK(
+        map->world.spatial.lineOfSight(chosen.camera.position, map->start + glm::dvec3(0, 0, 32)));
     const int sector = map->world.spatial.sectorAt(glm::dvec2(chosen.camera.position));
     REQUIRE(sector >= 0);
     CHECK(chosen.camera.position.z > map->world.spatial.heights(sector).floor);
@@ -153,8 +156,8 @@ TEST_CASE("the camera keeps one side of the 180 degree line within a scene") {
   std::set<int> sides;
   for (int k = 0; k < 8; ++k) {
     const bool greenFirst = k % 2 == 0;
-    const FrameDirective frame =
-        frameOf(10 * (k + 1), greenFirst ? "green" : "m1", greenFirst ? "m1" : "green", Shot::kMedium);
+    const FrameDirective frame = frameOf(10 * (k + 1), greenFirst ? "green" : "m1",
+                                         greenFirst ? "m1" : "green", Shot::kMedium);
     const CameraSolution solution = solver.solve(frame, memory, {});
     const std::vector<EntityState> state = replay.stateAt(frame.tick);
     const glm::dvec2 a{state[0].x, state[0].y}, b{state[1].x, state[1].y};
@@ -180,7 +183,8 @@ TEST_CASE("a first-person camera is at the eyes, looking where the entity faces"
   const Session session = sessionAround(*map, 96);
   CameraSolver solver(map->world, session, context());
   SceneMemory memory;
-  const CameraSolution solution = solver.solve(frameOf(10, "green", "", Shot::kFirstPerson), memory, {});
+  const CameraSolution solution =
+      solver.solve(frameOf(10, "green", "", Shot::kFirstPerson), memory, {});
   REQUIRE(solution.candidates.size() == 1);
   CHECK(solution.camera.position.x == Approx(map->start.x));
   CHECK(solution.camera.position.y == Approx(map->start.y));

@@ -1,7 +1,7 @@
 // The directing script's file form: canonical writing, strict reading.
-#include <catch2/catch.hpp>
-
 #include "director/directing_io.h"
+
+#include <catch2/catch.hpp>
 
 namespace gamecomic::director {
 namespace {
@@ -84,18 +84,24 @@ TEST_CASE("an unknown shot word is refused with the words allowed") {
 }
 
 TEST_CASE("a frame that goes back in time is refused") {
-  CHECK_THROWS_WITH(parseDirecting(withReplaced("tick=\"200\" idiom=\"melee\"", "tick=\"150\" idiom=\"melee\""), "d.xml"),
-                    Catch::Contains("goes back in time"));
+  CHECK_THROWS_WITH(
+      parseDirecting(withReplaced("tick=\"200\" idiom=\"melee\"", "tick=\"150\" idiom=\"melee\""),
+                     "d.xml"),
+      Catch::Contains("goes back in time"));
 }
 
 TEST_CASE("a frame outside its scene is refused") {
-  CHECK_THROWS_WITH(parseDirecting(withReplaced("tick=\"100\"", "tick=\"99\""), "d.xml"),
-                    Catch::Contains("attribute 'tick' of <frame> must be a whole number from 100 to 900, not '99'"));
+  CHECK_THROWS_WITH(
+      parseDirecting(withReplaced("tick=\"100\"", "tick=\"99\""), "d.xml"),
+      Catch::Contains(
+          "attribute 'tick' of <frame> must be a whole number from 100 to 900, not '99'"));
 }
 
 TEST_CASE("a frame with neither a main entity nor a point is refused") {
-  CHECK_THROWS_WITH(parseDirecting(withReplaced("idiom=\"conversation\" main=\"blue\"", "idiom=\"conversation\""), "d.xml"),
-                    Catch::Contains("needs a main entity"));
+  CHECK_THROWS_WITH(
+      parseDirecting(withReplaced("idiom=\"conversation\" main=\"blue\"", "idiom=\"conversation\""),
+                     "d.xml"),
+      Catch::Contains("needs a main entity"));
 }
 
 TEST_CASE("a script that names no session log is refused") {

@@ -1,13 +1,13 @@
 // The director on hand-made stories: idioms, exposition, time order, levels of detail.
-#include <catch2/catch.hpp>
+#include "director/director.h"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <map>
 #include <set>
 #include <sstream>
 #include <tuple>
 
-#include "director/director.h"
 #include "director/story_fixture.h"
 
 namespace gamecomic::director {
@@ -15,7 +15,8 @@ namespace {
 
 using testing::StoryFixture;
 
-std::vector<const FrameDirective*> framesOf(const DirectingScript& script, const std::string& idiom) {
+std::vector<const FrameDirective*> framesOf(const DirectingScript& script,
+                                            const std::string& idiom) {
   std::vector<const FrameDirective*> found;
   for (const SceneDirective& scene : script.scenes)
     for (const FrameDirective& frame : scene.frames)
@@ -101,8 +102,9 @@ TEST_CASE("a pistol shot sounds different from a shotgun's") {
 TEST_CASE("a conversation of n lines alternates the speakers and keeps every word in order") {
   const std::vector<std::pair<std::string, std::string>> lines = {
       {"green", "Cover me, Blue!"},
-      {"blue", "Right behind you. I have the shotgun, the shells and a plan that you are not going to "
-               "like at all, Green, because it involves the imp over there and a lot of running."},
+      {"blue",
+       "Right behind you. I have the shotgun, the shells and a plan that you are not going to "
+       "like at all, Green, because it involves the imp over there and a lot of running."},
       {"green", "Tell me later."},
       {"blue", "Fine."},
       {"green", "Go!"}};
@@ -141,13 +143,17 @@ TEST_CASE("a conversation of n lines alternates the speakers and keeps every wor
 
 TEST_CASE("words said just after a kill show the body too") {
   StoryFixture fixture(600);
-  fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(100, 120, 140, 45).bump(165, 180, 200, 45).bump(380, 400, 420, 45);
+  fixture.scene(0, 600, "z1", {"blue", "m1"})
+      .bump(100, 120, 140, 45)
+      .bump(165, 180, 200, 45)
+      .bump(380, 400, 420, 45);
   fixture.event(120, "kill", "green", "m1");
   fixture.say(180, "green", "blue", "Scratch one imp!");
   fixture.say(400, "green", "blue", "Onward.");  // long after: about nothing in particular
   const DirectingScript script = direct(fixture, 4);
   std::map<std::string, const FrameDirective*> byText;
-  for (const FrameDirective* frame : framesOf(script, "conversation")) byText[frame->balloons.at(0).text] = frame;
+  for (const FrameDirective* frame : framesOf(script, "conversation"))
+    byText[frame->balloons.at(0).text] = frame;
   REQUIRE(byText.count("Scratch one imp!"));
   const auto& secondary = byText["Scratch one imp!"]->secondary;
   CHECK(std::find(secondary.begin(), secondary.end(), "m1") != secondary.end());
@@ -197,7 +203,10 @@ StoryFixture busyStory() {
   fixture.entity("m2", "monster", "zombieman", 200, 200).entity("m3", "monster", "imp", -200, 100);
   fixture.entity("i1", "item", "shotgun", 40, 40);
   fixture.scene(0, 1200, "z1", {"m1", "blue", "m2", "m3"}).scene(1201, 2400, "z2", {"m2", "blue"});
-  fixture.bump(100, 130, 170, 45).bump(171, 190, 230, 35).bump(300, 340, 420, 25).bump(500, 520, 560, 15);
+  fixture.bump(100, 130, 170, 45)
+      .bump(171, 190, 230, 35)
+      .bump(300, 340, 420, 25)
+      .bump(500, 520, 560, 15);
   fixture.bump(1300, 1350, 1420, 45).bump(1600, 1700, 1800, 28).bump(2100, 2200, 2300, 41);
   for (int t = 100; t < 1200; t += 30) {
     fixture.event(t, "shoot", t % 60 ? "green" : "m1", t % 60 ? "m1" : "green").weapon = "pistol";
@@ -238,7 +247,8 @@ TEST_CASE("a finer level of detail tells every event a coarser one tells") {
     const DirectingScript script = direct(fixture, level);
     frames[level] = script.frameCount();
     for (const SceneDirective& scene : script.scenes)
-      for (const FrameDirective& frame : scene.frames) told[level].insert({scene.number, frame.idiom, frame.main, frame.tick});
+      for (const FrameDirective& frame : scene.frames)
+        told[level].insert({scene.number, frame.idiom, frame.main, frame.tick});
   }
   for (int level = 2; level <= 4; ++level) {
     INFO("level " << level);
@@ -279,9 +289,13 @@ TEST_CASE("a shielded point of view is shown in first person") {
   }
 }
 
-TEST_CASE("a long shield is seen through the eyes once in a while, and the fights in it as fights") {
+TEST_CASE(
+    "a long shield is seen through the eyes once in a while, and the fights in it as fights") {
   StoryFixture fixture(1200);
-  fixture.scene(0, 1200, "z1", {"m1"}).bump(200, 250, 300, 45).bump(420, 450, 480, 45).bump(900, 950, 1000, 45);
+  fixture.scene(0, 1200, "z1", {"m1"})
+      .bump(200, 250, 300, 45)
+      .bump(420, 450, 480, 45)
+      .bump(900, 950, 1000, 45);
   fixture.event(180, "shield", "green").on = true;
   fixture.event(450, "shoot", "green", "m1").weapon = "shotgun";
   fixture.event(452, "hit", "green", "m1").damage = 30;
@@ -290,7 +304,8 @@ TEST_CASE("a long shield is seen through the eyes once in a while, and the fight
   config.level = 4;
   const DirectingScript script = directStory(fixture.story(), session, config);
   std::set<int> looks;  // peaks looked at through the eyes
-  for (const FrameDirective* frame : framesOf(script, "shielded")) looks.insert(frame->tick < 600 ? 0 : 1);
+  for (const FrameDirective* frame : framesOf(script, "shielded"))
+    looks.insert(frame->tick < 600 ? 0 : 1);
   CHECK(looks == std::set<int>{0, 1});  // 250 and 450 are one look; 950 is ten seconds on
   CHECK(framesOf(script, "shielded").size() == 4);
   CHECK_FALSE(framesOf(script, "firing").empty());  // the shot at 450 is told as a shot
@@ -317,7 +332,8 @@ TEST_CASE("the same shot of the same subject is not repeated back to back") {
       for (size_t i = 1; i < scene.frames.size(); ++i) {
         const FrameDirective& a = scene.frames[i - 1];
         const FrameDirective& b = scene.frames[i];
-        if (b.continued || b.transition == Transition::kMoment || b.shot == Shot::kFirstPerson) continue;
+        if (b.continued || b.transition == Transition::kMoment || b.shot == Shot::kFirstPerson)
+          continue;
         INFO("level " << level << ", tick " << b.tick);
         CHECK_FALSE((a.shot == b.shot && a.main == b.main));
       }
@@ -334,8 +350,9 @@ TEST_CASE("a new kind of event gets an idiom by adding a row to the table") {
   Idiom wave;
   wave.name = "greeting";
   wave.kind = "wave";
-  wave.frames.push_back({Anchor::kEvent, 0, Role::kActor, Role::kTarget, Shot::kMedium, Transition::kSubject,
-                         LayoutHint::kNeutral, false, "{actor} waves at {target}"});
+  wave.frames.push_back({Anchor::kEvent, 0, Role::kActor, Role::kTarget, Shot::kMedium,
+                         Transition::kSubject, LayoutHint::kNeutral, false,
+                         "{actor} waves at {target}"});
   config.idioms.insert(config.idioms.begin(), wave);
   const DirectingScript script = directStory(fixture.story(), fixture.session(), config);
   const auto frames = framesOf(script, "greeting");

@@ -31,7 +31,9 @@ StoryFixture& StoryFixture::entity(const std::string& id, const std::string& ent
   entity.id = id;
   entity.entityClass = entityClass;
   entity.kind = kind;
-  entity.name = entityClass == "player" ? std::string(1, static_cast<char>(id[0] - 'a' + 'A')) + id.substr(1) : id;
+  entity.name = entityClass == "player"
+                    ? std::string(1, static_cast<char>(id[0] - 'a' + 'A')) + id.substr(1)
+                    : id;
   entity.initial.x = x;
   entity.initial.y = y;
   entity.initial.health = 100;
@@ -58,7 +60,8 @@ StoryFixture& StoryFixture::move(int t, const std::string& id, double x, double 
   return *this;
 }
 
-Event& StoryFixture::event(int t, const std::string& kind, const std::string& a, const std::string& b) {
+Event& StoryFixture::event(int t, const std::string& kind, const std::string& a,
+                           const std::string& b) {
   Event event;
   event.kind = kind;
   event.a = session_.findEntity(a);
@@ -68,7 +71,8 @@ Event& StoryFixture::event(int t, const std::string& kind, const std::string& a,
   return tick.events.back();
 }
 
-StoryFixture& StoryFixture::say(int t, const std::string& a, const std::string& b, const std::string& text) {
+StoryFixture& StoryFixture::say(int t, const std::string& a, const std::string& b,
+                                const std::string& text) {
   event(t, "say", a, b).text = text;
   return *this;
 }

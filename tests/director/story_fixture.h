@@ -18,15 +18,16 @@ class StoryFixture {
   // 40, 30, 20, 10 for levels 1 to 4.
   explicit StoryFixture(int lastTick);
 
-  StoryFixture& entity(const std::string& id, const std::string& entityClass, const std::string& kind,
-                       double x, double y);
+  StoryFixture& entity(const std::string& id, const std::string& entityClass,
+                       const std::string& kind, double x, double y);
   StoryFixture& move(int t, const std::string& id, double x, double y);
   Event& event(int t, const std::string& kind, const std::string& a, const std::string& b = "");
   StoryFixture& say(int t, const std::string& a, const std::string& b, const std::string& text);
   // A triangular bump of the smoothed l from start to end, highest (height) at peak.
   StoryFixture& bump(int start, int peak, int end, double height);
   // A scene from start to end (inclusive) in a zone, green interacting with `others` over it.
-  StoryFixture& scene(int start, int end, const std::string& zone, const std::vector<std::string>& others);
+  StoryFixture& scene(int start, int end, const std::string& zone,
+                      const std::vector<std::string>& others);
 
   Session session() const;
   scener::ScenedStory story() const;

@@ -10,7 +10,8 @@ namespace {
 
 void write(const std::filesystem::path& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
   doom1.things.push_back({300, 100, 90, 3001, 7});  // an imp
   doom1.lines[4].special = 1;                       // a door in the pillar box
   auto lumps = drawableLumps();
-  for (const auto& map : {doom1.lumps("E1M1"), room.lumps("E1M2")}) lumps.insert(lumps.end(), map.begin(), map.end());
+  for (const auto& map : {doom1.lumps("E1M1"), room.lumps("E1M2")})
+    lumps.insert(lumps.end(), map.begin(), map.end());
   write(dir / "two-maps.wad", makeWad(lumps, "IWAD"));
   return 0;
 }

@@ -1,11 +1,11 @@
 // The layout stage (§8): rows of k regular widths, B/S ratios, pruning, pages, book.xml.
-#include <catch2/catch.hpp>
+#include "layout/layout.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/atomic_file.h"
 #include "core/style_sheet.h"
-#include "layout/layout.h"
 #include "layout/synthetic_panels.h"
 #include "support/test_paths.h"
 
@@ -25,15 +25,17 @@ LayoutStyle styleNamed(const std::string& name) {
 PanelSet mixedPanels(int count, int scenes = 4) {
   PanelSet set;
   Rng rng(99);
-  for (int s = 0; s < scenes; ++s) set.scenes.push_back(PanelScene{"Scene", "z", s * 100, s * 100 + 99});
-  const PanelType types[] = {PanelType::kBig, PanelType::kSmall, PanelType::kFixed, PanelType::kNeutral};
+  for (int s = 0; s < scenes; ++s)
+    set.scenes.push_back(PanelScene{"Scene", "z", s * 100, s * 100 + 99});
+  const PanelType types[] = {PanelType::kBig, PanelType::kSmall, PanelType::kFixed,
+                             PanelType::kNeutral};
   for (int i = 0; i < count; ++i) {
     Panel panel = makePanel("p" + std::to_string(i), types[rng.uniformInt(0, 3)]);
     panel.scene = i * scenes / count;
     panel.foreground = Rect{300, 200, 150, 300};
     if (panel.type == PanelType::kFixed) {
-      panel.balloons.push_back(Balloon{BalloonKind::kSpeech, "green", "Cover me!", Rect{40, 20, 220, 110},
-                                       Point{330, 220}, 0});
+      panel.balloons.push_back(Balloon{BalloonKind::kSpeech, "green", "Cover me!",
+                                       Rect{40, 20, 220, 110}, Point{330, 220}, 0});
     }
     set.panels.push_back(panel);
   }
@@ -96,8 +98,8 @@ TEST_CASE("every B and S ratio lies in its range unless the row fell back") {
 TEST_CASE("a row with no B panel holds k panels at regular size") {
   LayoutStyle style = styleNamed("a4");
   Rng rng(1);
-  const auto plan = layout::planRow({PanelType::kSmall, PanelType::kNeutral, PanelType::kFixed,
-                                     PanelType::kSmall}, style, rng);
+  const auto plan = layout::planRow(
+      {PanelType::kSmall, PanelType::kNeutral, PanelType::kFixed, PanelType::kSmall}, style, rng);
   CHECK(plan.fit == RowFit::kRegular);
   CHECK(plan.count == 4);
   CHECK(plan.ratios == std::vector<double>{1, 1, 1, 1});
@@ -106,8 +108,8 @@ TEST_CASE("a row with no B panel holds k panels at regular size") {
 TEST_CASE("the first B panel fills the row after the others take their random sizes") {
   LayoutStyle style = styleNamed("a4");
   Rng rng(5);
-  const auto plan = layout::planRow({PanelType::kSmall, PanelType::kBig, PanelType::kSmall,
-                                     PanelType::kFixed}, style, rng);
+  const auto plan = layout::planRow(
+      {PanelType::kSmall, PanelType::kBig, PanelType::kSmall, PanelType::kFixed}, style, rng);
   REQUIRE(plan.fit == RowFit::kExpanded);
   double sum = 0;
   for (const double ratio : plan.ratios) sum += ratio;
@@ -119,8 +121,8 @@ TEST_CASE("the first B panel fills the row after the others take their random si
 TEST_CASE("two consecutive B panels share a row evenly") {
   LayoutStyle style = styleNamed("a4");
   Rng rng(3);
-  const auto plan = layout::planRow({PanelType::kBig, PanelType::kBig, PanelType::kNeutral,
-                                     PanelType::kNeutral}, style, rng);
+  const auto plan = layout::planRow(
+      {PanelType::kBig, PanelType::kBig, PanelType::kNeutral, PanelType::kNeutral}, style, rng);
   CHECK(plan.fit == RowFit::kExpanded);
   CHECK(plan.count == 2);
   CHECK(plan.ratios == std::vector<double>{2.0, 2.0});
@@ -130,8 +132,8 @@ TEST_CASE("a row that cannot be fitted falls back to regular sizes after the tri
   LayoutStyle style = styleNamed("a4");
   style.bigMax = 1.3;  // with three F panels the filler would need 1.0 (four) or 2.0 (three)
   Rng rng(3);
-  const auto plan = layout::planRow({PanelType::kBig, PanelType::kFixed, PanelType::kFixed,
-                                     PanelType::kFixed}, style, rng);
+  const auto plan = layout::planRow(
+      {PanelType::kBig, PanelType::kFixed, PanelType::kFixed, PanelType::kFixed}, style, rng);
   CHECK(plan.fit == RowFit::kFallback);
   CHECK(plan.ratios == std::vector<double>{1, 1, 1, 1});
 }
@@ -178,7 +180,7 @@ TEST_CASE("pruning for a widened panel cuts top and bottom symmetrically") {
 
 TEST_CASE("pruning shifts only as far as needed to keep the foreground whole") {
   Panel panel = makePanel("p", PanelType::kSmall, 800, 600);
-  panel.foreground = Rect{20, 100, 300, 400};  // at the left edge
+  panel.foreground = Rect{20, 100, 300, 400};            // at the left edge
   const Rect crop = layout::pruneToAspect(panel, 0.75);  // 450 wide
   CHECK(crop.width == Approx(450));
   CHECK(crop.x == Approx(20));  // from 175 (centred) to the foreground's left edge, no further
@@ -213,8 +215,8 @@ TEST_CASE("pruning keeps the foreground box whenever the aspect allows") {
 
 TEST_CASE("pruning never cuts a balloon, even past the image") {
   Panel panel = makePanel("p", PanelType::kFixed, 800, 600);
-  panel.balloons.push_back(Balloon{BalloonKind::kSpeech, "green", "Hi", Rect{20, 20, 300, 100},
-                                   Point{700, 300}, 0});
+  panel.balloons.push_back(
+      Balloon{BalloonKind::kSpeech, "green", "Hi", Rect{20, 20, 300, 100}, Point{700, 300}, 0});
   const Rect crop = layout::pruneToAspect(panel, 0.5);  // a narrow panel: 300 wide from the image
   CHECK(crop.x <= 20);
   CHECK(crop.right() >= 700);
@@ -257,7 +259,8 @@ TEST_CASE("rows fill the live area and a new scene starts a new row") {
     for (const auto& row : page.rows) {
       CHECK(row.y >= live.y - 1e-6);
       CHECK(row.y + row.height <= live.bottom() + 1e-6);
-      for (size_t i = 1; i < row.panels.size(); ++i) CHECK(row.panels[i].scene == row.panels[0].scene);
+      for (size_t i = 1; i < row.panels.size(); ++i)
+        CHECK(row.panels[i].scene == row.panels[0].scene);
       for (const auto& panel : row.panels) {
         CHECK(panel.rect.x >= live.x - 1e-6);
         CHECK(panel.rect.right() <= live.right() + 1e-6);
@@ -281,8 +284,10 @@ TEST_CASE("a right-to-left book puts the first panel of a row at the right") {
 
 TEST_CASE("book.xml reads back as it was written") {
   const auto dir = testing::scratchDir("layout-roundtrip");
-  const auto set = testing::makeSyntheticPanels(dir / "panels", {.panels = 20, .hostileText = true});
-  Book book = layout::layoutBook(readPanelSet(dir / "panels" / "panels.xml"), styleNamed("manga"), 9);
+  const auto set =
+      testing::makeSyntheticPanels(dir / "panels", {.panels = 20, .hostileText = true});
+  Book book =
+      layout::layoutBook(readPanelSet(dir / "panels" / "panels.xml"), styleNamed("manga"), 9);
   book.panelsFile = "panels/panels.xml";
   book.styleSheet = "manga";
   writeBook(book, dir / "book.xml");
@@ -306,17 +311,19 @@ TEST_CASE("panels.xml reads back as it was written") {
 
 TEST_CASE("an unknown attribute in book.xml is an error at its line with a suggestion") {
   const auto dir = testing::scratchDir("layout-bad");
-  writeFileAtomically(dir / "book.xml",
-                      "<?xml version=\"1.0\"?>\n<book format=\"gamecomic-book\" version=\"1\" panels=\"p.xml\">\n"
-                      "<geometry width=\"400\" height=\"600\" live-x=\"10\" live-y=\"10\" live-width=\"380\" "
-                      "live-height=\"580\"/>\n"
-                      "<page kind=\"story\" nuber=\"1\"/>\n</book>\n");
+  writeFileAtomically(
+      dir / "book.xml",
+      "<?xml version=\"1.0\"?>\n<book format=\"gamecomic-book\" version=\"1\" panels=\"p.xml\">\n"
+      "<geometry width=\"400\" height=\"600\" live-x=\"10\" live-y=\"10\" live-width=\"380\" "
+      "live-height=\"580\"/>\n"
+      "<page kind=\"story\" nuber=\"1\"/>\n</book>\n");
   try {
     readBook(dir / "book.xml");
     FAIL("no error");
   } catch (const InputError& error) {
     CHECK(error.loc().line == 4);
-    CHECK(std::string(error.what()).find("unknown attribute 'nuber' in <page> (did you mean 'number'?)") !=
+    CHECK(std::string(error.what())
+              .find("unknown attribute 'nuber' in <page> (did you mean 'number'?)") !=
           std::string::npos);
   }
 }
@@ -330,10 +337,12 @@ TEST_CASE("a panels.xml of another version is refused") {
 
 TEST_CASE("a panel image path that leaves the panels folder is refused") {
   const auto dir = testing::scratchDir("panels-escape");
-  writeFileAtomically(dir / "panels.xml",
-                      "<panels format=\"gamecomic-panels\" version=\"1\">\n"
-                      "<panel id=\"a\" image=\"../../etc/passwd\" width=\"10\" height=\"10\"/>\n</panels>\n");
-  CHECK_THROWS_WITH(readPanelSet(dir / "panels.xml"), Catch::Contains("panels.xml:2: image '../../etc/passwd'"));
+  writeFileAtomically(
+      dir / "panels.xml",
+      "<panels format=\"gamecomic-panels\" version=\"1\">\n"
+      "<panel id=\"a\" image=\"../../etc/passwd\" width=\"10\" height=\"10\"/>\n</panels>\n");
+  CHECK_THROWS_WITH(readPanelSet(dir / "panels.xml"),
+                    Catch::Contains("panels.xml:2: image '../../etc/passwd'"));
 }
 
 TEST_CASE("every shipped style sheet loads") {
@@ -351,26 +360,31 @@ TEST_CASE("a style sheet inherits what it extends and overrides key by key") {
   CHECK(manga.geometry.rightToLeft);
   CHECK(manga.geometry.grayscale);
   CHECK(manga.geometry.width == Approx(125 * 72 / 25.4));
-  CHECK(manga.tries == classic.tries);          // inherited
+  CHECK(manga.tries == classic.tries);  // inherited
   CHECK(manga.bigMax == classic.bigMax);
   CHECK(classic.geometry.width == Approx(6.625 * 72));
   CHECK(classic.geometry.bleed == Approx(9));
 }
 
 TEST_CASE("an unknown section in a style sheet is an error with its line and a suggestion") {
-  CHECK_THROWS_WITH(StyleSheet::parse("extends = \"classic\"\n\n[layuot]\nrows-per-page = 3\n", "mine.toml", {kStyles}),
+  CHECK_THROWS_WITH(StyleSheet::parse("extends = \"classic\"\n\n[layuot]\nrows-per-page = 3\n",
+                                      "mine.toml", {kStyles}),
                     Catch::Contains("mine.toml:3: unknown key 'layuot' (did you mean 'layout'?)"));
 }
 
 TEST_CASE("an unknown key in a section is an error with its line and a suggestion") {
   const StyleSheet sheet =
-      StyleSheet::parse("extends = \"classic\"\n[layout]\ngutter = \"2mm\"\npanels-per-rows = 3\n", "mine.toml", {kStyles});
-  CHECK_THROWS_WITH(layout::readLayoutStyle(sheet),
-                    Catch::Contains("mine.toml:4: unknown key 'layout.panels-per-rows' (did you mean 'panels-per-row'?)"));
+      StyleSheet::parse("extends = \"classic\"\n[layout]\ngutter = \"2mm\"\npanels-per-rows = 3\n",
+                        "mine.toml", {kStyles});
+  CHECK_THROWS_WITH(
+      layout::readLayoutStyle(sheet),
+      Catch::Contains(
+          "mine.toml:4: unknown key 'layout.panels-per-rows' (did you mean 'panels-per-row'?)"));
 }
 
 TEST_CASE("a bad length in a style sheet names the key and its line") {
-  const StyleSheet sheet = StyleSheet::parse("[page]\nsize = \"A4\"\nbleed = \"3 mm\"\n", "mine.toml", {kStyles});
+  const StyleSheet sheet =
+      StyleSheet::parse("[page]\nsize = \"A4\"\nbleed = \"3 mm\"\n", "mine.toml", {kStyles});
   CHECK_THROWS_WITH(layout::readLayoutStyle(sheet), Catch::Contains("mine.toml:3: 'page.bleed'"));
 }
 
@@ -378,12 +392,14 @@ TEST_CASE("style sheets that extend each other in a circle are refused") {
   const auto dir = testing::scratchDir("style-cycle");
   writeFileAtomically(dir / "a.toml", "extends = \"b.toml\"\n");
   writeFileAtomically(dir / "b.toml", "extends = \"a.toml\"\n");
-  CHECK_THROWS_WITH(StyleSheet::load((dir / "a.toml").string(), {kStyles}), Catch::Contains("in a circle"));
+  CHECK_THROWS_WITH(StyleSheet::load((dir / "a.toml").string(), {kStyles}),
+                    Catch::Contains("in a circle"));
 }
 
 TEST_CASE("extending a style that does not exist names the nearest shipped one") {
-  CHECK_THROWS_WITH(StyleSheet::parse("extends = \"clasic\"\n", "mine.toml", {kStyles}),
-                    Catch::Contains("mine.toml:1: no style sheet named 'clasic' (did you mean 'classic'?)"));
+  CHECK_THROWS_WITH(
+      StyleSheet::parse("extends = \"clasic\"\n", "mine.toml", {kStyles}),
+      Catch::Contains("mine.toml:1: no style sheet named 'clasic' (did you mean 'classic'?)"));
 }
 
 }  // namespace gamecomic

@@ -18,13 +18,19 @@ struct Figure {
   bool monster;
 };
 
-const std::vector<Figure> kFigures = {
-    {"green", 0.18, 0.72, 0.25, false}, {"blue", 0.26, 0.34, 0.85, false},
-    {"imp", 0.62, 0.36, 0.18, true},    {"demon", 0.85, 0.45, 0.55, true}};
+const std::vector<Figure> kFigures = {{"green", 0.18, 0.72, 0.25, false},
+                                      {"blue", 0.26, 0.34, 0.85, false},
+                                      {"imp", 0.62, 0.36, 0.18, true},
+                                      {"demon", 0.85, 0.45, 0.55, true}};
 
-const std::vector<std::string> kLines = {
-    "Cover me!", "Imp on the left!", "I'm out of shells.", "Over here, by the door!",
-    "That was close.", "Watch the lift!", "Keep moving, there are more of them!", "Got him."};
+const std::vector<std::string> kLines = {"Cover me!",
+                                         "Imp on the left!",
+                                         "I'm out of shells.",
+                                         "Over here, by the door!",
+                                         "That was close.",
+                                         "Watch the lift!",
+                                         "Keep moving, there are more of them!",
+                                         "Got him."};
 
 void drawRoom(cairo_t* cr, int width, int height, Rng& rng) {
   const double hue = rng.uniform(0.2, 0.6);
@@ -113,11 +119,13 @@ Panel makePanel(const std::string& id, PanelType type, int width, int height) {
   return panel;
 }
 
-PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPanelsOptions& options) {
+PanelSet makeSyntheticPanels(const std::filesystem::path& dir,
+                             const SyntheticPanelsOptions& options) {
   std::filesystem::create_directories(dir);
   Rng rng(options.seed);
   PanelSet set;
-  const std::string hostile = options.hostileText ? " <script>alert('x')</script> (a \\ b) & \"q\"" : "";
+  const std::string hostile =
+      options.hostileText ? " <script>alert('x')</script> (a \\ b) & \"q\"" : "";
   set.title = "Green in MAP01" + hostile;
   set.session = "session.xml";
   set.map = "MAP01";
@@ -140,8 +148,10 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPa
   const int w = options.width;
   const int h = options.height;
   for (int i = 0; i < options.panels; ++i) {
-    const int scene = std::min(options.scenes - 1, i * options.scenes / std::max(1, options.panels));
-    const bool opensScene = i == 0 || std::min(options.scenes - 1, (i - 1) * options.scenes / options.panels) != scene;
+    const int scene =
+        std::min(options.scenes - 1, i * options.scenes / std::max(1, options.panels));
+    const bool opensScene =
+        i == 0 || std::min(options.scenes - 1, (i - 1) * options.scenes / options.panels) != scene;
     char id[16];
     std::snprintf(id, sizeof id, "p%04d", i + 1);
     Panel panel = makePanel(id, PanelType::kNeutral, w, h);
@@ -162,7 +172,8 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPa
     cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_t* cr = cairo_create(surface);
     drawRoom(cr, w, h, rng);
-    const int count = panel.type == PanelType::kBig ? 3 : 1 + static_cast<int>(rng.uniformInt(0, 1));
+    const int count =
+        panel.type == PanelType::kBig ? 3 : 1 + static_cast<int>(rng.uniformInt(0, 1));
     Rect foreground;
     for (int f = 0; f < count; ++f) {
       const Figure& figure = kFigures[static_cast<size_t>((i + f) % kFigures.size())];
@@ -173,7 +184,8 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPa
       if (foreground.empty()) {
         foreground = entity.box;
       } else {
-        const double x0 = std::min(foreground.x, entity.box.x), y0 = std::min(foreground.y, entity.box.y);
+        const double x0 = std::min(foreground.x, entity.box.x),
+                     y0 = std::min(foreground.y, entity.box.y);
         const double x1 = std::max(foreground.right(), entity.box.right());
         const double y1 = std::max(foreground.bottom(), entity.box.bottom());
         foreground = Rect{x0, y0, x1 - x0, y1 - y0};
@@ -189,15 +201,17 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPa
 
     panel.description = kFigures[static_cast<size_t>(i % kFigures.size())].id + " " +
                         (panel.type == PanelType::kSmall ? "fires" : "looks around") + " in " +
-                        set.scenes[static_cast<size_t>(scene)].zone + (options.hostileText ? hostile : "");
+                        set.scenes[static_cast<size_t>(scene)].zone +
+                        (options.hostileText ? hostile : "");
     const PanelEntity& speaker = panel.entities.front();
     if (panel.type == PanelType::kFixed) {
       // A balloon beside the speaker's head, toward the middle of the image, with a tail.
       Balloon balloon;
       const size_t line = static_cast<size_t>(i) % kLines.size();
       balloon.text = kLines[line] + hostile;
-      balloon.kind = line % 4 == 1 ? BalloonKind::kShout : line % 4 == 3 ? BalloonKind::kWhisper
-                                                                           : BalloonKind::kSpeech;
+      balloon.kind = line % 4 == 1   ? BalloonKind::kShout
+                     : line % 4 == 3 ? BalloonKind::kWhisper
+                                     : BalloonKind::kSpeech;
       if (i % 3 == 0) balloon.kind = BalloonKind::kThought;
       balloon.speaker = speaker.id;
       const double bw = w * 0.36, bh = h * 0.22;

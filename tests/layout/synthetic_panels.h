@@ -14,7 +14,7 @@ namespace gamecomic::testing {
 struct SyntheticPanelsOptions {
   int panels = 24;
   int scenes = 3;
-  int width = 800;          // image pixels
+  int width = 800;  // image pixels
   int height = 600;
   uint64_t seed = 1;
   // Names and words with markup and PDF string syntax in them, to check they stay text.
@@ -22,7 +22,8 @@ struct SyntheticPanelsOptions {
 };
 
 // Writes the images and panels.xml into dir (created) and returns the set.
-PanelSet makeSyntheticPanels(const std::filesystem::path& dir, const SyntheticPanelsOptions& options);
+PanelSet makeSyntheticPanels(const std::filesystem::path& dir,
+                             const SyntheticPanelsOptions& options);
 
 // A panel with no image, for layout tests: width x height, type, foreground and balloons.
 Panel makePanel(const std::string& id, PanelType type, int width = 800, int height = 600);

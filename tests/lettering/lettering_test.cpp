@@ -259,7 +259,8 @@ TEST_CASE("a balloon is at least as wide as its longest word, so no word is spli
     style.size = sized.fontSize;
     for (const std::string& word : wordsOf(text)) {
       INFO(text << ": " << word);
-      CHECK(measurer.measure(word, style, -1).width <= sized.box.width * options.speechInner + 0.01);
+      CHECK(measurer.measure(word, style, -1).width <=
+            sized.box.width * options.speechInner + 0.01);
     }
   }
 }
@@ -267,11 +268,13 @@ TEST_CASE("a balloon is at least as wide as its longest word, so no word is spli
 TEST_CASE("in a small panel a long word gets smaller letters rather than being cut") {
   Letterer letterer(defaults());
   for (const auto& [kind, text] : std::vector<std::pair<BalloonKind, std::string>>{
-           {BalloonKind::kSpeech, "Watch out, Green, a zombieman!"}, {BalloonKind::kShout, "Shotgun guy ahead!"}}) {
+           {BalloonKind::kSpeech, "Watch out, Green, a zombieman!"},
+           {BalloonKind::kShout, "Shotgun guy ahead!"}}) {
     const std::vector<std::string> words = wordsOf(text);
     for (const int width : {400, 512, 640, 1024}) {
       INFO("panel width " << width);
-      for (const std::string& piece : letterer.splitSpeech({kind, "green", text}, width, width * 3 / 4)) {
+      for (const std::string& piece :
+           letterer.splitSpeech({kind, "green", text}, width, width * 3 / 4)) {
         for (const std::string& word : wordsOf(piece)) {
           INFO(piece);
           CHECK(std::find(words.begin(), words.end(), word) != words.end());

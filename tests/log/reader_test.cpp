@@ -1,7 +1,8 @@
 // The reader refuses each kind of bad input with the line that is wrong.
+#include "log/reader.h"
+
 #include <catch2/catch.hpp>
 
-#include "log/reader.h"
 #include "support/test_paths.h"
 
 using namespace gamecomic;
@@ -9,11 +10,11 @@ using namespace gamecomic;
 namespace {
 
 const char* kHeader =
-    "<?xml version=\"1.0\"?>\n"                                              // 1
-    "<gamelog format=\"gamecomic-log\" version=\"1\" tickrate=\"35\">\n"   // 2
-    "  <world engine=\"doom\" wad=\"freedoom2.wad\" map=\"MAP01\"/>\n"       // 3
-    "  <zone id=\"z1\" name=\"the hall\"/>\n"                                // 4
-    "  <entity id=\"green\" class=\"player\" x=\"0\" y=\"0\"/>\n"            // 5
+    "<?xml version=\"1.0\"?>\n"                                                 // 1
+    "<gamelog format=\"gamecomic-log\" version=\"1\" tickrate=\"35\">\n"        // 2
+    "  <world engine=\"doom\" wad=\"freedoom2.wad\" map=\"MAP01\"/>\n"          // 3
+    "  <zone id=\"z1\" name=\"the hall\"/>\n"                                   // 4
+    "  <entity id=\"green\" class=\"player\" x=\"0\" y=\"0\"/>\n"               // 5
     "  <entity id=\"m1\" class=\"monster\" kind=\"imp\" x=\"64\" y=\"0\"/>\n";  // 6
 
 std::string withBody(const std::string& body) { return kHeader + body + "</gamelog>\n"; }
@@ -30,11 +31,12 @@ std::string errorOf(const std::string& text, const LogLimits& limits = {}) {
 }  // namespace
 
 TEST_CASE("a well-formed log is read into a typed session") {
-  const Session session = parseSession(withBody(
-      "  <tick t=\"10\">\n"
-      "    <set e=\"green\" x=\"8.5\" angle=\"-90\"/>\n"
-      "    <event kind=\"shoot\" a=\"green\" b=\"m1\" weapon=\"pistol\" spread=\"3\"/>\n"
-      "  </tick>\n"), "s.xml");
+  const Session session = parseSession(
+      withBody("  <tick t=\"10\">\n"
+               "    <set e=\"green\" x=\"8.5\" angle=\"-90\"/>\n"
+               "    <event kind=\"shoot\" a=\"green\" b=\"m1\" weapon=\"pistol\" spread=\"3\"/>\n"
+               "  </tick>\n"),
+      "s.xml");
   REQUIRE(session.entities.size() == 2);
   CHECK(session.entities[1].kind == "imp");
   CHECK(session.entities[0].name == "green");
@@ -61,12 +63,15 @@ TEST_CASE("an empty file is refused") {
 
 TEST_CASE("malformed XML is refused at its line") {
   CHECK(errorOf(withBody("  <tick t=\"1\">\n  </tik>\n")) ==
-        "s.xml:7: malformed XML: an element that starts here is not closed, or closed by the wrong tag");
-  CHECK(errorOf(withBody("  <tick t=\"1\" t=\"2\"/>\n")).rfind("s.xml:7: malformed XML: an attribute", 0) == 0);
+        "s.xml:7: malformed XML: an element that starts here is not closed, or closed by the wrong "
+        "tag");
+  CHECK(errorOf(withBody("  <tick t=\"1\" t=\"2\"/>\n"))
+            .rfind("s.xml:7: malformed XML: an attribute", 0) == 0);
 }
 
 TEST_CASE("a truncated file is refused") {
-  const std::string whole = withBody("  <tick t=\"1\">\n    <set e=\"green\" x=\"1\"/>\n  </tick>\n");
+  const std::string whole =
+      withBody("  <tick t=\"1\">\n    <set e=\"green\" x=\"1\"/>\n  </tick>\n");
   CHECK(errorOf(whole.substr(0, whole.size() / 2 + 20)).find("s.xml:") == 0);
   CHECK(errorOf(whole.substr(0, whole.size() / 2 + 20)).find("malformed XML") != std::string::npos);
 }
@@ -76,14 +81,17 @@ TEST_CASE("the wrong root element is refused") {
 }
 
 TEST_CASE("the wrong format or version is refused") {
-  CHECK(errorOf("<gamelog format=\"other\" version=\"1\"/>") == "s.xml:1: format is 'other', not 'gamecomic-log'");
+  CHECK(errorOf("<gamelog format=\"other\" version=\"1\"/>") ==
+        "s.xml:1: format is 'other', not 'gamecomic-log'");
   CHECK(errorOf("<gamelog format=\"gamecomic-log\" version=\"2\"/>") ==
         "s.xml:1: log format version 2 is not supported (this program reads version 1)");
-  CHECK(errorOf("<gamelog format=\"gamecomic-log\"/>") == "s.xml:1: missing attribute 'version' in <gamelog>");
+  CHECK(errorOf("<gamelog format=\"gamecomic-log\"/>") ==
+        "s.xml:1: missing attribute 'version' in <gamelog>");
 }
 
 TEST_CASE("a missing required attribute is refused at its line") {
-  CHECK(errorOf(withBody("  <entity class=\"item\"/>\n")) == "s.xml:7: missing attribute 'id' in <entity>");
+  CHECK(errorOf(withBody("  <entity class=\"item\"/>\n")) ==
+        "s.xml:7: missing attribute 'id' in <entity>");
   CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event a=\"green\"/>\n  </tick>\n")) ==
         "s.xml:8: missing attribute 'kind' in <event>");
 }
@@ -110,29 +118,35 @@ TEST_CASE("ticks that do not strictly increase are refused at the later one") {
 }
 
 TEST_CASE("duplicate ids are refused at the second one") {
-  CHECK(errorOf(withBody("  <entity id=\"m1\" class=\"monster\"/>\n")) == "s.xml:7: duplicate entity id 'm1'");
+  CHECK(errorOf(withBody("  <entity id=\"m1\" class=\"monster\"/>\n")) ==
+        "s.xml:7: duplicate entity id 'm1'");
   const std::string zones = std::string(kHeader).replace(std::string(kHeader).find("  <entity"), 0,
                                                          "  <zone id=\"z1\"/>\n");
   CHECK(errorOf(zones + "</gamelog>") == "s.xml:5: duplicate zone id 'z1'");
 }
 
 TEST_CASE("events and changes naming unknown entities or zones are refused") {
-  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"hit\" a=\"green\" b=\"m99\"/>\n  </tick>\n")) ==
+  CHECK(errorOf(withBody(
+            "  <tick t=\"3\">\n    <event kind=\"hit\" a=\"green\" b=\"m99\"/>\n  </tick>\n")) ==
         "s.xml:8: attribute 'b' names unknown entity 'm99'");
   CHECK(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"ghost\" x=\"1\"/>\n  </tick>\n")) ==
         "s.xml:8: attribute 'e' names unknown entity 'ghost'");
-  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"enter\" a=\"green\" zone=\"z9\"/>\n  </tick>\n")) ==
-        "s.xml:8: attribute 'zone' names unknown zone 'z9'");
+  CHECK(
+      errorOf(withBody(
+          "  <tick t=\"3\">\n    <event kind=\"enter\" a=\"green\" zone=\"z9\"/>\n  </tick>\n")) ==
+      "s.xml:8: attribute 'zone' names unknown zone 'z9'");
 }
 
 TEST_CASE("an entity that appears later cannot be named before it appears") {
-  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"see\" a=\"green\" b=\"p1\" on=\"1\"/>\n  </tick>\n"
-                         "  <tick t=\"4\">\n    <entity id=\"p1\" class=\"projectile\"/>\n  </tick>\n")) ==
+  CHECK(errorOf(withBody(
+            "  <tick t=\"3\">\n    <event kind=\"see\" a=\"green\" b=\"p1\" on=\"1\"/>\n  </tick>\n"
+            "  <tick t=\"4\">\n    <entity id=\"p1\" class=\"projectile\"/>\n  </tick>\n")) ==
         "s.xml:8: attribute 'b' names unknown entity 'p1'");
 }
 
 TEST_CASE("unknown elements and attributes are refused with a suggestion") {
-  CHECK(errorOf(withBody("  <tik t=\"3\"/>\n")) == "s.xml:7: unknown element <tik> in <gamelog> (did you mean 'tick'?)");
+  CHECK(errorOf(withBody("  <tik t=\"3\"/>\n")) ==
+        "s.xml:7: unknown element <tik> in <gamelog> (did you mean 'tick'?)");
   CHECK(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" helth=\"3\"/>\n  </tick>\n")) ==
         "s.xml:8: unknown attribute 'helth' in <set> (did you mean 'health'?)");
   CHECK(errorOf(withBody("  <entity id=\"x\" class=\"item\" colour=\"red\"/>\n")) ==
@@ -140,10 +154,13 @@ TEST_CASE("unknown elements and attributes are refused with a suggestion") {
 }
 
 TEST_CASE("flags other than 0 and 1 and unknown passage kinds are refused") {
-  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"see\" a=\"green\" b=\"m1\" on=\"yes\"/>\n  </tick>\n")) ==
+  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"see\" a=\"green\" b=\"m1\" "
+                         "on=\"yes\"/>\n  </tick>\n")) ==
         "s.xml:8: attribute 'on' of <event> must be 0 or 1, not 'yes'");
-  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"enter\" a=\"green\" zone=\"z1\" via=\"dor\"/>\n  </tick>\n")) ==
-        "s.xml:8: attribute 'via' of <event> must be one of door, stairs, lift, outdoor, opening, teleport, "
+  CHECK(errorOf(withBody("  <tick t=\"3\">\n    <event kind=\"enter\" a=\"green\" zone=\"z1\" "
+                         "via=\"dor\"/>\n  </tick>\n")) ==
+        "s.xml:8: attribute 'via' of <event> must be one of door, stairs, lift, outdoor, opening, "
+        "teleport, "
         "not 'dor' (did you mean 'door'?)");
 }
 
@@ -154,7 +171,8 @@ TEST_CASE("a tick or entity count beyond the limit is refused before memory runs
         "s.xml:9: more than 2 ticks");
   limits = {};
   limits.maxEntities = 2;
-  CHECK(errorOf(withBody("  <entity id=\"x\" class=\"item\"/>\n"), limits) == "s.xml:7: more than 2 entities");
+  CHECK(errorOf(withBody("  <entity id=\"x\" class=\"item\"/>\n"), limits) ==
+        "s.xml:7: more than 2 entities");
 }
 
 TEST_CASE("a log without a world is refused") {

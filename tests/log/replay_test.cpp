@@ -1,9 +1,10 @@
 // State at any tick from keyframes equals a replay from tick 0.
+#include "log/replay.h"
+
 #include <catch2/catch.hpp>
 
 #include "core/random.h"
 #include "log/reader.h"
-#include "log/replay.h"
 #include "support/synthetic_log.h"
 #include "support/test_paths.h"
 
@@ -23,7 +24,8 @@ std::vector<EntityState> replayFromStart(const Session& session, int t) {
 }  // namespace
 
 TEST_CASE("state at a random tick equals a replay from tick 0") {
-  const Session session = testing::makeSyntheticSession({.ticks = 1500, .entities = 30, .zones = 6, .seed = 5});
+  const Session session =
+      testing::makeSyntheticSession({.ticks = 1500, .entities = 30, .zones = 6, .seed = 5});
   const Replay replay(session, 16);
   Rng rng(11);
   for (int i = 0; i < 60; ++i) {
@@ -49,7 +51,8 @@ TEST_CASE("the sample log replays to what happened in it") {
 }
 
 TEST_CASE("an entity that spawns later is absent before its tick") {
-  Session session = testing::makeSyntheticSession({.ticks = 100, .entities = 6, .zones = 2, .seed = 1});
+  Session session =
+      testing::makeSyntheticSession({.ticks = 100, .entities = 6, .zones = 2, .seed = 1});
   Entity late;
   late.id = "late";
   late.entityClass = "monster";

@@ -1,6 +1,5 @@
 // Reading, writing and reading again gives the same session, and the writer's output is canonical.
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -34,7 +33,8 @@ TEST_CASE("the sample log survives read, write, read") {
 }
 
 TEST_CASE("a generated log survives read, write, read, spawns and extra attributes included") {
-  Session session = testing::makeSyntheticSession({.ticks = 400, .entities = 20, .zones = 5, .seed = 3});
+  Session session =
+      testing::makeSyntheticSession({.ticks = 400, .entities = 20, .zones = 5, .seed = 3});
   Tick& tick = session.ticks.at(10);
   Entity rocket;
   rocket.id = "p1";
@@ -58,9 +58,11 @@ TEST_CASE("a generated log survives read, write, read, spawns and extra attribut
 
 TEST_CASE("text with markup and control characters is written as inert text") {
   Session session = parseSession(
-      "<gamelog format=\"gamecomic-log\" version=\"1\"><world engine=\"doom\" wad=\"w\" map=\"MAP01\"/>"
+      "<gamelog format=\"gamecomic-log\" version=\"1\"><world engine=\"doom\" wad=\"w\" "
+      "map=\"MAP01\"/>"
       "<entity id=\"a\" class=\"player\"/><tick t=\"1\"><event kind=\"say\" a=\"a\" "
-      "text=\"&lt;script&gt;alert(1)&lt;/script&gt;\"/></tick></gamelog>", "x.xml");
+      "text=\"&lt;script&gt;alert(1)&lt;/script&gt;\"/></tick></gamelog>",
+      "x.xml");
   session.ticks[0].events[0].text += "\x01";
   const std::string written = canonical(session);
   CHECK(written.find("<script>") == std::string::npos);
@@ -70,8 +72,9 @@ TEST_CASE("text with markup and control characters is written as inert text") {
 
 TEST_CASE("the writer's output passes the XML schema") {
   const auto dir = testing::scratchDir("log-schema");
-  writeSessionFile(testing::makeSyntheticSession({.ticks = 200, .entities = 12, .zones = 4, .seed = 9}),
-                   dir / "generated.xml");
+  writeSessionFile(
+      testing::makeSyntheticSession({.ticks = 200, .entities = 12, .zones = 4, .seed = 9}),
+      dir / "generated.xml");
   const std::string command = "xmllint --noout --schema '" +
                               (testing::sourceDir() / "docs/log-format.xsd").string() + "' '" +
                               (dir / "generated.xml").string() + "' 2>&1";

@@ -1,9 +1,11 @@
 // Publishing: the PDF, SVG, PNG, HTML and CBZ of a book of generated panels, checked with the
 // tools a person would use (qpdf, poppler, rsvg-convert, xmllint, headless Chromium).
-#include <catch2/catch.hpp>
+#include "publish/publish.h"
+
 #include <zip.h>
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <cstdio>
 #include <map>
@@ -14,7 +16,6 @@
 #include "core/style_sheet.h"
 #include "layout/layout.h"
 #include "layout/synthetic_panels.h"
-#include "publish/publish.h"
 #include "support/test_paths.h"
 
 namespace gamecomic {
@@ -35,7 +36,8 @@ Shell shell(const std::string& command) {
   REQUIRE(pipe);
   std::array<char, 4096> chunk;
   size_t read;
-  while ((read = std::fread(chunk.data(), 1, chunk.size(), pipe)) > 0) result.output.append(chunk.data(), read);
+  while ((read = std::fread(chunk.data(), 1, chunk.size(), pipe)) > 0)
+    result.output.append(chunk.data(), read);
   const int status = ::pclose(pipe);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
   return result;
@@ -67,11 +69,13 @@ struct Published {
   publish::PublishedBook result;
 };
 
-Published publishWith(const std::string& styleName, const std::string& scratch, bool hostile = false,
-                      int lod = 2, const std::vector<publish::LevelLink>& levels = {}) {
+Published publishWith(const std::string& styleName, const std::string& scratch,
+                      bool hostile = false, int lod = 2,
+                      const std::vector<publish::LevelLink>& levels = {}) {
   Published out;
   out.root = testing::scratchDir(scratch);
-  out.panels = testing::makeSyntheticPanels(out.root / "panels", {.panels = 26, .scenes = 3, .hostileText = hostile});
+  out.panels = testing::makeSyntheticPanels(out.root / "panels",
+                                            {.panels = 26, .scenes = 3, .hostileText = hostile});
   out.panels.levelOfDetail = lod;
   const StyleSheet sheet = StyleSheet::load(styleName, {kStyles});
   out.book = layout::layoutBook(out.panels, layout::readLayoutStyle(sheet), 1);
@@ -123,8 +127,10 @@ std::pair<int, int> pngSize(const std::filesystem::path& path) {
   const std::string bytes = readWholeFile(path);
   REQUIRE(bytes.size() > 24);
   auto word = [&](size_t at) {
-    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
-           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
   };
   return {word(16), word(20)};
 }
@@ -166,7 +172,8 @@ TEST_CASE("every font in the PDF is embedded") {
     std::istringstream lines(fonts.output);
     std::string line;
     int count = 0;
-    for (int skip = 0; skip < 2 && std::getline(lines, line); ++skip) {}
+    for (int skip = 0; skip < 2 && std::getline(lines, line); ++skip) {
+    }
     while (std::getline(lines, line)) {
       std::istringstream words(line);
       std::vector<std::string> columns;
@@ -191,7 +198,8 @@ TEST_CASE("the PDF's text holds every balloon's words") {
     for (const auto& balloon : panel.balloons) {
       std::istringstream in(lower(balloon.text));
       for (std::string word; in >> word;) {
-        while (!word.empty() && std::ispunct(static_cast<unsigned char>(word.back()))) word.pop_back();
+        while (!word.empty() && std::ispunct(static_cast<unsigned char>(word.back())))
+          word.pop_back();
         if (word.empty()) continue;
         INFO(word);
         CHECK(found.find(word) != std::string::npos);
@@ -209,11 +217,12 @@ TEST_CASE("a word too wide for its balloon is drawn in smaller letters, never cu
   Panel* speaking = nullptr;
   for (Panel& panel : panels.panels) {
     for (Balloon& balloon : panel.balloons) {
-      if (balloon.kind == BalloonKind::kCaption || balloon.kind == BalloonKind::kSound || speaking) continue;
+      if (balloon.kind == BalloonKind::kCaption || balloon.kind == BalloonKind::kSound || speaking)
+        continue;
       balloon.text = "Unbelievably lucky!";
       balloon.kind = BalloonKind::kSpeech;
-      balloon.fontSize = 33;      // the classic style's size: "UNBELIEVABLY" is about 235 pixels wide
-      balloon.box.width = 257;    // and the text inside this box about 190
+      balloon.fontSize = 33;    // the classic style's size: "UNBELIEVABLY" is about 235 pixels wide
+      balloon.box.width = 257;  // and the text inside this box about 190
       balloon.box.height = 200;
       speaking = &panel;
     }
@@ -229,7 +238,8 @@ TEST_CASE("a word too wide for its balloon is drawn in smaller letters, never cu
   options.templatesDir = kTemplates;
   options.sourceDateEpoch = kEpoch;
   publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
-  const Shell text = shell("pdftotext " + quoted(options.outDir / "long-word" / "long-word.pdf") + " -");
+  const Shell text =
+      shell("pdftotext " + quoted(options.outDir / "long-word" / "long-word.pdf") + " -");
   REQUIRE(text.status == 0);
   CHECK(lower(text.output).find("unbelievably") != std::string::npos);
 }
@@ -249,8 +259,8 @@ TEST_CASE("the PDF has an outline entry per scene and page labels") {
 
 TEST_CASE("a right-to-left book says so to PDF viewers and comic readers") {
   const Published& p = published("manga");
-  const Shell root = shell("qpdf --show-object=trailer " + quoted(pdfOf(p)) + " && qpdf --json=2 --json-key=qpdf " +
-                           quoted(pdfOf(p)));
+  const Shell root = shell("qpdf --show-object=trailer " + quoted(pdfOf(p)) +
+                           " && qpdf --json=2 --json-key=qpdf " + quoted(pdfOf(p)));
   CHECK(root.output.find("/R2L") != std::string::npos);
 }
 
@@ -261,7 +271,8 @@ TEST_CASE("the same book gives the same PDF, CBZ and HTML bytes") {
   int compared = 0;
   for (const auto& file : first.result.files) {
     const auto extension = std::filesystem::path(file).extension();
-    if (extension != ".pdf" && extension != ".cbz" && extension != ".html" && extension != ".png") continue;
+    if (extension != ".pdf" && extension != ".cbz" && extension != ".html" && extension != ".png")
+      continue;
     INFO(file);
     CHECK(readWholeFile(first.root / "out" / file) == readWholeFile(second.root / "out" / file));
     ++compared;
@@ -287,7 +298,8 @@ TEST_CASE("every SVG page renders with rsvg-convert") {
 
 TEST_CASE("the PNG pages have the page size at the style's resolution") {
   const Published& p = published("web");
-  CHECK(pngSize(p.bookDir / "png" / "0002.png") == std::pair<int, int>{1600, 2400});  // 800 x 1200 px at 2x
+  CHECK(pngSize(p.bookDir / "png" / "0002.png") ==
+        std::pair<int, int>{1600, 2400});  // 800 x 1200 px at 2x
 }
 
 TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the schema accepts") {
@@ -312,49 +324,61 @@ TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the sc
     const std::string xml = zipEntry(cbz, "ComicInfo.xml");
     const auto extracted = p.root / "ComicInfo.xml";
     writeFileAtomically(extracted, xml);
-    const Shell valid = shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") +
-                              " " + quoted(extracted));
+    const Shell valid = shell("xmllint --noout --schema " +
+                              quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
+                              quoted(extracted));
     INFO(xml << "\n" << valid.output);
     CHECK(valid.status == 0);
     CHECK(xml.find("<Page Image=\"0\" Type=\"FrontCover\"") != std::string::npos);
-    CHECK(xml.find("<PageCount>" + std::to_string(p.book.pages.size()) + "</PageCount>") != std::string::npos);
-    CHECK(xml.find(style == "manga" ? "<Manga>YesAndRightToLeft</Manga>" : "<Manga>No</Manga>") != std::string::npos);
+    CHECK(xml.find("<PageCount>" + std::to_string(p.book.pages.size()) + "</PageCount>") !=
+          std::string::npos);
+    CHECK(xml.find(style == "manga" ? "<Manga>YesAndRightToLeft</Manga>" : "<Manga>No</Manga>") !=
+          std::string::npos);
   }
 }
 
 TEST_CASE("the test schema refuses ComicInfo elements out of order") {
   const auto dir = testing::scratchDir("comicinfo-order");
-  writeFileAtomically(dir / "bad.xml", "<?xml version=\"1.0\"?>\n<ComicInfo><Series>s</Series><Title>t</Title></ComicInfo>\n");
-  const Shell valid = shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") +
-                            " " + quoted(dir / "bad.xml"));
+  writeFileAtomically(
+      dir / "bad.xml",
+      "<?xml version=\"1.0\"?>\n<ComicInfo><Series>s</Series><Title>t</Title></ComicInfo>\n");
+  const Shell valid = shell("xmllint --noout --schema " +
+                            quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
+                            quoted(dir / "bad.xml"));
   CHECK(valid.status != 0);
 }
 
-TEST_CASE("the HTML reader loads in Chromium with no errors, alt on every image, and arrow keys turn pages") {
+TEST_CASE(
+    "the HTML reader loads in Chromium with no errors, alt on every image, and arrow keys turn "
+    "pages") {
   REQUIRE(shell("command -v chromium").status == 0);
   REQUIRE(shell("command -v node").status == 0);
   const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
   for (const auto& [style, forward, backward] :
-       std::vector<std::tuple<std::string, std::string, std::string>>{{"classic", "ArrowRight", "ArrowLeft"},
-                                                                      {"manga", "ArrowLeft", "ArrowRight"}}) {
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"classic", "ArrowRight", "ArrowLeft"}, {"manga", "ArrowLeft", "ArrowRight"}}) {
     const Published& p = published(style);
     const auto page = p.bookDir / "reader" / "0002.html";
-    const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "' " + forward + " " + backward);
+    const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "' " +
+                            forward + " " + backward);
     INFO(style << "\n" << run.output);
     REQUIRE(run.status == 0);
     CHECK(run.output.find("error:") == std::string::npos);
     CHECK(run.output.find("image-without-") == std::string::npos);
     CHECK(run.output.find("broken-image") == std::string::npos);
     CHECK(run.output.find("images: 0\n") == std::string::npos);
-    CHECK(run.output.find("after " + forward + ": file://" + (p.bookDir / "reader" / "0003.html").string()) != std::string::npos);
-    CHECK(run.output.find("after " + backward + ": file://" + (p.bookDir / "reader" / "0001.html").string()) != std::string::npos);
+    CHECK(run.output.find("after " + forward + ": file://" +
+                          (p.bookDir / "reader" / "0003.html").string()) != std::string::npos);
+    CHECK(run.output.find("after " + backward + ": file://" +
+                          (p.bookDir / "reader" / "0001.html").string()) != std::string::npos);
   }
 }
 
 TEST_CASE("the gallery index and the transcript load in Chromium with alt on every image") {
   const Published& p = published("web");
   const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
-  for (const auto& page : {p.root / "out" / "index.html", p.bookDir / "reader" / "transcript.html"}) {
+  for (const auto& page :
+       {p.root / "out" / "index.html", p.bookDir / "reader" / "transcript.html"}) {
     const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "'");
     INFO(run.output);
     CHECK(run.output.find("error:") == std::string::npos);
@@ -373,7 +397,9 @@ TEST_CASE("a reader page prefetches the next page and offers two resolutions") {
   CHECK(html.find("loading=\"lazy\"") != std::string::npos);
   CHECK(html.find("class=\"transcript\"") != std::string::npos);
   CHECK(html.find("prefers-color-scheme") == std::string::npos);  // dark mode lives in the CSS
-  CHECK(readWholeFile(p.root / "out" / "assets" / "gallery.css").find("prefers-color-scheme: dark") != std::string::npos);
+  CHECK(
+      readWholeFile(p.root / "out" / "assets" / "gallery.css").find("prefers-color-scheme: dark") !=
+      std::string::npos);
 }
 
 TEST_CASE("the level switch lands on the same scene in the other book") {
@@ -393,7 +419,8 @@ TEST_CASE("the level switch lands on the same scene in the other book") {
     options.bookId = publish::bookIdFor(book);
     options.templatesDir = kTemplates;
     options.levels = levels;
-    books.push_back(publish::publishBook(book, panels, root / ("panels" + std::to_string(lod)), style, options));
+    books.push_back(publish::publishBook(book, panels, root / ("panels" + std::to_string(lod)),
+                                         style, options));
     publish::writeGallery(books, style, kTemplates, root / "out");
     if (lod == 2) {
       // Where scene 2 starts in the detailed book.
@@ -402,11 +429,15 @@ TEST_CASE("the level switch lands on the same scene in the other book") {
           if (scene != 2) continue;
           char file[32];
           std::snprintf(file, sizeof file, "%04zu.html", i + 1);
-          const auto link = "file://" + (root / "out" / "green-lod2" / "reader" / "0001.html").string() + "?scene=2";
-          const Shell run = shell("node " + quoted(testing::sourceDir() / "tests/publish/check_reader.js") +
-                                  " chromium '" + link + "'");
+          const auto link = "file://" +
+                            (root / "out" / "green-lod2" / "reader" / "0001.html").string() +
+                            "?scene=2";
+          const Shell run =
+              shell("node " + quoted(testing::sourceDir() / "tests/publish/check_reader.js") +
+                    " chromium '" + link + "'");
           INFO(run.output);
-          CHECK(run.output.find("at: file://" + (root / "out" / "green-lod2" / "reader" / file).string()) !=
+          CHECK(run.output.find("at: file://" +
+                                (root / "out" / "green-lod2" / "reader" / file).string()) !=
                 std::string::npos);
           CHECK(run.output.find("error:") == std::string::npos);
         }
@@ -434,9 +465,12 @@ TEST_CASE("text from the log stays inert in the HTML, the SVG and the PDF metada
   CHECK(shell("qpdf --check " + quoted(pdfOf(p))).status == 0);
   const Shell svg = shell("xmllint --noout " + quoted(p.bookDir / "svg" / "0001.svg"));
   CHECK(svg.status == 0);
-  writeFileAtomically(p.root / "ComicInfo.xml", zipEntry(p.bookDir / (p.result.id + ".cbz"), "ComicInfo.xml"));
-  CHECK(shell("xmllint --noout --schema " + quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
-              quoted(p.root / "ComicInfo.xml")).status == 0);
+  writeFileAtomically(p.root / "ComicInfo.xml",
+                      zipEntry(p.bookDir / (p.result.id + ".cbz"), "ComicInfo.xml"));
+  CHECK(shell("xmllint --noout --schema " +
+              quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
+              quoted(p.root / "ComicInfo.xml"))
+            .status == 0);
 }
 
 TEST_CASE("a missing panel image is an input error naming the file") {
@@ -449,22 +483,24 @@ TEST_CASE("a missing panel image is an input error naming the file") {
   options.outDir = root / "out";
   options.bookId = "book";
   options.templatesDir = kTemplates;
-  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options),
+  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
+                                         publish::readPublishStyle(sheet), options),
                     Catch::Contains("p0003.png"));
 }
 
 TEST_CASE("a font family that is not installed is a warning naming it") {
   const auto root = testing::scratchDir("publish-font");
   const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 4});
-  const StyleSheet sheet =
-      StyleSheet::parse("extends = \"a4\"\n[lettering]\nfont = \"No Such Lettering\"\n", "mine.toml", {kStyles});
+  const StyleSheet sheet = StyleSheet::parse(
+      "extends = \"a4\"\n[lettering]\nfont = \"No Such Lettering\"\n", "mine.toml", {kStyles});
   const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
   publish::PublishOptions options;
   options.formats = {"png"};
   options.outDir = root / "out";
   options.bookId = "book";
   options.templatesDir = kTemplates;
-  const auto done = publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  const auto done = publish::publishBook(book, panels, root / "panels",
+                                         publish::readPublishStyle(sheet), options);
   REQUIRE(done.warnings.size() == 1);
   CHECK(done.warnings[0].find("'No Such Lettering'") != std::string::npos);
 }
@@ -472,12 +508,13 @@ TEST_CASE("a font family that is not installed is a warning naming it") {
 TEST_CASE("gamecomic layout and publish make a book from panels.xml") {
   const auto root = testing::scratchDir("cli-publish");
   testing::makeSyntheticPanels(root / "panels", {.panels = 10});
-  const auto layoutRun = testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet a4 --seed 5 -o " +
-                                             quoted(root / "book" / "book.xml"));
+  const auto layoutRun =
+      testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet a4 --seed 5 -o " +
+                          quoted(root / "book" / "book.xml"));
   INFO(layoutRun.output);
   REQUIRE(layoutRun.status == 0);
-  const auto publishRun = testing::runProgram("publish " + quoted(root / "book" / "book.xml") + " --formats pdf,html,cbz -o " +
-                                              quoted(root / "out"));
+  const auto publishRun = testing::runProgram("publish " + quoted(root / "book" / "book.xml") +
+                                              " --formats pdf,html,cbz -o " + quoted(root / "out"));
   INFO(publishRun.output);
   REQUIRE(publishRun.status == 0);
   CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.pdf"));
@@ -490,17 +527,20 @@ TEST_CASE("gamecomic layout with a misspelt style key exits 1 naming the file an
   const auto root = testing::scratchDir("cli-bad-style");
   testing::makeSyntheticPanels(root / "panels", {.panels = 3});
   writeFileAtomically(root / "mine.toml", "extends = \"classic\"\n[layout]\nrows-per-pag = 3\n");
-  const auto run = testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet " + quoted(root / "mine.toml") +
-                                       " -o " + quoted(root / "book.xml"));
+  const auto run =
+      testing::runProgram("layout " + quoted(root / "panels") + " --style-sheet " +
+                          quoted(root / "mine.toml") + " -o " + quoted(root / "book.xml"));
   CHECK(run.status == 1);
-  CHECK(run.output.find("mine.toml:3: unknown key 'layout.rows-per-pag' (did you mean 'rows-per-page'?)") !=
+  CHECK(run.output.find(
+            "mine.toml:3: unknown key 'layout.rows-per-pag' (did you mean 'rows-per-page'?)") !=
         std::string::npos);
   CHECK(!std::filesystem::exists(root / "book.xml"));
 }
 
 TEST_CASE("gamecomic publish with an unknown format exits 2") {
   const auto root = testing::scratchDir("cli-bad-format");
-  const auto run = testing::runProgram("publish " + quoted(root / "book.xml") + " --formats pdf,epub -o " + quoted(root / "out"));
+  const auto run = testing::runProgram("publish " + quoted(root / "book.xml") +
+                                       " --formats pdf,epub -o " + quoted(root / "out"));
   CHECK(run.status == 2);
   CHECK(run.output.find("unknown format 'epub'") != std::string::npos);
 }

@@ -15,8 +15,8 @@
 namespace gamecomic::render {
 namespace {
 
-constexpr double kMaxMeanDifference = 1.0;     // per channel, 0..255
-constexpr double kMaxFarPixelShare = 0.005;    // pixels off by more than kFarDifference
+constexpr double kMaxMeanDifference = 1.0;   // per channel, 0..255
+constexpr double kMaxFarPixelShare = 0.005;  // pixels off by more than kFarDifference
 constexpr int kFarDifference = 48;
 
 RgbaImage toImage(const FrameBuffers& frame) {
@@ -47,7 +47,8 @@ TEST_CASE("the test room matches its golden picture within the tolerance") {
   const RgbaImage actual = toImage(renderer.render(camera, sprites, {160, 120}));
 
   const auto golden = gamecomic::testing::sourceDir() / "tests/render/golden/room_160x120.png";
-  if (const char* update = std::getenv("GAMECOMIC_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("GAMECOMIC_UPDATE_GOLDEN");
+      update && std::string(update) == "1") {
     writeRgbaPng(golden, actual);
     WARN("rewrote " << golden.string());
   }
@@ -78,7 +79,8 @@ TEST_CASE("the test room matches its golden picture within the tolerance") {
     writeRgbaPng(dir / "actual.png", actual);
     writeRgbaPng(dir / "difference.png", difference);
     FAIL_CHECK("the picture differs from " << golden.string() << ": mean difference " << mean
-                                           << ", share of far pixels " << farShare << "; see " << dir.string());
+                                           << ", share of far pixels " << farShare << "; see "
+                                           << dir.string());
   }
 }
 

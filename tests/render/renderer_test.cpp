@@ -1,11 +1,12 @@
 // The renderer on the test room: buffers agree with the camera's projection, depth is linear,
 // light diminishes, sprites turn and mirror as Doom's do, and rows come out top first.
+#include "render/renderer.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 
 #include "render/edge_antialias.h"
-#include "render/renderer.h"
 #include "render/test_scene.h"
 
 namespace gamecomic::render {
@@ -21,7 +22,9 @@ Camera roomCamera() {
   return camera;
 }
 
-size_t at(const FrameBuffers& frame, int x, int y) { return static_cast<size_t>(y) * frame.width + x; }
+size_t at(const FrameBuffers& frame, int x, int y) {
+  return static_cast<size_t>(y) * frame.width + x;
+}
 
 TEST_CASE("a view of the room is neither blank nor one colour") {
   const RenderScene scene = roomScene();
@@ -32,7 +35,8 @@ TEST_CASE("a view of the room is neither blank nor one colour") {
     colors.insert(frame.color[4 * i] | frame.color[4 * i + 1] << 8 | frame.color[4 * i + 2] << 16);
   }
   CHECK(colors.size() > 8);
-  for (size_t i = 0; i < frame.pixelCount(); ++i) REQUIRE(frame.material[i] != static_cast<uint8_t>(Material::kNone));
+  for (size_t i = 0; i < frame.pixelCount(); ++i)
+    REQUIRE(frame.material[i] != static_cast<uint8_t>(Material::kNone));
 }
 
 TEST_CASE("rows come out top first: ceiling above, floor below") {
@@ -56,7 +60,8 @@ TEST_CASE("depth is the distance along the view axis and grows with distance") {
   const FrameBuffers far = renderer.render(camera, {}, {160, 120});
   CHECK(far.depth[at(far, 80, 60)] == Approx(near.depth[at(near, 80, 60)] + 40).margin(0.5));
   // Down the floor, depth grows row by row toward the horizon.
-  for (int y = 119; y > 70; --y) CHECK(near.depth[at(near, 80, y - 1)] >= near.depth[at(near, 80, y)]);
+  for (int y = 119; y > 70; --y)
+    CHECK(near.depth[at(near, 80, y - 1)] >= near.depth[at(near, 80, y)]);
 }
 
 TEST_CASE("a sprite in front of the camera shows in the id buffer where its projection says") {
@@ -119,14 +124,19 @@ TEST_CASE("the rotation drawn is the one facing the viewer, mirrored frames turn
     sprite.position = place;
     sprite.angle = angle;
     sprite.fullBright = true;
-    const FrameBuffers buffers = renderer.render(camera, std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+    const FrameBuffers buffers = renderer.render(camera, std::span(&sprite, 1),
+                                                 {160, 120, kAllBuffers, Antialiasing::kNone});
     const auto p = projectToPixel(camera, 160, 120, place + glm::dvec3(0, dy, 28));
     const size_t i = at(buffers, static_cast<int>(p->x), static_cast<int>(p->y));
-    return std::array<int, 3>{buffers.color[4 * i], buffers.color[4 * i + 1], buffers.color[4 * i + 2]};
+    return std::array<int, 3>{buffers.color[4 * i], buffers.color[4 * i + 1],
+                              buffers.color[4 * i + 2]};
   };
   auto expected = [&](int rotation, bool leftHalf) {
     uint8_t rgb[3];
-    testing::paletteColor(scene, testing::paletteIndex(testing::kSpriteHue0 + rotation % 2, rotation * 2 + (leftHalf ? 1 : 0)), rgb);
+    testing::paletteColor(scene,
+                          testing::paletteIndex(testing::kSpriteHue0 + rotation % 2,
+                                                rotation * 2 + (leftHalf ? 1 : 0)),
+                          rgb);
     return std::array<int, 3>{rgb[0], rgb[1], rgb[2]};
   };
   // Facing the camera (west): rotation 1 (index 0). The picture's left half is on the
@@ -158,7 +168,8 @@ TEST_CASE("light diminishes with distance and sector light") {
   Renderer renderer(testContext(), bright);
   Camera camera = roomCamera();
   camera.yaw = 0;
-  const FrameBuffers frame = renderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers frame =
+      renderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
   // The floor near the camera (bottom rows) is brighter than the floor far away.
   auto luminance = [&](const FrameBuffers& f, int x, int y) {
     const size_t i = at(f, x, y) * 4;
@@ -169,14 +180,16 @@ TEST_CASE("light diminishes with distance and sector light") {
   auto rowMax = [&](const FrameBuffers& f, int y) {
     int best = 0;
     for (int x = 0; x < f.width; ++x) {
-      if (f.material[at(f, x, y)] == static_cast<uint8_t>(Material::kFloor)) best = std::max(best, luminance(f, x, y));
+      if (f.material[at(f, x, y)] == static_cast<uint8_t>(Material::kFloor))
+        best = std::max(best, luminance(f, x, y));
     }
     return best;
   };
   CHECK(rowMax(frame, 118) > rowMax(frame, 66));
   const RenderScene dark = roomScene(96);
   Renderer darkRenderer(testContext(), dark);
-  const FrameBuffers dim = darkRenderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers dim =
+      darkRenderer.render(camera, {}, {160, 120, kAllBuffers, Antialiasing::kNone});
   CHECK(rowMax(frame, 100) > rowMax(dim, 100));
 }
 
@@ -203,7 +216,8 @@ TEST_CASE("the sky stays put when the camera moves") {
 TEST_CASE("an id-only frame fills only the id buffer") {
   const RenderScene scene = roomScene();
   Renderer renderer(testContext(), scene);
-  const FrameBuffers frame = renderer.render(roomCamera(), {}, {160, 120, kIdBuffer, Antialiasing::kNone});
+  const FrameBuffers frame =
+      renderer.render(roomCamera(), {}, {160, 120, kIdBuffer, Antialiasing::kNone});
   CHECK(frame.ids.size() == frame.pixelCount());
   CHECK(frame.color.empty());
   CHECK(frame.depth.empty());
@@ -240,8 +254,10 @@ TEST_CASE("edge anti-aliasing changes colour only on the edges of the geometry")
   SpriteInstance sprite;
   sprite.sprite = "TEST";
   sprite.position = {200, testing::kRoomWidth / 2, 0};
-  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
-  const FrameBuffers smooth = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kEdges});
+  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1),
+                                             {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers smooth = renderer.render(roomCamera(), std::span(&sprite, 1),
+                                              {160, 120, kAllBuffers, Antialiasing::kEdges});
   CHECK(smooth.ids == plain.ids);
   CHECK(smooth.depth == plain.depth);
   size_t changed = 0;
@@ -265,8 +281,10 @@ TEST_CASE("multisampled colour keeps one surface's id, depth and material per pi
   sprite.entity = 2;
   sprite.sprite = "TEST";
   sprite.position = {200, testing::kRoomWidth / 2, 0};
-  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
-  const FrameBuffers multi = renderer.render(roomCamera(), std::span(&sprite, 1), {160, 120, kAllBuffers, Antialiasing::kMultisample});
+  const FrameBuffers plain = renderer.render(roomCamera(), std::span(&sprite, 1),
+                                             {160, 120, kAllBuffers, Antialiasing::kNone});
+  const FrameBuffers multi = renderer.render(roomCamera(), std::span(&sprite, 1),
+                                             {160, 120, kAllBuffers, Antialiasing::kMultisample});
   size_t sameId = 0, blended = 0;
   for (size_t i = 0; i < plain.pixelCount(); ++i) {
     sameId += plain.ids[i] == multi.ids[i] && plain.material[i] == multi.material[i];

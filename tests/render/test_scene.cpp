@@ -8,8 +8,8 @@ namespace gamecomic::render::testing {
 namespace {
 
 constexpr int kHueColors[8][3] = {
-    {200, 200, 200}, {170, 110, 60}, {90, 110, 170}, {80, 170, 80},
-    {200, 180, 60},  {110, 190, 250}, {230, 60, 60}, {200, 70, 220},
+    {200, 200, 200}, {170, 110, 60},  {90, 110, 170}, {80, 170, 80},
+    {200, 180, 60},  {110, 190, 250}, {230, 60, 60},  {200, 70, 220},
 };
 
 IndexedPicture checkerPicture(int width, int height, int hue, int cell) {
@@ -21,7 +21,8 @@ IndexedPicture checkerPicture(int width, int height, int hue, int cell) {
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const bool dark = ((x / cell) + (y / cell)) % 2 == 1;
-      picture.index[static_cast<size_t>(y) * width + x] = static_cast<uint8_t>(paletteIndex(hue, dark ? 6 : 0));
+      picture.index[static_cast<size_t>(y) * width + x] =
+          static_cast<uint8_t>(paletteIndex(hue, dark ? 6 : 0));
     }
   }
   return picture;
@@ -50,8 +51,8 @@ IndexedPicture spritePicture(int rotation) {
   return picture;
 }
 
-void addQuad(RenderScene& scene, int picture, Material material, int light, const glm::vec3 corners[4],
-             const glm::vec2 texels[4], const glm::vec3& normal) {
+void addQuad(RenderScene& scene, int picture, Material material, int light,
+             const glm::vec3 corners[4], const glm::vec2 texels[4], const glm::vec3& normal) {
   SceneSurface surface;
   surface.picture = picture;
   surface.material = material;
@@ -82,16 +83,17 @@ RenderScene roomScene(int light) {
     for (int i = 0; i < 256; ++i) {
       const int hue = i / kShades, shade = i % kShades;
       const int darker = level < 32 ? std::min(kShades - 1, shade + level) : kShades - 1;
-      scene.colormap[static_cast<size_t>(level) * 256 + i] = static_cast<uint8_t>(paletteIndex(hue, darker));
+      scene.colormap[static_cast<size_t>(level) * 256 + i] =
+          static_cast<uint8_t>(paletteIndex(hue, darker));
     }
   }
 
-  scene.pictures.push_back(checkerPicture(64, 64, kFloorHue, 32));     // 0 floor
-  scene.pictures.push_back(checkerPicture(64, 64, kCeilingHue, 32));   // 1 ceiling
-  scene.pictures.push_back(checkerPicture(64, 128, kWallHue, 16));     // 2 side walls
-  scene.pictures.push_back(checkerPicture(128, 128, kFarWallHue, 64)); // 3 end walls
+  scene.pictures.push_back(checkerPicture(64, 64, kFloorHue, 32));      // 0 floor
+  scene.pictures.push_back(checkerPicture(64, 64, kCeilingHue, 32));    // 1 ceiling
+  scene.pictures.push_back(checkerPicture(64, 128, kWallHue, 16));      // 2 side walls
+  scene.pictures.push_back(checkerPicture(128, 128, kFarWallHue, 64));  // 3 end walls
   IndexedPicture sky = checkerPicture(256, 128, kSkyHue, 64);
-  scene.pictures.push_back(sky);                                        // 4 sky
+  scene.pictures.push_back(sky);  // 4 sky
 
   const float l = kRoomLength, w = kRoomWidth, h = kRoomHeight;
   const float skyStart = l - 128;

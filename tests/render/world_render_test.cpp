@@ -3,20 +3,19 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
-
-#include <map>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 
+#include "core/atomic_file.h"
+#include "log/reader.h"
+#include "log/replay.h"
 #include "render/png_output.h"
 #include "render/renderer.h"
 #include "render/test_scene.h"
 #include "render/world_scene.h"
 #include "support/test_paths.h"
-#include "core/atomic_file.h"
-#include "log/reader.h"
-#include "log/replay.h"
 #include "world/world.h"
 
 namespace gamecomic::render {
@@ -55,7 +54,8 @@ TEST_CASE("views from the first player start of MAP01 and E1M1 are neither blank
     const world::World world = world::loadWorld(wad, map);
     const RenderScene scene = sceneFromWorld(world);
     Renderer renderer(testing::testContext(), scene);
-    const FrameBuffers frame = renderer.render(playerStart(world, 1), mapThingSprites(world), {320, 240});
+    const FrameBuffers frame =
+        renderer.render(playerStart(world, 1), mapThingSprites(world), {320, 240});
     INFO(map);
     CHECK(distinctColors(frame) > 100);
     size_t drawn = 0, walls = 0, floors = 0;
@@ -77,7 +77,8 @@ TEST_CASE("every sprite of the map's things is in the scene, and a thing shows w
   Renderer renderer(testing::testContext(), scene);
   std::vector<SpriteInstance> sprites = mapThingSprites(world);
   REQUIRE(sprites.size() > 10);
-  for (const SpriteInstance& sprite : sprites) CHECK(renderer.hasSpriteFrame(sprite.sprite, sprite.frame));
+  for (const SpriteInstance& sprite : sprites)
+    CHECK(renderer.hasSpriteFrame(sprite.sprite, sprite.frame));
   // An imp put 96 units in front of player 1, facing it.
   const Camera camera = playerStart(world, 1);
   SpriteInstance imp;
@@ -108,7 +109,8 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
     player.angle = camera.yaw + 180;
     player.translation = translationForColor(color);
     player.fullBright = true;
-    const FrameBuffers frame = renderer.render(camera, std::span(&player, 1), {160, 120, kAllBuffers, Antialiasing::kNone});
+    const FrameBuffers frame = renderer.render(camera, std::span(&player, 1),
+                                               {160, 120, kAllBuffers, Antialiasing::kNone});
     std::vector<uint8_t> look;
     for (size_t i = 0; i < frame.pixelCount(); ++i) {
       if (frame.ids[i] == 1) look.insert(look.end(), &frame.color[4 * i], &frame.color[4 * i + 3]);
@@ -122,9 +124,9 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
 TEST_CASE("snapshot writes a view and its buffers") {
   if (!fs::exists(kFreedoom1)) return;
   const fs::path dir = gamecomic::testing::scratchDir("render-snapshot");
-  const auto result = gamecomic::testing::runProgram("snapshot --wad " + kFreedoom1.string() +
-                                                     " --map E1M1 --start 1 --size 200x150 --buffers -o '" +
-                                                     (dir / "view.png").string() + "'");
+  const auto result = gamecomic::testing::runProgram(
+      "snapshot --wad " + kFreedoom1.string() +
+      " --map E1M1 --start 1 --size 200x150 --buffers -o '" + (dir / "view.png").string() + "'");
   INFO(result.output);
   REQUIRE(result.status == 0);
   for (const char* name : {"view.png", "view.depth.png", "view.ids.png", "view.material.png"}) {
@@ -139,7 +141,8 @@ TEST_CASE("snapshot writes a view and its buffers") {
   CHECK(static_cast<int>(depth[24]) == 16);
   std::vector<fs::path> leftovers;
   for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().filename().string().find(".tmp") != std::string::npos) leftovers.push_back(entry.path());
+    if (entry.path().filename().string().find(".tmp") != std::string::npos)
+      leftovers.push_back(entry.path());
   }
   CHECK(leftovers.empty());
 }
@@ -152,11 +155,12 @@ TEST_CASE("snapshot refuses a command line that does not fit together") {
       "snapshot --wad x.wad --map MAP01 --start 1 --camera 0,0,0,0,0 -o never.png");
   CHECK(twoCameras.status == 2);
   CHECK_THAT(twoCameras.output, Catch::Contains("give one of --follow ID, --start N and --camera"));
-  const auto badSize = gamecomic::testing::runProgram("snapshot --wad x.wad --map MAP01 --start 1 --size 12 -o v.png");
+  const auto badSize = gamecomic::testing::runProgram(
+      "snapshot --wad x.wad --map MAP01 --start 1 --size 12 -o v.png");
   CHECK(badSize.status == 2);
   CHECK_THAT(badSize.output, Catch::Contains("--size 12"));
-  const auto badCamera =
-      gamecomic::testing::runProgram("snapshot --wad x.wad --map MAP01 --camera 1,2,three,4,5 -o v.png");
+  const auto badCamera = gamecomic::testing::runProgram(
+      "snapshot --wad x.wad --map MAP01 --camera 1,2,three,4,5 -o v.png");
   CHECK(badCamera.status == 2);
   CHECK_THAT(badCamera.output, Catch::Contains("expected five numbers x,y,z,yaw,pitch"));
 }
@@ -166,8 +170,9 @@ TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
   const fs::path dir = gamecomic::testing::scratchDir("render-no-driver");
   // An EGL vendor list naming no real vendor: libEGL finds no driver at all.
   const std::string command = "env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json '" +
-                              gamecomic::testing::program().string() + "' snapshot --wad " + kFreedoom1.string() +
-                              " --map E1M1 --start 1 -o '" + (dir / "none.png").string() + "' 2>&1";
+                              gamecomic::testing::program().string() + "' snapshot --wad " +
+                              kFreedoom1.string() + " --map E1M1 --start 1 -o '" +
+                              (dir / "none.png").string() + "' 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   REQUIRE(pipe);
   std::string output;
@@ -183,12 +188,14 @@ TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
 
 TEST_CASE("entities of a log become sprites: players in their colour, the followed one left out") {
   if (!fs::exists(kFreedoom2)) return;
-  const Session session = readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  const Session session =
+      readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
   const world::World world = world::loadWorld(kFreedoom2, session.world.map);
   const Replay replay(session);
   const int green = session.findEntity("green"), blue = session.findEntity("blue");
   const int zombie = session.findEntity("m1");
-  const std::vector<SpriteInstance> sprites = entitySprites(world, session, replay.stateAt(105), green);
+  const std::vector<SpriteInstance> sprites =
+      entitySprites(world, session, replay.stateAt(105), green);
   bool sawBlue = false, sawZombie = false;
   for (const SpriteInstance& sprite : sprites) {
     CHECK(sprite.entity != green);
@@ -225,7 +232,7 @@ TEST_CASE("a dead monster lies where it fell, also one with no corpse decoration
   for (const SpriteInstance& sprite : entitySprites(world, session, state, -1)) {
     shown[session.entities[static_cast<size_t>(sprite.entity)].kind] = sprite.sprite + sprite.frame;
   }
-  CHECK(shown["zombieman"] == "POSSL");   // Doom's "dead zombieman"
+  CHECK(shown["zombieman"] == "POSSL");  // Doom's "dead zombieman"
   CHECK(shown["heavy weapon dude"] == "CPOSN");
   CHECK(shown["mancubus"] == "FATTT");
   CHECK_FALSE(shown.count("pain elemental"));  // it bursts and is gone
@@ -235,16 +242,18 @@ TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
   if (!fs::exists(kFreedoom2)) return;
   const fs::path dir = gamecomic::testing::scratchDir("render-snapshot-log");
   const std::string log = (gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml").string();
-  const auto result = gamecomic::testing::runProgram("snapshot '" + log + "' --tick 105 --follow blue --size 160x120 -o '" +
-                                                     (dir / "blue.png").string() + "'");
+  const auto result = gamecomic::testing::runProgram(
+      "snapshot '" + log + "' --tick 105 --follow blue --size 160x120 -o '" +
+      (dir / "blue.png").string() + "'");
   INFO(result.output);
   CHECK(result.status == 0);
   CHECK(fs::exists(dir / "blue.png"));
-  const auto unknown = gamecomic::testing::runProgram("snapshot '" + log + "' --tick 105 --follow bleu -o '" +
-                                                      (dir / "x.png").string() + "'");
+  const auto unknown = gamecomic::testing::runProgram(
+      "snapshot '" + log + "' --tick 105 --follow bleu -o '" + (dir / "x.png").string() + "'");
   CHECK(unknown.status == 2);
   CHECK_THAT(unknown.output, Catch::Contains("--follow bleu: no such entity"));
-  const auto noTick = gamecomic::testing::runProgram("snapshot '" + log + "' --start 1 -o '" + (dir / "x.png").string() + "'");
+  const auto noTick = gamecomic::testing::runProgram("snapshot '" + log + "' --start 1 -o '" +
+                                                     (dir / "x.png").string() + "'");
   CHECK(noTick.status == 2);
   CHECK_THAT(noTick.output, Catch::Contains("a LOG needs --tick T"));
 }
@@ -275,7 +284,8 @@ TEST_CASE("doors stand open between the on and off of their door events") {
   const auto closed = static_cast<size_t>(door);
   const int shut = world.map.sectors[closed].ceilingHeight;
   CHECK(mapAtTick(world, session, 5).sectors[closed].ceilingHeight == shut);
-  CHECK(mapAtTick(world, session, 10).sectors[closed].ceilingHeight == static_cast<int>(world.motions[closed].openCeiling));
+  CHECK(mapAtTick(world, session, 10).sectors[closed].ceilingHeight ==
+        static_cast<int>(world.motions[closed].openCeiling));
   CHECK(mapAtTick(world, session, 200).sectors[closed].ceilingHeight == shut);
   // The open door's mesh has walls the closed one lacks, and it renders.
   const world::Mesh open = world::buildMesh(mapAtTick(world, session, 100), world.textures);
@@ -287,7 +297,8 @@ TEST_CASE("doors stand open between the on and off of their door events") {
 
 TEST_CASE("a shooter shows Doom's attack pose and muzzle flash, then stands again") {
   if (!fs::exists(kFreedoom2)) return;
-  const Session session = readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  const Session session =
+      readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
   const world::World world = world::loadWorld(kFreedoom2, session.world.map);
   const Replay replay(session);
   const Tick* shotTick = nullptr;

@@ -105,9 +105,7 @@ TEST_CASE("a scened log is refused, with its line, when") {
         replaced(good, "<scene n=\"1\" start=\"0\"", "<scene n=\"1\" start=\"1\"");
     CHECK(errorOf(bad).find("scene 1 must run from tick 0 to") != std::string::npos);
   }
-  SECTION("it is not XML") {
-    CHECK(errorOf("<scened").rfind("s.xml:1: malformed XML: ", 0) == 0);
-  }
+  SECTION("it is not XML") { CHECK(errorOf("<scened").rfind("s.xml:1: malformed XML: ", 0) == 0); }
   SECTION("an element is unknown") {
     const std::string bad = replaced(good, "<cuts>", "<cut/><cuts>");
     CHECK(errorOf(bad).find("unknown element <cut> in <scened> (did you mean 'cuts'?)") !=

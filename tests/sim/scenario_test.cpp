@@ -1,9 +1,9 @@
-#include <catch2/catch.hpp>
+#include "sim/scenario.h"
 
+#include <catch2/catch.hpp>
 #include <fstream>
 
 #include "core/error.h"
-#include "sim/scenario.h"
 #include "support/test_paths.h"
 
 using namespace gamecomic;
@@ -29,7 +29,8 @@ std::string errorOf(const std::filesystem::path& path) {
 
 TEST_CASE("the shipped scenarios read") {
   for (const char* name : {"demo", "deathmatch", "e1m1"}) {
-    const auto scenario = sim::readScenario(testing::sourceDir() / "samples/scenarios" / (std::string(name) + ".toml"));
+    const auto scenario = sim::readScenario(testing::sourceDir() / "samples/scenarios" /
+                                            (std::string(name) + ".toml"));
     CHECK_FALSE(scenario.players.empty());
   }
   const auto demo = sim::readScenario(testing::sourceDir() / "samples/scenarios/demo.toml");
@@ -51,13 +52,15 @@ TEST_CASE("an unknown key inside a player is refused with its line") {
 }
 
 TEST_CASE("bad scenario values are refused with their line") {
-  CHECK(errorOf(writeScenario("seconds", "seconds = -5\n")).find(":1: 'seconds': must be between 1 and 3600") !=
-        std::string::npos);
-  CHECK(errorOf(writeScenario("mode", "mode = \"ctf\"\n")).find(":1: 'mode': 'ctf' is not one of coop, deathmatch") !=
-        std::string::npos);
+  CHECK(errorOf(writeScenario("seconds", "seconds = -5\n"))
+            .find(":1: 'seconds': must be between 1 and 3600") != std::string::npos);
+  CHECK(errorOf(writeScenario("mode", "mode = \"ctf\"\n"))
+            .find(":1: 'mode': 'ctf' is not one of coop, deathmatch") != std::string::npos);
   CHECK(errorOf(writeScenario("dup", "[[player]]\nid = \"a\"\n[[player]]\nid = \"a\"\n"))
             .find(":4: 'player.id': a second player with id 'a'") != std::string::npos);
-  CHECK(errorOf(writeScenario("speaker", "[[player]]\nid = \"a\"\n[[line]]\nspeaker = \"b\"\ntext = \"hi\"\nat = 1\n"))
+  CHECK(errorOf(writeScenario(
+                    "speaker",
+                    "[[player]]\nid = \"a\"\n[[line]]\nspeaker = \"b\"\ntext = \"hi\"\nat = 1\n"))
             .find(":4: 'line.speaker': 'b' is not one of the players") != std::string::npos);
 }
 
@@ -66,8 +69,11 @@ TEST_CASE("a scenario's own items are read, and a kind nobody can pick up is ref
   REQUIRE(demo.items.size() == 1);
   CHECK(demo.items[0].kind == "invulnerability");
   CHECK(demo.items[0].loc.line > 0);
-  const std::string bad = errorOf(writeScenario("item-kind", "map = \"MAP01\"\n[[item]]\nkind = \"invulnerabilty\"\nx = 0\ny = 0\n"));
-  CHECK_THAT(bad, Catch::Contains("item-kind.toml:3:") && Catch::Contains("did you mean 'invulnerability'"));
-  const std::string nowhere = errorOf(writeScenario("item-place", "[[item]]\nkind = \"medikit\"\nx = 5\n"));
+  const std::string bad = errorOf(writeScenario(
+      "item-kind", "map = \"MAP01\"\n[[item]]\nkind = \"invulnerabilty\"\nx = 0\ny = 0\n"));
+  CHECK_THAT(bad, Catch::Contains("item-kind.toml:3:") &&
+                      Catch::Contains("did you mean 'invulnerability'"));
+  const std::string nowhere =
+      errorOf(writeScenario("item-place", "[[item]]\nkind = \"medikit\"\nx = 5\n"));
   CHECK_THAT(nowhere, Catch::Contains("item-place.toml:") && Catch::Contains("needs x and y"));
 }

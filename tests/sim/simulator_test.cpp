@@ -1,6 +1,7 @@
 // Simulated sessions on real Freedoom maps: deterministic, eventful, and physically sound.
-#include <catch2/catch.hpp>
+#include "sim/simulator.h"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <set>
@@ -9,7 +10,6 @@
 #include "log/reader.h"
 #include "log/replay.h"
 #include "log/writer.h"
-#include "sim/simulator.h"
 #include "world/map.h"
 #include "world/wad.h"
 #include "world/world.h"
@@ -24,8 +24,9 @@ sim::Scenario scenarioFor(const std::string& map, sim::Mode mode, double seconds
   scenario.mode = mode;
   scenario.seconds = seconds;
   scenario.seed = seed;
-  scenario.players = sim::defaultPlayers(mode == sim::Mode::kCoop ? std::vector<std::string>{"green", "blue"}
-                                                                  : std::vector<std::string>{"green", "blue", "brown", "red"});
+  scenario.players = sim::defaultPlayers(
+      mode == sim::Mode::kCoop ? std::vector<std::string>{"green", "blue"}
+                               : std::vector<std::string>{"green", "blue", "brown", "red"});
   return scenario;
 }
 
@@ -37,7 +38,8 @@ std::string firstDifference(const std::string& a, const std::string& b) {
     const bool moreLeft = static_cast<bool>(std::getline(left, l));
     const bool moreRight = static_cast<bool>(std::getline(right, r));
     if (!moreLeft && !moreRight) return "";
-    if (l != r || moreLeft != moreRight) return "line " + std::to_string(line) + ": " + l + " | " + r;
+    if (l != r || moreLeft != moreRight)
+      return "line " + std::to_string(line) + ": " + l + " | " + r;
   }
 }
 
@@ -57,7 +59,7 @@ const world::World& worldOf(const std::string& wad, const std::string& map) {
 
 struct Tally {
   std::map<std::string, int> events;
-  std::map<std::string, std::set<int>> zonesOf;    // player id -> zones entered
+  std::map<std::string, std::set<int>> zonesOf;  // player id -> zones entered
   std::map<std::string, int> firedBy;
   int playerLines = 0;
 };
@@ -85,9 +87,11 @@ void checkPositions(const Session& session, const world::World& world) {
     const auto state = replay.stateAt(t);
     for (size_t e = 0; e < state.size(); ++e) {
       const Entity& entity = session.entities[e];
-      if (!state[e].present || (entity.entityClass != "player" && entity.entityClass != "monster")) continue;
+      if (!state[e].present || (entity.entityClass != "player" && entity.entityClass != "monster"))
+        continue;
       const int sector = world.spatial.sectorAt({state[e].x, state[e].y});
-      INFO(entity.id << " at tick " << t << " (" << state[e].x << ", " << state[e].y << ", " << state[e].z << ")");
+      INFO(entity.id << " at tick " << t << " (" << state[e].x << ", " << state[e].y << ", "
+                     << state[e].z << ")");
       REQUIRE(sector != world::kNoIndex);
       const auto& motion = world.motions[static_cast<size_t>(sector)];
       if (motion.lift || motion.door) continue;
@@ -115,7 +119,8 @@ TEST_CASE("the same scenario and seed give the same log, byte for byte") {
 
 TEST_CASE("two bots on MAP01 for 60 seconds move, fight, kill and talk") {
   const world::World& world = worldOf(world::kFreedoom2Path, "MAP01");
-  const auto result = sim::simulate(scenarioFor("MAP01", sim::Mode::kCoop, 60, 1), world, "freedoom2.wad");
+  const auto result =
+      sim::simulate(scenarioFor("MAP01", sim::Mode::kCoop, 60, 1), world, "freedoom2.wad");
   Tally t = tally(result.session);
   CHECK(t.zonesOf["green"].size() >= 3);
   CHECK(t.zonesOf["blue"].size() >= 3);
@@ -164,7 +169,8 @@ TEST_CASE("deathmatch players frag each other and come back after dying") {
     for (const Tick& tick : result.session.ticks) {
       for (const Event& event : tick.events) {
         kills += event.kind == "kill";
-        playerSpawns += event.kind == "spawn" && result.session.entities[event.a].entityClass == "player";
+        playerSpawns +=
+            event.kind == "spawn" && result.session.entities[event.a].entityClass == "player";
       }
     }
     for (const auto& beat : result.truth) beats += beat.kind == "kill";
@@ -176,7 +182,8 @@ TEST_CASE("deathmatch players frag each other and come back after dying") {
 
 TEST_CASE("the key beats name what each player did") {
   const world::World& world = worldOf(world::kFreedoom2Path, "MAP01");
-  const auto result = sim::simulate(scenarioFor("MAP01", sim::Mode::kCoop, 60, 1), world, "freedoom2.wad");
+  const auto result =
+      sim::simulate(scenarioFor("MAP01", sim::Mode::kCoop, 60, 1), world, "freedoom2.wad");
   std::set<std::string> kinds;
   for (const auto& beat : result.truth) {
     kinds.insert(beat.kind);
@@ -207,7 +214,8 @@ static void playEveryMap(const char* wadPath) {
       for (size_t e = 0; e < last.size(); ++e) {
         const Entity& entity = result.session.entities[e];
         if (entity.entityClass != "player") continue;
-        farthest = std::max(farthest, std::hypot(last[e].x - entity.initial.x, last[e].y - entity.initial.y));
+        farthest = std::max(farthest,
+                            std::hypot(last[e].x - entity.initial.x, last[e].y - entity.initial.y));
       }
       // Either they got somewhere or they were in a fight where they stood.
       const Tally t = tally(result.session);
@@ -218,6 +226,10 @@ static void playEveryMap(const char* wadPath) {
   }
 }
 
-TEST_CASE("every map of Freedoom: Phase 1 plays, in both modes") { playEveryMap(world::kFreedoom1Path); }
+TEST_CASE("every map of Freedoom: Phase 1 plays, in both modes") {
+  playEveryMap(world::kFreedoom1Path);
+}
 
-TEST_CASE("every map of Freedoom: Phase 2 plays, in both modes") { playEveryMap(world::kFreedoom2Path); }
+TEST_CASE("every map of Freedoom: Phase 2 plays, in both modes") {
+  playEveryMap(world::kFreedoom2Path);
+}

@@ -1,16 +1,18 @@
 // The truth file: written and read back the same, and strict about what it reads.
+#include "sim/truth.h"
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "sim/truth.h"
 
 using namespace gamecomic;
 
 namespace {
 
 std::string wrapped(const std::string& players) {
-  return "<?xml version=\"1.0\"?>\n<truth format=\"gamecomic-truth\" version=\"1\" tickrate=\"35\">\n" + players +
-         "</truth>\n";
+  return "<?xml version=\"1.0\"?>\n<truth format=\"gamecomic-truth\" version=\"1\" "
+         "tickrate=\"35\">\n" +
+         players + "</truth>\n";
 }
 
 }  // namespace
@@ -29,8 +31,10 @@ TEST_CASE("a truth file reads back as it was written") {
 }
 
 TEST_CASE("a bad truth file is refused at its line") {
-  CHECK_THROWS_WITH(sim::parseTruth(wrapped("<player id=\"g\">\n<beat tick=\"5\" kind=\"frag\"/>\n</player>\n"), "t.xml"),
-                    Catch::Contains("t.xml:4:") && Catch::Contains("one of kill, death, powerup, conversation"));
+  CHECK_THROWS_WITH(
+      sim::parseTruth(wrapped("<player id=\"g\">\n<beat tick=\"5\" kind=\"frag\"/>\n</player>\n"),
+                      "t.xml"),
+      Catch::Contains("t.xml:4:") && Catch::Contains("one of kill, death, powerup, conversation"));
   CHECK_THROWS_WITH(sim::parseTruth(wrapped("<player id=\"g\">\n<beat tick=\"9\" kind=\"kill\"/>\n"
                                             "<beat tick=\"5\" kind=\"kill\"/>\n</player>\n"),
                                     "t.xml"),
@@ -41,6 +45,7 @@ TEST_CASE("a bad truth file is refused at its line") {
                     Catch::Contains("t.xml:3:"));
   CHECK_THROWS_WITH(sim::parseTruth(wrapped("<player id=\"g\"/>\n<player id=\"g\"/>\n"), "t.xml"),
                     Catch::Contains("t.xml:4:") && Catch::Contains("a second <player id=\"g\">"));
-  CHECK_THROWS_WITH(sim::parseTruth("<truth format=\"gamecomic-truth\" version=\"1\"", "t.xml"), Catch::Contains("t.xml"));
+  CHECK_THROWS_WITH(sim::parseTruth("<truth format=\"gamecomic-truth\" version=\"1\"", "t.xml"),
+                    Catch::Contains("t.xml"));
   CHECK_THROWS_AS(sim::parseTruth("", "t.xml"), InputError);
 }

@@ -40,7 +40,8 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
     session.entities.back().name = p == 0 ? "Green" : "Blue";
     session.entities.back().initial.weapon = "pistol";
   }
-  for (int m = 0; m < monsters; ++m) addEntity("m" + std::to_string(m), "monster", monsterKinds[m % 4]);
+  for (int m = 0; m < monsters; ++m)
+    addEntity("m" + std::to_string(m), "monster", monsterKinds[m % 4]);
   for (int i = 0; i < items; ++i) addEntity("i" + std::to_string(i), "item", "medikit");
 
   const int entityCount = static_cast<int>(session.entities.size());

@@ -9,8 +9,8 @@
 namespace gamecomic::testing {
 
 struct SyntheticOptions {
-  int ticks = 5574;      // the paper's session
-  int entities = 100;    // players (2), monsters and items
+  int ticks = 5574;    // the paper's session
+  int entities = 100;  // players (2), monsters and items
   int zones = 12;
   uint64_t seed = 1;
 };

@@ -138,9 +138,18 @@ inline std::vector<LumpBytes> drawableLumps() {
   for (int light = 0; light < 32; ++light) {
     for (int i = 0; i < 256; ++i) colormap.push_back(static_cast<uint8_t>(i * (32 - light) / 32));
   }
-  for (size_t i = 0; i < flat.size(); ++i) flat[i] = static_cast<uint8_t>(96 + (i / 64 + i % 64) % 32);
-  return {{"PLAYPAL", palette}, {"COLORMAP", colormap}, {"PNAMES", pnames.data}, {"TEXTURE1", texture1.data},
-          {"P_START", {}}, {"WALLP", wallPatch()}, {"P_END", {}}, {"F_START", {}}, {"FLOOR", flat}, {"CEIL", flat},
+  for (size_t i = 0; i < flat.size(); ++i)
+    flat[i] = static_cast<uint8_t>(96 + (i / 64 + i % 64) % 32);
+  return {{"PLAYPAL", palette},
+          {"COLORMAP", colormap},
+          {"PNAMES", pnames.data},
+          {"TEXTURE1", texture1.data},
+          {"P_START", {}},
+          {"WALLP", wallPatch()},
+          {"P_END", {}},
+          {"F_START", {}},
+          {"FLOOR", flat},
+          {"CEIL", flat},
           {"F_END", {}}};
 }
 
