@@ -28,25 +28,63 @@ if(GAMECOMIC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Warnings are errors in our own code; third-party headers come in as SYSTEM includes.
+# Our own code warns with -Wall -Wextra; ./run.sh and CI turn the warnings into errors, a user's
+# build (perhaps with a newer compiler) is left to warn. Third-party headers come in as SYSTEM
+# includes.
+option(GAMECOMIC_WERROR "Treat warnings in GameComic's own code as errors" OFF)
 add_library(gamecomic_warnings INTERFACE)
-target_compile_options(gamecomic_warnings INTERFACE -Wall -Wextra -Werror -Wno-missing-field-initializers)
+target_compile_options(gamecomic_warnings INTERFACE -Wall -Wextra -Wno-missing-field-initializers
+  $<$<BOOL:${GAMECOMIC_WERROR}>:-Werror>)
 
+# Every dependency, found once for all the libraries (Debian 12's packages: see run.sh).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png)
+pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(LIBJPEG REQUIRED IMPORTED_TARGET libjpeg)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+find_package(glm CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs photo)
+find_path(MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+
+# Where the installed program finds styles/, templates/ and samples/: relative to itself, so
+# that an installed prefix still works once moved. A program in the build tree finds them
+# through share/gamecomic beside it (links into the source tree).
+include(GNUInstallDirs)
+file(RELATIVE_PATH GAMECOMIC_DATA_FROM_PROGRAM
+  ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/gamecomic)
+set(GAMECOMIC_DATA_DIRS styles templates samples)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/gamecomic)
+foreach(data IN LISTS GAMECOMIC_DATA_DIRS)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data} ${PROJECT_BINARY_DIR}/share/gamecomic/${data} SYMBOLIC)
+endforeach()
 
 configure_file(src/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
 
-# One library per stage, in pipeline order; a stage depends only on earlier ones and on core.
-set(GAMECOMIC_MODULES core log world render sim scener director stylize lettering panels layout publish book)
+# One library per stage, in pipeline order, after core (what all share) and artifacts (the file
+# types stages hand each other, and the seam in front of the renderer); a library depends only
+# on those before it.
+set(GAMECOMIC_MODULES core artifacts log world render sim scener director stylize lettering panels layout publish pipeline)
 foreach(module IN LISTS GAMECOMIC_MODULES)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(src/cli)
+
+install(TARGETS gamecomic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(data IN LISTS GAMECOMIC_DATA_DIRS)
+  install(DIRECTORY ${data}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gamecomic/${data})
+endforeach()
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 if(GAMECOMIC_TESTS)
   enable_testing()

@@ -20,7 +20,7 @@ PACKAGES=(
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
-  clang libclang-rt-14-dev time
+  clang libclang-rt-14-dev clang-format time
 )
 
 install_missing_packages() {
@@ -38,13 +38,26 @@ install_missing_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# Warnings are errors here and in CI (a user's own cmake build only warns).
 build() {
   local dir=$1
   shift
   if [ ! -f "$dir/build.ninja" ]; then
-    cmake -S . -B "$dir" -G Ninja "$@"
+    cmake -S . -B "$dir" -G Ninja -DGAMECOMIC_WERROR=ON "$@"
   fi
   cmake --build "$dir" --parallel "$(nproc)"
+}
+
+# Every C++ file follows the repository's .clang-format (clang-format -i FILE fixes one).
+check_format() {
+  local files
+  mapfile -t files < <(find src tests bench -name '*.cpp' -o -name '*.h' | sort)
+  if ! clang-format --dry-run --Werror "${files[@]}" 2> build/format.log; then
+    grep -E "^[^ ].*: (error|warning):" build/format.log | cut -d: -f1 | sort -u | sed 's/^/not formatted: /' >&2
+    echo "run clang-format -i on them (see build/format.log)" >&2
+    return 1
+  fi
+  echo "the code follows .clang-format (${#files[@]} files)"
 }
 
 # The fuzz targets of tests/fuzz as libFuzzer programs (clang), each run for $1 seconds on its
@@ -94,6 +107,7 @@ case "$command" in
   test)
     install_missing_packages
     build build
+    check_format
     ctest --test-dir build --output-on-failure --parallel "$jobs"
     fuzz 10 1  # a short fuzz run of each reader, the same each time; ./run.sh fuzz runs longer
     ;;

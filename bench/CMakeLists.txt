@@ -1,4 +1,5 @@
-# Benchmarks print the figures DESIGN.md sets targets for; tests never assert on time.
+# Benchmarks print figures (time, memory, sizes) for the stages and the whole book; tests never
+# assert on time.
 find_package(benchmark REQUIRED)
 
 function(gamecomic_add_bench name)
@@ -11,14 +12,12 @@ gamecomic_add_bench(bench_log SOURCES bench_log.cpp LIBS gc_log)
 gamecomic_add_bench(bench_scener SOURCES bench_scener.cpp LIBS gc_scener)
 gamecomic_add_bench(bench_world SOURCES bench_world.cpp LIBS gc_world)
 gamecomic_add_bench(bench_render SOURCES bench_render.cpp LIBS gc_render)
-find_package(OpenCVModules REQUIRED COMPONENTS core imgproc photo)
 gamecomic_add_bench(bench_stylize SOURCES bench_stylize.cpp ../tests/stylize/synthetic_frame.cpp
   LIBS gc_stylize gc_lettering OpenCV::photo)
 target_include_directories(bench_stylize PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # Layout and publishing need only generated panels (tests/layout/synthetic_panels.cpp).
-pkg_check_modules(GC_BENCH_CAIRO REQUIRED IMPORTED_TARGET cairo)
 gamecomic_add_bench(bench_publish SOURCES bench_publish.cpp ${PROJECT_SOURCE_DIR}/tests/layout/synthetic_panels.cpp
-  LIBS gc_publish PkgConfig::GC_BENCH_CAIRO)
+  LIBS gc_publish PkgConfig::CAIRO)
 target_include_directories(bench_publish PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gamecomic_add_bench(bench_sim SOURCES bench_sim.cpp LIBS gc_sim gc_world gc_log)
-gamecomic_add_bench(bench_director SOURCES bench_director.cpp LIBS gc_director gc_sim gc_scener gc_world)
+gamecomic_add_bench(bench_director SOURCES bench_director.cpp LIBS gc_director gc_render gc_sim gc_scener gc_world)

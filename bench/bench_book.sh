@@ -24,8 +24,13 @@ measure() {
 echo "== the demo (2 players, MAP01, 160 s, 8 books in every format)"
 measure "demo, --jobs 2" "$program" demo --jobs 2 -o "$work/demo2"
 measure "demo, --jobs 1 (taskset to one core)" taskset -c 0 "$program" demo --jobs 1 -o "$work/demo1"
-cmp -s "$work/demo1/green-lod2/green-lod2.pdf" "$work/demo2/green-lod2/green-lod2.pdf" &&
-  echo "same PDF bytes with 1 and 2 jobs"
+if diff -rq "$work/demo1" "$work/demo2" > "$work/jobs.diff"; then
+  echo "the same bytes with 1 and 2 jobs (every file of the demo)"
+else
+  echo "1 and 2 jobs give different files:" >&2
+  cat "$work/jobs.diff" >&2
+  exit 1
+fi
 
 echo "== each stage of one book (green, level 2) of the demo's session"
 log=$work/demo2/session.xml

@@ -10,6 +10,7 @@
 #include "director/camera_solver.h"
 #include "director/director.h"
 #include "render/gl_context.h"
+#include "render/session_views.h"
 #include "scener/profile.h"
 #include "scener/scener.h"
 #include "scener/script_cache.h"
@@ -81,7 +82,8 @@ void BM_SolveCameras(benchmark::State& state) {
   config.level = 4;
   director::DirectingScript script = director::directStory(s->story, s->session, config);
   static render::GlContext context;
-  director::CameraSolver solver(s->world, s->session, context);
+  render::SessionViews views(s->world, s->session, context);
+  director::CameraSolver solver(s->world, s->session, views);
   size_t seen = 0, framed = 0;
   for (auto _ : state) {
     director::solveCameras(script, solver);

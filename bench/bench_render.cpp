@@ -25,7 +25,7 @@ struct Setup {
   world::World world;
   render::RenderScene scene;
   std::vector<render::SpriteInstance> sprites;
-  render::Camera camera;
+  Camera camera;
 };
 
 render::GlContext& context() {
@@ -44,14 +44,14 @@ const Setup& setup(const char* map) {
     for (const world::Thing& thing : slot->world.map.things) {
       if (thing.type == 1) {
         const double floor = slot->world.spatial.floorAt({thing.x, thing.y}).value_or(0.0);
-        slot->camera = render::firstPersonCamera({thing.x, thing.y, floor}, thing.angle);
+        slot->camera = firstPersonCamera({thing.x, thing.y, floor}, thing.angle);
       }
     }
   }
   return *slot;
 }
 
-void frame(benchmark::State& state, const char* map, render::FrameRequest request) {
+void frame(benchmark::State& state, const char* map, FrameRequest request) {
   if (!std::filesystem::exists(kWad)) {
     state.SkipWithError("freedoom2.wad is not installed");
     return;
@@ -67,25 +67,21 @@ void frame(benchmark::State& state, const char* map, render::FrameRequest reques
   state.counters["pixels"] = static_cast<double>(out.pixelCount());
 }
 
-using render::Antialiasing;
-
 void BM_FullFrame1024x768(benchmark::State& state) {
-  frame(state, "MAP01", {1024, 768, render::kAllBuffers, Antialiasing::kEdges});
+  frame(state, "MAP01", {1024, 768, kAllBuffers, Antialiasing::kEdges});
 }
 void BM_FullFrame1024x768_NoAntialiasing(benchmark::State& state) {
-  frame(state, "MAP01", {1024, 768, render::kAllBuffers, Antialiasing::kNone});
+  frame(state, "MAP01", {1024, 768, kAllBuffers, Antialiasing::kNone});
 }
 void BM_FullFrame1024x768_Multisample(benchmark::State& state) {
-  frame(state, "MAP01", {1024, 768, render::kAllBuffers, Antialiasing::kMultisample});
+  frame(state, "MAP01", {1024, 768, kAllBuffers, Antialiasing::kMultisample});
 }
-void BM_IdFrame160x120(benchmark::State& state) {
-  frame(state, "MAP01", {160, 120, render::kIdBuffer});
-}
+void BM_IdFrame160x120(benchmark::State& state) { frame(state, "MAP01", {160, 120, kIdBuffer}); }
 void BM_FullFrame1024x768_MAP12(benchmark::State& state) {
-  frame(state, "MAP12", {1024, 768, render::kAllBuffers, Antialiasing::kEdges});
+  frame(state, "MAP12", {1024, 768, kAllBuffers, Antialiasing::kEdges});
 }
 void BM_IdFrame160x120_MAP12(benchmark::State& state) {
-  frame(state, "MAP12", {160, 120, render::kIdBuffer});
+  frame(state, "MAP12", {160, 120, kIdBuffer});
 }
 
 void BM_SceneUpload_MAP12(benchmark::State& state) {

@@ -1,5 +1,5 @@
 // Stylizing one 1024x768 panel on one core, per style, next to OpenCV's own stylization filter
-// on the same image; and lettering it. DESIGN.md's targets: cartoon <= 0.2 s, focus <= 0.1 s;
+// on the same image; and lettering it. The targets: cartoon <= 0.2 s, focus <= 0.1 s;
 // OpenCV's stylization about 1.1 s here; the paper took 150 s (cartoon) and 90 s (focus).
 #include <benchmark/benchmark.h>
 

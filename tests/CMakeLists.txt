@@ -4,12 +4,13 @@ include(Catch)
 
 add_library(gc_test_main STATIC support/catch_main.cpp)
 target_link_libraries(gc_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(gc_test_main PRIVATE GAMECOMIC_BUILD_DATA_DIR="${PROJECT_BINARY_DIR}/share/gamecomic")
 
-add_library(gc_test_support STATIC support/synthetic_log.cpp support/test_paths.cpp)
+add_library(gc_test_support STATIC support/synthetic_log.cpp support/synthetic_views.cpp support/test_paths.cpp)
 target_include_directories(gc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(gc_test_support PUBLIC
   GAMECOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAMECOMIC_BINARY="$<TARGET_FILE:gamecomic>")
-target_link_libraries(gc_test_support PUBLIC gc_log PRIVATE gamecomic_warnings)
+target_link_libraries(gc_test_support PUBLIC gc_artifacts gc_log PRIVATE gamecomic_warnings)
 
 # gamecomic_add_tests(NAME sources... LIBS libs...): a test program for one module.
 function(gamecomic_add_tests name)
@@ -21,6 +22,7 @@ function(gamecomic_add_tests name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(artifacts)
 add_subdirectory(log)
 add_subdirectory(world)
 add_subdirectory(render)
@@ -29,8 +31,12 @@ add_subdirectory(scener)
 add_subdirectory(director)
 add_subdirectory(stylize)
 add_subdirectory(lettering)
+add_subdirectory(panels)
 add_subdirectory(layout)
 add_subdirectory(publish)
-add_subdirectory(book)
+add_subdirectory(pipeline)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
+
+add_test(NAME "layering: every stage includes only the stages before it"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})

@@ -10,5 +10,5 @@ add_executable(gamecomic
   cmd_snapshot.cpp
   cmd_validate.cpp
   main.cpp)
-target_link_libraries(gamecomic PRIVATE gc_log gc_render gc_sim gc_scener gc_director gc_panels gc_layout gc_publish gc_book CLI11::CLI11 gamecomic_warnings)
+target_link_libraries(gamecomic PRIVATE gc_log gc_render gc_sim gc_scener gc_director gc_panels gc_layout gc_publish gc_pipeline CLI11::CLI11 gamecomic_warnings)
 set_target_properties(gamecomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -4,11 +4,11 @@
 #include <memory>
 #include <string>
 
-#include "book/book.h"
 #include "cli/commands.h"
 #include "core/progress.h"
 #include "core/text.h"
 #include "log/writer.h"
+#include "pipeline/pipeline.h"
 #include "publish/publish.h"
 #include "scener/script_cache.h"
 #include "sim/scenario.h"
@@ -36,8 +36,8 @@ struct BookOptions {
   std::string output;
 };
 
-book::BookRequest requestFrom(const BookOptions& options) {
-  book::BookRequest request;
+pipeline::BookRequest requestFrom(const BookOptions& options) {
+  pipeline::BookRequest request;
   request.log = options.log;
   request.povs = splitList(options.povs);
   request.levels.clear();
@@ -59,7 +59,7 @@ book::BookRequest requestFrom(const BookOptions& options) {
   return request;
 }
 
-void printSummary(const book::BookSummary& summary, const fs::path& output) {
+void printSummary(const pipeline::BookSummary& summary, const fs::path& output) {
   for (const auto& warning : summary.warnings)
     std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
   for (const auto& made : summary.books) {
@@ -71,10 +71,10 @@ void printSummary(const book::BookSummary& summary, const fs::path& output) {
               (output / "index.html").string().c_str());
 }
 
-book::BookSummary runBooks(const book::BookRequest& request) {
+pipeline::BookSummary runBooks(const pipeline::BookRequest& request) {
   ProgressBar bar("book", 1000);
-  const auto summary =
-      book::makeBooks(request, [&bar](int done, int total) { bar.update(1000L * done / total); });
+  const auto summary = pipeline::makeBooks(
+      request, [&bar](int done, int total) { bar.update(1000L * done / total); });
   bar.finish();
   return summary;
 }
@@ -151,7 +151,8 @@ void addDemoCommand(CLI::App& app) {
     const fs::path log = fs::path(options->output) / "session.xml";
     writeSessionFile(result.session, log);
     const fs::path truth = fs::path(options->output) / "truth.xml";
-    sim::writeTruthFile(sim::truthOf(result.truth, result.session), truth);
+    writeTruthFile(truthOf(result.truth, result.session.tickrate, result.session.playerIds()),
+                   truth);
     BookOptions books = *options;
     books.truth = truth.string();
     books.log = log.string();

@@ -18,6 +18,7 @@
 #include "director/pictures.h"
 #include "log/reader.h"
 #include "render/gl_context.h"
+#include "render/session_views.h"
 #include "scener/scened_io.h"
 #include "world/wad_search.h"
 #include "world/world.h"
@@ -120,7 +121,8 @@ void runDirect(const DirectOptions& options) {
                                             session.locate(session.world.loc));
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
-  director::CameraSolver solver(world, session, context);
+  render::SessionViews views(world, session, context);
+  director::CameraSolver solver(world, session, views);
   {
     ProgressBar progress("cameras", static_cast<long>(script.frameCount()));
     director::solveCameras(script, solver, &progress);

@@ -3,10 +3,10 @@
 #include <memory>
 #include <string>
 
+#include "artifacts/panel_set.h"
 #include "cli/commands.h"
 #include "core/style_sheet.h"
 #include "layout/layout.h"
-#include "lettering/panel_set.h"
 #include "publish/publish.h"
 
 namespace gamecomic::cli {

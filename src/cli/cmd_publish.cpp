@@ -8,11 +8,11 @@
 #include <set>
 #include <string>
 
+#include "artifacts/book.h"
+#include "artifacts/panel_set.h"
 #include "cli/commands.h"
 #include "core/style_sheet.h"
 #include "core/text.h"
-#include "layout/book.h"
-#include "lettering/panel_set.h"
 #include "publish/publish.h"
 
 namespace gamecomic::cli {

@@ -11,6 +11,8 @@
 #include "log/reader.h"
 #include "panels/panels.h"
 #include "publish/publish.h"
+#include "render/gl_context.h"
+#include "render/session_views.h"
 #include "world/wad_search.h"
 
 namespace gamecomic::cli {
@@ -55,9 +57,9 @@ void runRender(const RenderOptions& options) {
                                             session.locate(session.world.loc));
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
-  director::CameraSolver views(world, session, context);
+  render::SessionViews views(world, session, context);
   ProgressBar bar("render", static_cast<long>(script.frameCount()));
-  panels::makePanels(script, views, config, options.output, nullptr,
+  panels::makePanels(script, session, views, config, options.output, nullptr,
                      [&bar](int done, int) { bar.update(done); });
   bar.finish();
 }

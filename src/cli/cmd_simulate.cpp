@@ -81,7 +81,9 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
       });
   bar.finish();
   writeSession(result.session, log.stream());
-  if (truth) truth->stream() << sim::formatTruth(sim::truthOf(result.truth, result.session));
+  if (truth)
+    truth->stream() << formatTruth(
+        truthOf(result.truth, result.session.tickrate, result.session.playerIds()));
   log.commit();
   if (truth) truth->commit();
 }

@@ -8,16 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "artifacts/camera.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/text.h"
 #include "log/reader.h"
 #include "log/replay.h"
-#include "render/camera.h"
 #include "render/gl_context.h"
 #include "render/png_output.h"
 #include "render/renderer.h"
 #include "render/world_scene.h"
+#include "world/map_at_tick.h"
 #include "world/world.h"
 
 namespace gamecomic::cli {
@@ -42,7 +43,7 @@ struct SnapshotOptions {
 };
 
 // "x,y,z,yaw,pitch" as numbers.
-render::Camera parseCameraOption(const std::string& text) {
+Camera parseCameraOption(const std::string& text) {
   std::vector<double> numbers;
   size_t begin = 0;
   while (begin <= text.size()) {
@@ -57,7 +58,7 @@ render::Camera parseCameraOption(const std::string& text) {
     throw UsageError("--camera " + text + ": expected five numbers x,y,z,yaw,pitch");
   if (numbers[4] <= -90 || numbers[4] >= 90)
     throw UsageError("--camera " + text + ": pitch must lie in (-90, 90)");
-  render::Camera camera;
+  Camera camera;
   camera.position = {numbers[0], numbers[1], numbers[2]};
   camera.yaw = numbers[3];
   camera.pitch = numbers[4];
@@ -107,12 +108,14 @@ fs::path resolveWad(const Session& session, const fs::path& logPath) {
 }
 
 // The Nth start of the map: 1..4 the player starts, then the deathmatch starts in map order.
-render::Camera startCamera(const world::World& world, int n) {
+Camera startCamera(const world::World& world, int n) {
   std::vector<const world::Thing*> starts(4, nullptr);
   std::vector<const world::Thing*> deathmatch;
   for (const world::Thing& thing : world.map.things) {
-    if (thing.type >= 1 && thing.type <= 4) starts[static_cast<size_t>(thing.type - 1)] = &thing;
-    if (thing.type == 11) deathmatch.push_back(&thing);
+    namespace doomednum = world::doomednum;
+    if (thing.type >= doomednum::kPlayer1Start && thing.type <= doomednum::kPlayer4Start)
+      starts[static_cast<size_t>(thing.type - doomednum::kPlayer1Start)] = &thing;
+    if (thing.type == doomednum::kDeathmatchStart) deathmatch.push_back(&thing);
   }
   const world::Thing* start = nullptr;
   if (n >= 1 && n <= 4) start = starts[static_cast<size_t>(n - 1)];
@@ -125,15 +128,15 @@ render::Camera startCamera(const world::World& world, int n) {
                      std::to_string(deathmatch.size()) + " deathmatch starts)");
   }
   const double floor = world.spatial.floorAt({start->x, start->y}).value_or(0.0);
-  return render::firstPersonCamera({start->x, start->y, floor}, start->angle);
+  return firstPersonCamera({start->x, start->y, floor}, start->angle);
 }
 
 double eyeHeightOf(const Entity& entity) {
-  if (entity.entityClass == "player") return render::kPlayerEyeHeight;
+  if (entity.entityClass == "player") return kPlayerEyeHeight;
   for (const world::ThingKind& kind : world::thingKinds()) {
-    if (kind.name == entity.kind) return kind.height * render::kPlayerEyeHeight / 56.0;
+    if (kind.name == entity.kind) return kind.height * kPlayerEyeHeight / 56.0;
   }
-  return render::kPlayerEyeHeight;
+  return kPlayerEyeHeight;
 }
 
 void runSnapshot(const SnapshotOptions& options) {
@@ -155,7 +158,7 @@ void runSnapshot(const SnapshotOptions& options) {
   if (options.tick && *options.tick < 0) throw UsageError("--tick must be 0 or more");
   int width = 0, height = 0;
   parseSize(options.size, width, height);
-  std::optional<render::Camera> camera;
+  std::optional<Camera> camera;
   if (!options.camera.empty()) camera = parseCameraOption(options.camera);
   const fs::path output = options.output;
   if (!fs::is_directory(fs::absolute(output).parent_path())) {
@@ -200,13 +203,11 @@ void runSnapshot(const SnapshotOptions& options) {
                          ": the entity is not in the world at tick " +
                          std::to_string(*options.tick));
       }
-      camera =
-          render::firstPersonCamera({now.x, now.y, now.z}, now.angle,
-                                    eyeHeightOf(session->entities[static_cast<size_t>(followed)]));
+      camera = firstPersonCamera({now.x, now.y, now.z}, now.angle,
+                                 eyeHeightOf(session->entities[static_cast<size_t>(followed)]));
     }
     sprites = render::entitySprites(world, *session, state, followed, *options.tick);
-    meshAtTick =
-        world::buildMesh(render::mapAtTick(world, *session, *options.tick), world.textures);
+    meshAtTick = world::buildMesh(world::mapAtTick(world, *session, *options.tick), world.textures);
   } else {
     sprites = render::mapThingSprites(world);
   }
@@ -215,10 +216,10 @@ void runSnapshot(const SnapshotOptions& options) {
   const render::RenderScene scene =
       render::sceneFromWorld(world, meshAtTick ? *meshAtTick : world.mesh);
   render::Renderer renderer(context, scene);
-  render::FrameRequest request;
+  FrameRequest request;
   request.width = width;
   request.height = height;
-  request.buffers = options.buffers ? render::kAllBuffers : render::kColorBuffer;
+  request.buffers = options.buffers ? kAllBuffers : kColorBuffer;
   const FrameBuffers frame = renderer.render(*camera, sprites, request);
   render::writeColorPng(output, frame);
   if (options.buffers) {

@@ -97,21 +97,6 @@ std::string StrictTable::choice(const std::string& key, const std::string& fallb
   return value;
 }
 
-std::vector<std::string> StrictTable::stringList(const std::string& key,
-                                                 const std::vector<std::string>& fallback) {
-  const toml::node* node = find(key);
-  if (!node) return fallback;
-  const auto* array = node->as_array();
-  if (!array) fail(key, "expected a list of strings");
-  std::vector<std::string> out;
-  for (const auto& element : *array) {
-    const auto* text = element.as_string();
-    if (!text) fail(key, "expected a list of strings");
-    out.push_back(text->get());
-  }
-  return out;
-}
-
 std::optional<StrictTable> StrictTable::table(const std::string& key) {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;

@@ -44,8 +44,6 @@ class StrictTable {
   // One of the allowed words.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
-  std::vector<std::string> stringList(const std::string& key,
-                                      const std::vector<std::string>& fallback);
   std::optional<StrictTable> table(const std::string& key);
   // Tables of an array of tables ([[player]]).
   std::vector<StrictTable> tableArray(const std::string& key);

@@ -161,8 +161,6 @@ StyleSheet StyleSheet::load(const std::string& nameOrPath,
   return parse(readWholeFile(path), path.string(), searchDirs);
 }
 
-bool StyleSheet::hasSection(const std::string& name) const { return data_->merged.contains(name); }
-
 StrictTable StyleSheet::section(const std::string& name) const {
   assert(std::find(kSections.begin(), kSections.end(), name) != kSections.end());
   // An absent section reads as an empty one, so every default applies.

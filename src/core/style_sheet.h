@@ -43,7 +43,6 @@ class StyleSheet {
   // that sets a key of the section and the key's line (StrictTable has one file name per
   // table, so a bad value inherited from a parent shows the parent's line under that name).
   StrictTable section(const std::string& name) const;
-  bool hasSection(const std::string& name) const;
 
   // The style's name: the `name` key, or the stem of the most derived file.
   const std::string& name() const { return name_; }

@@ -1,9 +1,6 @@
 # director: idioms, transitions and frame directives for interesting scenes (paper §6), and the
-# camera solver that turns each directive into a camera (§7, Figures 6 and 7).
-if(NOT TARGET PkgConfig::CAIRO)
-  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
-endif()
-
+# camera solver that turns each directive into a camera (§7, Figures 6 and 7), scoring its
+# candidates on views it is handed (artifacts/view_renderer.h).
 add_library(gc_director
   camera_solver.cpp
   directing.cpp
@@ -11,7 +8,6 @@ add_library(gc_director
   director.cpp
   idioms.cpp
   pictures.cpp)
-target_include_directories(gc_director PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gc_director
-  PUBLIC gc_scener gc_render gc_world gc_log gc_core
+  PUBLIC gc_scener gc_artifacts gc_world gc_log gc_core
   PRIVATE PkgConfig::TINYXML2 PkgConfig::CAIRO gamecomic_warnings)

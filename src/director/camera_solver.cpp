@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "render/world_scene.h"
+#include "world/map_at_tick.h"
 
 namespace gamecomic::director {
 namespace {
@@ -64,36 +64,23 @@ int sideOf(glm::dvec2 a, glm::dvec2 b, glm::dvec2 point) {
 struct CameraSolver::MapState {
   std::vector<std::pair<int, int>> heights;  // floor and ceiling of every sector
   world::Spatial spatial;
-  world::Mesh mesh;
-  render::RenderScene scene;
-  std::unique_ptr<render::Renderer> renderer;  // draws scene, so it goes first
-  ~MapState() { renderer.reset(); }
 };
 
-CameraSolver::CameraSolver(const world::World& world, const Session& session,
-                           render::GlContext& context, SolverConfig config)
-    : world_(world), session_(session), context_(context), config_(config), replay_(session) {}
+CameraSolver::CameraSolver(const world::World& world, const Session& session, ViewRenderer& views,
+                           SolverConfig config)
+    : world_(world), session_(session), views_(views), config_(config), replay_(session) {}
 
 CameraSolver::~CameraSolver() = default;
 
-CameraSolver::MapState& CameraSolver::stateAt(int tick) {
-  world::Map map = render::mapAtTick(world_, session_, tick);
-  std::vector<std::pair<int, int>> heights;
-  heights.reserve(map.sectors.size());
-  for (const world::Sector& sector : map.sectors)
-    heights.emplace_back(sector.floorHeight, sector.ceilingHeight);
+const world::Spatial& CameraSolver::spatialAt(int tick) {
+  const world::Map map = world::mapAtTick(world_, session_, tick);
+  std::vector<std::pair<int, int>> heights = world::sectorHeights(map);
   if (!mapState_ || mapState_->heights != heights) {
-    mapState_.reset();
-    auto state = std::make_unique<MapState>();
-    state->heights = std::move(heights);
-    state->spatial = world::Spatial(map);
-    state->mesh = world::buildMesh(map, world_.textures);
-    state->scene = render::sceneFromWorld(world_, state->mesh);
-    context_.makeCurrent();
-    state->renderer = std::make_unique<render::Renderer>(context_, state->scene);
-    mapState_ = std::move(state);
+    mapState_ = std::make_unique<MapState>();
+    mapState_->heights = std::move(heights);
+    mapState_->spatial = world::Spatial(map);
   }
-  return *mapState_;
+  return mapState_->spatial;
 }
 
 double CameraSolver::distanceFor(Shot shot) const {
@@ -131,7 +118,7 @@ bool CameraSolver::placeCamera(const world::Spatial& spatial, glm::dvec3 centre,
     for (double rise : {0.0, 40.0, 96.0}) {
       const glm::dvec3 eye{xy.x, xy.y, std::clamp(centre.z + elevation + rise, low, high)};
       if (spatial.lineOfSight(eye, centre)) {
-        candidate.camera = render::lookAt(eye, centre);
+        candidate.camera = lookAt(eye, centre);
         candidate.advanced = d < distance;
         return true;
       }
@@ -139,23 +126,14 @@ bool CameraSolver::placeCamera(const world::Spatial& spatial, glm::dvec3 centre,
     }
   }
   if (inside) {
-    candidate.camera = render::lookAt(*inside, centre);
+    candidate.camera = lookAt(*inside, centre);
     candidate.advanced = true;
     candidate.blind = true;
     return true;
   }
   const glm::dvec3 eye = centre + glm::dvec3(direction * distance, elevation);
-  candidate.camera = render::lookAt(eye, centre);
+  candidate.camera = lookAt(eye, centre);
   return false;
-}
-
-FrameBuffers CameraSolver::renderView(const render::Camera& camera, int tick, int hiddenEntity,
-                                      const render::FrameRequest& request) {
-  MapState& map = stateAt(tick);
-  replay_.stateAt(tick, state_);
-  const std::vector<render::SpriteInstance> sprites =
-      render::entitySprites(world_, session_, state_, hiddenEntity);
-  return map.renderer->render(camera, sprites, request);
 }
 
 CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& memory,
@@ -172,16 +150,15 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   std::vector<int> secondaries;
   for (const std::string& id : frame.secondary) secondaries.push_back(entityOf(id));
 
-  replay_.stateAt(frame.tick, state_);
-  const std::vector<EntityState> state = state_;
+  std::vector<EntityState> state;
+  replay_.stateAt(frame.tick, state);
   CameraSolution solution;
-  MapState& map = stateAt(frame.tick);
-  const world::Spatial& spatial = map.spatial;
+  const world::Spatial& spatial = spatialAt(frame.tick);
 
   if (frame.shot == Shot::kFirstPerson && main >= 0) {
     const EntityState& eyes = state[static_cast<size_t>(main)];
     CandidateCamera candidate;
-    candidate.camera = render::firstPersonCamera(feetOf(eyes), eyes.angle);
+    candidate.camera = firstPersonCamera(feetOf(eyes), eyes.angle);
     candidate.angle = eyes.angle;
     candidate.usable = true;
     solution.candidates.push_back(candidate);
@@ -252,13 +229,11 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     }
     const auto remembered = lineKey.empty() ? memory.sides.end() : memory.sides.find(lineKey);
 
-    const std::vector<render::SpriteInstance> sprites =
-        render::entitySprites(world_, session_, state);
-    render::FrameRequest request;
+    FrameRequest request;
     request.width = config_.scoreWidth;
     request.height = config_.scoreHeight;
-    request.buffers = render::kIdBuffer;
-    request.antialiasing = render::Antialiasing::kNone;
+    request.buffers = kIdBuffer;
+    request.antialiasing = Antialiasing::kNone;
     const double pixels = static_cast<double>(request.width) * request.height;
     const double target = targetShare(frame.shot) * pixels;
     FrameBuffers buffers;
@@ -275,7 +250,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         candidate.offSide = side != 0 && side != remembered->second;
       }
       if (candidate.usable) {
-        map.renderer->render(candidate.camera, sprites, request, buffers);
+        views_.renderInto(candidate.camera, frame.tick, -1, request, buffers);
         std::fill(counts.begin(), counts.end(), 0);
         bool cut = false;
         for (int y = 0; y < buffers.height; ++y) {

@@ -15,13 +15,12 @@
 #include <string>
 #include <vector>
 
+#include "artifacts/camera.h"
+#include "artifacts/view_renderer.h"
 #include "core/progress.h"
 #include "director/directing.h"
 #include "log/replay.h"
 #include "log/session.h"
-#include "render/camera.h"
-#include "render/gl_context.h"
-#include "render/renderer.h"
 #include "world/world.h"
 
 namespace gamecomic::director {
@@ -41,7 +40,7 @@ struct SolverConfig {
 
 // One sampled camera and how it fared.
 struct CandidateCamera {
-  render::Camera camera;
+  Camera camera;
   double angle = 0;       // degrees around the centre, from east
   bool usable = false;    // inside the map and in sight of the centre
   bool advanced = false;  // it moved toward the centre past an obstacle
@@ -58,7 +57,7 @@ struct CandidateCamera {
 struct CameraSolution {
   std::vector<CandidateCamera> candidates;  // one for first-person shots
   int chosen = -1;                          // index into candidates
-  render::Camera camera;                    // the chosen one
+  Camera camera;                            // the chosen one
   CameraPose pose;                          // the same, rounded, with its visibility
 };
 
@@ -71,36 +70,33 @@ struct SceneMemory {
 
 class CameraSolver {
  public:
-  // REQUIRES: world, session and context outlive the solver; context is current. Doors and
-  // lifts stand as they do at each frame's tick (render::mapAtTick), for sight lines and renders.
-  CameraSolver(const world::World& world, const Session& session, render::GlContext& context,
+  // REQUIRES: world, session and views outlive the solver; views show that session. Doors and
+  // lifts stand as they do at each frame's tick (world::mapAtTick), for sight lines.
+  CameraSolver(const world::World& world, const Session& session, ViewRenderer& views,
                SolverConfig config = {});
   ~CameraSolver();
 
   // Throws InputError (at where) when the frame names an entity the session lacks.
   CameraSolution solve(const FrameDirective& frame, SceneMemory& memory, const FileLoc& where);
 
-  // A picture of the world at a tick from a camera, hiddenEntity left out (first person).
-  FrameBuffers renderView(const render::Camera& camera, int tick, int hiddenEntity,
-                          const render::FrameRequest& request);
+  ViewRenderer& views() { return views_; }
   const Session& session() const { return session_; }
   const SolverConfig& config() const { return config_; }
 
  private:
-  // The map as it stands at a tick: its sight lines and a renderer of it.
+  // The sight lines of the map as it stands at a tick.
   struct MapState;
-  MapState& stateAt(int tick);
+  const world::Spatial& spatialAt(int tick);
   double distanceFor(Shot shot) const;
   bool placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle, double distance,
                    double elevation, CandidateCamera& candidate) const;
 
   const world::World& world_;
   const Session& session_;
-  render::GlContext& context_;
+  ViewRenderer& views_;
   std::unique_ptr<MapState> mapState_;  // the last one used: frames come in time order
   SolverConfig config_;
   Replay replay_;
-  std::vector<EntityState> state_;
 };
 
 // Solves the camera of every frame of the script, scene by scene with a memory per scene.

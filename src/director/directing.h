@@ -36,7 +36,7 @@ struct BalloonDirective {
   bool operator==(const BalloonDirective&) const = default;
 };
 
-// Where the camera is: Doom map units and degrees (render::Camera's conventions).
+// Where the camera is: Doom map units and degrees (Camera's conventions).
 struct CameraPose {
   double x = 0, y = 0, z = 0;
   double yaw = 0;        // degrees, counter-clockwise from east

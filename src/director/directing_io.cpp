@@ -285,11 +285,4 @@ DirectingScript parseDirecting(const std::string& text, const std::string& name)
   return Reader(name).read(parseXmlDocument(document, text, name));
 }
 
-std::filesystem::path resolveNamedPath(const std::string& named,
-                                       const std::filesystem::path& directingFile) {
-  const std::filesystem::path path(named);
-  if (path.is_absolute()) return path;
-  return directingFile.parent_path() / path;
-}
-
 }  // namespace gamecomic::director

@@ -18,9 +18,4 @@ DirectingScript readDirecting(const std::filesystem::path& path);
 // name is used in messages in place of a path.
 DirectingScript parseDirecting(const std::string& text, const std::string& name);
 
-// A path the script names (scenedPath, logPath), as a later stage opens it: relative to the
-// directing file's folder unless absolute.
-std::filesystem::path resolveNamedPath(const std::string& named,
-                                       const std::filesystem::path& directingFile);
-
 }  // namespace gamecomic::director

@@ -194,15 +194,16 @@ void drawCandidateSheet(const std::filesystem::path& path, CameraSolver& solver,
 
   const int hidden =
       frame.shot == Shot::kFirstPerson ? solver.session().findEntity(frame.main) : -1;
-  render::FrameRequest request;
+  FrameRequest request;
   request.width = w;
   request.height = h;
-  request.buffers = render::kColorBuffer;
-  request.antialiasing = render::Antialiasing::kNone;
+  request.buffers = kColorBuffer;
+  request.antialiasing = Antialiasing::kNone;
   cairo_set_font_size(cr, 10);
   for (int i = 0; i < count; ++i) {
     const CandidateCamera& candidate = solution.candidates[static_cast<size_t>(i)];
-    const FrameBuffers picture = solver.renderView(candidate.camera, frame.tick, hidden, request);
+    const FrameBuffers picture =
+        solver.views().render(candidate.camera, frame.tick, hidden, request);
     cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_surface_flush(image);
     unsigned char* data = cairo_image_surface_get_data(image);

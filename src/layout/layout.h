@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "artifacts/book.h"
+#include "artifacts/panel_set.h"
 #include "core/random.h"
-#include "layout/book.h"
 #include "layout/layout_style.h"
-#include "lettering/panel_set.h"
 
 namespace gamecomic::layout {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
+#include "artifacts/book.h"
 #include "core/style_sheet.h"
-#include "layout/book.h"
 
 namespace gamecomic::layout {
 

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
+#include "artifacts/panel_set.h"
 #include "core/strict_toml.h"
-#include "lettering/panel_set.h"
 #include "lettering/text_measure.h"
 
 namespace gamecomic::lettering {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "lettering/panel_set.h"
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
+#include "artifacts/panel_set.h"
 
 namespace gamecomic::lettering {
 

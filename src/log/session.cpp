@@ -22,6 +22,14 @@ int Session::findEntity(std::string_view id) const {
   return -1;
 }
 
+std::vector<std::string> Session::playerIds() const {
+  std::vector<std::string> ids;
+  for (const Entity& entity : entities) {
+    if (entity.entityClass == "player") ids.push_back(entity.id);
+  }
+  return ids;
+}
+
 int Session::findZone(std::string_view id) const {
   for (size_t i = 0; i < zones.size(); ++i) {
     if (zones[i].id == id) return static_cast<int>(i);

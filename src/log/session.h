@@ -134,6 +134,7 @@ struct Session {
   // Index of the entity or zone with this id, -1 if none.
   int findEntity(std::string_view id) const;
   int findZone(std::string_view id) const;
+  std::vector<std::string> playerIds() const;  // the ids of the players, in the log's order
   // The place of an element, for messages of later stages.
   FileLoc locate(LogLine where) const { return FileLoc{source, where.line}; }
 };

@@ -10,12 +10,12 @@
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
+#include "artifacts/camera.h"
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/text.h"
 #include "lettering/panel_entities.h"
 #include "log/replay.h"
-#include "render/camera.h"
 
 namespace gamecomic::panels {
 namespace {
@@ -57,10 +57,10 @@ std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& f
   return utterances;
 }
 
-render::Camera cameraFor(const director::FrameDirective& frame, const Session& session,
-                         const std::vector<EntityState>& state) {
+Camera cameraFor(const director::FrameDirective& frame, const Session& session,
+                 const std::vector<EntityState>& state) {
   if (frame.camera) {
-    render::Camera camera;
+    Camera camera;
     camera.position = {frame.camera->x, frame.camera->y, frame.camera->z};
     camera.yaw = frame.camera->yaw;
     camera.pitch = frame.camera->pitch;
@@ -71,10 +71,10 @@ render::Camera cameraFor(const director::FrameDirective& frame, const Session& s
   const int main = session.findEntity(frame.main);
   if (main >= 0) {
     const EntityState& s = state[static_cast<size_t>(main)];
-    return render::firstPersonCamera({s.x, s.y, s.z}, s.angle);
+    return firstPersonCamera({s.x, s.y, s.z}, s.angle);
   }
   const director::Point3 p = frame.point.value_or(director::Point3{});
-  return render::lookAt({p.x - 256, p.y, p.z + 96}, {p.x, p.y, p.z + 32});
+  return lookAt({p.x - 256, p.y, p.z + 96}, {p.x, p.y, p.z + 32});
 }
 
 std::string encodePng(const cv::Mat& image) {
@@ -199,7 +199,7 @@ int PanelCache::misses() const { return data_->misses; }
 
 namespace {
 
-uint64_t pictureKey(const director::FrameDirective& frame, const render::Camera& camera,
+uint64_t pictureKey(const director::FrameDirective& frame, const Camera& camera,
                     const PanelsConfig& config, int hidden) {
   ContentHash hash;
   hash.add(static_cast<uint64_t>(frame.tick)).add(static_cast<uint64_t>(hidden + 1));
@@ -215,11 +215,11 @@ uint64_t pictureKey(const director::FrameDirective& frame, const render::Camera&
 
 }  // namespace
 
-PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
-                    const PanelsConfig& config, const std::filesystem::path& outputDir,
-                    PanelCache* cache, const std::function<void(int, int)>& progress) {
+PanelSet makePanels(const director::DirectingScript& script, const Session& session,
+                    ViewRenderer& views, const PanelsConfig& config,
+                    const std::filesystem::path& outputDir, PanelCache* cache,
+                    const std::function<void(int, int)>& progress) {
   std::filesystem::create_directories(outputDir);
-  const Session& session = views.session();
   PanelSet set;
   set.session = std::filesystem::path(script.logPath).filename().string();
   set.map = session.world.map;
@@ -238,7 +238,7 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
   const Replay replay(session);
   const int call = cache ? ++cache->data_->calls : 0;
   lettering::Letterer letterer(config.lettering);
-  render::FrameRequest request;
+  FrameRequest request;
   request.width = config.width;
   request.height = config.height;
 
@@ -258,7 +258,7 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
       const int main = session.findEntity(frame.main);
       const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
       const int hidden = firstPerson ? main : -1;
-      const render::Camera camera = cameraFor(frame, session, state);
+      const Camera camera = cameraFor(frame, session, state);
       const std::string base = fmt::format("s{:02}-f{:03}", s + 1, f + 1);
       const uint64_t key = pictureKey(frame, camera, config, hidden);
       std::shared_ptr<FrameBuffers> buffers;
@@ -274,8 +274,7 @@ PanelSet makePanels(const director::DirectingScript& script, director::CameraSol
         ++cache->data_->hits;
         foreground = cached->foreground;
       } else {
-        buffers =
-            std::make_shared<FrameBuffers>(views.renderView(camera, frame.tick, hidden, request));
+        buffers = std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, request));
         foreground = lettering::findPanelForeground(*buffers, entityIds);
       }
 

@@ -2,7 +2,7 @@
 // camera, stylized and lettered into a panel, written as a folder of images and panels.xml.
 //
 //   PanelsConfig config = readPanelsConfig(styleSheet);
-//   PanelSet set = makePanels(script, solver, config, "out/panels");
+//   PanelSet set = makePanels(script, session, views, config, "out/panels");
 #pragma once
 
 #include <filesystem>
@@ -10,11 +10,11 @@
 #include <memory>
 #include <string>
 
+#include "artifacts/panel_set.h"
+#include "artifacts/view_renderer.h"
 #include "core/style_sheet.h"
-#include "director/camera_solver.h"
 #include "director/directing.h"
 #include "lettering/letterer.h"
-#include "lettering/panel_set.h"
 #include "log/session.h"
 #include "stylize/stylize.h"
 
@@ -40,12 +40,12 @@ class PanelCache;
 // Renders, stylizes and letters every frame into outputDir (created if missing): one image a
 // frame (PNG), its entity mask (16-bit PNG) and panels.xml. Text that does not fit a frame goes
 // on in an equivalent frame after it. Files are written atomically.
-// Pictures come from views (the camera solver's renderer, with doors and lifts as they stand at
-// each frame's tick). REQUIRES: script was directed from a story of views.session().
+// Pictures come from views, the world of session at each frame's tick. REQUIRES: script was
+// directed from a story of session, and views show that session.
 // cache may be null. progress, when set, gets (frames done, frames in all).
-PanelSet makePanels(const director::DirectingScript& script, director::CameraSolver& views,
-                    const PanelsConfig& config, const std::filesystem::path& outputDir,
-                    PanelCache* cache = nullptr,
+PanelSet makePanels(const director::DirectingScript& script, const Session& session,
+                    ViewRenderer& views, const PanelsConfig& config,
+                    const std::filesystem::path& outputDir, PanelCache* cache = nullptr,
                     const std::function<void(int, int)>& progress = {});
 
 class PanelCache {
@@ -56,7 +56,7 @@ class PanelCache {
   int misses() const;
 
  private:
-  friend PanelSet makePanels(const director::DirectingScript&, director::CameraSolver&,
+  friend PanelSet makePanels(const director::DirectingScript&, const Session&, ViewRenderer&,
                              const PanelsConfig&, const std::filesystem::path&, PanelCache*,
                              const std::function<void(int, int)>&);
   struct Data;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "layout/book.h"
-#include "lettering/panel_set.h"
+#include "artifacts/book.h"
+#include "artifacts/panel_set.h"
 #include "publish/publish.h"
 #include "publish/publish_style.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "layout/book.h"
+#include "artifacts/book.h"
 #include "publish/publish_style.h"
 
 namespace gamecomic::publish {

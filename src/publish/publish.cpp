@@ -293,7 +293,20 @@ const std::vector<std::string>& formatNames() {
 std::filesystem::path dataDir() {
   const char* fromEnvironment = std::getenv("GAMECOMIC_DATA_DIR");
   if (fromEnvironment && *fromEnvironment) return fromEnvironment;
-  return GAMECOMIC_DEFAULT_DATA_DIR;
+  std::error_code error;
+  const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) throw std::runtime_error("cannot tell where the program is: " + error.message());
+  // Installed: <prefix>/bin/gamecomic and <prefix>/share/gamecomic; in the build tree, the
+  // links of share/gamecomic beside the program.
+  const std::filesystem::path installed =
+      (program.parent_path() / GAMECOMIC_DATA_FROM_PROGRAM).lexically_normal();
+  const std::filesystem::path buildTree = program.parent_path() / "share" / "gamecomic";
+  for (const std::filesystem::path& candidate : {installed, buildTree}) {
+    if (std::filesystem::is_directory(candidate / "styles", error)) return candidate;
+  }
+  throw UsageError("GameComic's styles and templates are neither in " + installed.string() +
+                   " nor in " + buildTree.string() +
+                   ": install the program with its data, or set GAMECOMIC_DATA_DIR");
 }
 
 std::vector<std::string> checkedFormats(const std::vector<std::string>& asked) {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "layout/book.h"
-#include "lettering/panel_set.h"
+#include "artifacts/book.h"
+#include "artifacts/panel_set.h"
 #include "publish/publish_style.h"
 
 namespace gamecomic::publish {
@@ -72,8 +72,9 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
 // A folder name for a book: "green-lod2".
 std::string bookIdFor(const Book& book);
 
-// Where the shipped styles/ and templates/ are: $GAMECOMIC_DATA_DIR, else the source tree the
-// program was built from.
+// Where the shipped styles/, templates/ and samples/ are: $GAMECOMIC_DATA_DIR, else found from
+// the program's own place (share/gamecomic of its installed prefix, or of its build tree).
+// Throws UsageError when they are in neither.
 std::filesystem::path dataDir();
 
 // SOURCE_DATE_EPOCH, the date reproducible builds write into their outputs; nullopt when unset.

@@ -1,19 +1,16 @@
 # render: headless OpenGL (EGL + libepoxy) drawing of a map into colour, depth, ids, materials
-# and normals; PNG output of those buffers.
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(GLM REQUIRED IMPORTED_TARGET glm)
-pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
-
+# and normals; the views of a session that the director and the panels stage ask for; PNG
+# output of those buffers.
 add_library(gc_render
   atlas.cpp
-  camera.cpp
   edge_antialias.cpp
   gl_context.cpp
+  gl_objects.cpp
   png_output.cpp
   renderer.cpp
+  session_views.cpp
   shaders.cpp
   world_scene.cpp)
-target_include_directories(gc_render PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(gc_render
-  PUBLIC gc_core gc_log gc_world PkgConfig::GLM
+  PUBLIC gc_artifacts gc_world gc_log gc_core glm::glm
   PRIVATE PkgConfig::EPOXY PkgConfig::LIBPNG gamecomic_warnings)

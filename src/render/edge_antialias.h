@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 
 namespace gamecomic::render {
 

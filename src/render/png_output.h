@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <span>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 
 namespace gamecomic::render {
 

@@ -14,40 +14,13 @@
 #include <span>
 #include <string>
 
-#include "render/camera.h"
-#include "render/frame_buffers.h"
+#include "artifacts/camera.h"
+#include "artifacts/frame_buffers.h"
+#include "artifacts/view_renderer.h"
 #include "render/gl_context.h"
 #include "render/scene.h"
 
 namespace gamecomic::render {
-
-enum BufferMask : unsigned {
-  kColorBuffer = 1u << 0,
-  kDepthBuffer = 1u << 1,
-  kIdBuffer = 1u << 2,
-  kMaterialBuffer = 1u << 3,
-  kNormalBuffer = 1u << 4,
-  kAllBuffers = 0x1fu,
-};
-
-// How colour is anti-aliased. The other buffers always hold one surface per pixel.
-enum class Antialiasing : uint8_t {
-  kNone,
-  // Along the edges of the geometry (where id, material or depth change between neighbours)
-  // colour is blended across the edge's direction (FXAA's filter, kept off texture detail so
-  // Doom's texels stay crisp). Costs a pass over the picture on the CPU.
-  kEdges,
-  // 4 samples a pixel, averaged. The best edges, but on llvmpipe about three times the cost
-  // of a frame.
-  kMultisample,
-};
-
-struct FrameRequest {
-  int width = 1024;
-  int height = 768;
-  unsigned buffers = kAllBuffers;  // FrameBuffers vectors of buffers not asked for are left empty
-  Antialiasing antialiasing = Antialiasing::kEdges;  // ignored for frames without colour
-};
 
 // Doom's player translations: the green ramp of the palette recoloured.
 enum class PlayerTranslation : uint8_t { kNone = 0, kIndigo = 1, kBrown = 2, kRed = 3 };

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 
 namespace gamecomic::render {
 

@@ -109,35 +109,6 @@ bool hasFrame(const world::World& world, std::string_view sprite, char frame) {
 
 RenderScene sceneFromWorld(const world::World& world) { return sceneFromWorld(world, world.mesh); }
 
-world::Map mapAtTick(const world::World& world, const Session& session, int tick) {
-  world::Map map = world.map;
-  std::map<int, bool> moved;  // sector -> door (true) or lift (false), while on
-  for (const Tick& logged : session.ticks) {
-    if (logged.t > tick) break;
-    for (const Event& event : logged.events) {
-      if ((event.kind != "door" && event.kind != "lift") || !event.on) continue;
-      const auto found = event.extra.find("sector");
-      if (found == event.extra.end()) continue;
-      const auto sector = parseInteger(found->second);
-      if (!sector || *sector < 0 || static_cast<size_t>(*sector) >= map.sectors.size()) continue;
-      if (*event.on) {
-        moved[static_cast<int>(*sector)] = event.kind == "door";
-      } else {
-        moved.erase(static_cast<int>(*sector));
-      }
-    }
-  }
-  for (const auto& [sector, door] : moved) {
-    const auto index = static_cast<size_t>(sector);
-    if (index >= world.motions.size()) continue;
-    const world::SectorMotion& motion = world.motions[index];
-    if (door && motion.door)
-      map.sectors[index].ceilingHeight = static_cast<int>(motion.openCeiling);
-    if (!door && motion.lift) map.sectors[index].floorHeight = static_cast<int>(motion.lowFloor);
-  }
-  return map;
-}
-
 RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh) {
   const world::TextureSet& textures = world.textures;
   RenderScene scene;

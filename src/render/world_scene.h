@@ -17,11 +17,6 @@ RenderScene sceneFromWorld(const world::World& world);
 // Same with another mesh of the map (one built from mapAtTick, say).
 RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh);
 
-// The map as it stands at a tick of a session: doors open and lifts lowered between the on
-// and off of their "door" and "lift" events (whose sector attribute names the sector), as
-// world::sectorMotions says they move. Build its mesh with world::buildMesh.
-world::Map mapAtTick(const world::World& world, const Session& session, int tick);
-
 // The sprite of each thing placed on the map that has one and appears in multiplayer at skill
 // 4 (monsters, items, decorations; starts and markers have none); entity = the thing's index.
 std::vector<SpriteInstance> mapThingSprites(const world::World& world);

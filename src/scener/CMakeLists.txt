@@ -1,8 +1,4 @@
 # scener: the iHood model (paper §5): a session log seen from one point of view, cut into scenes.
-if(NOT TARGET PkgConfig::CAIRO)
-  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
-endif()
-
 add_library(gc_scener
   interaction_script.cpp
   plot.cpp

@@ -12,7 +12,8 @@ constexpr std::array kWeapons = {
     Weapon{"shotgun", Ammo::kShells, 1, 37, 7, 5, 3, 5.6, 2048, false, 0, 0, 4},
     Weapon{"chaingun", Ammo::kBullets, 1, 4, 1, 5, 3, 2.0, 2048, false, 0, 0, 5},
     Weapon{"super shotgun", Ammo::kShells, 2, 57, 20, 5, 3, 11.2, 2048, false, 0, 0, 6},
-    Weapon{"rocket launcher", Ammo::kRockets, 1, 20, 1, 20, 8, 0, 2048, false, 20, 128, 7, "rocket"},
+    Weapon{"rocket launcher", Ammo::kRockets, 1, 20, 1, 20, 8, 0, 2048, false, 20, 128, 7,
+           "rocket"},
     Weapon{"plasma gun", Ammo::kCells, 1, 3, 1, 5, 8, 0, 2048, false, 25, 0, 8, "plasma"},
     Weapon{"bfg9000", Ammo::kCells, 40, 60, 1, 100, 8, 0, 2048, false, 25, 0, 9, "bfg ball"},
 };
@@ -109,21 +110,6 @@ const MonsterAttack& monsterAttack(std::string_view kind) {
     if (attack.kind == kind) return attack;
   }
   return kClaw;
-}
-
-const char* ammoName(Ammo ammo) {
-  switch (ammo) {
-    case Ammo::kBullets:
-      return "bullets";
-    case Ammo::kShells:
-      return "shells";
-    case Ammo::kRockets:
-      return "rockets";
-    case Ammo::kCells:
-      return "cells";
-    default:
-      return "none";
-  }
 }
 
 }  // namespace gamecomic::sim

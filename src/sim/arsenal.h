@@ -24,7 +24,7 @@ struct Weapon {
   bool melee = false;
   double projectileSpeed = 0;  // > 0: fires a projectile of this speed (units per tic)
   double splashRadius = 0;
-  int rank = 0;  // bots prefer higher ranks
+  int rank = 0;                 // bots prefer higher ranks
   std::string_view projectile;  // what a projectile weapon fires: "rocket", "plasma", ...
 };
 
@@ -72,7 +72,5 @@ struct MonsterAttack {
 
 // The attack of a monster kind (a plain clawing attack for kinds the table lacks).
 const MonsterAttack& monsterAttack(std::string_view kind);
-
-const char* ammoName(Ammo ammo);
 
 }  // namespace gamecomic::sim

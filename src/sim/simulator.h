@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "artifacts/truth.h"
 #include "log/session.h"
 #include "sim/scenario.h"
-#include "sim/truth.h"
 #include "world/world.h"
 
 namespace gamecomic::sim {

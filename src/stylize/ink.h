@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 #include "stylize/stylize.h"
 
 namespace gamecomic::stylize {

@@ -16,8 +16,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "artifacts/frame_buffers.h"
 #include "core/strict_toml.h"
-#include "render/frame_buffers.h"
 
 namespace gamecomic::stylize {
 

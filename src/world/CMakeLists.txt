@@ -1,8 +1,9 @@
-# world: Doom WAD maps as data: lumps, textures, 3D mesh, zones, spatial queries, nav graph.
-pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
-find_package(glm REQUIRED)
+# world: Doom WAD maps as data: lumps, textures, 3D mesh, zones, spatial queries, nav graph, and
+# the map as it stands at a tick of a session.
 add_library(gc_world
+  line_specials.cpp
   map.cpp
+  map_at_tick.cpp
   mesh.cpp
   nav.cpp
   spatial.cpp
@@ -12,4 +13,4 @@ add_library(gc_world
   wad_search.cpp
   world.cpp
   zones.cpp)
-target_link_libraries(gc_world PUBLIC gc_core glm::glm PRIVATE PkgConfig::GLU gamecomic_warnings)
+target_link_libraries(gc_world PUBLIC gc_artifacts gc_log gc_core glm::glm PRIVATE PkgConfig::GLU gamecomic_warnings)

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 #include "world/map.h"
 #include "world/textures.h"
 

@@ -4,6 +4,7 @@
 #include <glm/common.hpp>
 #include <queue>
 
+#include "world/line_specials.h"
 #include "world/spatial.h"
 
 namespace gamecomic::world {
@@ -37,22 +38,6 @@ constexpr double kNudges[][2] = {{0, 0},  {8, 0},   {-8, 0}, {0, 8},   {0, -8}, 
                                  {8, -8}, {-8, -8}, {14, 0}, {-14, 0}, {0, 14}, {0, -14}};
 
 }  // namespace
-
-const char* navLinkName(NavLink link) {
-  switch (link) {
-    case NavLink::kWalk:
-      return "walk";
-    case NavLink::kDrop:
-      return "drop";
-    case NavLink::kDoor:
-      return "door";
-    case NavLink::kLift:
-      return "lift";
-    case NavLink::kTeleport:
-      return "teleport";
-  }
-  return "?";
-}
 
 NavGraph buildNavGraph(const Map& map, const std::vector<SectorMotion>& motions, double spacing,
                        const Body& body) {
@@ -237,11 +222,11 @@ NavGraph buildNavGraph(const Map& map, const std::vector<SectorMotion>& motions,
       if (std::hypot(q.x - p.x, q.y - p.y) <= 2 * spacing) linkPair(other, node);
     }
   }
-  // Teleporter lines (Doom's 39 and 97) take a walker on their front side to the
+  // Teleporter lines (not the monsters-only ones) take a walker on their front side to the
   // destination thing in a sector with the line's tag.
   for (size_t li = 0; li < map.linedefs.size(); ++li) {
     const Linedef& line = map.linedefs[li];
-    if (line.special != 39 && line.special != 97) continue;
+    if (!lineActs(line.special, LineAction::kTeleport)) continue;
     int destination = kNoIndex;
     for (const auto& [node, sector] : destinations)
       if (map.sectors[sector].tag == line.tag && line.tag != 0) destination = node;

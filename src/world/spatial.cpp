@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "world/line_specials.h"
+
 namespace gamecomic::world {
 
 namespace {
@@ -35,131 +37,6 @@ bool segmentsMeet(glm::dvec2 p, glm::dvec2 r, glm::dvec2 q, glm::dvec2 s, double
 
 std::vector<SectorMotion> sectorMotions(const Map& map) {
   std::vector<SectorMotion> motions(map.sectors.size());
-  // Lines that open the door on their own back side, and those acting on tagged sectors.
-  const auto manualDoorKey = [](int special) -> std::optional<KeyColor> {
-    switch (special) {
-      case 1:
-      case 31:
-      case 117:
-      case 118:
-        return KeyColor::kNone;
-      case 26:
-      case 32:
-        return KeyColor::kBlue;
-      case 27:
-      case 34:
-        return KeyColor::kYellow;
-      case 28:
-      case 33:
-        return KeyColor::kRed;
-      default:
-        return std::nullopt;
-    }
-  };
-  const auto taggedDoorKey = [](int special) -> std::optional<KeyColor> {
-    switch (special) {
-      case 2:
-      case 3:
-      case 4:
-      case 16:
-      case 29:
-      case 42:
-      case 46:
-      case 50:
-      case 61:
-      case 63:
-      case 75:
-      case 76:
-      case 86:
-      case 90:
-      case 103:
-      case 105:
-      case 106:
-      case 107:
-      case 108:
-      case 109:
-      case 110:
-      case 111:
-      case 112:
-      case 113:
-      case 114:
-      case 115:
-      case 116:
-        return KeyColor::kNone;
-      case 99:
-      case 133:
-        return KeyColor::kBlue;
-      case 134:
-      case 135:
-        return KeyColor::kRed;
-      case 136:
-      case 137:
-        return KeyColor::kYellow;
-      default:
-        return std::nullopt;
-    }
-  };
-  // Lifts, and floors that switches or walk-over lines lower (counted as lifts: they go down
-  // to let a walker on or off).
-  const auto isLift = [](int special) {
-    switch (special) {
-      case 10:
-      case 21:
-      case 62:
-      case 88:
-      case 120:
-      case 121:
-      case 122:
-      case 123:  // lifts
-      case 19:
-      case 23:
-      case 36:
-      case 37:
-      case 38:
-      case 45:
-      case 60:
-      case 70:
-      case 71:
-      case 82:
-      case 83:
-      case 84:
-      case 98:
-      case 102:  // lower floor
-      case 5:
-      case 18:
-      case 20:
-      case 22:
-      case 24:
-      case 47:
-      case 53:
-      case 55:
-      case 56:
-      case 58:
-      case 59:
-      case 64:
-      case 65:
-      case 68:
-      case 69:
-      case 87:
-      case 91:
-      case 92:
-      case 93:
-      case 94:
-      case 95:
-      case 96:
-      case 101:
-      case 119:
-      case 128:
-      case 129:
-      case 130:
-      case 131:
-      case 132:
-      case 140:  // raise floor, perpetual platforms
-        return true;
-      default:
-        return false;
-    }
-  };
   std::vector<std::vector<int>> neighbours(map.sectors.size());
   std::vector<std::vector<int>> byTag;
   for (size_t s = 0; s < map.sectors.size(); ++s) {
@@ -178,17 +55,24 @@ std::vector<SectorMotion> sectorMotions(const Map& map) {
       neighbours[front].push_back(back);
       neighbours[back].push_back(front);
     }
-    if (const auto key = manualDoorKey(line.special); key && back != kNoIndex) {
+    const LineSpecial* special = lineSpecial(line.special);
+    if (!special) continue;
+    // A door used by hand opens the sector behind it; the others act on the tagged sectors.
+    if (special->action == LineAction::kDoorBehind && back != kNoIndex) {
       motions[back].door = true;
-      if (*key != KeyColor::kNone) motions[back].key = *key;
+      if (special->key != KeyColor::kNone) motions[back].key = special->key;
     }
-    if (const auto key = taggedDoorKey(line.special))
+    if (special->action == LineAction::kDoorTagged) {
       for (int s : tagged(line.tag)) {
         motions[s].door = true;
-        if (*key != KeyColor::kNone) motions[s].key = *key;
+        if (special->key != KeyColor::kNone) motions[s].key = special->key;
       }
-    if (isLift(line.special))
+    }
+    // Floors that lower or rise count as lifts: they go down to let a walker on or off.
+    if (special->action == LineAction::kLift || special->action == LineAction::kLowerFloor ||
+        special->action == LineAction::kRaiseFloor) {
       for (int s : tagged(line.tag)) motions[s].lift = true;
+    }
   }
   for (size_t s = 0; s < map.sectors.size(); ++s) {
     const Sector& sector = map.sectors[s];

@@ -142,7 +142,6 @@ enum class NavLink : uint8_t {
   kLift,      // onto or off a moving floor: ride it (or trigger it)
   kTeleport,  // walk over a teleporter line from its front: arrive at the destination
 };
-const char* navLinkName(NavLink link);
 
 struct NavNode {
   glm::dvec3 position{0, 0, 0};  // on the floor

@@ -168,20 +168,6 @@ void addSpriteLump(TextureSet& set, const std::string& prefix, char frameLetter,
 
 }  // namespace
 
-const char* playerColorName(PlayerColor color) {
-  switch (color) {
-    case PlayerColor::kGreen:
-      return "green";
-    case PlayerColor::kIndigo:
-      return "indigo";
-    case PlayerColor::kBrown:
-      return "brown";
-    case PlayerColor::kRed:
-      return "red";
-  }
-  return "?";
-}
-
 std::array<uint8_t, 256> playerTranslation(PlayerColor color) {
   std::array<uint8_t, 256> table;
   for (int i = 0; i < 256; ++i) table[i] = static_cast<uint8_t>(i);
@@ -191,19 +177,6 @@ std::array<uint8_t, 256> playerTranslation(PlayerColor color) {
                                                   : 0x70;
   for (int i = 0x70; i <= 0x7f; ++i) table[i] = static_cast<uint8_t>(base + (i & 0xf));
   return table;
-}
-
-int spriteRotation(double thingAngle, double viewerToThing) {
-  const double turn = 2 * std::numbers::pi;
-  double a = std::fmod(viewerToThing - thingAngle + turn * (202.5 / 360.0), turn);
-  if (a < 0) a += turn;
-  return std::clamp(static_cast<int>(a / (turn / 8)), 0, 7);
-}
-
-int colormapIndex(int lightLevel, double distance) {
-  const int startMap = (15 - std::clamp(lightLevel, 0, 255) / 16) * 4;
-  const int level = startMap - static_cast<int>(1280.0 / std::max(distance, 1.0));
-  return std::clamp(level, 0, 31);
 }
 
 int TextureSet::wall(std::string_view name) const {

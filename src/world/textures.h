@@ -41,13 +41,12 @@ struct Texture {
 // Doom's player colours; green is the sprite as drawn, the others translate the palette
 // range 0x70..0x7f to 0x60.. (indigo, Doom's "blue"), 0x40.. (brown), 0x20.. (red).
 enum class PlayerColor : uint8_t { kGreen = 0, kIndigo = 1, kBrown = 2, kRed = 3 };
-const char* playerColorName(PlayerColor color);  // "green", "indigo", "brown", "red"
 // The palette translation Doom applies for a player colour (identity for green).
 std::array<uint8_t, 256> playerTranslation(PlayerColor color);
 
 // One animation frame of a sprite, seen from 8 directions. Rotation r (0..7) is Doom's sprite
-// rotation r + 1: 0 = the thing faces the viewer, 4 = the viewer sees its back (pick it with
-// spriteRotation). A frame without rotations has the same texture in all 8.
+// rotation r + 1: 0 = the thing faces the viewer, 4 = the viewer sees its back (the renderer picks
+// it with render::spriteRotation). A frame without rotations has the same texture in all 8.
 struct SpriteFrame {
   bool rotates = false;
   std::array<int, 8> texture = {kNoTexture, kNoTexture, kNoTexture, kNoTexture,
@@ -59,10 +58,6 @@ struct Sprite {
   std::string prefix;               // "TROO"
   std::vector<SpriteFrame> frames;  // index = frame letter - 'A'; missing frames have no texture
 };
-
-// Which rotation of a sprite a viewer sees. Angles in radians, counter-clockwise from east:
-// thingAngle the direction the thing faces, viewerToThing the direction from viewer to thing.
-int spriteRotation(double thingAngle, double viewerToThing);
 
 struct TextureSet {
   std::vector<Texture> textures;
@@ -80,11 +75,6 @@ struct TextureSet {
   std::map<std::string, int, std::less<>> flatIds;
   std::map<std::string, Sprite, std::less<>> sprites;  // "TROO", "PLAY", "PLAY@indigo", ...
 };
-
-// The Doom colormap row for a light level (0..255) at a distance (map units, along the view
-// axis) from the viewer, as Doom's renderer picks it for walls and flats (0 = full bright,
-// 31 = darkest): clamp((15 - light / 16) * 4 - 1280 / distance, 0, 31).
-int colormapIndex(int lightLevel, double distance);
 
 // Loads what the map needs. The sky is SKY1 for episode 1 / MAP01-11, SKY2 for episode 2 /
 // MAP12-20, SKY3 for episode 3 / MAP21-32, SKY4 for episode 4.

@@ -164,52 +164,6 @@ constexpr auto kThings = std::to_array<ThingKind>({
 
 }  // namespace
 
-const char* thingClassName(ThingClass thingClass) {
-  switch (thingClass) {
-    case C::kPlayerStart:
-      return "player start";
-    case C::kDeathmatchStart:
-      return "deathmatch start";
-    case C::kTeleportDestination:
-      return "teleport destination";
-    case C::kMonster:
-      return "monster";
-    case C::kWeapon:
-      return "weapon";
-    case C::kAmmo:
-      return "ammo";
-    case C::kHealth:
-      return "health";
-    case C::kArmor:
-      return "armor";
-    case C::kPowerup:
-      return "powerup";
-    case C::kKey:
-      return "key";
-    case C::kDecoration:
-      return "decoration";
-  }
-  return "?";
-}
-
-const char* attackKindName(AttackKind kind) {
-  switch (kind) {
-    case A::kNone:
-      return "none";
-    case A::kMelee:
-      return "melee";
-    case A::kHitscan:
-      return "hitscan";
-    case A::kProjectile:
-      return "projectile";
-    case A::kMeleeAndProjectile:
-      return "melee and projectile";
-    case A::kCharge:
-      return "charge";
-  }
-  return "?";
-}
-
 std::span<const ThingKind> thingKinds() { return kThings; }
 
 const ThingKind* thingKind(int doomednum) {

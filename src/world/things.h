@@ -25,7 +25,6 @@ enum class ThingClass : uint8_t {
   kKey,
   kDecoration,  // may block movement: see ThingKind::solid
 };
-const char* thingClassName(ThingClass thingClass);  // "monster", "weapon", ...
 
 enum class AttackKind : uint8_t {
   kNone,
@@ -35,7 +34,6 @@ enum class AttackKind : uint8_t {
   kMeleeAndProjectile,  // claws when close, throws when far
   kCharge,              // flies at the target (lost soul)
 };
-const char* attackKindName(AttackKind kind);
 
 enum class KeyColor : uint8_t { kNone, kBlue, kYellow, kRed };
 
@@ -55,6 +53,16 @@ struct ThingKind {
   AttackKind attack = AttackKind::kNone;
   KeyColor key = KeyColor::kNone;  // keys (and the colour of skull keys)
 };
+
+// The thing types that code asks for by number (the table below has them all, with names).
+namespace doomednum {
+inline constexpr int kPlayer1Start = 1;
+inline constexpr int kPlayer4Start = 4;
+inline constexpr int kDeathmatchStart = 11;
+inline constexpr int kMegasphere = 83;
+inline constexpr int kSoulsphere = 2013;
+inline constexpr int kArmorBonus = 2015;
+}  // namespace doomednum
 
 // The kind of a doomednum, or nullptr when the table does not know it.
 const ThingKind* thingKind(int doomednum);

@@ -58,11 +58,8 @@ Wad Wad::fromBytes(std::string label, std::vector<uint8_t> bytes) {
   if (data.size() < 12)
     throw wad.error("header", "the file is " + std::to_string(data.size()) +
                                   " bytes, shorter than a WAD header (12)");
-  if (std::memcmp(data.data(), "IWAD", 4) == 0) {
-    wad.iwad_ = true;
-  } else if (std::memcmp(data.data(), "PWAD", 4) != 0) {
+  if (std::memcmp(data.data(), "IWAD", 4) != 0 && std::memcmp(data.data(), "PWAD", 4) != 0)
     throw wad.error("header", "not a WAD file (it does not start with IWAD or PWAD)");
-  }
   const uint32_t count = readU32(data, 4);
   const uint32_t directory = readU32(data, 8);
   const uint64_t directoryEnd =
@@ -145,8 +142,6 @@ uint32_t LumpReader::u32(size_t at) const {
   return static_cast<uint32_t>(bytes_[at]) | static_cast<uint32_t>(bytes_[at + 1]) << 8 |
          static_cast<uint32_t>(bytes_[at + 2]) << 16 | static_cast<uint32_t>(bytes_[at + 3]) << 24;
 }
-
-int32_t LumpReader::s32(size_t at) const { return static_cast<int32_t>(u32(at)); }
 
 std::string LumpReader::name8(size_t at) const {
   require(at, 8, "a name");

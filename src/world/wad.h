@@ -36,7 +36,6 @@ class Wad {
   static Wad fromBytes(std::string label, std::vector<uint8_t> bytes);
 
   const std::string& label() const { return label_; }  // the file name used in messages
-  bool isIwad() const { return iwad_; }
   size_t lumpCount() const { return lumps_.size(); }
   // REQUIRES: index < lumpCount().
   const LumpInfo& lump(size_t index) const { return lumps_[index]; }
@@ -58,7 +57,6 @@ class Wad {
 
  private:
   std::string label_;
-  bool iwad_ = false;
   std::vector<uint8_t> data_;
   std::vector<LumpInfo> lumps_;
 };
@@ -73,7 +71,6 @@ class LumpReader {
   uint8_t u8(size_t at) const;
   int16_t s16(size_t at) const;
   uint16_t u16(size_t at) const;
-  int32_t s32(size_t at) const;
   uint32_t u32(size_t at) const;
   // An 8-byte name at `at`, upper-cased, NUL padding removed.
   std::string name8(size_t at) const;

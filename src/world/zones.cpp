@@ -8,6 +8,8 @@
 #include <numeric>
 #include <set>
 
+#include "world/line_specials.h"
+
 namespace gamecomic::world {
 
 namespace {
@@ -343,23 +345,24 @@ Zones buildZones(const Map& map, const std::vector<SectorMotion>& motions) {
       ++zf[z].keys;
       zf[z].key = kind->key;
     }
-    if (thing.type == 1) zf[z].start = true;
+    if (thing.type == doomednum::kPlayer1Start) zf[z].start = true;
     if (kind->thingClass == ThingClass::kMonster) ++zf[z].monsters;
-    const int rank = kind->thingClass == ThingClass::kWeapon                             ? 4
-                     : kind->thingClass == ThingClass::kPowerup                          ? 3
-                     : kind->thingClass == ThingClass::kArmor && kind->doomednum != 2015 ? 2
-                     : thing.type == 2013 || thing.type == 83                            ? 3
-                                                                                         : 0;
+    const int rank =
+        kind->thingClass == ThingClass::kWeapon                                               ? 4
+        : kind->thingClass == ThingClass::kPowerup                                            ? 3
+        : kind->thingClass == ThingClass::kArmor && kind->doomednum != doomednum::kArmorBonus ? 2
+        : thing.type == doomednum::kSoulsphere || thing.type == doomednum::kMegasphere        ? 3
+                                                                                              : 0;
     if (rank > zf[z].treasureRank) {
       zf[z].treasureRank = rank;
       zf[z].treasure = kind->thingClass == ThingClass::kArmor ? "armor" : std::string(kind->name);
     }
   }
   for (const Linedef& line : map.linedefs) {
-    const bool exit =
-        line.special == 11 || line.special == 51 || line.special == 52 || line.special == 124;
-    const bool teleporter =
-        line.special == 39 || line.special == 97 || line.special == 125 || line.special == 126;
+    const bool exit = lineActs(line.special, LineAction::kExit);
+    // Monsters' teleporters too: they lead somewhere.
+    const bool teleporter = lineActs(line.special, LineAction::kTeleport) ||
+                            lineActs(line.special, LineAction::kMonsterTeleport);
     if (!exit && !teleporter) continue;
     const int z = zones.zoneOfSector[map.frontSector(line)];
     if (exit) zf[z].exit = true;

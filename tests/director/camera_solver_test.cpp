@@ -1,224 +1,172 @@
-// The camera solver on a real spot of Freedoom's MAP01: walls around the subject, the 180°
-// rule, first-person cameras, determinism.
+// The camera solver with neither GL nor a WAD: a synthetic room (tests/world/wad_builder.h) and
+// synthetic views (tests/support/synthetic_views.h), so each rule of Figure 7 is checked alone.
 #include "director/camera_solver.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <filesystem>
-#include <memory>
-#include <numbers>
-#include <set>
 
-#include "render/gl_context.h"
-#include "render/world_scene.h"
-#include "world/world.h"
+#include "support/synthetic_views.h"
+#include "world/map.h"
+#include "world/spatial.h"
+#include "world/wad_builder.h"
 
 namespace gamecomic::director {
 namespace {
 
-namespace fs = std::filesystem;
-
-const fs::path kFreedoom2 = "/usr/share/games/doom/freedoom2.wad";
-
-struct Map01 {
+// The 512x512 room of wad_builder.h, with its raised 128x128 box in the middle.
+world::World roomWorld() {
+  const world::testing::SyntheticMap source;
   world::World world;
-  glm::dvec3 start{0.0};  // player 1's start, on the floor
-  double startAngle = 0;
-};
-
-render::GlContext& context() {
-  static render::GlContext context;
-  return context;
+  world.map = world::readMap(
+      world::Wad::fromBytes("room.wad", world::testing::makeWad(source.lumps())), "MAP01");
+  world.spatial = world::Spatial(world.map);
+  world.motions = world::sectorMotions(world.map);
+  return world;
 }
 
-Map01* map01() {
-  static std::unique_ptr<Map01> map = [] {
-    std::unique_ptr<Map01> loaded;
-    if (!fs::exists(kFreedoom2)) return loaded;
-    loaded = std::make_unique<Map01>();
-    loaded->world = world::loadWorld(kFreedoom2, "MAP01");
-    for (const world::Thing& thing : loaded->world.map.things) {
-      if (thing.type != 1) continue;
-      loaded->start = {thing.x, thing.y,
-                       loaded->world.spatial.floorAt({thing.x, thing.y}).value_or(0)};
-      loaded->startAngle = thing.angle;
-      break;
-    }
-    return loaded;
-  }();
-  return map.get();
+Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y,
+                double angle) {
+  Entity entity;
+  entity.id = id;
+  entity.name = id;
+  entity.entityClass = entityClass;
+  entity.kind = entityClass == "monster" ? "imp" : "";
+  entity.initial.x = x;
+  entity.initial.y = y;
+  entity.initial.angle = angle;
+  entity.initial.health = 100;
+  return entity;
 }
 
-// Green at player 1's start and an imp `ahead` units in front of it; at tick 10 * k the imp has
-// gone k / 8 of the way round green, staying `ahead` away, wherever the map lets it stand.
-Session sessionAround(const Map01& map, double ahead) {
+// Green in the south-west of the room facing east, an imp in the south-east facing west.
+Session roomSession() {
   Session session;
-  session.source = "solver-test.xml";
-  session.world = {"doom", "freedoom2.wad", "", "MAP01", {}};
-  Entity green;
-  green.id = "green";
-  green.entityClass = "player";
-  green.name = "Green";
-  green.color = "green";
-  green.initial.x = map.start.x;
-  green.initial.y = map.start.y;
-  green.initial.z = map.start.z;
-  green.initial.angle = map.startAngle;
-  green.initial.health = 100;
-  Entity imp;
-  imp.id = "m1";
-  imp.entityClass = "monster";
-  imp.kind = "imp";
-  imp.initial = green.initial;
-  imp.initial.angle = std::fmod(map.startAngle + 180, 360);
-  session.entities = {green, imp};
-  for (int k = 0; k <= 8; ++k) {
-    const double angle = (map.startAngle + 45.0 * k) * std::numbers::pi / 180;
-    double reach = ahead;
-    glm::dvec2 at{};
-    for (; reach > 16; reach -= 8) {
-      at = glm::dvec2(map.start) + reach * glm::dvec2(std::cos(angle), std::sin(angle));
-      if (map.world.spatial.fits({at.x, at.y, map.start.z}, {}) &&
-          map.world.spatial.lineOfSight(map.start + glm::dvec3(0, 0, 32),
-                                        {at.x, at.y, map.start.z + 32}))
-        break;
-    }
-    Tick tick;
-    tick.t = 10 * (k + 1);
-    Change change;
-    change.entity = 1;
-    change.mark(Attribute::kX);
-    change.mark(Attribute::kY);
-    change.mark(Attribute::kZ);
-    change.values.x = at.x;
-    change.values.y = at.y;
-    change.values.z = map.world.spatial.floorAt(at).value_or(map.start.z);
-    tick.changes.push_back(change);
-    session.ticks.push_back(tick);
-  }
+  session.source = "room.xml";
+  session.world.map = "MAP01";
+  session.entities = {entityAt("green", "player", 100, 100, 0),
+                      entityAt("imp", "monster", 420, 100, 180)};
   return session;
 }
 
-FrameDirective frameOf(int tick, const std::string& main, const std::string& secondary, Shot shot) {
+FrameDirective frameOf(const std::string& main, Shot shot,
+                       std::vector<std::string> secondary = {}) {
   FrameDirective frame;
-  frame.tick = tick;
-  frame.idiom = "test";
   frame.main = main;
-  if (!secondary.empty()) frame.secondary.push_back(secondary);
   frame.shot = shot;
-  frame.description = "a test frame";
+  frame.secondary = std::move(secondary);
   return frame;
 }
 
-TEST_CASE("with walls around the subject the solver still finds a camera that sees it") {
-  Map01* map = map01();
-  if (!map) {
-    WARN(kFreedoom2.string() << " is not installed (Debian package freedoom)");
-    return;
-  }
-  const Session session = sessionAround(*map, 96);
-  CameraSolver solver(map->world, session, context());
-  for (Shot shot : {Shot::kMedium, Shot::kLong, Shot::kWide}) {
-    INFO("shot " << shotName(shot));
-    SceneMemory memory;
-    memory.pov = "green";
-    const CameraSolution solution = solver.solve(frameOf(10, "green", "", shot), memory, {});
-    REQUIRE(solution.candidates.size() == 18);
-    int blocked = 0;
-    for (const CandidateCamera& candidate : solution.candidates)
-      if (candidate.advanced || !candidate.usable) ++blocked;
-    CHECK(blocked > 0);  // the walls are in the way of some
-    const CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
-    CHECK(chosen.usable);
-    CHECK_FALSE(chosen.blind);
-    CHECK(chosen.mainPixels > 0);
-    CHECK(solution.pose.mainPixels == chosen.mainPixels);
-    CHECK(
-        map->world.spatial.lineOfSight(chosen.camera.position, map->start + glm::dvec3(0, 0, 32)));
-    const int sector = map->world.spatial.sectorAt(glm::dvec2(chosen.camera.position));
-    REQUIRE(sector >= 0);
-    CHECK(chosen.camera.position.z > map->world.spatial.heights(sector).floor);
-    CHECK(chosen.camera.position.z < map->world.spatial.heights(sector).ceiling);
+struct Solver {
+  world::World world = roomWorld();
+  Session session = roomSession();
+  testing::SyntheticViews views{session};
+  CameraSolver solver{world, session, views};
+};
+
+TEST_CASE("a medium shot is taken from inside the room and shows its main entity whole") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  const CameraSolution solution = s.solver.solve(frameOf("green", Shot::kMedium), memory, {});
+  REQUIRE(solution.chosen >= 0);
+  const CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
+  CHECK(chosen.usable);
+  CHECK(s.world.spatial.sectorAt(glm::dvec2(solution.camera.position)) == 0);
+  CHECK(solution.pose.mainPixels > 0);
+  CHECK_FALSE(solution.pose.mainCut);
+  CHECK(solution.candidates.size() == 18);
+}
+
+TEST_CASE("candidates are scored on low-resolution id renders at the frame's tick") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  FrameDirective frame = frameOf("green", Shot::kMedium);
+  frame.tick = 7;
+  s.solver.solve(frame, memory, {});
+  REQUIRE_FALSE(s.views.calls().empty());
+  for (const auto& call : s.views.calls()) {
+    CHECK(call.tick == 7);
+    CHECK(call.hiddenEntity == -1);
+    CHECK(call.width == 160);
+    CHECK(call.height == 120);
+    CHECK(call.buffers == kIdBuffer);
   }
 }
 
-TEST_CASE("the camera keeps one side of the 180 degree line within a scene") {
-  Map01* map = map01();
-  if (!map) {
-    WARN(kFreedoom2.string() << " is not installed (Debian package freedoom)");
-    return;
+TEST_CASE("a camera whose circle runs through a wall advances toward the centre") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  // Green stands 100 units from the west and south walls: a wide shot's circle (480) is outside
+  // the room on most rays.
+  const CameraSolution solution = s.solver.solve(frameOf("green", Shot::kWide), memory, {});
+  int advanced = 0;
+  for (const CandidateCamera& candidate : solution.candidates) {
+    if (!candidate.usable) continue;
+    advanced += candidate.advanced;
+    CHECK(s.world.spatial.sectorAt(glm::dvec2(candidate.camera.position)) >= 0);
   }
-  const Session session = sessionAround(*map, 120);
-  CameraSolver solver(map->world, session, context());
-  SceneMemory memory;
-  memory.pov = "green";
-  const Replay replay(session);
-  std::set<int> sides;
-  for (int k = 0; k < 8; ++k) {
-    const bool greenFirst = k % 2 == 0;
-    const FrameDirective frame = frameOf(10 * (k + 1), greenFirst ? "green" : "m1",
-                                         greenFirst ? "m1" : "green", Shot::kMedium);
-    const CameraSolution solution = solver.solve(frame, memory, {});
-    const std::vector<EntityState> state = replay.stateAt(frame.tick);
-    const glm::dvec2 a{state[0].x, state[0].y}, b{state[1].x, state[1].y};
-    const glm::dvec2 c(solution.camera.position);
-    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    INFO("tick " << frame.tick);
-    REQUIRE(std::abs(cross) > 1e-6);
-    sides.insert(cross > 0 ? 1 : -1);
-    int offSide = 0;
-    for (const CandidateCamera& candidate : solution.candidates) offSide += candidate.offSide;
-    if (k > 0) CHECK(offSide > 0);  // the rule removed some
-  }
-  CHECK(sides.size() == 1);
-  CHECK(memory.sides.count("green|m1") == 1);
+  CHECK(advanced > 0);
+  CHECK(solution.pose.mainPixels > 0);
 }
 
-TEST_CASE("a first-person camera is at the eyes, looking where the entity faces") {
-  Map01* map = map01();
-  if (!map) {
-    WARN(kFreedoom2.string() << " is not installed (Debian package freedoom)");
-    return;
+TEST_CASE("the second frame of a scene keeps the camera on the side of the line it took first") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  const CameraSolution first = s.solver.solve(frameOf("green", Shot::kMedium, {"imp"}), memory, {});
+  REQUIRE(memory.sides.count("green|imp") == 1);
+  const int side = memory.sides.at("green|imp");
+  const CameraSolution second =
+      s.solver.solve(frameOf("imp", Shot::kMedium, {"green"}), memory, {});
+  // The line runs west to east along y = 100: left of it is north.
+  const auto sideOf = [](const Camera& camera) { return camera.position.y > 100 ? 1 : -1; };
+  CHECK(sideOf(first.camera) == side);
+  CHECK(sideOf(second.camera) == side);
+  for (const CandidateCamera& candidate : second.candidates) {
+    const bool onTheLine = std::abs(candidate.camera.position.y - 100) < 1e-3;
+    if (candidate.usable && !onTheLine && sideOf(candidate.camera) != side)
+      CHECK(candidate.offSide);
   }
-  const Session session = sessionAround(*map, 96);
-  CameraSolver solver(map->world, session, context());
-  SceneMemory memory;
-  const CameraSolution solution =
-      solver.solve(frameOf(10, "green", "", Shot::kFirstPerson), memory, {});
+}
+
+TEST_CASE("a first-person shot is taken at the main entity's eyes, looking where it faces") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  const CameraSolution solution = s.solver.solve(frameOf("green", Shot::kFirstPerson), memory, {});
   REQUIRE(solution.candidates.size() == 1);
-  CHECK(solution.camera.position.x == Approx(map->start.x));
-  CHECK(solution.camera.position.y == Approx(map->start.y));
-  CHECK(solution.camera.position.z == Approx(map->start.z + render::kPlayerEyeHeight));
-  CHECK(solution.camera.yaw == Approx(map->startAngle));
-  CHECK(solution.camera.pitch == Approx(0));
+  CHECK(solution.camera.position.x == 100);
+  CHECK(solution.camera.position.y == 100);
+  CHECK(solution.camera.position.z == Approx(kPlayerEyeHeight));
+  CHECK(solution.camera.yaw == Approx(0));
+  CHECK(s.views.calls().empty());  // nothing to score
 }
 
-TEST_CASE("the same frame gets the same camera every time") {
-  Map01* map = map01();
-  if (!map) {
-    WARN(kFreedoom2.string() << " is not installed (Debian package freedoom)");
-    return;
-  }
-  const Session session = sessionAround(*map, 96);
-  CameraSolver solver(map->world, session, context());
-  SceneMemory first, second;
-  const FrameDirective frame = frameOf(30, "m1", "green", Shot::kLong);
-  const CameraPose a = solver.solve(frame, first, {}).pose;
-  const CameraPose b = solver.solve(frame, second, {}).pose;
-  CHECK(a == b);
+TEST_CASE("a frame that names an entity the session lacks is an input error at the script") {
+  Solver s;
+  SceneMemory memory{"green", {}};
+  CHECK_THROWS_WITH(s.solver.solve(frameOf("red", Shot::kMedium), memory, {"script.xml", 3}),
+                    Catch::Contains("script.xml:3") && Catch::Contains("'red'"));
 }
 
-TEST_CASE("a frame naming an entity the session lacks is an input error") {
-  Map01* map = map01();
-  if (!map) {
-    WARN(kFreedoom2.string() << " is not installed (Debian package freedoom)");
-    return;
-  }
-  const Session session = sessionAround(*map, 96);
-  CameraSolver solver(map->world, session, context());
-  SceneMemory memory;
-  CHECK_THROWS_WITH(solver.solve(frameOf(10, "m99", "", Shot::kMedium), memory, {"d.xml", 0}),
-                    Catch::Contains("d.xml") && Catch::Contains("'m99'"));
+TEST_CASE("the same frame solved twice gives the same camera") {
+  Solver a, b;
+  SceneMemory memoryA{"green", {}}, memoryB{"green", {}};
+  const FrameDirective frame = frameOf("imp", Shot::kLong, {"green"});
+  CHECK(a.solver.solve(frame, memoryA, {}).pose == b.solver.solve(frame, memoryB, {}).pose);
+}
+
+TEST_CASE("solving a script gives every frame a camera and reuses it for text that goes on") {
+  Solver s;
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  scene.frames = {frameOf("green", Shot::kMedium), frameOf("green", Shot::kMedium),
+                  frameOf("imp", Shot::kCloseUp)};
+  scene.frames[1].continued = true;
+  script.scenes = {scene};
+  solveCameras(script, s.solver);
+  for (const FrameDirective& frame : script.scenes[0].frames) CHECK(frame.camera.has_value());
+  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
+  CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 }
 
 }  // namespace

@@ -15,10 +15,8 @@ namespace fs = std::filesystem;
 TEST_CASE(
     "gamecomic direct gives every frame of a simulated MAP01 session a camera that sees its "
     "subject") {
-  if (!fs::exists("/usr/share/games/doom/freedoom2.wad")) {
-    WARN("freedoom2.wad is not installed (Debian package freedoom)");
-    return;
-  }
+  if (!fs::exists("/usr/share/games/doom/freedoom2.wad"))
+    FAIL("freedoom2.wad is not installed (Debian package freedoom)");
   const fs::path dir = gamecomic::testing::scratchDir("direct_cli");
   const std::string log = (dir / "session.xml").string(), scened = (dir / "scened.xml").string();
   REQUIRE(gamecomic::testing::runProgram("simulate --map MAP01 --seconds 40 --seed 3 -o " + log)

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "lettering/panel_set.h"
+#include "artifacts/panel_set.h"
 
 namespace gamecomic::testing {
 

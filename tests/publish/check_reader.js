@@ -49,20 +49,7 @@ function send(method, params = {}, sessionId = undefined) {
   });
 }
 
-function waitFor(method, sessionId, timeout = 10000) {
-  return new Promise((resolve) => {
-    const timer = setTimeout(() => resolve(null), timeout);
-    listeners.push(function listener(message) {
-      if (message.method === method && message.sessionId === sessionId) {
-        clearTimeout(timer);
-        listeners.splice(listeners.indexOf(listener), 1);
-        resolve(message.params);
-      }
-    });
-  });
-}
-
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));  // retries only
 
 async function main() {
   const { targetId } = await send('Target.createTarget', { url: 'about:blank' });
@@ -83,11 +70,40 @@ async function main() {
   for (const domain of ['Runtime', 'Log', 'Page', 'Network']) await send(domain + '.enable', {}, sessionId);
   const evaluate = async (expression) =>
     (await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true }, sessionId)).result.value;
+  // A load is over when the main frame's latest document has fired its load event and no
+  // navigation the page asked for (the level switch's redirect) is still on its way.
+  await send('Page.setLifecycleEventsEnabled', { enabled: true }, sessionId);
+  const { frameTree } = await send('Page.getFrameTree', {}, sessionId);
+  const mainFrame = frameTree.frame.id;
+  let loader = null, requested = false, loadedLoader = null, onSettled = null;
+  const settle = () => {
+    if (onSettled && !requested && loader && loadedLoader === loader) onSettled();
+  };
+  listeners.push((message) => {
+    if (message.sessionId !== sessionId) return;
+    const p = message.params;
+    if (message.method === 'Page.frameRequestedNavigation' && p.frameId === mainFrame) {
+      requested = true;
+    } else if (message.method === 'Page.frameNavigated' && p.frame.id === mainFrame) {
+      loader = p.frame.loaderId;
+      requested = false;
+    } else if (message.method === 'Page.lifecycleEvent' && p.frameId === mainFrame && p.name === 'load') {
+      loadedLoader = p.loaderId;
+    }
+    settle();
+  });
+  const settled = (timeout) =>
+    new Promise((resolve) => {
+      const timer = setTimeout(() => { onSettled = null; resolve(false); }, timeout);
+      onSettled = () => { clearTimeout(timer); onSettled = null; resolve(true); };
+    });
   const load = async (url) => {
-    const loaded = waitFor('Page.loadEventFired', sessionId);
+    loader = null;
+    loadedLoader = null;
+    requested = false;
+    const done = settled(10000);
     await send('Page.navigate', { url }, sessionId);
-    await loaded;
-    await sleep(300);  // a redirect (the level switch) starts a second load
+    if (!(await done)) console.log('error: ' + url + ' did not finish loading');
   };
 
   await load(startUrl);
@@ -109,7 +125,8 @@ async function main() {
 
   for (const key of keys) {
     await load(startUrl);
-    const moved = waitFor('Page.loadEventFired', sessionId, 3000);
+    loadedLoader = null;
+    const moved = settled(3000);
     const code = { ArrowRight: 39, ArrowLeft: 37 }[key] || 0;
     for (const type of ['keyDown', 'keyUp']) {
       await send('Input.dispatchKeyEvent', { type, key, code: key, windowsVirtualKeyCode: code }, sessionId);

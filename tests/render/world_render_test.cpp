@@ -16,6 +16,7 @@
 #include "render/test_scene.h"
 #include "render/world_scene.h"
 #include "support/test_paths.h"
+#include "world/map_at_tick.h"
 #include "world/world.h"
 
 namespace gamecomic::render {
@@ -47,10 +48,7 @@ size_t distinctColors(const FrameBuffers& frame) {
 
 TEST_CASE("views from the first player start of MAP01 and E1M1 are neither blank nor one colour") {
   for (const auto& [wad, map] : {std::pair{kFreedoom2, "MAP01"}, std::pair{kFreedoom1, "E1M1"}}) {
-    if (!fs::exists(wad)) {
-      WARN(wad.string() << " is not installed (Debian package freedoom)");
-      continue;
-    }
+    if (!fs::exists(wad)) FAIL(wad.string() << " is not installed (Debian package freedoom)");
     const world::World world = world::loadWorld(wad, map);
     const RenderScene scene = sceneFromWorld(world);
     Renderer renderer(testing::testContext(), scene);
@@ -71,7 +69,8 @@ TEST_CASE("views from the first player start of MAP01 and E1M1 are neither blank
 }
 
 TEST_CASE("every sprite of the map's things is in the scene, and a thing shows where it stands") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const world::World world = world::loadWorld(kFreedoom2, "MAP01");
   const RenderScene scene = sceneFromWorld(world);
   Renderer renderer(testing::testContext(), scene);
@@ -94,7 +93,8 @@ TEST_CASE("every sprite of the map's things is in the scene, and a thing shows w
 }
 
 TEST_CASE("players are recoloured from green to indigo, brown and red") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const world::World world = world::loadWorld(kFreedoom2, "MAP01");
   const RenderScene scene = sceneFromWorld(world);
   Renderer renderer(testing::testContext(), scene);
@@ -122,7 +122,8 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
 }
 
 TEST_CASE("snapshot writes a view and its buffers") {
-  if (!fs::exists(kFreedoom1)) return;
+  if (!fs::exists(kFreedoom1))
+    FAIL(kFreedoom1.string() << " is not installed (Debian package freedoom)");
   const fs::path dir = gamecomic::testing::scratchDir("render-snapshot");
   const auto result = gamecomic::testing::runProgram(
       "snapshot --wad " + kFreedoom1.string() +
@@ -166,7 +167,8 @@ TEST_CASE("snapshot refuses a command line that does not fit together") {
 }
 
 TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
-  if (!fs::exists(kFreedoom1)) return;
+  if (!fs::exists(kFreedoom1))
+    FAIL(kFreedoom1.string() << " is not installed (Debian package freedoom)");
   const fs::path dir = gamecomic::testing::scratchDir("render-no-driver");
   // An EGL vendor list naming no real vendor: libEGL finds no driver at all.
   const std::string command = "env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json '" +
@@ -187,7 +189,8 @@ TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
 }
 
 TEST_CASE("entities of a log become sprites: players in their colour, the followed one left out") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const Session session =
       readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
   const world::World world = world::loadWorld(kFreedoom2, session.world.map);
@@ -215,7 +218,8 @@ TEST_CASE("entities of a log become sprites: players in their colour, the follow
 }
 
 TEST_CASE("a dead monster lies where it fell, also one with no corpse decoration of its own") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const world::World world = world::loadWorld(kFreedoom2, "MAP01");
   Session session;
   for (const char* kind : {"zombieman", "heavy weapon dude", "mancubus", "pain elemental"}) {
@@ -239,7 +243,8 @@ TEST_CASE("a dead monster lies where it fell, also one with no corpse decoration
 }
 
 TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const fs::path dir = gamecomic::testing::scratchDir("render-snapshot-log");
   const std::string log = (gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml").string();
   const auto result = gamecomic::testing::runProgram(
@@ -259,7 +264,8 @@ TEST_CASE("snapshot of a log at a tick looks out of an entity's eyes") {
 }
 
 TEST_CASE("doors stand open between the on and off of their door events") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const world::World world = world::loadWorld(kFreedoom2, "MAP01");
   int door = -1;
   for (size_t i = 0; i < world.motions.size() && door < 0; ++i) {
@@ -283,12 +289,12 @@ TEST_CASE("doors stand open between the on and off of their door events") {
   doorEvent(200, false);
   const auto closed = static_cast<size_t>(door);
   const int shut = world.map.sectors[closed].ceilingHeight;
-  CHECK(mapAtTick(world, session, 5).sectors[closed].ceilingHeight == shut);
-  CHECK(mapAtTick(world, session, 10).sectors[closed].ceilingHeight ==
+  CHECK(world::mapAtTick(world, session, 5).sectors[closed].ceilingHeight == shut);
+  CHECK(world::mapAtTick(world, session, 10).sectors[closed].ceilingHeight ==
         static_cast<int>(world.motions[closed].openCeiling));
-  CHECK(mapAtTick(world, session, 200).sectors[closed].ceilingHeight == shut);
+  CHECK(world::mapAtTick(world, session, 200).sectors[closed].ceilingHeight == shut);
   // The open door's mesh has walls the closed one lacks, and it renders.
-  const world::Mesh open = world::buildMesh(mapAtTick(world, session, 100), world.textures);
+  const world::Mesh open = world::buildMesh(world::mapAtTick(world, session, 100), world.textures);
   CHECK(open.indices.size() > world.mesh.indices.size());
   const RenderScene scene = sceneFromWorld(world, open);
   Renderer renderer(testing::testContext(), scene);
@@ -296,7 +302,8 @@ TEST_CASE("doors stand open between the on and off of their door events") {
 }
 
 TEST_CASE("a shooter shows Doom's attack pose and muzzle flash, then stands again") {
-  if (!fs::exists(kFreedoom2)) return;
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const Session session =
       readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
   const world::World world = world::loadWorld(kFreedoom2, session.world.map);

@@ -6,7 +6,7 @@
 #include <cstddef>  // before frame_buffers.h, which uses size_t
 #include <vector>
 
-#include "render/frame_buffers.h"
+#include "artifacts/frame_buffers.h"
 
 namespace gamecomic::testing {
 

@@ -185,15 +185,6 @@ TEST_CASE("an imp's sprite has eight rotations, some of them mirrored") {
   CHECK(front.topOffset > 0);
 }
 
-TEST_CASE("the rotation seen follows Doom: facing the viewer is rotation 0, the back is 4") {
-  const double pi = std::acos(-1.0);
-  CHECK(spriteRotation(pi, 0) == 0);  // viewer west of the thing, thing faces west
-  CHECK(spriteRotation(0, 0) == 4);   // thing faces away, east
-  CHECK(spriteRotation(pi / 2, 0) == 2);
-  CHECK(spriteRotation(-pi / 2, 0) == 6);
-  CHECK(spriteRotation(pi + 0.3, 0) == 0);
-}
-
 TEST_CASE("player sprites are recoloured by Doom's translation of the green range") {
   const auto indigo = playerTranslation(PlayerColor::kIndigo);
   CHECK(indigo[0x70] == 0x60);

@@ -1,0 +1,264 @@
+// panels.xml: reading (strict) and writing (canonical) the panels artifact.
+#include "artifacts/panel_set.h"
+
+#include <tinyxml2.h>
+
+#include <set>
+
+#include "core/atomic_file.h"
+#include "core/text.h"
+#include "core/xml_fields.h"
+
+namespace gamecomic {
+namespace {
+
+const std::vector<std::string> kTypeLetters = {"B", "S", "F", "N"};
+const std::vector<std::string> kBalloonKinds = {"speech",  "shout",   "whisper",
+                                                "thought", "caption", "sound"};
+constexpr int kMaxImageSide = 16384;
+
+bool isSafeId(const std::string& id) {
+  if (id.empty() || id.size() > 128) return false;
+  for (const char c : id) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '-' || c == '_' || c == '.';
+    if (!ok) return false;
+  }
+  return id.front() != '.';
+}
+
+// An image named in panels.xml must stay inside the panels folder.
+bool isSafeRelativePath(const std::string& path) {
+  if (path.empty() || path.front() == '/' || path.find('\\') != std::string::npos) return false;
+  for (const auto& part : std::filesystem::path(path)) {
+    if (part == ".." || part == ".") return false;
+  }
+  return true;
+}
+
+Rect readRect(XmlFields& fields, double limit) {
+  Rect rect;
+  rect.x = fields.requiredNumber("x", -limit, limit);
+  rect.y = fields.requiredNumber("y", -limit, limit);
+  rect.width = fields.requiredNumber("width", 0, limit);
+  rect.height = fields.requiredNumber("height", 0, limit);
+  return rect;
+}
+
+Balloon readBalloon(const tinyxml2::XMLElement& element, const std::string& file) {
+  XmlFields fields(element, file);
+  Balloon balloon;
+  balloon.kind = static_cast<BalloonKind>(fields.choice("kind", kBalloonKinds, 0));
+  balloon.speaker = fields.text("speaker");
+  balloon.box = readRect(fields, 1e6);
+  const auto tailX = fields.optionalNumber("tail-x", -1e6, 1e6);
+  const auto tailY = fields.optionalNumber("tail-y", -1e6, 1e6);
+  if (tailX.has_value() != tailY.has_value()) fields.fail("<balloon> needs both tail-x and tail-y");
+  if (tailX) balloon.tail = Point{*tailX, *tailY};
+  balloon.fontSize = fields.number("font-size", 0, 0, 1000);
+  fields.finish();
+  rejectUnknownChildren(element, file, {});
+  balloon.text = element.GetText() ? element.GetText() : "";
+  if (balloon.text.empty()) fields.fail("<balloon> has no text");
+  return balloon;
+}
+
+Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, int sceneCount) {
+  XmlFields fields(element, file);
+  Panel panel;
+  panel.loc = fields.loc();
+  panel.id = fields.required("id");
+  if (!isSafeId(panel.id)) {
+    fields.fail("panel id '" + panel.id + "' must be letters, digits, '-', '_' or '.'");
+  }
+  panel.image = fields.required("image");
+  if (!isSafeRelativePath(panel.image)) {
+    fields.fail("image '" + panel.image + "' must be a path inside the panels folder");
+  }
+  panel.mask = fields.text("mask");
+  if (!panel.mask.empty() && !isSafeRelativePath(panel.mask)) {
+    fields.fail("mask '" + panel.mask + "' must be a path inside the panels folder");
+  }
+  panel.width = static_cast<int>(fields.requiredInteger("width", 1, kMaxImageSide));
+  panel.height = static_cast<int>(fields.requiredInteger("height", 1, kMaxImageSide));
+  panel.type = static_cast<PanelType>(fields.choice("type", kTypeLetters, 3));
+  panel.scene =
+      static_cast<int>(fields.integer("scene", 0, 0, sceneCount > 0 ? sceneCount - 1 : 1'000'000));
+  panel.tick = static_cast<int>(fields.integer("tick", 0, 0, 2'000'000'000));
+  panel.mainEntity = fields.text("main");
+  panel.description = fields.text("description");
+  fields.finish();
+  rejectUnknownChildren(element, file, {"foreground", "entity", "balloon"});
+  const double limit = 4.0 * kMaxImageSide;
+  for (const auto* child = element.FirstChildElement(); child;
+       child = child->NextSiblingElement()) {
+    const std::string name = child->Name();
+    if (name == "foreground") {
+      XmlFields box(*child, file);
+      panel.foreground = readRect(box, limit);
+      box.finish();
+    } else if (name == "entity") {
+      XmlFields entity(*child, file);
+      PanelEntity seen;
+      seen.id = entity.required("id");
+      seen.head.x = entity.number("head-x", 0, -limit, limit);
+      seen.head.y = entity.number("head-y", 0, -limit, limit);
+      seen.box = readRect(entity, limit);
+      entity.finish();
+      panel.entities.push_back(std::move(seen));
+    } else {
+      panel.balloons.push_back(readBalloon(*child, file));
+    }
+  }
+  return panel;
+}
+
+void writeRect(tinyxml2::XMLPrinter& out, const Rect& rect) {
+  out.PushAttribute("x", formatNumber(rect.x).c_str());
+  out.PushAttribute("y", formatNumber(rect.y).c_str());
+  out.PushAttribute("width", formatNumber(rect.width).c_str());
+  out.PushAttribute("height", formatNumber(rect.height).c_str());
+}
+
+}  // namespace
+
+const char* panelTypeLetter(PanelType type) {
+  return kTypeLetters[static_cast<size_t>(type)].c_str();
+}
+
+const char* balloonKindName(BalloonKind kind) {
+  return kBalloonKinds[static_cast<size_t>(kind)].c_str();
+}
+
+PanelSet readPanelSet(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::string text = readWholeFile(path);
+  tinyxml2::XMLDocument document;
+  const tinyxml2::XMLElement* root = &parseXmlDocument(document, text, file);
+  if (std::string(root->Name()) != "panels") {
+    throw InputError(FileLoc{file, root->GetLineNum()}, "expected a <panels> document");
+  }
+  XmlFields fields(*root, file);
+  if (fields.required("format") != "gamecomic-panels") {
+    fields.fail("format must be 'gamecomic-panels'");
+  }
+  const long long version = fields.requiredInteger("version", 0, 1'000'000);
+  if (version != kPanelsFormatVersion) {
+    fields.fail("panels format version " + std::to_string(version) + " is not supported (this " +
+                "program reads version " + std::to_string(kPanelsFormatVersion) + ")");
+  }
+  PanelSet set;
+  set.title = fields.text("title");
+  set.session = fields.text("session");
+  set.map = fields.text("map");
+  set.pov = fields.text("pov");
+  set.povName = fields.text("pov-name");
+  set.levelOfDetail = static_cast<int>(fields.integer("lod", 0, 0, 4));
+  set.style = fields.text("style");
+  set.date = fields.text("date");
+  if (!set.date.empty() && !isIsoDate(set.date)) {
+    fields.fail("date '" + set.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
+  }
+  fields.finish();
+  rejectUnknownChildren(*root, file, {"scene", "panel"});
+
+  int sceneCount = 0;
+  for (const auto* child = root->FirstChildElement("scene"); child;
+       child = child->NextSiblingElement("scene")) {
+    ++sceneCount;
+  }
+  std::set<std::string> ids;
+  bool panelSeen = false;
+  for (const auto* child = root->FirstChildElement(); child; child = child->NextSiblingElement()) {
+    if (std::string(child->Name()) == "scene") {
+      XmlFields scene(*child, file);
+      if (panelSeen) scene.fail("<scene> elements come before the first <panel>");
+      PanelScene entry;
+      entry.title = scene.text("title");
+      entry.zone = scene.text("zone");
+      entry.startTick = static_cast<int>(scene.integer("start", 0, 0, 2'000'000'000));
+      entry.endTick =
+          static_cast<int>(scene.integer("end", entry.startTick, entry.startTick, 2'000'000'000));
+      scene.finish();
+      rejectUnknownChildren(*child, file, {});
+      set.scenes.push_back(std::move(entry));
+      continue;
+    }
+    panelSeen = true;
+    Panel panel = readPanel(*child, file, sceneCount);
+    if (!ids.insert(panel.id).second) {
+      throw InputError(panel.loc, "panel id '" + panel.id + "' is used twice");
+    }
+    set.panels.push_back(std::move(panel));
+  }
+  return set;
+}
+
+void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
+  tinyxml2::XMLPrinter out;
+  out.PushHeader(false, true);
+  out.OpenElement("panels");
+  out.PushAttribute("format", "gamecomic-panels");
+  out.PushAttribute("version", kPanelsFormatVersion);
+  out.PushAttribute("title", set.title.c_str());
+  out.PushAttribute("session", set.session.c_str());
+  out.PushAttribute("map", set.map.c_str());
+  out.PushAttribute("pov", set.pov.c_str());
+  out.PushAttribute("pov-name", set.povName.c_str());
+  out.PushAttribute("lod", set.levelOfDetail);
+  out.PushAttribute("style", set.style.c_str());
+  if (!set.date.empty()) out.PushAttribute("date", set.date.c_str());
+  for (const auto& scene : set.scenes) {
+    out.OpenElement("scene");
+    out.PushAttribute("title", scene.title.c_str());
+    out.PushAttribute("zone", scene.zone.c_str());
+    out.PushAttribute("start", scene.startTick);
+    out.PushAttribute("end", scene.endTick);
+    out.CloseElement();
+  }
+  for (const auto& panel : set.panels) {
+    out.OpenElement("panel");
+    out.PushAttribute("id", panel.id.c_str());
+    out.PushAttribute("image", panel.image.c_str());
+    if (!panel.mask.empty()) out.PushAttribute("mask", panel.mask.c_str());
+    out.PushAttribute("width", panel.width);
+    out.PushAttribute("height", panel.height);
+    out.PushAttribute("type", panelTypeLetter(panel.type));
+    out.PushAttribute("scene", panel.scene);
+    out.PushAttribute("tick", panel.tick);
+    if (!panel.mainEntity.empty()) out.PushAttribute("main", panel.mainEntity.c_str());
+    out.PushAttribute("description", panel.description.c_str());
+    if (!panel.foreground.empty()) {
+      out.OpenElement("foreground");
+      writeRect(out, panel.foreground);
+      out.CloseElement();
+    }
+    for (const auto& entity : panel.entities) {
+      out.OpenElement("entity");
+      out.PushAttribute("id", entity.id.c_str());
+      out.PushAttribute("head-x", formatNumber(entity.head.x).c_str());
+      out.PushAttribute("head-y", formatNumber(entity.head.y).c_str());
+      writeRect(out, entity.box);
+      out.CloseElement();
+    }
+    for (const auto& balloon : panel.balloons) {
+      out.OpenElement("balloon");
+      out.PushAttribute("kind", balloonKindName(balloon.kind));
+      if (!balloon.speaker.empty()) out.PushAttribute("speaker", balloon.speaker.c_str());
+      writeRect(out, balloon.box);
+      if (balloon.tail) {
+        out.PushAttribute("tail-x", formatNumber(balloon.tail->x).c_str());
+        out.PushAttribute("tail-y", formatNumber(balloon.tail->y).c_str());
+      }
+      if (balloon.fontSize > 0)
+        out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
+      out.PushText(balloon.text.c_str());
+      out.CloseElement(true);
+    }
+    out.CloseElement();
+  }
+  out.CloseElement();
+  writeFileAtomically(path, std::string_view(out.CStr(), static_cast<size_t>(out.CStrSize() - 1)));
+}
+
+}  // namespace gamecomic

@@ -1,0 +1,206 @@
+#include "pipeline/pipeline.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <thread>
+
+#include "artifacts/book.h"
+#include "core/atomic_file.h"
+#include "core/hash.h"
+#include "core/style_sheet.h"
+#include "core/text.h"
+#include "director/camera_solver.h"
+#include "director/directing_io.h"
+#include "director/director.h"
+#include "director/pictures.h"
+#include "layout/layout.h"
+#include "layout/layout_style.h"
+#include "log/reader.h"
+#include "panels/panels.h"
+#include "pipeline/report.h"
+#include "publish/publish.h"
+#include "publish/publish_style.h"
+#include "render/gl_context.h"
+#include "render/session_views.h"
+#include "scener/plot.h"
+#include "scener/profile.h"
+#include "scener/scened_io.h"
+#include "scener/scener.h"
+#include "scener/script_cache.h"
+#include "world/wad_search.h"
+#include "world/world.h"
+
+namespace gamecomic::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A path as a file in `folder` should name it.
+std::string relativeTo(const fs::path& path, const fs::path& folder) {
+  return fs::relative(fs::absolute(path), fs::absolute(folder)).generic_string();
+}
+
+struct Made {
+  Book book;
+  PanelSet panels;
+  fs::path panelsDir;
+  std::string id;
+  int frames = 0;
+};
+
+}  // namespace
+
+BookSummary makeBooks(const BookRequest& request, const std::function<void(int, int)>& progress) {
+  // Everything that can be checked is checked before the work starts.
+  for (const int level : request.levels) {
+    if (level < 1 || level > 4)
+      throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
+  }
+  if (request.levels.empty()) throw UsageError("--lod: give at least one level of detail");
+  const std::vector<std::string> formats =
+      request.formats.empty() ? publish::formatNames() : publish::checkedFormats(request.formats);
+  const auto epoch = publish::sourceDateEpoch();
+  const std::string bytes = readWholeFile(request.log);
+  const Session session = parseSession(bytes, request.log.string());
+  std::vector<std::string> povs = request.povs;
+  if (povs.empty()) {
+    for (const Entity& entity : session.entities) {
+      if (entity.entityClass == "player") povs.push_back(entity.id);
+    }
+    if (povs.empty())
+      throw InputError({request.log.string(), 0},
+                       "the log has no player to tell the story of; give --pov");
+  }
+  for (const std::string& pov : povs) scener::findPointOfView(session, pov);
+  std::optional<Truth> truth;
+  if (!request.truth.empty()) {
+    truth = readTruthFile(request.truth);
+    if (truth->tickrate != session.tickrate) {
+      throw InputError({request.truth.string(), 0},
+                       fmt::format("its tick rate is {}, the log's ({}) is {}", truth->tickrate,
+                                   request.log.string(), session.tickrate));
+    }
+    for (const auto& [player, beats] : truth->players) {
+      const bool known = std::any_of(session.entities.begin(), session.entities.end(),
+                                     [&](const Entity& entity) { return entity.id == player; });
+      if (!known) {
+        throw InputError({request.truth.string(), 0}, "the player '" + player + "' is not in " +
+                                                          request.log.string() +
+                                                          ": is it that session's truth?");
+      }
+    }
+  }
+  const fs::path stylesDir = publish::dataDir() / "styles";
+  const StyleSheet sheet = StyleSheet::load(request.styleSheet, {stylesDir});
+  panels::PanelsConfig panelsConfig = panels::readPanelsConfig(sheet);
+  if (request.style) {
+    panelsConfig.stylize.style =
+        *request.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
+  }
+  panelsConfig.jobs = request.jobs > 0
+                          ? request.jobs
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
+  const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
+  const fs::path wad = !request.wad.empty()
+                           ? request.wad
+                           : world::findWad(session.world.wad, request.log.parent_path(),
+                                            session.locate(session.world.loc));
+  const world::World world = world::loadWorld(wad, session.world.map);
+
+  // One interaction script for every point of view (paper §5), one renderer for every book.
+  const scener::Profile profile = scener::defaultProfile();
+  const ContentHash logHash = ContentHash().add(bytes);
+  scener::CacheOptions cacheOptions;
+  cacheOptions.dir = request.cacheDir;
+  const scener::ScriptResult script =
+      scener::obtainInteractionScript(session, logHash.value(), profile, cacheOptions);
+  BookSummary summary;
+  if (!script.warning.empty()) summary.warnings.push_back(script.warning);
+  render::GlContext context;
+  render::SessionViews views(world, session, context);
+  director::CameraSolver solver(world, session, views);
+  panels::PanelCache panelCache;
+
+  const fs::path stages = request.output / "stages";
+  const int steps = static_cast<int>(povs.size() * request.levels.size()) + 1;
+  int step = 0;
+  std::vector<Made> made;
+  for (const std::string& pov : povs) {
+    const fs::path povDir = stages / pov;
+    fs::create_directories(povDir);
+    scener::ScenerConfig scenerConfig;
+    scenerConfig.pov = pov;
+    scenerConfig.logPath = relativeTo(request.log, povDir);
+    scenerConfig.logHash = logHash.hex();
+    const scener::ScenedStory story =
+        scener::sceneStory(session, script.script, profile, scenerConfig, &summary.warnings);
+    scener::writeScenedFile(story, povDir / "scened.xml");
+    scener::plotStory(story, povDir / "figure3.svg");
+    for (const int level : request.levels) {
+      const fs::path dir = stages / fmt::format("{}-lod{}", pov, level);
+      fs::create_directories(dir);
+      director::DirectorConfig directorConfig;
+      directorConfig.level = level;
+      directorConfig.scenedPath = relativeTo(povDir / "scened.xml", dir);
+      directorConfig.logPath = relativeTo(request.log, dir);
+      director::DirectingScript directing = director::directStory(story, session, directorConfig);
+      director::solveCameras(directing, solver);
+      director::writeDirectingFile(directing, dir / "directing.xml");
+      director::drawDirectingMap(dir / "figure6.svg", world, session, directing);
+      Made entry;
+      entry.frames = static_cast<int>(directing.frameCount());
+      entry.panelsDir = dir / "panels";
+      entry.panels =
+          panels::makePanels(directing, session, views, panelsConfig, entry.panelsDir, &panelCache);
+      entry.book = layout::layoutBook(entry.panels, layoutStyle, request.seed);
+      entry.book.panelsFile = "panels/panels.xml";
+      entry.book.styleSheet = request.styleSheet;
+      writeBook(entry.book, dir / "book.xml");
+      entry.id = publish::bookIdFor(entry.book);
+      made.push_back(std::move(entry));
+      if (progress) progress(++step, steps);
+    }
+  }
+
+  std::map<std::string, std::vector<publish::LevelLink>> levelsByPov;
+  for (const Made& entry : made)
+    levelsByPov[entry.book.pov].push_back({entry.id, entry.book.levelOfDetail});
+  std::vector<publish::PublishedBook> published;
+  for (const Made& entry : made) {
+    publish::PublishOptions options;
+    options.formats = formats;
+    options.outDir = request.output;
+    options.bookId = entry.id;
+    options.templatesDir = publish::dataDir() / "templates" / "html";
+    options.sourceDateEpoch = epoch;
+    options.levels = levelsByPov[entry.book.pov];
+    publish::PublishedBook done =
+        publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
+    for (const auto& warning : done.warnings) summary.warnings.push_back(warning);
+    summary.books.push_back({entry.id, entry.frames, done.pageCount});
+    if (request.report) {
+      const BookFigures figures =
+          measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
+      std::optional<BeatCoverage> coverage;
+      if (truth)
+        coverage = measureBeats(truth->players[entry.book.pov], entry.book, entry.panels,
+                                session.tickrate);
+      writeFileAtomically(request.output / entry.id / "report.json",
+                          reportJson(entry.id, entry.book, figures, coverage));
+    }
+    published.push_back(std::move(done));
+  }
+  if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
+    publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
+                          request.output);
+  }
+  summary.panelsRendered = panelCache.misses();
+  summary.panelsShared = panelCache.hits();
+  if (progress) progress(steps, steps);
+  return summary;
+}
+
+}  // namespace gamecomic::pipeline

@@ -1,0 +1,2 @@
+# panels: the render stage on synthetic views: files, lettering, text carried on, the cache.
+gamecomic_add_tests(panels_tests SOURCES panels_test.cpp LIBS gc_panels)

@@ -1,0 +1,175 @@
+// The render stage on synthetic views (tests/support/synthetic_views.h): which pictures it asks
+// for, the files it writes, its lettering, text carried on to equivalent frames, and the cache
+// that renders a frame several books need once.
+#include "panels/panels.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "support/synthetic_views.h"
+#include "support/test_paths.h"
+
+namespace gamecomic::panels {
+namespace {
+
+namespace fs = std::filesystem;
+
+Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y) {
+  Entity entity;
+  entity.id = id;
+  entity.name = id == "green" ? "Green" : id;
+  entity.entityClass = entityClass;
+  entity.kind = entityClass == "monster" ? "imp" : "";
+  entity.initial.x = x;
+  entity.initial.y = y;
+  entity.initial.health = 100;
+  return entity;
+}
+
+Session twoOfThem() {
+  Session session;
+  session.source = "room.xml";
+  session.world.map = "MAP01";
+  session.entities = {entityAt("green", "player", 100, 100), entityAt("imp", "monster", 420, 100)};
+  return session;
+}
+
+// A camera south of both, looking north at them.
+director::CameraPose lookingAtBoth() {
+  const Camera camera = lookAt({260, -260, 48}, {260, 100, 30});
+  return {camera.position.x, camera.position.y, camera.position.z,
+          camera.yaw,        camera.pitch,      camera.verticalFov};
+}
+
+director::FrameDirective frameAt(int tick, const std::string& main) {
+  director::FrameDirective frame;
+  frame.tick = tick;
+  frame.main = main;
+  frame.camera = lookingAtBoth();
+  return frame;
+}
+
+director::DirectingScript scriptOf(std::vector<director::FrameDirective> frames) {
+  director::DirectingScript script;
+  script.logPath = "room.xml";
+  script.pov = "green";
+  script.level = 2;
+  director::SceneDirective scene;
+  scene.frames = std::move(frames);
+  scene.end = 100;
+  script.scenes = {scene};
+  return script;
+}
+
+PanelsConfig smallPanels() {
+  PanelsConfig config;
+  config.width = 320;
+  config.height = 240;
+  config.jobs = 1;
+  return config;
+}
+
+TEST_CASE("every frame becomes a picture, its entity mask and a panel of panels.xml") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  const fs::path dir = testing::scratchDir("panels-files");
+  const director::DirectingScript script = scriptOf({frameAt(0, "green"), frameAt(10, "imp")});
+  const PanelSet set = makePanels(script, session, views, smallPanels(), dir);
+
+  REQUIRE(set.panels.size() == 2);
+  CHECK(set.title == "Green's story, level 2");
+  CHECK(set.pov == "green");
+  for (const Panel& panel : set.panels) {
+    CHECK(fs::file_size(dir / panel.image) > 0);
+    CHECK(fs::file_size(dir / panel.mask) > 0);
+    CHECK(panel.width == 320);
+    CHECK(panel.height == 240);
+  }
+  CHECK(set.panels[1].tick == 10);
+  CHECK(set.panels[1].mainEntity == "imp");
+  REQUIRE(views.calls().size() == 2);
+  CHECK(views.calls()[1].tick == 10);
+  CHECK(views.calls()[0].width == 320);
+  // Both boxes are in the picture, found from the id buffer.
+  std::vector<std::string> seen;
+  for (const PanelEntity& entity : set.panels[0].entities) seen.push_back(entity.id);
+  CHECK_THAT(seen, Catch::Matchers::UnorderedEquals(std::vector<std::string>{"green", "imp"}));
+  const PanelSet read = readPanelSet(dir / "panels.xml");
+  CHECK(read.panels.size() == 2);
+  CHECK(read.panels[0].image == set.panels[0].image);
+}
+
+TEST_CASE("a first-person frame leaves out whoever it looks out of") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective frame = frameAt(0, "green");
+  frame.shot = director::Shot::kFirstPerson;
+  frame.camera.reset();  // the panels stage takes the eyes itself
+  const PanelSet set = makePanels(scriptOf({frame}), session, views, smallPanels(),
+                                  testing::scratchDir("panels-first-person"));
+  REQUIRE(views.calls().size() == 1);
+  CHECK(views.calls()[0].hiddenEntity == 0);
+  REQUIRE(set.panels.size() == 1);
+  CHECK(set.panels[0].mainEntity.empty());
+  for (const PanelEntity& entity : set.panels[0].entities) CHECK(entity.id != "green");
+}
+
+TEST_CASE("a frame with words said is a fixed panel with its balloon inside the picture") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective frame = frameAt(0, "green");
+  frame.hint = director::LayoutHint::kBig;
+  frame.balloons = {{"green", "imp", "Over here!", director::BalloonKind::kShout}};
+  PanelsConfig fullSize = smallPanels();  // lettering's sizes are made for panels this big
+  fullSize.width = 1024;
+  fullSize.height = 768;
+  const PanelSet set = makePanels(scriptOf({frame}), session, views, fullSize,
+                                  testing::scratchDir("panels-balloon"));
+  REQUIRE(set.panels.size() == 1);
+  const Panel& panel = set.panels[0];
+  CHECK(panel.type == PanelType::kFixed);
+  REQUIRE(panel.balloons.size() == 1);
+  const Balloon& balloon = panel.balloons[0];
+  CHECK(balloon.kind == BalloonKind::kShout);
+  CHECK(balloon.speaker == "green");
+  CHECK(balloon.box.x >= 0);
+  CHECK(balloon.box.y >= 0);
+  CHECK(balloon.box.x + balloon.box.width <= panel.width);
+  CHECK(balloon.box.y + balloon.box.height <= panel.height);
+}
+
+TEST_CASE("words that do not fit one frame go on in equivalent frames after it") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective frame = frameAt(0, "green");
+  std::string speech;
+  for (int i = 0; i < 12; ++i) speech += "This sentence goes on about the imp and the door. ";
+  frame.balloons = {{"green", "", speech, director::BalloonKind::kSpeech}};
+  const PanelSet set = makePanels(scriptOf({frame}), session, views, smallPanels(),
+                                  testing::scratchDir("panels-carried"));
+  REQUIRE(set.panels.size() > 1);
+  CHECK(set.panels[1].id == set.panels[0].id + "-1");
+  CHECK(set.panels[1].image == set.panels[0].image);  // the same picture
+  CHECK(views.calls().size() == 1);                   // rendered once
+}
+
+TEST_CASE("a frame two books need is rendered once and both get the same picture") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  PanelCache cache;
+  const director::DirectingScript script = scriptOf({frameAt(0, "green"), frameAt(10, "imp")});
+  const fs::path first = testing::scratchDir("panels-cache-1");
+  const fs::path second = testing::scratchDir("panels-cache-2");
+  const PanelSet a = makePanels(script, session, views, smallPanels(), first, &cache);
+  const PanelSet b = makePanels(script, session, views, smallPanels(), second, &cache);
+  CHECK(views.calls().size() == 2);
+  CHECK(cache.misses() == 2);
+  CHECK(cache.hits() == 2);
+  for (size_t i = 0; i < a.panels.size(); ++i) {
+    CHECK(readWholeFile(first / a.panels[i].image) == readWholeFile(second / b.panels[i].image));
+  }
+}
+
+}  // namespace
+}  // namespace gamecomic::panels

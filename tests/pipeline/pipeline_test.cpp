@@ -1,0 +1,166 @@
+// From a short simulated session to every format, in one call, twice (with 2 threads and with
+// 1): the same bytes.
+#include "pipeline/pipeline.h"
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "log/writer.h"
+#include "pipeline/report.h"
+#include "sim/simulator.h"
+#include "support/test_paths.h"
+#include "world/wad.h"
+#include "world/world.h"
+
+using namespace gamecomic;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path simulatedLog(const fs::path& dir) {
+  static const world::World world = world::loadWorld(world::kFreedoom2Path, "MAP01");
+  sim::Scenario scenario;
+  scenario.map = "MAP01";
+  scenario.seconds = 25;
+  scenario.seed = 2;
+  scenario.players = sim::defaultPlayers({"green", "blue"});
+  const fs::path log = dir / "session.xml";
+  const sim::SimulationResult result = sim::simulate(scenario, world, "freedoom2.wad");
+  writeSessionFile(result.session, log);
+  writeTruthFile(truthOf(result.truth, result.session.tickrate, result.session.playerIds()),
+                 dir / "truth.xml");
+  return log;
+}
+
+pipeline::BookRequest requestFor(const fs::path& log, const fs::path& output) {
+  pipeline::BookRequest request;
+  request.log = log;
+  request.povs = {"green"};
+  request.levels = {1, 3};
+  request.output = output;
+  request.jobs = 2;
+  return request;
+}
+
+int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
+
+}  // namespace
+
+TEST_CASE("a simulated session becomes books in every format, the same bytes with 1 and 2 jobs") {
+  const fs::path dir = testing::scratchDir("book-end-to-end");
+  const fs::path log = simulatedLog(dir);
+  pipeline::BookRequest reported = requestFor(log, dir / "first");
+  reported.report = true;
+  reported.truth = dir / "truth.xml";
+  const pipeline::BookSummary first = pipeline::makeBooks(reported);
+  REQUIRE(first.books.size() == 2);
+  CHECK(first.books[0].id == "green-lod1");
+  CHECK(first.books[0].frames > 0);
+  CHECK(first.books[1].frames >= first.books[0].frames);
+  // The second level needs the pictures of the first again: they are made once.
+  CHECK(first.panelsShared > 0);
+  for (const char* file :
+       {"green-lod1/green-lod1.pdf", "green-lod1/green-lod1.cbz", "green-lod3/green-lod3.pdf",
+        "index.html", "stages/green/scened.xml", "stages/green/figure3.svg",
+        "stages/green-lod3/directing.xml", "stages/green-lod3/figure6.svg",
+        "stages/green-lod3/panels/panels.xml", "stages/green-lod3/book.xml"}) {
+    INFO(file);
+    CHECK(fs::exists(dir / "first" / file));
+  }
+  CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+  const std::string report = readWholeFile(dir / "first/green-lod3/report.json");
+  CHECK(report.find("\"level\": 3") != std::string::npos);
+  CHECK(report.find("\"main_visible_share\": ") != std::string::npos);
+  CHECK(report.find("\"truth\": {") != std::string::npos);
+  CHECK(report.find("\"conversation\": {\"beats\": ") != std::string::npos);
+
+  pipeline::BookRequest oneJob = requestFor(log, dir / "second");  // without a report this time
+  oneJob.jobs = 1;
+  pipeline::makeBooks(oneJob);
+  CHECK(fs::exists(dir / "second/green-lod3/green-lod3.pdf"));
+  CHECK_FALSE(fs::exists(dir / "second/green-lod3/report.json"));
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "second")) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path file = fs::relative(entry.path(), dir / "second");
+    // Cairo numbers the surfaces of an SVG figure from the count the process has made so far:
+    // the same from run to run of the program, not between two runs in one process.
+    if (file.extension() == ".svg" && file.string().starts_with("stages/")) continue;
+    INFO(file.string());
+    REQUIRE(fs::exists(dir / "first" / file));
+    CHECK(readWholeFile(dir / "first" / file) == readWholeFile(entry.path()));
+    ++compared;
+  }
+  CHECK(compared > 50);
+}
+
+TEST_CASE("a book request that does not fit is refused before any work") {
+  const fs::path dir = testing::scratchDir("book-refused");
+  pipeline::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {5};
+  CHECK_THROWS_AS(pipeline::makeBooks(request), UsageError);
+  request.levels = {1};
+  request.povs = {"nobody"};
+  CHECK_THROWS_AS(pipeline::makeBooks(request), InputError);
+  request.povs = {"green"};
+  request.formats = {"docx"};
+  CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("unknown format 'docx'"));
+  request.formats = {};
+  Truth stranger;
+  stranger.players["red"] = {};
+  writeTruthFile(stranger, dir / "truth.xml");
+  request.truth = dir / "truth.xml";
+  CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("the player 'red' is not in"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
+  PanelSet panels;
+  Panel firing;
+  firing.id = "p1";
+  firing.tick = 100;
+  firing.entities = {{"green", {}, {}}, {"m3", {}, {}}};  // seen in the picture
+  Panel talking;
+  talking.id = "p2";
+  talking.tick = 400;
+  talking.entities = {{"green", {}, {}}};
+  talking.balloons.push_back({BalloonKind::kShout, "green", "Behind you!", {}, std::nullopt, 0});
+  Panel goesOn;  // the rest of a long line, in the next panel
+  goesOn.id = "p3";
+  goesOn.tick = 600;
+  goesOn.balloons.push_back({BalloonKind::kSpeech, "green", "and then run.", {}, std::nullopt, 0});
+  Panel leftOut;  // made, but not laid out in the book
+  leftOut.id = "p4";
+  leftOut.tick = 300;
+  leftOut.entities = {{"m4", {}, {}}};
+  panels.panels = {firing, talking, goesOn, leftOut};
+  Book book;
+  BookPage page;
+  BookRow row;
+  for (const char* id : {"p1", "p2", "p3"}) {
+    BookPanel placed;
+    placed.panel = id;
+    row.panels.push_back(placed);
+  }
+  page.rows = {row};
+  book.pages = {page};
+  const std::vector<KeyBeat> beats{
+      {120, "green", "kill", "m3", "imp"},         // 20 ticks after a panel with the imp in it
+      {300, "green", "kill", "m4", "imp"},         // only in a panel the book left out
+      {100, "green", "death", "m9", "zombieman"},  // near a panel, but the killer is not in it
+      {401, "green", "conversation", "blue", "Behind you!"},
+      {590, "green", "conversation", "blue", "Take the shells and then run."},
+      {700, "green", "conversation", "blue", "Never mind."},
+  };
+  const pipeline::BeatCoverage coverage = pipeline::measureBeats(beats, book, panels, 35);
+  CHECK(coverage.all.beats == 6);
+  CHECK(coverage.all.shown == 3);
+  CHECK(coverage.byKind.at("kill").shown == 1);
+  CHECK(coverage.byKind.at("death").shown == 0);
+  CHECK(coverage.byKind.at("powerup").beats == 0);
+  CHECK(coverage.byKind.at("conversation").shown == 2);
+  CHECK(coverage.share() == Approx(0.5));
+}
