@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "support/synthetic_log.h"
 #include "support/synthetic_views.h"
 #include "world/map.h"
 #include "world/spatial.h"
@@ -24,27 +25,13 @@ world::World roomWorld() {
   return world;
 }
 
-Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y,
-                double angle) {
-  Entity entity;
-  entity.id = id;
-  entity.name = id;
-  entity.entityClass = entityClass;
-  entity.kind = entityClass == "monster" ? "imp" : "";
-  entity.initial.x = x;
-  entity.initial.y = y;
-  entity.initial.angle = angle;
-  entity.initial.health = 100;
-  return entity;
-}
-
 // Green in the south-west of the room facing east, an imp in the south-east facing west.
 Session roomSession() {
   Session session;
   session.source = "room.xml";
   session.world.map = "MAP01";
-  session.entities = {entityAt("green", "player", 100, 100, 0),
-                      entityAt("imp", "monster", 420, 100, 180)};
+  session.entities = {testing::entityAt("green", "player", 100, 100, 0),
+                      testing::entityAt("imp", "monster", 420, 100, 180)};
   return session;
 }
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "support/synthetic_log.h"
 #include "support/synthetic_views.h"
 #include "support/test_paths.h"
 
@@ -15,23 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y) {
-  Entity entity;
-  entity.id = id;
-  entity.name = id == "green" ? "Green" : id;
-  entity.entityClass = entityClass;
-  entity.kind = entityClass == "monster" ? "imp" : "";
-  entity.initial.x = x;
-  entity.initial.y = y;
-  entity.initial.health = 100;
-  return entity;
-}
-
 Session twoOfThem() {
   Session session;
   session.source = "room.xml";
   session.world.map = "MAP01";
-  session.entities = {entityAt("green", "player", 100, 100), entityAt("imp", "monster", 420, 100)};
+  session.entities = {testing::entityAt("green", "player", 100, 100),
+                      testing::entityAt("imp", "monster", 420, 100)};
   return session;
 }
 

@@ -1,6 +1,7 @@
 #include "support/synthetic_log.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -121,6 +122,21 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
     if (!tick.changes.empty() || !tick.events.empty()) session.ticks.push_back(std::move(tick));
   }
   return session;
+}
+
+Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y,
+                double angle) {
+  Entity entity;
+  entity.id = id;
+  entity.name = id;
+  if (!entity.name.empty()) entity.name[0] = static_cast<char>(std::toupper(entity.name[0]));
+  entity.entityClass = entityClass;
+  entity.kind = entityClass == "monster" ? "imp" : "";
+  entity.initial.x = x;
+  entity.initial.y = y;
+  entity.initial.angle = angle;
+  entity.initial.health = 100;
+  return entity;
 }
 
 }  // namespace gamecomic::testing

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "log/session.h"
 
@@ -16,5 +17,10 @@ struct SyntheticOptions {
 };
 
 Session makeSyntheticSession(const SyntheticOptions& options);
+
+// An entity present from the start at (x, y) on the floor, facing angle, with 100 health,
+// named after its id ("green": "Green"); a monster is an imp.
+Entity entityAt(const std::string& id, const std::string& entityClass, double x, double y,
+                double angle = 0);
 
 }  // namespace gamecomic::testing
