@@ -5,9 +5,11 @@ add_library(gc_director
   camera_solver.cpp
   directing.cpp
   directing_io.cpp
+  frame_rules.cpp
   director.cpp
   idioms.cpp
-  pictures.cpp)
+  pictures.cpp
+  wording.cpp)
 target_link_libraries(gc_director
   PUBLIC gc_scener gc_artifacts gc_world gc_log gc_core
   PRIVATE PkgConfig::TINYXML2 PkgConfig::CAIRO gamecomic_warnings)

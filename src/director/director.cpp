@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "director/frame_rules.h"
+#include "director/wording.h"
 #include "log/replay.h"
+#include "world/things.h"
 
 namespace gamecomic::director {
 namespace {
@@ -28,29 +31,14 @@ struct Cast {
   std::string weapon;
 };
 
-std::string capitalized(std::string text) {
-  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
-  return text;
-}
-
-void replaceAll(std::string& text, const std::string& from, const std::string& to) {
-  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-    text.replace(at, from.size(), to);
-}
-
-BalloonKind balloonKindOf(const Event& event) {
-  const auto tone = event.extra.find("tone");
-  if (tone != event.extra.end()) {
-    if (tone->second == "shout") return BalloonKind::kShout;
-    if (tone->second == "whisper") return BalloonKind::kWhisper;
-    return BalloonKind::kSpeech;
-  }
-  const std::string& text = event.text;
-  if (text.size() >= 3 && text.compare(text.size() - 3, 3, "...") == 0)
-    return BalloonKind::kWhisper;
-  if (!text.empty() && text.back() == '!') return BalloonKind::kShout;
-  return BalloonKind::kSpeech;
-}
+// A scene as it will be told: the story's scene (or one made around key beats outside every
+// scene of the story), its frames and the occurrences they tell.
+struct ScenePlan {
+  scener::Scene scene;
+  std::vector<FrameDirective> frames;
+  std::set<size_t> used;
+  bool fromStory = true;
+};
 
 class StoryDirector {
  public:
@@ -99,34 +87,53 @@ class StoryDirector {
       }
     }
 
-    std::string previousZone;
+    std::vector<ScenePlan> plans;
     for (const auto& [sceneIndex, lists] : byScene) {
       if (lists.back().empty()) continue;  // no event at this threshold
-      const scener::Scene& scene = story_.scenes[static_cast<size_t>(sceneIndex)];
-      SceneDirective directive;
-      directive.number = scene.number;
-      directive.start = scene.start;
-      directive.end = scene.end;
-      directive.zone = scene.zones.empty() ? std::string() : scene.zones.front();
-      scene_ = &scene;
+      ScenePlan plan;
+      plan.scene = story_.scenes[static_cast<size_t>(sceneIndex)];
+      scene_ = &plan.scene;
       used_.clear();
-
-      std::vector<FrameDirective> frames;
       std::set<int> toldPeaks;
       for (const auto& events : lists) {
         for (const scener::InterestingEvent& event : events) {
           if (!toldPeaks.insert(event.peak).second) continue;
-          tellEvent(event, frames);
+          tellEvent(event, plan.frames);
         }
       }
+      plan.used = std::move(used_);
+      plans.push_back(std::move(plan));
+    }
+    // The detailed telling tells every key beat of the point of view, in a scene or not.
+    if (!config_.threshold && config_.level == scener::kLevelsOfDetail) tellKeyBeats(plans);
+    scene_ = nullptr;
+
+    std::stable_sort(plans.begin(), plans.end(), [](const ScenePlan& a, const ScenePlan& b) {
+      return a.scene.start < b.scene.start;
+    });
+    const ScenePlan* previous = nullptr;
+    for (ScenePlan& plan : plans) {
+      if (plan.frames.empty()) continue;
+      std::vector<FrameDirective>& frames = plan.frames;
       std::stable_sort(
           frames.begin(), frames.end(),
           [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
-      directive.frames.push_back(expositionFrame(scene, script.scenes.empty(), previousZone));
+      dropRepeatedFalls(frames, config_.eventLead);
+      SceneDirective directive;
+      directive.number = plan.scene.number;
+      directive.start = plan.scene.start;
+      directive.end = plan.scene.end;
+      // The scene opens where its action begins, a moment before its first event.
+      const int opening = std::clamp(frames.front().tick - config_.expositionLead, plan.scene.start,
+                                     frames.front().tick);
+      directive.zone = zoneIdAt(pov_, opening);
+      directive.frames.push_back(expositionFrame(plan.scene, opening, previous));
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
       varyShots(directive.frames);
-      previousZone = directive.zone;
       script.scenes.push_back(std::move(directive));
+      previous = &plan;
+      previousZone_ = script.scenes.back().zone;
+      previousEnd_ = plan.scene.end;
     }
     return script;
   }
@@ -134,44 +141,12 @@ class StoryDirector {
  private:
   // ---- names ----
 
-  std::string nameOf(int entity) const {
-    if (entity < 0) return "";
-    const Entity& e = session_.entities[static_cast<size_t>(entity)];
-    if (e.entityClass == "player" || (e.name != e.id && !e.name.empty())) return e.name;
-    if (!e.kind.empty()) return "the " + e.kind;
-    return e.id;
-  }
-  // "Blue, two zombiemen and the imp": names in order, the same kind counted once.
+  std::string nameOf(int entity) const { return entityName(session_, entity); }
   std::string namesOf(const std::vector<int>& entities) const {
-    std::vector<std::pair<std::string, int>> counted;
-    for (int entity : entities) {
-      const std::string name = nameOf(entity);
-      auto found = std::find_if(counted.begin(), counted.end(),
-                                [&](const auto& c) { return c.first == name; });
-      if (found == counted.end())
-        counted.push_back({name, 1});
-      else
-        ++found->second;
-    }
-    static const char* const kCounts[] = {"", "", "two", "three", "four", "five", "six"};
-    std::string text;
-    for (size_t i = 0; i < counted.size(); ++i) {
-      auto [name, count] = counted[i];
-      if (count > 1 && name.rfind("the ", 0) == 0) {
-        name = name.substr(4);
-        if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0)
-          name.replace(name.size() - 3, 3, "men");
-        else
-          name += "s";
-        name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
-      }
-      text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
-    }
-    return text;
+    return entityNames(session_, entities);
   }
   std::string zoneName(const std::string& zoneId) const {
-    const int zone = session_.findZone(zoneId);
-    return zone < 0 ? std::string() : session_.zones[static_cast<size_t>(zone)].name;
+    return director::zoneName(session_, zoneId);
   }
   std::string zoneNameAt(int entity, int tick) const {
     if (entity < 0) return "";
@@ -195,17 +170,17 @@ class StoryDirector {
 
   // ---- exposition ----
 
-  FrameDirective expositionFrame(const scener::Scene& scene, bool first,
-                                 const std::string& previousZone) const {
+  FrameDirective expositionFrame(const scener::Scene& scene, int tick,
+                                 const ScenePlan* previous) const {
     FrameDirective frame;
-    frame.tick = scene.start;
+    frame.tick = tick;
     frame.idiom = "exposition";
     frame.main = story_.pov;
     frame.shot = Shot::kWide;
     frame.transition = Transition::kScene;
     frame.hint = LayoutHint::kBig;
     std::vector<int> with;
-    const std::vector<EntityState> state = replay_.stateAt(scene.start);
+    const std::vector<EntityState> state = replay_.stateAt(tick);
     for (const scener::Contribution& participant : scene.participants) {
       const int entity = session_.findEntity(participant.name);
       if (entity < 0 || entity == pov_ || !state[static_cast<size_t>(entity)].present) continue;
@@ -213,20 +188,146 @@ class StoryDirector {
       with.push_back(entity);
       if (frame.secondary.size() == 3) break;
     }
-    const std::string zoneId = scene.zones.empty() ? std::string() : scene.zones.front();
+    // One point of view's story never cuts back in time: a scene comes later than the one
+    // before, in the same place or another.
+    const std::string zoneId = zoneIdAt(pov_, tick);
     const std::string zone = zoneName(zoneId);
-    if (zone.empty()) {
-      frame.caption = first ? "It begins…" : "Meanwhile…";
-    } else if (first) {
-      frame.caption = capitalized("in " + zone + "…");
-    } else if (zoneId == previousZone) {
+    if (!previous) {
+      frame.caption = zone.empty() ? "It begins…" : capitalized("in " + zone + "…");
+    } else if (zone.empty()) {
+      frame.caption = "Later…";
+    } else if (zoneId == previousZone_ && tick - previousEnd_ < config_.stillGap) {
       frame.caption = "Still in " + zone + "…";
     } else {
-      frame.caption = "Meanwhile, in " + zone + "…";
+      frame.caption = "Later, in " + zone + "…";
     }
     frame.description = nameOf(pov_) + (zone.empty() ? "" : " in " + zone);
     if (!with.empty()) frame.description += ", with " + namesOf(with);
     return frame;
+  }
+
+  std::string zoneIdAt(int entity, int tick) const {
+    const int zone = replay_.stateAt(tick)[static_cast<size_t>(entity)].zone;
+    return zone < 0 || zone >= static_cast<int>(session_.zones.size())
+               ? std::string()
+               : session_.zones[static_cast<size_t>(zone)].id;
+  }
+
+  // ---- key beats ----
+
+  // Kills, the death, weapons and power-ups picked up, lines said by or to the point of view.
+  bool isKeyBeat(const Event& event) const {
+    if (event.kind == "kill" || event.kind == "die") return event.a == pov_;
+    if (event.kind == "say") return event.a == pov_ || event.b == pov_;
+    if (event.kind != "pickup" || event.a != pov_ || event.b < 0) return false;
+    const world::ThingKind* kind =
+        world::thingKindNamed(session_.entities[static_cast<size_t>(event.b)].kind);
+    return kind && (kind->thingClass == world::ThingClass::kWeapon ||
+                    kind->thingClass == world::ThingClass::kPowerup);
+  }
+
+  // The plan a beat at tick belongs in: the scene told around it, the story's scene around it,
+  // or a scene made around beats that fall outside every scene of the story.
+  ScenePlan& planAt(std::vector<ScenePlan>& plans, int tick) {
+    for (ScenePlan& plan : plans) {
+      if (plan.scene.start <= tick && tick <= plan.scene.end) return plan;
+    }
+    for (const scener::Scene& scene : story_.scenes) {
+      if (scene.start <= tick && tick <= scene.end) {
+        plans.push_back({scene, {}, {}, true});
+        return plans.back();
+      }
+    }
+    const int reach = config_.beatSceneReach;
+    for (ScenePlan& plan : plans) {
+      if (!plan.fromStory && plan.scene.end < tick && tick - plan.scene.end <= reach) {
+        plan.scene.end = std::min(story_.lastTick, tick + reach);
+        return plan;
+      }
+    }
+    ScenePlan plan;
+    plan.fromStory = false;
+    plan.scene.start = std::max(0, tick - reach);
+    plan.scene.end = std::min(story_.lastTick, tick + reach);
+    plans.push_back(std::move(plan));
+    return plans.back();
+  }
+
+  void tellKeyBeats(std::vector<ScenePlan>& plans) {
+    std::set<size_t> told;
+    for (const ScenePlan& plan : plans) told.insert(plan.used.begin(), plan.used.end());
+    for (const Occurrence& occurrence : occurrences_) {
+      if (told.count(occurrence.order) || !isKeyBeat(*occurrence.event)) continue;
+      ScenePlan& plan = planAt(plans, occurrence.tick);
+      scene_ = &plan.scene;
+      used_ = std::move(plan.used);
+      tellBeat(occurrence, plan.frames);
+      told.insert(used_.begin(), used_.end());
+      plan.used = std::move(used_);
+    }
+  }
+
+  const Idiom* idiomFor(const Event& event, const std::string& name = "") const {
+    for (const Idiom& idiom : config_.idioms) {
+      if ((name.empty() ? idiom.kind == event.kind : idiom.name == name) &&
+          povRoleFits(idiom, event))
+        return &idiom;
+    }
+    return nullptr;
+  }
+
+  void tellBeat(const Occurrence& beat, std::vector<FrameDirective>& frames) {
+    const Event& event = *beat.event;
+    used_.insert(beat.order);
+    scener::InterestingEvent moment;
+    moment.start = moment.end = moment.peak = beat.tick;
+    if (event.kind == "say" && talkOverAction(event, beat.tick, frames)) return;
+    Cast cast;
+    cast.actor = event.a;
+    cast.target = event.b;
+    cast.tick = beat.tick;
+    cast.weapon = event.weapon;
+    const Occurrence* trigger = &beat;
+    const Idiom* idiom = idiomFor(event);
+    if (event.kind == "kill") {
+      // Action to action: the shot that killed and the fall, when the shot is in the log.
+      for (const Occurrence* shot : occurrencesIn(beat.tick - config_.eventLead, beat.tick)) {
+        if (shot->event->kind == "shoot" && shot->event->a == event.a && shot->event->b == event.b)
+          trigger = shot;
+      }
+      if (trigger != &beat) {
+        idiom = idiomFor(*trigger->event, "firing");
+        cast.tick = trigger->tick;
+        used_.insert(trigger->order);
+      }
+    }
+    if (!idiom) return;
+    if (cast.weapon.empty() && cast.actor >= 0)
+      cast.weapon = replay_.stateAt(cast.tick)[static_cast<size_t>(cast.actor)].weapon;
+    expand(*idiom, cast, trigger, moment, frames);
+  }
+
+  // Talk over action: a short line said during a fight is a balloon on the fight's frame of the
+  // speaker, not frames of its own.
+  bool talkOverAction(const Event& say, int tick, std::vector<FrameDirective>& frames) const {
+    if (say.text.size() > config_.balloonCharacters) return false;
+    const std::string speaker = idOf(say.a);
+    FrameDirective* best = nullptr;
+    for (FrameDirective& frame : frames) {
+      const bool action = frame.idiom == "firing" || frame.idiom == "kill" ||
+                          frame.idiom == "killed" || frame.idiom == "melee";
+      const bool shows = frame.main == speaker ||
+                         std::find(frame.secondary.begin(), frame.secondary.end(), speaker) !=
+                             frame.secondary.end();
+      if (!action || !shows || !frame.balloons.empty() || frame.shot == Shot::kFirstPerson ||
+          std::abs(frame.tick - tick) > config_.talkOverActionGap)
+        continue;
+      if (!best || std::abs(frame.tick - tick) < std::abs(best->tick - tick)) best = &frame;
+    }
+    if (!best) return false;
+    best->balloons.push_back({speaker, idOf(say.b), say.text, balloonKindOf(say)});
+    best->hint = LayoutHint::kFixed;
+    return true;
   }
 
   // ---- events ----
@@ -395,6 +496,13 @@ class StoryDirector {
         outcome = next->tick;
         break;
       }
+      // The outcome, a kill with it, is told with the shot.
+      for (const Occurrence* next : occurrencesIn(outcome, outcome)) {
+        if (next->order > trigger->order && next->event->a == cast.actor &&
+            next->event->b == cast.target &&
+            (next->event->kind == "hit" || next->event->kind == "kill"))
+          used_.insert(next->order);
+      }
     }
     for (const FrameTemplate& look : idiom.frames) {
       if (roleEntity(look.main, cast) < 0) continue;
@@ -513,35 +621,6 @@ class StoryDirector {
     }
   }
 
-  // Memory: the same shot of the same subject is not repeated back to back, unless the frames
-  // are meant alike (text going on, moment to moment, first person).
-  static void varyShots(std::vector<FrameDirective>& frames) {
-    for (size_t i = 1; i < frames.size(); ++i) {
-      FrameDirective& frame = frames[i];
-      const FrameDirective& before = frames[i - 1];
-      if (frame.continued || frame.transition == Transition::kMoment ||
-          frame.shot == Shot::kFirstPerson)
-        continue;
-      if (frame.shot != before.shot || frame.main != before.main) continue;
-      switch (frame.shot) {
-        case Shot::kCloseUp:
-          frame.shot = Shot::kMedium;
-          break;
-        case Shot::kMedium:
-          frame.shot = Shot::kLong;
-          break;
-        case Shot::kLong:
-          frame.shot = Shot::kMedium;
-          break;
-        case Shot::kWide:
-          frame.shot = Shot::kLong;
-          break;
-        case Shot::kFirstPerson:
-          break;
-      }
-    }
-  }
-
   const scener::ScenedStory& story_;
   const Session& session_;
   const DirectorConfig& config_;
@@ -549,7 +628,9 @@ class StoryDirector {
   int pov_ = -1;
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
-  std::set<size_t> used_;  // occurrences already told in this scene
+  std::set<size_t> used_;     // occurrences already told in this scene
+  std::string previousZone_;  // where the scene told before opened
+  int previousEnd_ = 0;       // and its last tick
 };
 
 }  // namespace

@@ -29,6 +29,12 @@ struct DirectorConfig {
   int conversationGap = 105;       // ticks: lines this close belong to one conversation
   int eventLead = 35;              // ticks before an interesting event where its cause is sought
                                    // (the smoothed l rises after the shot that raises it)
+  int expositionLead = 10;         // ticks between a scene's opening frame and its first event
+  int stillGap = 1050;             // ticks: a scene this soon after one in the same zone is "still"
+                                   // there; later, or elsewhere, it comes "later"
+  int beatSceneReach = 350;        // ticks around key beats outside every scene of the story:
+                                   // a scene of its own, which takes in beats this close
+  int talkOverActionGap = 35;      // ticks: a line this near a fight's frame is said on it
   std::string scenedPath;          // written into the script
   std::string logPath;             // written into the script
 };

@@ -68,23 +68,19 @@ std::vector<Idiom> makeIdioms() {
                         "{actor} in the thick of the fight")};
   idioms.push_back(crowd);
 
-  // Firing (Figure 5): the shooter just before and just after, then the one hit.
+  // Firing (Figure 5), action to action: the shot, the shooter with the one aimed at, then the
+  // outcome on the one hit.
   for (PovRole role : {PovRole::kActor, PovRole::kTarget}) {
     Idiom firing;
     firing.name = "firing";
     firing.kind = "shoot";
     firing.pov = role;
     firing.outcomeKinds = {"hit", "kill"};
-    firing.frames = {frame(kEvent, -3, kActor, kTarget, Shot::kMedium, Transition::kSubject,
-                           LayoutHint::kSmall, "{actor} aims the {weapon} at {target}"),
-                     frame(kOutcome, 2, kActor, kTarget, Shot::kMedium, Transition::kAction,
+    firing.frames = {frame(kEvent, 1, kActor, kTarget, Shot::kMedium, Transition::kSubject,
                            LayoutHint::kSmall, "{actor} fires the {weapon} at {target}", true),
-                     frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kSubject,
-                           LayoutHint::kSmall, "{target} is hit"),
-                     frame(kOutcome, 14, kTarget, kActor, Shot::kCloseUp, Transition::kAction,
-                           LayoutHint::kSmall, "{target} reels from the blow")};
-    firing.frames[2].deadDescription = "{target} goes down";
-    firing.frames[3].deadDescription = "{target} lies still";
+                     frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kAction,
+                           LayoutHint::kSmall, "{target} is hit")};
+    firing.frames[1].deadDescription = "{target} goes down";
     idioms.push_back(firing);
   }
 

@@ -49,30 +49,28 @@ std::vector<std::string> wordsOf(const std::string& text) {
   return words;
 }
 
-TEST_CASE("a firing event gives two frames of the shooter and two of the one hit, in tick order") {
+TEST_CASE("a firing event is told action to action: the shot, then the one hit") {
   StoryFixture fixture(400);
   fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
   fixture.event(100, "shoot", "green", "m1").weapon = "shotgun";
   fixture.event(103, "hit", "green", "m1").damage = 30;
   const DirectingScript script = direct(fixture, 1);
   const auto firing = framesOf(script, "firing");
-  REQUIRE(firing.size() == 4);
+  REQUIRE(firing.size() == 2);
   CHECK(firing[0]->main == "green");
-  CHECK(firing[1]->main == "green");
-  CHECK(firing[2]->main == "m1");
-  CHECK(firing[3]->main == "m1");
-  CHECK(firing[0]->tick < 100);   // just before the shot
-  CHECK(firing[1]->tick >= 103);  // just after its outcome
-  for (size_t i = 1; i < firing.size(); ++i) CHECK(firing[i - 1]->tick <= firing[i]->tick);
-  CHECK(firing[1]->transition == Transition::kAction);
-  CHECK(firing[2]->transition == Transition::kSubject);
-  CHECK(firing[3]->transition == Transition::kAction);
-  CHECK(firing[1]->soundEffect == "KRAK!");
-  CHECK(firing[1]->description == "Green fires the shotgun at the imp");
   CHECK(firing[0]->secondary == std::vector<std::string>{"m1"});
+  CHECK(firing[0]->tick >= 100);  // the shot itself
+  CHECK(firing[0]->tick < 103);
+  CHECK(firing[0]->soundEffect == "KRAK!");
+  CHECK(firing[0]->description == "Green fires the shotgun at the imp");
+  CHECK(firing[0]->transition == Transition::kSubject);
+  CHECK(firing[1]->main == "m1");
+  CHECK(firing[1]->tick >= 103);  // its outcome
+  CHECK(firing[1]->transition == Transition::kAction);
+  CHECK(firing[1]->description == "The imp is hit");
 }
 
-TEST_CASE("a target the shot kills goes down instead of reeling") {
+TEST_CASE("a target the shot kills goes down, and the kill is not told again") {
   StoryFixture fixture(400);
   fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
   fixture.event(100, "shoot", "green", "m1").weapon = "shotgun";
@@ -84,13 +82,15 @@ TEST_CASE("a target the shot kills goes down instead of reeling") {
   dies.values.health = 0;
   for (Tick& tick : session.ticks)
     if (tick.t == 103) tick.changes.push_back(dies);
-  DirectorConfig config;
-  config.level = 1;
-  const DirectingScript script = directStory(fixture.story(), session, config);
-  const auto firing = framesOf(script, "firing");
-  REQUIRE(firing.size() == 4);
-  CHECK(firing[2]->description == "The imp goes down");
-  CHECK(firing[3]->description == "The imp lies still");
+  for (int level : {1, 4}) {
+    DirectorConfig config;
+    config.level = level;
+    const DirectingScript script = directStory(fixture.story(), session, config);
+    const auto firing = framesOf(script, "firing");
+    REQUIRE(firing.size() == 2);
+    CHECK(firing[1]->description == "The imp goes down");
+    CHECK(framesOf(script, "kill").empty());
+  }
 }
 
 TEST_CASE("a pistol shot sounds different from a shotgun's") {
@@ -176,13 +176,26 @@ TEST_CASE("balloon text is split on word boundaries within the limit and keeps e
   CHECK(splitBalloonText("averyveryverylongword x", 5).front() == "averyveryverylongword");
 }
 
-TEST_CASE("each scene opens with an exposition frame captioned with its zone") {
+TEST_CASE("each scene opens a moment before its first event, captioned with where it is") {
   StoryFixture fixture(1000);
   fixture.scene(0, 400, "z1", {"m1"}).scene(401, 1000, "z2", {"blue"});
   fixture.bump(100, 120, 150, 45).bump(600, 620, 660, 45);
   fixture.event(110, "shoot", "green", "m1").weapon = "pistol";
   fixture.event(615, "pickup", "green", "m1");
-  const DirectingScript script = direct(fixture, 1);
+  Session session = fixture.session();
+  Change moves;  // green walks into the armoury before the second scene
+  moves.entity = 0;
+  moves.mark(Attribute::kZone);
+  moves.values.zone = 1;
+  Tick at450;
+  at450.t = 450;
+  at450.changes.push_back(moves);
+  session.ticks.insert(std::find_if(session.ticks.begin(), session.ticks.end(),
+                                    [](const Tick& tick) { return tick.t > 450; }),
+                       at450);
+  DirectorConfig config;
+  config.level = 1;
+  const DirectingScript script = directStory(fixture.story(), session, config);
   REQUIRE(script.scenes.size() == 2);
   for (const SceneDirective& scene : script.scenes) {
     REQUIRE(!scene.frames.empty());
@@ -191,10 +204,14 @@ TEST_CASE("each scene opens with an exposition frame captioned with its zone") {
     CHECK(first.shot == Shot::kWide);
     CHECK(first.transition == Transition::kScene);
     CHECK(first.hint == LayoutHint::kBig);
-    CHECK(first.tick == scene.start);
+    REQUIRE(scene.frames.size() > 1);
+    CHECK(first.tick >= scene.start);
+    CHECK(first.tick <= scene.frames[1].tick);
+    CHECK(scene.frames[1].tick - first.tick <= 10);
   }
   CHECK(script.scenes[0].frames[0].caption == "In the courtyard…");
-  CHECK(script.scenes[1].frames[0].caption == "Meanwhile, in the armoury…");
+  CHECK(script.scenes[1].frames[0].caption == "Later, in the armoury…");
+  CHECK(script.scenes[1].zone == "z2");
 }
 
 // A busy story: fights, talk, pickups and a death, overlapping.
@@ -367,6 +384,78 @@ TEST_CASE("a point of view the session lacks is an input error") {
   story.pov = "red";
   CHECK_THROWS_WITH(directStory(story, fixture.session(), {}),
                     Catch::Contains("fixture-scened.xml") && Catch::Contains("'red'"));
+}
+
+// Every frame of the script at a tick within `reach` of t.
+std::vector<const FrameDirective*> framesNear(const DirectingScript& script, int t, int reach) {
+  std::vector<const FrameDirective*> found;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (std::abs(frame.tick - t) <= reach && frame.idiom != "exposition") found.push_back(&frame);
+  return found;
+}
+
+bool shows(const FrameDirective& frame, const std::string& id) {
+  return frame.main == id ||
+         std::find(frame.secondary.begin(), frame.secondary.end(), id) != frame.secondary.end();
+}
+
+TEST_CASE("the detailed level tells every key beat, even one outside every interesting event") {
+  StoryFixture fixture(3000);
+  fixture.entity("m2", "monster", "zombieman", 300, 0).entity("i1", "item", "shotgun", 50, 50);
+  fixture.entity("i2", "item", "clip", 60, 60);
+  fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
+  fixture.event(100, "shoot", "green", "m1").weapon = "pistol";
+  // Quiet as far as the smoothed l goes, and in no scene of the story.
+  fixture.event(1500, "pickup", "green", "i1");
+  fixture.event(1600, "pickup", "green", "i2");
+  fixture.event(2000, "shoot", "green", "m2").weapon = "shotgun";
+  fixture.event(2002, "kill", "green", "m2").weapon = "shotgun";
+  fixture.say(2500, "blue", "green", "Nice shot.");
+  const DirectingScript detailed = direct(fixture, 4);
+  const auto pickup = framesNear(detailed, 1500, 35);
+  REQUIRE(pickup.size() == 1);
+  CHECK(pickup[0]->idiom == "pickup");
+  CHECK(shows(*pickup[0], "i1"));
+  CHECK(pickup[0]->tick < 1500);                  // the shotgun still lies there
+  CHECK(framesNear(detailed, 1600, 35).empty());  // a clip is no key beat
+  const auto kill = framesNear(detailed, 2001, 35);
+  REQUIRE(kill.size() == 2);  // the shot and the fall
+  CHECK(kill[0]->main == "green");
+  CHECK(kill[1]->main == "m2");
+  const auto line = framesNear(detailed, 2500, 35);
+  REQUIRE(line.size() == 1);
+  REQUIRE(line[0]->balloons.size() == 1);
+  CHECK(line[0]->balloons[0].text == "Nice shot.");
+  // Beats outside the story's scenes get scenes of their own, in time order.
+  for (size_t i = 1; i < detailed.scenes.size(); ++i)
+    CHECK(detailed.scenes[i - 1].end < detailed.scenes[i].frames.front().tick);
+  // The coarser levels keep to the interesting events.
+  CHECK(framesNear(direct(fixture, 3), 2001, 35).empty());
+}
+
+TEST_CASE("a line said during a fight is a balloon on the fight's frame, not frames of its own") {
+  StoryFixture fixture(3000);
+  fixture.entity("m2", "monster", "zombieman", 300, 0);
+  fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
+  fixture.event(100, "shoot", "green", "m1").weapon = "pistol";
+  fixture.event(2000, "shoot", "green", "m2").weapon = "shotgun";
+  fixture.event(2002, "kill", "green", "m2").weapon = "shotgun";
+  fixture.say(2010, "green", "blue", "Got one!");
+  const DirectingScript detailed = direct(fixture, 4);
+  CHECK(framesOf(detailed, "conversation").empty());
+  const auto fight = framesNear(detailed, 2005, 35);
+  REQUIRE(fight.size() == 2);
+  int balloons = 0;
+  for (const FrameDirective* frame : fight) {
+    for (const BalloonDirective& balloon : frame->balloons) {
+      CHECK(balloon.speaker == "green");
+      CHECK(balloon.text == "Got one!");
+      CHECK(shows(*frame, "green"));
+      ++balloons;
+    }
+  }
+  CHECK(balloons == 1);
 }
 
 }  // namespace

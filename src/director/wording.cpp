@@ -1,0 +1,75 @@
+// The words of frames (see wording.h).
+#include "director/wording.h"
+
+#include <algorithm>
+#include <cctype>
+#include <utility>
+
+namespace gamecomic::director {
+
+std::string entityName(const Session& session, int entity) {
+  if (entity < 0) return "";
+  const Entity& e = session.entities[static_cast<size_t>(entity)];
+  if (e.entityClass == "player" || (e.name != e.id && !e.name.empty())) return e.name;
+  if (!e.kind.empty()) return "the " + e.kind;
+  return e.id;
+}
+
+std::string entityNames(const Session& session, const std::vector<int>& entities) {
+  std::vector<std::pair<std::string, int>> counted;
+  for (int entity : entities) {
+    const std::string name = entityName(session, entity);
+    auto found = std::find_if(counted.begin(), counted.end(),
+                              [&](const auto& c) { return c.first == name; });
+    if (found == counted.end())
+      counted.push_back({name, 1});
+    else
+      ++found->second;
+  }
+  static const char* const kCounts[] = {"", "", "two", "three", "four", "five", "six"};
+  std::string text;
+  for (size_t i = 0; i < counted.size(); ++i) {
+    auto [name, count] = counted[i];
+    if (count > 1 && name.rfind("the ", 0) == 0) {
+      name = name.substr(4);
+      if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0)
+        name.replace(name.size() - 3, 3, "men");
+      else
+        name += "s";
+      name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
+    }
+    text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
+  }
+  return text;
+}
+
+std::string zoneName(const Session& session, const std::string& zoneId) {
+  const int zone = session.findZone(zoneId);
+  return zone < 0 ? std::string() : session.zones[static_cast<size_t>(zone)].name;
+}
+
+std::string capitalized(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+void replaceAll(std::string& text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+BalloonKind balloonKindOf(const Event& event) {
+  const auto tone = event.extra.find("tone");
+  if (tone != event.extra.end()) {
+    if (tone->second == "shout") return BalloonKind::kShout;
+    if (tone->second == "whisper") return BalloonKind::kWhisper;
+    return BalloonKind::kSpeech;
+  }
+  const std::string& text = event.text;
+  if (text.size() >= 3 && text.compare(text.size() - 3, 3, "...") == 0)
+    return BalloonKind::kWhisper;
+  if (!text.empty() && text.back() == '!') return BalloonKind::kShout;
+  return BalloonKind::kSpeech;
+}
+
+}  // namespace gamecomic::director

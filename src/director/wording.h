@@ -1,0 +1,26 @@
+// The words of frames: names of entities and zones as captions and descriptions say them, and
+// the kind of balloon a line is said in.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "director/directing.h"
+#include "log/session.h"
+
+namespace gamecomic::director {
+
+// "Green", "the imp" (a monster or item by kind), the id when there is nothing better; "" for -1.
+std::string entityName(const Session& session, int entity);
+// "Blue, two zombiemen and the imp": names in order, the same kind counted once.
+std::string entityNames(const Session& session, const std::vector<int>& entities);
+// The zone's readable name, "" when the log has no such zone.
+std::string zoneName(const Session& session, const std::string& zoneId);
+
+std::string capitalized(std::string text);
+void replaceAll(std::string& text, const std::string& from, const std::string& to);
+
+// Shout for "!", whisper for "...", speech otherwise, unless the event says its tone.
+BalloonKind balloonKindOf(const Event& event);
+
+}  // namespace gamecomic::director
