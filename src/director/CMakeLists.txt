@@ -8,6 +8,7 @@ add_library(gc_director
   frame_rules.cpp
   director.cpp
   idioms.cpp
+  key_beats.cpp
   pictures.cpp
   wording.cpp)
 target_link_libraries(gc_director

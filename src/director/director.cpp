@@ -9,19 +9,12 @@
 
 #include "core/error.h"
 #include "director/frame_rules.h"
+#include "director/key_beats.h"
 #include "director/wording.h"
 #include "log/replay.h"
-#include "world/things.h"
 
 namespace gamecomic::director {
 namespace {
-
-// One event of the session with its tick, in log order.
-struct Occurrence {
-  int tick = 0;
-  const Event* event = nullptr;
-  size_t order = 0;  // place in the log, for ties and for "used"
-};
 
 // The roles of a trigger, as entity indexes (-1 when none).
 struct Cast {
@@ -36,7 +29,8 @@ struct Cast {
 struct ScenePlan {
   scener::Scene scene;
   std::vector<FrameDirective> frames;
-  std::set<size_t> used;
+  std::set<size_t> used;  // occurrences told
+  std::set<int> peaks;    // interesting events told, by their peak
   bool fromStory = true;
 };
 
@@ -69,43 +63,27 @@ class StoryDirector {
       script.threshold = scener::levelThreshold(story_, config_.level);
     }
 
-    // The events at this threshold, and inside them those of every coarser level: a coarser
-    // level's events are told first and the same way, so a finer level tells all they tell.
-    std::vector<double> thresholds;
-    for (int level = 1; level <= scener::kLevelsOfDetail; ++level) {
-      const double threshold = scener::levelThreshold(story_, level);
-      if (threshold > script.threshold) thresholds.push_back(threshold);
-    }
-    std::sort(thresholds.begin(), thresholds.end(), std::greater<>());
-    thresholds.push_back(script.threshold);
-    std::map<int, std::vector<std::vector<scener::InterestingEvent>>> byScene;  // per threshold
-    for (size_t k = 0; k < thresholds.size(); ++k) {
-      for (scener::SceneEvents& found : scener::findInterestingEvents(story_, thresholds[k])) {
-        auto& lists = byScene[found.scene];
-        lists.resize(thresholds.size());
-        lists[k] = std::move(found.events);
-      }
-    }
-
+    // Told coarsest first, and each level as it is told alone, so that a finer level tells all
+    // a coarser one tells: level 1's key beats (the highlights), then for each finer level its
+    // interesting events and its key beats. An explicit threshold tells the interesting events
+    // of every coarser level and its own.
     std::vector<ScenePlan> plans;
-    for (const auto& [sceneIndex, lists] : byScene) {
-      if (lists.back().empty()) continue;  // no event at this threshold
-      ScenePlan plan;
-      plan.scene = story_.scenes[static_cast<size_t>(sceneIndex)];
-      scene_ = &plan.scene;
-      used_.clear();
-      std::set<int> toldPeaks;
-      for (const auto& events : lists) {
-        for (const scener::InterestingEvent& event : events) {
-          if (!toldPeaks.insert(event.peak).second) continue;
-          tellEvent(event, plan.frames);
-        }
+    if (config_.threshold) {
+      std::vector<double> thresholds;
+      for (int level = 1; level <= scener::kLevelsOfDetail; ++level) {
+        const double threshold = scener::levelThreshold(story_, level);
+        if (threshold > script.threshold) thresholds.push_back(threshold);
       }
-      plan.used = std::move(used_);
-      plans.push_back(std::move(plan));
+      std::sort(thresholds.begin(), thresholds.end(), std::greater<>());
+      thresholds.push_back(script.threshold);
+      for (const double threshold : thresholds) tellEventsAt(plans, threshold);
+    } else {
+      for (int level = 1; level <= config_.level; ++level) {
+        if (level > 1) tellEventsAt(plans, scener::levelThreshold(story_, level));
+        tellKeyBeats(plans, beatsForLevel(session_, story_, pov_, occurrences_, level,
+                                          config_.highlightWindows));
+      }
     }
-    // The detailed telling tells every key beat of the point of view, in a scene or not.
-    if (!config_.threshold && config_.level == scener::kLevelsOfDetail) tellKeyBeats(plans);
     scene_ = nullptr;
 
     std::stable_sort(plans.begin(), plans.end(), [](const ScenePlan& a, const ScenePlan& b) {
@@ -215,49 +193,56 @@ class StoryDirector {
 
   // ---- key beats ----
 
-  // Kills, the death, weapons and power-ups picked up, lines said by or to the point of view.
-  bool isKeyBeat(const Event& event) const {
-    if (event.kind == "kill" || event.kind == "die") return event.a == pov_;
-    if (event.kind == "say") return event.a == pov_ || event.b == pov_;
-    if (event.kind != "pickup" || event.a != pov_ || event.b < 0) return false;
-    const world::ThingKind* kind =
-        world::thingKindNamed(session_.entities[static_cast<size_t>(event.b)].kind);
-    return kind && (kind->thingClass == world::ThingClass::kWeapon ||
-                    kind->thingClass == world::ThingClass::kPowerup);
-  }
-
   // The plan a beat at tick belongs in: the scene told around it, the story's scene around it,
   // or a scene made around beats that fall outside every scene of the story.
-  ScenePlan& planAt(std::vector<ScenePlan>& plans, int tick) {
+  ScenePlan& planOf(std::vector<ScenePlan>& plans, const scener::Scene& scene) {
     for (ScenePlan& plan : plans) {
-      if (plan.scene.start <= tick && tick <= plan.scene.end) return plan;
+      if (plan.fromStory && plan.scene.number == scene.number) return plan;
     }
+    plans.push_back({scene, {}, {}, {}, true});
+    return plans.back();
+  }
+
+  // A scene made around key beats lies between the story's scenes, never over one.
+  ScenePlan& planAt(std::vector<ScenePlan>& plans, int tick) {
+    int low = 0, high = story_.lastTick;
     for (const scener::Scene& scene : story_.scenes) {
-      if (scene.start <= tick && tick <= scene.end) {
-        plans.push_back({scene, {}, {}, true});
-        return plans.back();
-      }
+      if (scene.start <= tick && tick <= scene.end) return planOf(plans, scene);
+      if (scene.end < tick) low = std::max(low, scene.end + 1);
+      if (scene.start > tick) high = std::min(high, scene.start - 1);
     }
     const int reach = config_.beatSceneReach;
     for (ScenePlan& plan : plans) {
-      if (!plan.fromStory && plan.scene.end < tick && tick - plan.scene.end <= reach) {
-        plan.scene.end = std::min(story_.lastTick, tick + reach);
-        return plan;
-      }
+      if (plan.fromStory || plan.scene.start > tick || tick - plan.scene.end > reach) continue;
+      if (plan.scene.start < low) continue;  // on the other side of a scene of the story
+      plan.scene.end = std::max(plan.scene.end, std::min(high, tick + reach));
+      return plan;
     }
     ScenePlan plan;
     plan.fromStory = false;
-    plan.scene.start = std::max(0, tick - reach);
-    plan.scene.end = std::min(story_.lastTick, tick + reach);
+    plan.scene.start = std::max(low, tick - reach);
+    plan.scene.end = std::min(high, tick + reach);
     plans.push_back(std::move(plan));
     return plans.back();
   }
 
-  void tellKeyBeats(std::vector<ScenePlan>& plans) {
+  void tellEventsAt(std::vector<ScenePlan>& plans, double threshold) {
+    for (scener::SceneEvents& found : scener::findInterestingEvents(story_, threshold)) {
+      ScenePlan& plan = planOf(plans, story_.scenes[static_cast<size_t>(found.scene)]);
+      scene_ = &plan.scene;
+      used_ = std::move(plan.used);
+      for (const scener::InterestingEvent& event : found.events) {
+        if (plan.peaks.insert(event.peak).second) tellEvent(event, plan.frames);
+      }
+      plan.used = std::move(used_);
+    }
+  }
+
+  void tellKeyBeats(std::vector<ScenePlan>& plans, const std::set<size_t>& beats) {
     std::set<size_t> told;
     for (const ScenePlan& plan : plans) told.insert(plan.used.begin(), plan.used.end());
     for (const Occurrence& occurrence : occurrences_) {
-      if (told.count(occurrence.order) || !isKeyBeat(*occurrence.event)) continue;
+      if (told.count(occurrence.order) || !beats.count(occurrence.order)) continue;
       ScenePlan& plan = planAt(plans, occurrence.tick);
       scene_ = &plan.scene;
       used_ = std::move(plan.used);

@@ -35,6 +35,8 @@ struct DirectorConfig {
   int beatSceneReach = 350;        // ticks around key beats outside every scene of the story:
                                    // a scene of its own, which takes in beats this close
   int talkOverActionGap = 35;      // ticks: a line this near a fight's frame is said on it
+  int highlightWindows = 6;        // level 1 tells the strongest key beat of each of this many
+                                   // stretches of the session; each finer level twice as many
   std::string scenedPath;          // written into the script
   std::string logPath;             // written into the script
 };

@@ -168,8 +168,34 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   std::map<std::string, std::vector<publish::LevelLink>> levelsByPov;
   for (const Made& entry : made)
     levelsByPov[entry.book.pov].push_back({entry.id, entry.book.levelOfDetail});
+  // The report's figures of every book first: a book's figures compare it with the next level's.
+  std::vector<BookFigures> figures;
+  std::vector<std::optional<BeatCoverage>> coverage(made.size());
+  if (request.report) {
+    for (size_t i = 0; i < made.size(); ++i) {
+      figures.push_back(
+          measureBook(made[i].book, made[i].panels, made[i].panelsDir, made[i].frames));
+      if (truth)
+        coverage[i] = measureBeats(truth->players[made[i].book.pov], made[i].book, made[i].panels,
+                                   session.tickrate);
+    }
+    for (size_t i = 0; i < made.size(); ++i) {
+      for (size_t j = 0; j < made.size() && coverage[i]; ++j) {
+        if (!coverage[j] || made[j].book.pov != made[i].book.pov ||
+            made[j].book.levelOfDetail != made[i].book.levelOfDetail + 1)
+          continue;
+        int here = 0, there = 0;
+        for (size_t b = 0; b < coverage[i]->shown.size(); ++b) {
+          here += coverage[i]->shown[b];
+          there += coverage[i]->shown[b] && coverage[j]->shown[b];
+        }
+        coverage[i]->shownAtNextLevel = here ? static_cast<double>(there) / here : 1.0;
+      }
+    }
+  }
   std::vector<publish::PublishedBook> published;
-  for (const Made& entry : made) {
+  for (size_t i = 0; i < made.size(); ++i) {
+    const Made& entry = made[i];
     publish::PublishOptions options;
     options.formats = formats;
     options.outDir = request.output;
@@ -182,14 +208,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     for (const auto& warning : done.warnings) summary.warnings.push_back(warning);
     summary.books.push_back({entry.id, entry.frames, done.pageCount});
     if (request.report) {
-      const BookFigures figures =
-          measureBook(entry.book, entry.panels, entry.panelsDir, entry.frames);
-      std::optional<BeatCoverage> coverage;
-      if (truth)
-        coverage = measureBeats(truth->players[entry.book.pov], entry.book, entry.panels,
-                                session.tickrate);
       writeFileAtomically(request.output / entry.id / "report.json",
-                          reportJson(entry.id, entry.book, figures, coverage));
+                          reportJson(entry.id, entry.book, figures[i], coverage[i]));
     }
     published.push_back(std::move(done));
   }

@@ -67,6 +67,7 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
   const auto placed = placedPanels(book, panels);
   BeatCoverage coverage;
   for (const std::string& kind : keyBeatKinds()) coverage.byKind[kind];
+  int killPanels = 0, killsShown = 0;
   for (const KeyBeat& beat : beats) {
     const bool shown = std::any_of(placed.begin(), placed.end(), [&](const auto& entry) {
       return entry.second && tells(*entry.second, beat, tickrate);
@@ -76,6 +77,24 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
     ++coverage.all.beats;
     count.shown += shown;
     coverage.all.shown += shown;
+    coverage.shown.push_back(shown);
+    if (beat.kind != "kill" || !shown) continue;
+    ++killsShown;
+    for (const auto& [place, panel] : placed)
+      killPanels += panel && std::abs(panel->tick - beat.tick) < tickrate;
+  }
+  coverage.framesPerShownKill = killsShown ? static_cast<double>(killPanels) / killsShown : 0;
+  int firstPanel = -1, lastPanel = -1;
+  for (const auto& [place, panel] : placed) {
+    if (!panel) continue;
+    firstPanel = firstPanel < 0 ? panel->tick : std::min(firstPanel, panel->tick);
+    lastPanel = std::max(lastPanel, panel->tick);
+  }
+  if (!beats.empty() && firstPanel >= 0) {
+    const int first = beats.front().tick, last = beats.back().tick;
+    const int covered = std::min(last, lastPanel) - std::max(first, firstPanel);
+    coverage.spanCovered =
+        last > first ? std::max(0.0, static_cast<double>(covered) / (last - first)) : 1.0;
   }
   return coverage;
 }
@@ -103,9 +122,20 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
       balloonCovered += coveredPixels(mask, balloon.box);
     }
   }
+  int spoken = 0, speakerSeen = 0;
   double foreground = 0, kept = 0;
   for (const auto& [placed, panel] : placedPanels(book, panels)) {
     ++figures.panels;
+    if (!panel) continue;
+    figures.panelsWithNoEntity += panel->entities.empty();
+    for (const Balloon& balloon : panel->balloons) {
+      if (balloon.speaker.empty() || balloon.kind == BalloonKind::kCaption ||
+          balloon.kind == BalloonKind::kSound)
+        continue;
+      ++spoken;
+      speakerSeen += std::any_of(panel->entities.begin(), panel->entities.end(),
+                                 [&](const PanelEntity& e) { return e.id == balloon.speaker; });
+    }
     if (!panel || panel->foreground.empty()) continue;
     const Rect& box = panel->foreground;
     foreground += box.width * box.height;
@@ -114,6 +144,7 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
   figures.mainVisibleShare = withMain ? static_cast<double>(mainSeen) / withMain : 1;
   figures.balloonOverForeground = balloonArea > 0 ? balloonCovered / balloonArea : 0;
   figures.foregroundLostToPruning = foreground > 0 ? 1 - kept / foreground : 0;
+  figures.speakerInPictureShare = spoken ? static_cast<double>(speakerSeen) / spoken : 1;
   return figures;
 }
 
@@ -124,10 +155,11 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       "{},\n"
       "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": "
       "{:.4f},\n"
-      "  \"foreground_lost_to_pruning_share\": {:.4f}",
+      "  \"foreground_lost_to_pruning_share\": {:.4f},\n  \"panels_with_no_entity\": {},\n"
+      "  \"speaker_in_picture_share\": {:.4f}",
       jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels,
       figures.pages, figures.mainVisibleShare, figures.balloonOverForeground,
-      figures.foregroundLostToPruning);
+      figures.foregroundLostToPruning, figures.panelsWithNoEntity, figures.speakerInPictureShare);
   if (coverage) {
     out += fmt::format(
         ",\n  \"truth\": {{\n    \"beats\": {},\n    \"shown\": {},\n    \"share\": {:.4f}",
@@ -136,6 +168,12 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       out += fmt::format(",\n    {}: {{\"beats\": {}, \"shown\": {}}}", jsonQuoted(kind),
                          count.beats, count.shown);
     }
+    out +=
+        fmt::format(",\n    \"frames_per_shown_kill\": {:.2f},\n    \"span_covered_share\": {:.4f}",
+                    coverage->framesPerShownKill, coverage->spanCovered);
+    if (coverage->shownAtNextLevel)
+      out +=
+          fmt::format(",\n    \"shown_at_next_level_share\": {:.4f}", *coverage->shownAtNextLevel);
     out += "\n  }";
   }
   return out + "\n}\n";

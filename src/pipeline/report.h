@@ -21,6 +21,8 @@ struct BookFigures {
   double mainVisibleShare = 0;         // panels whose main entity is in the picture
   double balloonOverForeground = 0;    // share of balloon area that covers an entity
   double foregroundLostToPruning = 0;  // share of the foreground boxes' area cut off by the crops
+  int panelsWithNoEntity = 0;          // laid-out panels whose picture shows nobody and nothing
+  double speakerInPictureShare = 1;    // balloons (not captions or sounds) whose speaker is seen
 };
 
 // How many of the point of view's key beats the book shows, by kind.
@@ -31,6 +33,12 @@ struct BeatCoverage {
   };
   std::map<std::string, Count> byKind;  // every kind of keyBeatKinds()
   Count all;
+  std::vector<bool> shown;        // per beat, in the order given
+  double framesPerShownKill = 0;  // panels less than a second from a shown kill, on average
+  double spanCovered = 0;         // share of the span from the first beat to the last that lies
+                                  // between the book's first and last panel
+  std::optional<double> shownAtNextLevel;  // of the beats shown here, the share the next
+                                           // level's book shows too; unset without such a book
   double share() const { return all.beats ? static_cast<double>(all.shown) / all.beats : 1; }
 };
 

@@ -54,7 +54,7 @@ TEST_CASE("a firing event is told action to action: the shot, then the one hit")
   fixture.scene(0, 400, "z1", {"m1"}).bump(90, 105, 130, 45);
   fixture.event(100, "shoot", "green", "m1").weapon = "shotgun";
   fixture.event(103, "hit", "green", "m1").damage = 30;
-  const DirectingScript script = direct(fixture, 1);
+  const DirectingScript script = direct(fixture, 2);
   const auto firing = framesOf(script, "firing");
   REQUIRE(firing.size() == 2);
   CHECK(firing[0]->main == "green");
@@ -115,7 +115,7 @@ TEST_CASE("a conversation of n lines alternates the speakers and keeps every wor
     fixture.say(t, speaker, speaker == "green" ? "blue" : "green", text);
     t += 20;
   }
-  const DirectingScript script = direct(fixture, 1);
+  const DirectingScript script = direct(fixture, 2);
   const auto frames = framesOf(script, "conversation");
   REQUIRE(frames.size() > lines.size());  // the long line goes on in a second frame
   std::vector<std::string> speakers;
@@ -194,7 +194,7 @@ TEST_CASE("each scene opens a moment before its first event, captioned with wher
                                     [](const Tick& tick) { return tick.t > 450; }),
                        at450);
   DirectorConfig config;
-  config.level = 1;
+  config.level = 2;
   const DirectingScript script = directStory(fixture.story(), session, config);
   REQUIRE(script.scenes.size() == 2);
   for (const SceneDirective& scene : script.scenes) {
@@ -263,9 +263,11 @@ TEST_CASE("a finer level of detail tells every event a coarser one tells") {
   for (int level = 1; level <= 4; ++level) {
     const DirectingScript script = direct(fixture, level);
     frames[level] = script.frameCount();
+    // Every frame but the openings, which each level places before its own first event.
     for (const SceneDirective& scene : script.scenes)
       for (const FrameDirective& frame : scene.frames)
-        told[level].insert({scene.number, frame.idiom, frame.main, frame.tick});
+        if (frame.idiom != "exposition")
+          told[level].insert({scene.number, frame.idiom, frame.main, frame.tick});
   }
   for (int level = 2; level <= 4; ++level) {
     INFO("level " << level);
@@ -296,7 +298,7 @@ TEST_CASE("a shielded point of view is shown in first person") {
   fixture.event(180, "shield", "green").on = true;
   const Session session = shieldedFrom(fixture, 180);
   DirectorConfig config;
-  config.level = 1;
+  config.level = 2;
   const DirectingScript script = directStory(fixture.story(), session, config);
   const auto frames = framesOf(script, "shielded");
   REQUIRE(frames.size() == 2);
@@ -332,7 +334,7 @@ TEST_CASE("a peak with many entities is one wide frame of the point between them
   StoryFixture fixture(600);
   fixture.entity("m2", "monster", "imp", 100, 300).entity("m3", "monster", "imp", -100, 300);
   fixture.scene(0, 600, "z1", {"m1", "m2", "m3", "blue"}).bump(200, 250, 300, 45);
-  const DirectingScript script = direct(fixture, 1);
+  const DirectingScript script = direct(fixture, 2);
   const auto frames = framesOf(script, "melee");
   REQUIRE(frames.size() == 1);
   CHECK(frames[0]->shot == Shot::kWide);
@@ -363,7 +365,7 @@ TEST_CASE("a new kind of event gets an idiom by adding a row to the table") {
   fixture.scene(0, 600, "z1", {"blue"}).bump(200, 250, 300, 45);
   fixture.event(240, "wave", "green", "blue");
   DirectorConfig config;
-  config.level = 1;
+  config.level = 2;
   Idiom wave;
   wave.name = "greeting";
   wave.kind = "wave";
@@ -430,8 +432,44 @@ TEST_CASE("the detailed level tells every key beat, even one outside every inter
   // Beats outside the story's scenes get scenes of their own, in time order.
   for (size_t i = 1; i < detailed.scenes.size(); ++i)
     CHECK(detailed.scenes[i - 1].end < detailed.scenes[i].frames.front().tick);
-  // The coarser levels keep to the interesting events.
-  CHECK(framesNear(direct(fixture, 3), 2001, 35).empty());
+}
+
+TEST_CASE("the highlights are the strongest beats of the whole session, not its first burst") {
+  StoryFixture fixture(7000);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(90, 105, 130, 45);
+  for (int i = 0; i < 8; ++i) {  // a burst of kills at the start
+    const std::string victim = "k" + std::to_string(i);
+    fixture.entity(victim, "monster", "zombieman", 100 + 20 * i, 0);
+    fixture.event(100 + 50 * i, "shoot", "green", victim).weapon = "pistol";
+    fixture.event(102 + 50 * i, "kill", "green", victim).weapon = "pistol";
+  }
+  for (int t = 1500; t <= 6500; t += 1000) fixture.say(t, "blue", "green", "Still there?");
+  fixture.entity("k9", "monster", "imp", 0, 300);
+  fixture.event(4200, "shoot", "green", "k9").weapon = "shotgun";
+  fixture.event(4203, "kill", "green", "k9").weapon = "shotgun";
+  const DirectingScript highlights = direct(fixture, 1);
+  int first = 7000, last = 0;
+  size_t frames = 0;
+  for (const SceneDirective& scene : highlights.scenes) {
+    for (const FrameDirective& frame : scene.frames) {
+      first = std::min(first, frame.tick);
+      last = std::max(last, frame.tick);
+      ++frames;
+    }
+  }
+  CHECK(last - first >= 0.6 * (6500 - 100));  // spread over the span of the beats
+  CHECK(frames <= 24);                         // two pages at most
+  CHECK(framesNear(highlights, 4201, 35).size() == 2);  // the late kill beats a line
+  // Each finer level tells more of the burst, down to every kill.
+  std::vector<size_t> burst(5);
+  for (int level = 1; level <= 4; ++level) {
+    const DirectingScript script = direct(fixture, level);
+    for (const FrameDirective* frame : framesNear(script, 300, 250))
+      burst[level] += frame->idiom == "firing" && frame->main == "green";
+  }
+  CHECK(burst[1] >= 1);
+  CHECK(burst[1] < burst[3]);
+  CHECK(burst[4] == 8);
 }
 
 TEST_CASE("a line said during a fight is a balloon on the fight's frame, not frames of its own") {

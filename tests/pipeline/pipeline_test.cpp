@@ -163,4 +163,38 @@ TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
   CHECK(coverage.byKind.at("powerup").beats == 0);
   CHECK(coverage.byKind.at("conversation").shown == 2);
   CHECK(coverage.share() == Approx(0.5));
+  CHECK(coverage.shown == std::vector<bool>{true, false, false, true, true, false});
+  CHECK(coverage.framesPerShownKill == Approx(1));  // p1 alone is within a second of the kill
+  // The beats (in the order given) run from tick 120 to 700, the laid-out panels from 100 to 600.
+  CHECK(coverage.spanCovered == Approx((600.0 - 120) / (700 - 120)));
+}
+
+TEST_CASE("a book's figures count the panels that show nobody and the speakers not seen") {
+  PanelSet panels;
+  Panel empty;
+  empty.id = "p1";
+  Panel unseen;  // the speaker talks from outside the picture
+  unseen.id = "p2";
+  unseen.entities = {{"m3", {}, {}}};
+  unseen.balloons.push_back({BalloonKind::kSpeech, "green", "Where are you?", {}, std::nullopt, 0});
+  unseen.balloons.push_back({BalloonKind::kCaption, "", "Later…", {}, std::nullopt, 0});
+  Panel seen;
+  seen.id = "p3";
+  seen.entities = {{"green", {}, {}}};
+  seen.balloons.push_back({BalloonKind::kShout, "green", "Here!", {}, std::nullopt, 0});
+  panels.panels = {empty, unseen, seen};
+  Book book;
+  BookPage page;
+  BookRow row;
+  for (const char* id : {"p1", "p2", "p3"}) {
+    BookPanel placed;
+    placed.panel = id;
+    row.panels.push_back(placed);
+  }
+  page.rows = {row};
+  book.pages = {page};
+  const pipeline::BookFigures figures = pipeline::measureBook(book, panels, ".", 3);
+  CHECK(figures.panels == 3);
+  CHECK(figures.panelsWithNoEntity == 1);
+  CHECK(figures.speakerInPictureShare == Approx(0.5));
 }
