@@ -17,6 +17,8 @@
 #include "director/director.h"
 #include "director/pictures.h"
 #include "log/reader.h"
+#include "panels/panels.h"
+#include "publish/publish.h"
 #include "render/gl_context.h"
 #include "render/session_views.h"
 #include "scener/scened_io.h"
@@ -37,6 +39,7 @@ struct DirectOptions {
   std::string mapPicture;
   std::string candidatesPicture;
   std::optional<int> frame;
+  std::string styleSheet = "classic";
   std::string output;
 };
 
@@ -122,7 +125,11 @@ void runDirect(const DirectOptions& options) {
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
   render::SessionViews views(world, session, context);
-  director::CameraSolver solver(world, session, views);
+  // Cameras are scored in the shape of the panels they will fill.
+  const StyleSheet sheet = StyleSheet::load(options.styleSheet, {publish::dataDir() / "styles"});
+  const panels::PanelsConfig panelsConfig = panels::readPanelsConfig(sheet);
+  director::CameraSolver solver(world, session, views,
+                                director::solverConfigFor(panelsConfig.width, panelsConfig.height));
   {
     ProgressBar progress("cameras", static_cast<long>(script.frameCount()));
     director::solveCameras(script, solver, &progress);
@@ -185,6 +192,8 @@ void addDirectCommand(CLI::App& app) {
   command->add_option("--candidates-picture", options->candidatesPicture,
                       "also draw the candidate cameras of frame N (.png)");
   command->add_option("--frame", options->frame, "the frame for --candidates-picture, from 1");
+  command->add_option("--style-sheet", options->styleSheet,
+                      "the style sheet whose panels the cameras are framed for (default: classic)");
   command->add_option("-o,--output", options->output, "the directing script to write (XML)")
       ->required();
   command->callback([options] { runDirect(*options); });

@@ -61,6 +61,16 @@ int sideOf(glm::dvec2 a, glm::dvec2 b, glm::dvec2 point) {
 
 }  // namespace
 
+SolverConfig solverConfigFor(int panelWidth, int panelHeight) {
+  SolverConfig config;
+  if (panelWidth > 0 && panelHeight > 0) {
+    config.scoreWidth =
+        std::max(1, static_cast<int>(std::lround(config.scoreHeight *
+                                                 static_cast<double>(panelWidth) / panelHeight)));
+  }
+  return config;
+}
+
 struct CameraSolver::MapState {
   std::vector<std::pair<int, int>> heights;  // floor and ceiling of every sector
   world::Spatial spatial;
@@ -155,15 +165,35 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   CameraSolution solution;
   const world::Spatial& spatial = spatialAt(frame.tick);
 
-  if (frame.shot == Shot::kFirstPerson && main >= 0) {
+  Shot shot = frame.shot;
+  if (shot == Shot::kFirstPerson && main >= 0) {
     const EntityState& eyes = state[static_cast<size_t>(main)];
     CandidateCamera candidate;
     candidate.camera = firstPersonCamera(feetOf(eyes), eyes.angle);
     candidate.angle = eyes.angle;
     candidate.usable = true;
-    solution.candidates.push_back(candidate);
-    solution.chosen = 0;
-  } else {
+    // The eyes are worth looking through only when they see someone of the frame.
+    FrameRequest request;
+    request.width = config_.scoreWidth;
+    request.height = config_.scoreHeight;
+    request.buffers = kIdBuffer;
+    request.antialiasing = Antialiasing::kNone;
+    FrameBuffers buffers;
+    views_.renderInto(candidate.camera, frame.tick, main, request, buffers);
+    for (const uint32_t id : buffers.ids) {
+      for (int entity : secondaries) {
+        if (entity != main && id == static_cast<uint32_t>(entity) + 1) ++candidate.secondaryPixels;
+      }
+    }
+    if (candidate.secondaryPixels > 0) {
+      solution.candidates.push_back(candidate);
+      solution.chosen = 0;
+    } else {
+      solution.outsideTheEyes = true;
+      shot = Shot::kMedium;
+    }
+  }
+  if (solution.chosen < 0) {
     // The centre: the main entity, a little toward its first secondary for wider shots.
     glm::dvec3 centre{0.0};
     double facing = 0;
@@ -172,15 +202,15 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
       const bool body = session_.entities[static_cast<size_t>(main)].entityClass == "player" ||
                         session_.entities[static_cast<size_t>(main)].entityClass == "monster";
       const bool lying = body && s.health <= 0;  // a corpse lies on the floor
-      centre = feetOf(s) + glm::dvec3(0, 0, lying ? 10.0 : centreHeight(frame.shot));
+      centre = feetOf(s) + glm::dvec3(0, 0, lying ? 10.0 : centreHeight(shot));
       facing = s.angle;
-      if (!secondaries.empty() && frame.shot != Shot::kCloseUp) {
+      if (!secondaries.empty() && shot != Shot::kCloseUp) {
         const EntityState& other = state[static_cast<size_t>(secondaries.front())];
-        const glm::dvec3 otherCentre = feetOf(other) + glm::dvec3(0, 0, centreHeight(frame.shot));
-        const double share = frame.shot == Shot::kMedium ? 0.3 : 0.5;
+        const glm::dvec3 otherCentre = feetOf(other) + glm::dvec3(0, 0, centreHeight(shot));
+        const double share = shot == Shot::kMedium ? 0.3 : 0.5;
         const glm::dvec3 between = glm::mix(centre, otherCentre, share);
         // Not into a wall between them: the centre must be in sight of the main entity.
-        if (other.present && glm::distance(centre, otherCentre) < 2 * distanceFor(frame.shot) &&
+        if (other.present && glm::distance(centre, otherCentre) < 2 * distanceFor(shot) &&
             spatial.sectorAt(glm::dvec2(between)) >= 0 && spatial.lineOfSight(centre, between))
           centre = between;
       }
@@ -189,7 +219,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
       // A point between entities in different rooms may be inside a wall: then the first of them.
       if (!secondaries.empty()) {
         const EntityState& first = state[static_cast<size_t>(secondaries.front())];
-        const glm::dvec3 firstCentre = feetOf(first) + glm::dvec3(0, 0, centreHeight(frame.shot));
+        const glm::dvec3 firstCentre = feetOf(first) + glm::dvec3(0, 0, centreHeight(shot));
         if (spatial.sectorAt(glm::dvec2(centre)) < 0 || !spatial.lineOfSight(firstCentre, centre))
           centre = firstCentre;
       }
@@ -235,7 +265,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     request.buffers = kIdBuffer;
     request.antialiasing = Antialiasing::kNone;
     const double pixels = static_cast<double>(request.width) * request.height;
-    const double target = targetShare(frame.shot) * pixels;
+    const double target = targetShare(shot) * pixels;
     FrameBuffers buffers;
     std::vector<int> counts(session_.entities.size() + 1, 0);
 
@@ -243,8 +273,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     for (int i = 0; i < count; ++i) {
       CandidateCamera candidate;
       candidate.angle = std::fmod(facing + 360.0 * i / count, 360.0);
-      candidate.usable = placeCamera(spatial, centre, candidate.angle, distanceFor(frame.shot),
-                                     elevationFor(frame.shot), candidate);
+      candidate.usable = placeCamera(spatial, centre, candidate.angle, distanceFor(shot),
+                                     elevationFor(shot), candidate);
       if (!lineKey.empty() && remembered != memory.sides.end()) {
         const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
         candidate.offSide = side != 0 && side != remembered->second;
@@ -334,7 +364,9 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
       if (frame.continued && i > 0 && scene.frames[i - 1].camera) {
         frame.camera = scene.frames[i - 1].camera;
       } else {
-        frame.camera = solver.solve(frame, memory, FileLoc{script.source, 0}).pose;
+        const CameraSolution solution = solver.solve(frame, memory, FileLoc{script.source, 0});
+        frame.camera = solution.pose;
+        if (solution.outsideTheEyes) frame.shot = Shot::kMedium;
       }
       if (progress) progress->update(++done);
     }

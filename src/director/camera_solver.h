@@ -27,7 +27,7 @@ namespace gamecomic::director {
 
 struct SolverConfig {
   int candidates = 18;   // positions on the circle
-  int scoreWidth = 160;  // the id renders that score them
+  int scoreWidth = 160;  // the id renders that score them: best of the panels' own shape
   int scoreHeight = 120;
   double closeUpDistance = 72;  // map units from the centre, per shot
   double mediumDistance = 150;
@@ -37,6 +37,10 @@ struct SolverConfig {
   double nearest = 24;      // no camera nearer the centre than this
   double headroom = 6;      // kept between a camera and its floor or ceiling
 };
+
+// Scores at scoreHeight rows and as many columns as the panels' own shape gives, so that what a
+// candidate is seen to show is what the panel shows.
+SolverConfig solverConfigFor(int panelWidth, int panelHeight);
 
 // One sampled camera and how it fared.
 struct CandidateCamera {
@@ -59,6 +63,9 @@ struct CameraSolution {
   int chosen = -1;                          // index into candidates
   Camera camera;                            // the chosen one
   CameraPose pose;                          // the same, rounded, with its visibility
+  // A first-person frame whose eyes see none of its secondaries is taken from outside, as a
+  // medium shot: the eyes would show an empty room.
+  bool outsideTheEyes = false;
 };
 
 // What a scene remembers between its frames: for each pair of entities on a line of action,
@@ -99,8 +106,9 @@ class CameraSolver {
   Replay replay_;
 };
 
-// Solves the camera of every frame of the script, scene by scene with a memory per scene.
-// Throws InputError at the script when a frame names an entity the session lacks.
+// Solves the camera of every frame of the script, scene by scene with a memory per scene; a
+// first-person frame that sees nobody it should becomes a medium shot. Throws InputError at the
+// script when a frame names an entity the session lacks.
 void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* progress = nullptr);
 
 }  // namespace gamecomic::director

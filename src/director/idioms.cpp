@@ -53,9 +53,9 @@ std::vector<Idiom> makeIdioms() {
   Idiom shielded;
   shielded.name = "shielded";
   shielded.condition = Condition::kShielded;
-  shielded.frames = {frame(kPeak, -8, kPov, kNone, Shot::kFirstPerson, Transition::kSubject,
+  shielded.frames = {frame(kPeak, -8, kPov, kTarget, Shot::kFirstPerson, Transition::kSubject,
                            LayoutHint::kNeutral, "Through {actor}'s eyes, shielded"),
-                     frame(kPeak, 8, kPov, kNone, Shot::kFirstPerson, Transition::kAction,
+                     frame(kPeak, 8, kPov, kTarget, Shot::kFirstPerson, Transition::kAction,
                            LayoutHint::kSmall, "{actor} charges on, untouchable")};
   idioms.push_back(shielded);
 

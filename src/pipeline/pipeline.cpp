@@ -121,7 +121,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   if (!script.warning.empty()) summary.warnings.push_back(script.warning);
   render::GlContext context;
   render::SessionViews views(world, session, context);
-  director::CameraSolver solver(world, session, views);
+  director::CameraSolver solver(world, session, views,
+                                director::solverConfigFor(panelsConfig.width, panelsConfig.height));
   panels::PanelCache panelCache;
 
   const fs::path stages = request.output / "stages";

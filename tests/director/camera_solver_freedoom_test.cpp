@@ -182,8 +182,9 @@ TEST_CASE("a first-person camera is at the eyes, looking where the entity faces"
   CameraSolver solver(map->world, session, views);
   SceneMemory memory;
   const CameraSolution solution =
-      solver.solve(frameOf(10, "green", "", Shot::kFirstPerson), memory, {});
+      solver.solve(frameOf(80, "green", "m1", Shot::kFirstPerson), memory, {});  // the imp ahead
   REQUIRE(solution.candidates.size() == 1);
+  CHECK_FALSE(solution.outsideTheEyes);
   CHECK(solution.camera.position.x == Approx(map->start.x));
   CHECK(solution.camera.position.y == Approx(map->start.y));
   CHECK(solution.camera.position.z == Approx(map->start.z + kPlayerEyeHeight));

@@ -45,8 +45,9 @@ FrameDirective frameOf(const std::string& main, Shot shot,
 }
 
 struct Solver {
+  explicit Solver(Session session = roomSession()) : session(std::move(session)) {}
   world::World world = roomWorld();
-  Session session = roomSession();
+  Session session;
   testing::SyntheticViews views{session};
   CameraSolver solver{world, session, views};
 };
@@ -118,13 +119,34 @@ TEST_CASE("the second frame of a scene keeps the camera on the side of the line 
 TEST_CASE("a first-person shot is taken at the main entity's eyes, looking where it faces") {
   Solver s;
   SceneMemory memory{"green", {}};
-  const CameraSolution solution = s.solver.solve(frameOf("green", Shot::kFirstPerson), memory, {});
+  const CameraSolution solution =
+      s.solver.solve(frameOf("green", Shot::kFirstPerson, {"imp"}), memory, {});
   REQUIRE(solution.candidates.size() == 1);
+  CHECK_FALSE(solution.outsideTheEyes);
   CHECK(solution.camera.position.x == 100);
   CHECK(solution.camera.position.y == 100);
   CHECK(solution.camera.position.z == Approx(kPlayerEyeHeight));
   CHECK(solution.camera.yaw == Approx(0));
-  CHECK(s.views.calls().empty());  // nothing to score
+  // One look through the eyes, green itself left out, to see that the imp is in view.
+  REQUIRE(s.views.calls().size() == 1);
+  CHECK(s.views.calls()[0].hiddenEntity == 0);
+}
+
+TEST_CASE("a first-person frame whose eyes see nobody of the frame is taken from outside") {
+  Session westward = roomSession();
+  westward.entities[0].initial.angle = 180;  // green looks west, away from the imp
+  Solver s(westward);
+  SceneMemory memory{"green", {}};
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  scene.frames = {frameOf("green", Shot::kFirstPerson, {"imp"})};
+  script.scenes = {scene};
+  solveCameras(script, s.solver);
+  const FrameDirective& frame = script.scenes[0].frames[0];
+  CHECK(frame.shot == Shot::kMedium);
+  REQUIRE(frame.camera.has_value());
+  CHECK(frame.camera->mainPixels > 0);  // green is in the picture now
 }
 
 TEST_CASE("a frame that names an entity the session lacks is an input error at the script") {

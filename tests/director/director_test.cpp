@@ -457,8 +457,8 @@ TEST_CASE("the highlights are the strongest beats of the whole session, not its 
       ++frames;
     }
   }
-  CHECK(last - first >= 0.6 * (6500 - 100));  // spread over the span of the beats
-  CHECK(frames <= 24);                         // two pages at most
+  CHECK(last - first >= 0.6 * (6500 - 100));            // spread over the span of the beats
+  CHECK(frames <= 24);                                  // two pages at most
   CHECK(framesNear(highlights, 4201, 35).size() == 2);  // the late kill beats a line
   // Each finer level tells more of the burst, down to every kill.
   std::vector<size_t> burst(5);
