@@ -144,12 +144,20 @@ class Reader {
         continue;
       }
       SceneDirective scene = readScene(*child);
-      if (scene.number <= lastNumber) {
+      // Scenes of the scened log keep its order; a scene made around key beats (number 0) may
+      // come between them. All come in time order.
+      if (scene.number != 0 && scene.number <= lastNumber) {
         throw InputError(FileLoc{file_, child->GetLineNum()},
                          "scene number " + std::to_string(scene.number) +
                              " does not follow scene " + std::to_string(lastNumber));
       }
-      lastNumber = scene.number;
+      if (!script.scenes.empty() && scene.start <= script.scenes.back().end) {
+        throw InputError(FileLoc{file_, child->GetLineNum()},
+                         "the scene starting at tick " + std::to_string(scene.start) +
+                             " overlaps the one before, which ends at " +
+                             std::to_string(script.scenes.back().end));
+      }
+      lastNumber = std::max(lastNumber, scene.number);
       script.scenes.push_back(std::move(scene));
     }
     if (!haveScened) fields.fail("missing <scened path=...>");
@@ -161,7 +169,7 @@ class Reader {
   SceneDirective readScene(const XMLElement& element) {
     XmlFields fields(element, file_);
     SceneDirective scene;
-    scene.number = static_cast<int>(fields.requiredInteger("number", 1, 1'000'000'000));
+    scene.number = static_cast<int>(fields.requiredInteger("number", 0, 1'000'000'000));
     scene.start = static_cast<int>(fields.requiredInteger("start", 0, 1'000'000'000));
     scene.end = static_cast<int>(fields.requiredInteger("end", scene.start, 1'000'000'000));
     scene.zone = fields.text("zone");

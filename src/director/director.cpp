@@ -89,6 +89,19 @@ class StoryDirector {
     std::stable_sort(plans.begin(), plans.end(), [](const ScenePlan& a, const ScenePlan& b) {
       return a.scene.start < b.scene.start;
     });
+    // Scenes made around beats of different levels may meet: they are one scene.
+    std::vector<ScenePlan> merged;
+    for (ScenePlan& plan : plans) {
+      if (!merged.empty() && !plan.fromStory && !merged.back().fromStory &&
+          plan.scene.start <= merged.back().scene.end) {
+        ScenePlan& into = merged.back();
+        into.scene.end = std::max(into.scene.end, plan.scene.end);
+        for (FrameDirective& frame : plan.frames) into.frames.push_back(std::move(frame));
+        continue;
+      }
+      merged.push_back(std::move(plan));
+    }
+    plans = std::move(merged);
     const ScenePlan* previous = nullptr;
     for (ScenePlan& plan : plans) {
       if (plan.frames.empty()) continue;
@@ -107,6 +120,7 @@ class StoryDirector {
       directive.zone = zoneIdAt(pov_, opening);
       directive.frames.push_back(expositionFrame(plan.scene, opening, previous));
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
+      captionLongGaps(directive.frames);
       varyShots(directive.frames);
       script.scenes.push_back(std::move(directive));
       previous = &plan;
@@ -182,6 +196,20 @@ class StoryDirector {
     frame.description = nameOf(pov_) + (zone.empty() ? "" : " in " + zone);
     if (!with.empty()) frame.description += ", with " + namesOf(with);
     return frame;
+  }
+
+  // Inside a long scene, a frame that comes a while after the one before, with the point of
+  // view somewhere else, says so.
+  void captionLongGaps(std::vector<FrameDirective>& frames) const {
+    for (size_t i = 1; i < frames.size(); ++i) {
+      FrameDirective& frame = frames[i];
+      const FrameDirective& before = frames[i - 1];
+      if (!frame.caption.empty() || frame.continued || frame.tick - before.tick < config_.laterGap)
+        continue;
+      const std::string zone = zoneIdAt(pov_, frame.tick);
+      if (zone.empty() || zone == zoneIdAt(pov_, before.tick)) continue;
+      frame.caption = "Later, in " + zoneName(zone) + "…";
+    }
   }
 
   std::string zoneIdAt(int entity, int tick) const {

@@ -32,6 +32,8 @@ struct DirectorConfig {
   int expositionLead = 10;         // ticks between a scene's opening frame and its first event
   int stillGap = 1050;             // ticks: a scene this soon after one in the same zone is "still"
                                    // there; later, or elsewhere, it comes "later"
+  int laterGap = 350;              // ticks between frames of a scene, the point of view elsewhere,
+                                   // that make the later one say where it is
   int beatSceneReach = 350;        // ticks around key beats outside every scene of the story:
                                    // a scene of its own, which takes in beats this close
   int talkOverActionGap = 35;      // ticks: a line this near a fight's frame is said on it

@@ -47,7 +47,18 @@ DirectingScript sample() {
   wide.description = "Green in the thick of the fight";
   wide.camera = CameraPose{1, 2, 3, 350, 0, 64, 0, true};
   scene.frames = {exposition, talk, wide};
-  script.scenes = {scene};
+  SceneDirective made;  // made around a key beat that no scene of the scened log holds
+  made.number = 0;
+  made.start = 1000;
+  made.end = 1400;
+  FrameDirective pickup;
+  pickup.tick = 1200;
+  pickup.idiom = "pickup";
+  pickup.main = "green";
+  pickup.secondary = {"i3"};
+  pickup.description = "Green picks up the shotgun";
+  made.frames = {pickup};
+  script.scenes = {scene, made};
   return script;
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "director/directing_io.h"
 #include "director/story_fixture.h"
 
 namespace gamecomic::director {
@@ -429,9 +430,11 @@ TEST_CASE("the detailed level tells every key beat, even one outside every inter
   REQUIRE(line.size() == 1);
   REQUIRE(line[0]->balloons.size() == 1);
   CHECK(line[0]->balloons[0].text == "Nice shot.");
-  // Beats outside the story's scenes get scenes of their own, in time order.
+  // Beats outside the story's scenes get scenes of their own, in time order, apart.
   for (size_t i = 1; i < detailed.scenes.size(); ++i)
-    CHECK(detailed.scenes[i - 1].end < detailed.scenes[i].frames.front().tick);
+    CHECK(detailed.scenes[i - 1].end < detailed.scenes[i].start);
+  // Later stages read it back.
+  CHECK(parseDirecting(formatDirecting(detailed), "d.xml") == detailed);
 }
 
 TEST_CASE("the highlights are the strongest beats of the whole session, not its first burst") {
