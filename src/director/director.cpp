@@ -110,6 +110,7 @@ class StoryDirector {
           frames.begin(), frames.end(),
           [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
       dropRepeatedFalls(frames, config_.eventLead);
+      dropShotsBeforeKills(session_, occurrences_, plan.used, config_.eventLead, frames);
       SceneDirective directive;
       directive.number = plan.scene.number;
       directive.start = plan.scene.start;
@@ -346,11 +347,7 @@ class StoryDirector {
   // ---- events ----
 
   std::vector<const Occurrence*> occurrencesIn(int start, int end) const {
-    std::vector<const Occurrence*> found;
-    auto first = std::lower_bound(occurrences_.begin(), occurrences_.end(), start,
-                                  [](const Occurrence& o, int t) { return o.tick < t; });
-    for (auto it = first; it != occurrences_.end() && it->tick <= end; ++it) found.push_back(&*it);
-    return found;
+    return director::occurrencesIn(occurrences_, start, end);
   }
 
   bool povRoleFits(const Idiom& idiom, const Event& event) const {
@@ -436,13 +433,21 @@ class StoryDirector {
         told.insert(idiom.name);
         continue;
       }
+      // The occurrence nearest the peak; of a fight, the shot that kills, if one does: a kill
+      // inside a fight is the shot and the fall.
       const Occurrence* trigger = nullptr;
+      bool triggerKills = false;
       for (const Occurrence* occurrence : window) {
         if (occurrence->event->kind != idiom.kind || used_.count(occurrence->order)) continue;
         if (!povRoleFits(idiom, *occurrence->event)) continue;
-        if (!trigger ||
-            std::abs(occurrence->tick - event.peak) < std::abs(trigger->tick - event.peak))
+        const bool kills =
+            idiom.kind == "shoot" && killsWith(occurrences_, *occurrence, idiom.outcomeWindow);
+        if (!trigger || (kills && !triggerKills) ||
+            (kills == triggerKills &&
+             std::abs(occurrence->tick - event.peak) < std::abs(trigger->tick - event.peak))) {
           trigger = occurrence;
+          triggerKills = kills;
+        }
       }
       if (!trigger) continue;
       used_.insert(trigger->order);

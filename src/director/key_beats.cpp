@@ -25,6 +25,15 @@ double strength(const Session& session, const scener::ScenedStory& story, const 
 
 }  // namespace
 
+std::vector<const Occurrence*> occurrencesIn(const std::vector<Occurrence>& occurrences, int start,
+                                             int end) {
+  std::vector<const Occurrence*> found;
+  auto first = std::lower_bound(occurrences.begin(), occurrences.end(), start,
+                                [](const Occurrence& o, int t) { return o.tick < t; });
+  for (auto it = first; it != occurrences.end() && it->tick <= end; ++it) found.push_back(&*it);
+  return found;
+}
+
 bool isKeyBeat(const Session& session, int pov, const Event& event) {
   if (event.kind == "kill" || event.kind == "die") return event.a == pov;
   if (event.kind == "say") return event.a == pov || event.b == pov;
@@ -62,6 +71,39 @@ std::set<size_t> beatsForLevel(const Session& session, const scener::ScenedStory
     if (beat) chosen.insert(beat->order);
   }
   return chosen;
+}
+
+bool killsWith(const std::vector<Occurrence>& occurrences, const Occurrence& shot, int window) {
+  for (const Occurrence* next : occurrencesIn(occurrences, shot.tick, shot.tick + window)) {
+    if (next->order > shot.order && next->event->kind == "kill" &&
+        next->event->a == shot.event->a && next->event->b == shot.event->b)
+      return true;
+  }
+  return false;
+}
+
+void dropShotsBeforeKills(const Session& session, const std::vector<Occurrence>& occurrences,
+                          const std::set<size_t>& told, int lead,
+                          std::vector<FrameDirective>& frames) {
+  for (const size_t order : told) {
+    const Occurrence& kill = occurrences[order];
+    if (kill.event->kind != "kill" || kill.event->a < 0 || kill.event->b < 0) continue;
+    int killingShot = -1;
+    for (const Occurrence* shot : occurrencesIn(occurrences, kill.tick - lead, kill.tick)) {
+      if (shot->event->kind == "shoot" && shot->event->a == kill.event->a &&
+          shot->event->b == kill.event->b)
+        killingShot = shot->tick;
+    }
+    if (killingShot < 0) continue;
+    const std::string shooter = session.entities[static_cast<size_t>(kill.event->a)].id,
+                      target = session.entities[static_cast<size_t>(kill.event->b)].id;
+    std::erase_if(frames, [&](const FrameDirective& frame) {
+      if (frame.idiom != "firing" || frame.secondary.empty()) return false;
+      const bool pair = (frame.main == shooter && frame.secondary.front() == target) ||
+                        (frame.main == target && frame.secondary.front() == shooter);
+      return pair && frame.tick >= kill.tick - session.tickrate && frame.tick <= killingShot;
+    });
+  }
 }
 
 }  // namespace gamecomic::director

@@ -1,11 +1,13 @@
 // The key beats of a point of view's story (kills, its death, weapons and power-ups picked up,
-// lines said by it or to it), and which of them each level of detail tells.
+// lines said by it or to it), which of them each level of detail tells, and how the shots of a
+// fight that ends in a kill are told.
 #pragma once
 
 #include <cstddef>
 #include <set>
 #include <vector>
 
+#include "director/directing.h"
 #include "log/session.h"
 #include "scener/scened.h"
 
@@ -18,7 +20,21 @@ struct Occurrence {
   size_t order = 0;  // place in the log, for ties and for "used"
 };
 
+// The occurrences from start to end (ticks, inclusive), in log order.
+std::vector<const Occurrence*> occurrencesIn(const std::vector<Occurrence>& occurrences, int start,
+                                             int end);
+
 bool isKeyBeat(const Session& session, int pov, const Event& event);
+
+// Whether the shooter kills the one shot at within `window` ticks of the shot.
+bool killsWith(const std::vector<Occurrence>& occurrences, const Occurrence& shot, int window);
+
+// A run of shots that ends in a told kill (told: occurrences, by order) is told by the shot that
+// kills: the firing frames of the same shooter and target in the second before it are left out.
+// lead: how long before a kill its shot may be, in ticks.
+void dropShotsBeforeKills(const Session& session, const std::vector<Occurrence>& occurrences,
+                          const std::set<size_t>& told, int lead,
+                          std::vector<FrameDirective>& frames);
 
 // The key beats a level tells: every one at the detailed level; below it, the strongest of
 // each of highlightWindows * 2^(level - 1) equal stretches from the first beat to the last.
