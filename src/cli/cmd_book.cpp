@@ -61,7 +61,7 @@ pipeline::BookRequest requestFrom(const BookOptions& options) {
 
 void printSummary(const pipeline::BookSummary& summary, const fs::path& output) {
   for (const auto& warning : summary.warnings)
-    std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+    std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
   for (const auto& made : summary.books) {
     std::printf("%s: %d frames on %d pages\n", (output / made.id).string().c_str(), made.frames,
                 made.pages);

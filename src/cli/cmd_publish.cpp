@@ -101,7 +101,7 @@ void addPublishCommand(CLI::App& app) {
       publish::PublishedBook done =
           publish::publishBook(entry.book, entry.panels, entry.panelsDir, style, options);
       for (const auto& warning : done.warnings)
-        std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+        std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
       std::printf("%s: %d pages into %s\n", entry.path.string().c_str(), done.pageCount,
                   (outDir / entry.id).string().c_str());
       if (!galleryStyle) galleryStyle = style;

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/text.h"
 #include "log/reader.h"
 #include "scener/plot.h"
 #include "scener/profile.h"
@@ -81,7 +82,7 @@ void runScene(const SceneOptions& options) {
   const scener::ScriptResult script =
       scener::obtainInteractionScript(session, logHash.value(), profile, cache);
   if (!script.warning.empty())
-    std::fprintf(stderr, "gamecomic: warning: %s\n", script.warning.c_str());
+    std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(script.warning).c_str());
 
   scener::ScenerConfig config;
   config.pov = options.pov;
@@ -92,7 +93,7 @@ void runScene(const SceneOptions& options) {
   const scener::ScenedStory story =
       scener::sceneStory(session, script.script, profile, config, &warnings);
   for (const std::string& warning : warnings)
-    std::fprintf(stderr, "gamecomic: warning: %s\n", warning.c_str());
+    std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
 
   scener::writeScenedFile(story, options.output);
   if (!options.plot.empty()) scener::plotStory(story, options.plot);

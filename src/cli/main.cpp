@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/text.h"
 #include "core/version.h"
 #include "render/gl_context.h"
 
@@ -42,10 +43,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gamecomic: %s\nRun with --help for more information.\n", e.what());
     return 2;
   } catch (const gamecomic::InputError& e) {
-    std::fprintf(stderr, "gamecomic: %s\n", e.what());
+    std::fprintf(stderr, "gamecomic: %s\n", gamecomic::terminalSafe(e.what()).c_str());
     return 1;
   } catch (const gamecomic::UsageError& e) {
-    std::fprintf(stderr, "gamecomic: %s\n", e.what());
+    std::fprintf(stderr, "gamecomic: %s\n", gamecomic::terminalSafe(e.what()).c_str());
     return 2;
   } catch (const gamecomic::render::GlUnavailableError& e) {
     std::fprintf(stderr, "gamecomic: %s\n", e.what());
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
         stderr, "gamecomic: out of memory; a shorter session, fewer books or --jobs 1 need less\n");
     return 3;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gamecomic: internal error: %s\n", e.what());
+    std::fprintf(stderr, "gamecomic: internal error: %s\n",
+                 gamecomic::terminalSafe(e.what()).c_str());
     return 3;
   }
   return 0;

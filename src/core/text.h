@@ -35,4 +35,14 @@ std::string jsonQuoted(const std::string& text);
 // Joins with a separator: join({"a","b"}, ", ") == "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
+// Text from a file made safe to print on a terminal: control characters (but line feeds and
+// tabs), DEL and the C1 controls U+0080..U+009F are written as \xNN, so a log cannot clear the
+// screen or set the window's title through a message that quotes it.
+std::string terminalSafe(std::string_view text);
+
+// A file or folder name made from an id: ASCII letters, digits and '-' are kept, every other
+// byte is '_' and its two hex digits ("a.b" is "a_2Eb"). No separator, no dot, no control
+// character, never empty; distinct ids give distinct names.
+std::string fileNameFor(std::string_view id);
+
 }  // namespace gamecomic

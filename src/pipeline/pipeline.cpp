@@ -59,12 +59,22 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
   }
   if (request.levels.empty()) throw UsageError("--lod: give at least one level of detail");
+  if (request.jobs < 0)
+    throw UsageError("--jobs: " + std::to_string(request.jobs) + " threads make no sense");
+  // A point of view or a level asked for twice is one book.
+  std::vector<int> levels;
+  for (const int level : request.levels) {
+    if (std::find(levels.begin(), levels.end(), level) == levels.end()) levels.push_back(level);
+  }
   const std::vector<std::string> formats =
       request.formats.empty() ? publish::formatNames() : publish::checkedFormats(request.formats);
   const auto epoch = publish::sourceDateEpoch();
   const std::string bytes = readWholeFile(request.log);
   const Session session = parseSession(bytes, request.log.string());
-  std::vector<std::string> povs = request.povs;
+  std::vector<std::string> povs;
+  for (const std::string& pov : request.povs) {
+    if (std::find(povs.begin(), povs.end(), pov) == povs.end()) povs.push_back(pov);
+  }
   if (povs.empty()) {
     for (const Entity& entity : session.entities) {
       if (entity.entityClass == "player") povs.push_back(entity.id);
@@ -99,9 +109,9 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     panelsConfig.stylize.style =
         *request.style == "focus" ? stylize::Style::kFocus : stylize::Style::kCartoon;
   }
-  panelsConfig.jobs = request.jobs > 0
-                          ? request.jobs
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // More threads than cores (and their queues of pictures) cost memory and help nobody.
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  panelsConfig.jobs = request.jobs > 0 ? std::min(request.jobs, 2 * cores) : cores;
   const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
   const fs::path wad = !request.wad.empty()
@@ -126,11 +136,12 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   panels::PanelCache panelCache;
 
   const fs::path stages = request.output / "stages";
-  const int steps = static_cast<int>(povs.size() * request.levels.size()) + 1;
+  const int steps = static_cast<int>(povs.size() * levels.size()) + 1;
   int step = 0;
   std::vector<Made> made;
   for (const std::string& pov : povs) {
-    const fs::path povDir = stages / pov;
+    // Folder names are made from ids safely: an id is no path.
+    const fs::path povDir = stages / fileNameFor(pov);
     fs::create_directories(povDir);
     scener::ScenerConfig scenerConfig;
     scenerConfig.pov = pov;
@@ -140,8 +151,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
         scener::sceneStory(session, script.script, profile, scenerConfig, &summary.warnings);
     scener::writeScenedFile(story, povDir / "scened.xml");
     scener::plotStory(story, povDir / "figure3.svg");
-    for (const int level : request.levels) {
-      const fs::path dir = stages / fmt::format("{}-lod{}", pov, level);
+    for (const int level : levels) {
+      const fs::path dir = stages / fmt::format("{}-lod{}", fileNameFor(pov), level);
       fs::create_directories(dir);
       director::DirectorConfig directorConfig;
       directorConfig.level = level;

@@ -331,11 +331,7 @@ std::optional<int64_t> sourceDateEpoch() {
 }
 
 std::string bookIdFor(const Book& book) {
-  std::string id;
-  for (const char c : book.pov.empty() ? std::string("book") : book.pov) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-    id += ok ? c : '-';
-  }
+  std::string id = book.pov.empty() ? std::string("book") : fileNameFor(book.pov);
   if (book.levelOfDetail > 0) id += "-lod" + std::to_string(book.levelOfDetail);
   return id;
 }

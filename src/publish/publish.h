@@ -69,7 +69,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
 void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& style,
                   const std::filesystem::path& templatesDir, const std::filesystem::path& outDir);
 
-// A folder name for a book: "green-lod2".
+// A folder name for a book: "green-lod2", from its point of view's id made safe (fileNameFor).
 std::string bookIdFor(const Book& book);
 
 // Where the shipped styles/, templates/ and samples/ are: $GAMECOMIC_DATA_DIR, else found from

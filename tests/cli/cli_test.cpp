@@ -160,3 +160,52 @@ TEST_CASE(
   CHECK(usage.ru_maxrss < 1536L * 1024);  // kilobytes: the 1.5 GB the whole book may take
 #endif
 }
+
+TEST_CASE("player ids that look like paths make folders inside -o, each its own") {
+  const auto dir = gamecomic::testing::scratchDir("cli-hostile-ids");
+  std::string log =
+      gamecomic::readWholeFile(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  // green becomes "../../g.x", blue "a_b" beside it: ids that once escaped -o or collided.
+  for (const auto& [from, to] :
+       {std::pair{"=\"green\"", "=\"../../g.x\""}, std::pair{"=\"blue\"", "=\"a_b\""}}) {
+    for (size_t at = log.find(from); at != std::string::npos; at = log.find(from, at + 1))
+      log.replace(at, std::string(from).size(), to);
+  }
+  log.replace(log.find("color=\"../../g.x\""), std::string("color=\"../../g.x\"").size(),
+              "color=\"green\"");
+  std::ofstream(dir / "hostile.xml") << log;
+  std::filesystem::create_directories(dir / "deep/er");
+  const auto made =
+      runProgram("book '" + (dir / "hostile.xml").string() +
+                 "' --wad /usr/share/games/doom/freedoom2.wad --pov '../../g.x,a_b,a_b' " +
+                 "--lod 1,1 --formats html -o '" + (dir / "deep/er/out").string() + "'");
+  INFO(made.output);
+  REQUIRE(made.status == 0);
+  // Nothing outside -o; one book a player, in folders of their own.
+  CHECK_FALSE(std::filesystem::exists(dir / "deep/stages"));
+  CHECK_FALSE(std::filesystem::exists(dir / "g.x"));
+  CHECK(std::filesystem::exists(dir / "deep/er/out/stages/_2E_2E_2F_2E_2E_2Fg_2Ex-lod1/book.xml"));
+  CHECK(std::filesystem::exists(dir / "deep/er/out/_2E_2E_2F_2E_2E_2Fg_2Ex-lod1"));
+  CHECK(std::filesystem::exists(dir / "deep/er/out/a_5Fb-lod1"));
+  int books = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "deep/er/out"))
+    books += entry.is_directory() && entry.path().filename().string().ends_with("-lod1");
+  CHECK(books == 2);
+}
+
+TEST_CASE("a message that quotes the log writes its control characters out") {
+  const auto dir = gamecomic::testing::scratchDir("cli-terminal");
+  std::string log =
+      gamecomic::readWholeFile(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  // Blue's id carries an escape sequence that would clear the screen.
+  const std::string from = "=\"blue\"", to = "=\"b&#27;[2Jlue\"";
+  for (size_t at = log.find(from); at != std::string::npos; at = log.find(from, at + 1))
+    log.replace(at, from.size(), to);
+  std::ofstream(dir / "log.xml") << log;
+  const auto made = runProgram("book '" + (dir / "log.xml").string() + "' --pov nobody -o '" +
+                               (dir / "out").string() + "'");
+  INFO(made.output);
+  CHECK(made.status == 1);
+  CHECK(made.output.find('\x1b') == std::string::npos);
+  CHECK(made.output.find("b\\x1B[2Jlue") != std::string::npos);
+}

@@ -38,3 +38,26 @@ TEST_CASE("a misspelt name gets the nearest known name as a suggestion") {
   CHECK(didYouMean("raduis", known) == " (did you mean 'radius'?)");
   CHECK(didYouMean("zzzzzzzzzz", known).empty());
 }
+
+TEST_CASE("text quoted on a terminal has its control characters written out") {
+  CHECK(gamecomic::terminalSafe("plain words, tabs\tand lines\n") ==
+        "plain words, tabs\tand lines\n");
+  CHECK(gamecomic::terminalSafe("\x1b]0;owned\x07\x1b[2J") == "\\x1B]0;owned\\x07\\x1B[2J");
+  CHECK(gamecomic::terminalSafe("back\rspace\x7f") == "back\\x0Dspace\\x7F");
+  CHECK(gamecomic::terminalSafe("c1 \xc2\x9b"
+                                "2J, but \xc3\xa9 stays") == "c1 \\u009B2J, but \xc3\xa9 stays");
+}
+
+TEST_CASE("a name made from an id has no separator, no dot, and is the id's alone") {
+  CHECK(gamecomic::fileNameFor("green") == "green");
+  CHECK(gamecomic::fileNameFor("red-team") == "red-team");
+  CHECK(gamecomic::fileNameFor("../../x") == "_2E_2E_2F_2E_2E_2Fx");
+  CHECK(gamecomic::fileNameFor("/abs") == "_2Fabs");
+  CHECK(gamecomic::fileNameFor("") == "_");
+  CHECK(gamecomic::fileNameFor("a.b") != gamecomic::fileNameFor("a_b"));
+  CHECK(gamecomic::fileNameFor("\xc3\xa9") != gamecomic::fileNameFor("\xc3\xa8"));
+  for (const char* id : {"a b", "a\nb", "..", "a/b", "a\\b"}) {
+    const std::string name = gamecomic::fileNameFor(id);
+    CHECK(name.find_first_of("./\\ \n") == std::string::npos);
+  }
+}
