@@ -191,4 +191,32 @@ std::string fileNameFor(std::string_view id) {
   return name.empty() ? "_" : name;
 }
 
+std::string textProblem(std::string_view text) {
+  static const char kHex[] = "0123456789ABCDEF";
+  for (size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    if (byte < 0x80) {
+      if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+        return std::string("the control character U+00") + kHex[byte >> 4] + kHex[byte & 0xF];
+      }
+      ++i;
+      continue;
+    }
+    // The length of the sequence and the least code point it may stand for.
+    const size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 0;
+    if (length == 0 || byte > 0xF4 || i + length > text.size()) return "bytes that are not UTF-8";
+    unsigned code = byte & (0x7F >> length);
+    for (size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return "bytes that are not UTF-8";
+      code = (code << 6) | (next & 0x3F);
+    }
+    const unsigned least = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
+    if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+      return "bytes that are not UTF-8";
+    i += length;
+  }
+  return "";
+}
+
 }  // namespace gamecomic

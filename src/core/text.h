@@ -40,6 +40,11 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 // screen or set the window's title through a message that quotes it.
 std::string terminalSafe(std::string_view text);
 
+// What makes text unfit for an XML 1.0 document in UTF-8, or "" when nothing does: a control
+// character other than tab, line feed and carriage return ("the control character U+001B"), or
+// bytes that are not UTF-8 (overlong forms and surrogates included).
+std::string textProblem(std::string_view text);
+
 // A file or folder name made from an id: ASCII letters, digits and '-' are kept, every other
 // byte is '_' and its two hex digits ("a.b" is "a_2Eb"). No separator, no dot, no control
 // character, never empty; distinct ids give distinct names.

@@ -22,7 +22,13 @@ std::string XmlFields::badValue(const char* name, const std::string& value,
 
 const char* XmlFields::find(const char* name) {
   claimed_.emplace_back(name);
-  return element_.Attribute(name);
+  const char* value = element_.Attribute(name);
+  if (value) {
+    const std::string problem = textProblem(value);
+    if (!problem.empty())
+      fail(std::string("attribute '") + name + "' of <" + element_.Name() + "> holds " + problem);
+  }
+  return value;
 }
 
 std::string XmlFields::text(const char* name, const std::string& fallback) {

@@ -33,7 +33,13 @@ class Attributes {
   // name must be a string literal: only the pointer is kept.
   const char* find(const char* name) {
     if (claimedCount_ < kMaxClaimed) claimed_[claimedCount_++] = name;
-    return element_.Attribute(name);
+    const char* value = element_.Attribute(name);
+    if (value) {
+      const std::string problem = textProblem(value);
+      if (!problem.empty())
+        fail(std::string("attribute '") + name + "' of <" + element_.Name() + "> holds " + problem);
+    }
+    return value;
   }
   std::string required(const char* name) {
     const char* value = find(name);

@@ -193,19 +193,14 @@ TEST_CASE("player ids that look like paths make folders inside -o, each its own"
   CHECK(books == 2);
 }
 
-TEST_CASE("a message that quotes the log writes its control characters out") {
+TEST_CASE("a message that quotes what it was given writes its control characters out") {
   const auto dir = gamecomic::testing::scratchDir("cli-terminal");
-  std::string log =
-      gamecomic::readWholeFile(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
-  // Blue's id carries an escape sequence that would clear the screen.
-  const std::string from = "=\"blue\"", to = "=\"b&#27;[2Jlue\"";
-  for (size_t at = log.find(from); at != std::string::npos; at = log.find(from, at + 1))
-    log.replace(at, from.size(), to);
-  std::ofstream(dir / "log.xml") << log;
-  const auto made = runProgram("book '" + (dir / "log.xml").string() + "' --pov nobody -o '" +
+  const std::string log = (gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml").string();
+  // A point of view whose name would clear the screen.
+  const auto made = runProgram("book '" + log + "' --pov \"$(printf '\\033[2Jx')\" -o '" +
                                (dir / "out").string() + "'");
   INFO(made.output);
   CHECK(made.status == 1);
   CHECK(made.output.find('\x1b') == std::string::npos);
-  CHECK(made.output.find("b\\x1B[2Jlue") != std::string::npos);
+  CHECK(made.output.find("'\\x1B[2Jx'") != std::string::npos);
 }

@@ -61,3 +61,12 @@ TEST_CASE("a name made from an id has no separator, no dot, and is the id's alon
     CHECK(name.find_first_of("./\\ \n") == std::string::npos);
   }
 }
+
+TEST_CASE("text an XML document cannot hold is named") {
+  CHECK(gamecomic::textProblem("plain, caf\xc3\xa9, \xf0\x9f\x98\x80, tab\t") == "");
+  CHECK(gamecomic::textProblem("a\x01") == "the control character U+0001");
+  CHECK(gamecomic::textProblem("\xff") == "bytes that are not UTF-8");
+  CHECK(gamecomic::textProblem("\xe2\x82") == "bytes that are not UTF-8");          // cut short
+  CHECK(gamecomic::textProblem("\xe0\x80\xaf") == "bytes that are not UTF-8");      // overlong
+  CHECK(gamecomic::textProblem("\xf4\x90\x80\x80") == "bytes that are not UTF-8");  // > U+10FFFF
+}

@@ -190,3 +190,16 @@ TEST_CASE("the sample log is accepted") {
   CHECK(session.zones.size() == 3);
   CHECK(session.lastTick() == 350);
 }
+
+TEST_CASE("text that XML 1.0 in UTF-8 cannot hold is refused at its line") {
+  const std::string say = "  <tick t=\"1\">\n    <event kind=\"say\" a=\"green\" text=\"";
+  const std::string end = "\"/>\n  </tick>\n";
+  CHECK(errorOf(withBody(say + "clear&#27;[2J" + end)) ==
+        "s.xml:8: attribute 'text' of <event> holds the control character U+001B");
+  CHECK(errorOf(withBody(say + "bell&#7;" + end)).find("U+0007") != std::string::npos);
+  CHECK(errorOf(withBody(say + "caf\xe9" + end)) ==
+        "s.xml:8: attribute 'text' of <event> holds bytes that are not UTF-8");
+  CHECK(errorOf(withBody(say + "\xed\xa0\x80" + end)).find("not UTF-8") != std::string::npos);
+  CHECK(errorOf(withBody(say + "\xc0\xaf" + end)).find("not UTF-8") != std::string::npos);
+  CHECK(errorOf(withBody(say + "caf\xc3\xa9, tab\there" + end)) == "accepted");
+}
