@@ -24,11 +24,18 @@ const char* XmlFields::find(const char* name) {
   claimed_.emplace_back(name);
   const char* value = element_.Attribute(name);
   if (value) {
-    const std::string problem = textProblem(value);
-    if (!problem.empty())
-      fail(std::string("attribute '") + name + "' of <" + element_.Name() + "> holds " + problem);
+    if (const std::string problem = attributeTextProblem(element_, name, value); !problem.empty())
+      fail(problem);
   }
   return value;
+}
+
+std::string attributeTextProblem(const tinyxml2::XMLElement& element, const char* name,
+                                 const char* value) {
+  const std::string problem = textProblem(value);
+  return problem.empty()
+             ? problem
+             : std::string("attribute '") + name + "' of <" + element.Name() + "> holds " + problem;
 }
 
 std::string XmlFields::text(const char* name, const std::string& fallback) {

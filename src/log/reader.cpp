@@ -35,9 +35,8 @@ class Attributes {
     if (claimedCount_ < kMaxClaimed) claimed_[claimedCount_++] = name;
     const char* value = element_.Attribute(name);
     if (value) {
-      const std::string problem = textProblem(value);
-      if (!problem.empty())
-        fail(std::string("attribute '") + name + "' of <" + element_.Name() + "> holds " + problem);
+      if (const std::string problem = attributeTextProblem(element_, name, value); !problem.empty())
+        fail(problem);
     }
     return value;
   }

@@ -44,6 +44,21 @@ pipeline::BookRequest requestFor(const fs::path& log, const fs::path& output) {
   return request;
 }
 
+// A book of one page and one row of these panels.
+Book bookOf(const std::vector<std::string>& ids) {
+  BookRow row;
+  for (const std::string& id : ids) {
+    BookPanel placed;
+    placed.panel = id;
+    row.panels.push_back(placed);
+  }
+  BookPage page;
+  page.rows = {row};
+  Book book;
+  book.pages = {page};
+  return book;
+}
+
 int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
 }  // namespace
@@ -137,16 +152,7 @@ TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
   leftOut.tick = 300;
   leftOut.entities = {{"m4", {}, {}}};
   panels.panels = {firing, talking, goesOn, leftOut};
-  Book book;
-  BookPage page;
-  BookRow row;
-  for (const char* id : {"p1", "p2", "p3"}) {
-    BookPanel placed;
-    placed.panel = id;
-    row.panels.push_back(placed);
-  }
-  page.rows = {row};
-  book.pages = {page};
+  const Book book = bookOf({"p1", "p2", "p3"});
   const std::vector<KeyBeat> beats{
       {120, "green", "kill", "m3", "imp"},         // 20 ticks after a panel with the imp in it
       {300, "green", "kill", "m4", "imp"},         // only in a panel the book left out
@@ -183,16 +189,7 @@ TEST_CASE("a book's figures count the panels that show nobody and the speakers n
   seen.entities = {{"green", {}, {}}};
   seen.balloons.push_back({BalloonKind::kShout, "green", "Here!", {}, std::nullopt, 0});
   panels.panels = {empty, unseen, seen};
-  Book book;
-  BookPage page;
-  BookRow row;
-  for (const char* id : {"p1", "p2", "p3"}) {
-    BookPanel placed;
-    placed.panel = id;
-    row.panels.push_back(placed);
-  }
-  page.rows = {row};
-  book.pages = {page};
+  const Book book = bookOf({"p1", "p2", "p3"});
   const pipeline::BookFigures figures = pipeline::measureBook(book, panels, ".", 3);
   CHECK(figures.panels == 3);
   CHECK(figures.panelsWithNoEntity == 1);
