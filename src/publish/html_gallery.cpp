@@ -111,11 +111,13 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
                  std::vector<std::string>& files) {
   const auto readerDir = options.outDir / options.bookId / "reader";
   const std::string prefix = options.bookId + "/reader/";
-  std::string scenePages;
+  // Levels of detail tell a story with other scenes, but at the same moments: the level switch
+  // lands on the page of the other book that shows the moment this page begins with.
+  std::string pageTicks;
+  int at = 0;
   for (const auto& page : pages) {
-    for (const int scene : page.page->scenesStarting) {
-      scenePages += (scenePages.empty() ? "" : " ") + std::to_string(scene) + ":" + page.file;
-    }
+    if (page.tick < 0) continue;
+    pageTicks += (pageTicks.empty() ? "" : " ") + std::to_string(page.tick) + ":" + page.file;
   }
   std::vector<LevelLink> levels = options.levels;
   std::sort(levels.begin(), levels.end(), [](const LevelLink& a, const LevelLink& b) {
@@ -124,6 +126,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
 
   for (size_t i = 0; i < pages.size(); ++i) {
     const ReaderPage& page = pages[i];
+    if (page.tick >= 0) at = page.tick;  // a page with no story panel: the moment before it
     mustache::data data;
     setCommon(data, book, style);
     data.set("label", page.page->label);
@@ -134,7 +137,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     data.set("next", i + 1 < pages.size() ? pages[i + 1].file : std::string());
     data.set("first", pages.front().file);
     data.set("last", pages.back().file);
-    data.set("scenePages", scenePages);
+    data.set("pageTicks", pageTicks);
     data.set("pageWidth", percent(book.geometry.width));
     data.set("pageHeight", percent(book.geometry.height));
     data.set("aspect", percent(book.geometry.width / book.geometry.height));
@@ -163,7 +166,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
         const bool current = level.bookId == options.bookId;
         item.set("href", current ? page.file
                                  : "../../" + level.bookId +
-                                       "/reader/0001.html?scene=" + std::to_string(page.scene));
+                                       "/reader/0001.html?tick=" + std::to_string(at));
         item.set("current", current);
         levelList.push_back(item);
       }

@@ -51,7 +51,7 @@ struct ReaderPage {
   const BookPage* page = nullptr;
   std::string file;                 // "0001.html"
   std::vector<ReaderPanel> panels;  // the cover is one panel of the whole page
-  int scene = 0;                    // the scene the page is in, for the level switch
+  int tick = -1;  // the first moment the page shows, for the level switch; -1: no story panel
 };
 
 // The reader pages, the transcript and the book's thumbnail reference; appends to files.

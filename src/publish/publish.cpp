@@ -404,7 +404,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
 
   std::vector<PageImage> cbzPages;
   std::vector<ReaderPage> readerPages;
-  int currentScene = 0;
+  std::map<std::string, int> tickOf;  // panel id -> the moment it shows
+  for (const Panel& panel : panels.panels) tickOf[panel.id] = panel.tick;
   ProgressBar progress("publish " + options.bookId, static_cast<long>(book.pages.size()));
   for (size_t index = 0; index < book.pages.size(); ++index) {
     const BookPage& page = book.pages[index];
@@ -446,8 +447,13 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         ReaderPage reader;
         reader.page = &page;
         reader.file = pageName(index, "html");
-        if (!page.scenesStarting.empty()) currentScene = page.scenesStarting.front();
-        reader.scene = currentScene;
+        for (const BookRow& row : page.rows) {
+          for (const BookPanel& placed : row.panels) {
+            const auto found = tickOf.find(placed.panel);
+            if (found != tickOf.end() && (reader.tick < 0 || found->second < reader.tick))
+              reader.tick = found->second;
+          }
+        }
         const auto tilesDir = bookDir / "reader" / "tiles";
         const std::string tilesPrefix = prefix + "reader/tiles/";
         const std::string pageStem = pageName(index, "x");

@@ -1,20 +1,20 @@
 // The book reader: arrow keys turn pages (mirrored for right-to-left books), and a link from
-// another level of detail (?scene=N) lands on the page where that scene starts here.
+// another level of detail (?tick=T) lands on the page that shows that moment here.
 (function () {
   'use strict';
   var body = document.body;
   var rtl = body.getAttribute('data-direction') === 'rtl';
 
   var params = new URLSearchParams(window.location.search);
-  if (params.has('scene')) {
-    var wanted = parseInt(params.get('scene'), 10);
-    var entries = (body.getAttribute('data-scene-pages') || '').split(' ').filter(Boolean);
-    var target = null;
+  if (params.has('tick')) {
+    // The last page that begins at or before the moment asked for.
+    var wanted = parseInt(params.get('tick'), 10);
+    var entries = (body.getAttribute('data-page-ticks') || '').split(' ').filter(Boolean);
+    var target = entries.length ? entries[0].split(':')[1] : null;
     for (var i = 0; i < entries.length; i++) {
       var pair = entries[i].split(':');
-      if (parseInt(pair[0], 10) >= wanted) { target = pair[1]; break; }
+      if (parseInt(pair[0], 10) <= wanted) target = pair[1];
     }
-    if (!target && entries.length) target = entries[entries.length - 1].split(':')[1];
     var here = window.location.pathname.split('/').pop();
     if (target && target !== here) {
       window.location.replace(target);

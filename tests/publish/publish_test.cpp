@@ -402,7 +402,7 @@ TEST_CASE("a reader page prefetches the next page and offers two resolutions") {
       std::string::npos);
 }
 
-TEST_CASE("the level switch lands on the same scene in the other book") {
+TEST_CASE("the level switch lands on the page of the other book at the same moment") {
   const std::vector<publish::LevelLink> levels = {{"green-lod1", 1}, {"green-lod2", 2}};
   const auto root = testing::scratchDir("publish-levels");
   std::vector<publish::PublishedBook> books;
@@ -423,15 +423,25 @@ TEST_CASE("the level switch lands on the same scene in the other book") {
                                          style, options));
     publish::writeGallery(books, style, kTemplates, root / "out");
     if (lod == 2) {
-      // Where scene 2 starts in the detailed book.
+      // The page where scene 2 starts in the detailed book, asked for by its first moment.
       for (size_t i = 0; i < book.pages.size(); ++i) {
         for (const int scene : book.pages[i].scenesStarting) {
           if (scene != 2) continue;
+          int first = -1;
+          for (const BookRow& row : book.pages[i].rows) {
+            for (const BookPanel& placed : row.panels) {
+              for (const Panel& panel : panels.panels) {
+                if (panel.id == placed.panel && (first < 0 || panel.tick < first))
+                  first = panel.tick;
+              }
+            }
+          }
+          REQUIRE(first >= 0);
           char file[32];
           std::snprintf(file, sizeof file, "%04zu.html", i + 1);
           const auto link = "file://" +
                             (root / "out" / "green-lod2" / "reader" / "0001.html").string() +
-                            "?scene=2";
+                            "?tick=" + std::to_string(first);
           const Shell run =
               shell("node " + quoted(testing::sourceDir() / "tests/publish/check_reader.js") +
                     " chromium '" + link + "'");
@@ -445,7 +455,7 @@ TEST_CASE("the level switch lands on the same scene in the other book") {
     }
   }
   const std::string html = readWholeFile(root / "out" / "green-lod1" / "reader" / "0002.html");
-  CHECK(html.find("href=\"../../green-lod2/reader/0001.html?scene=") != std::string::npos);
+  CHECK(html.find("href=\"../../green-lod2/reader/0001.html?tick=") != std::string::npos);
   CHECK(html.find("aria-current=\"page\">Level 1</a>") != std::string::npos);
 }
 
