@@ -96,13 +96,13 @@ class StoryDirector {
           plan.scene.start <= merged.back().scene.end) {
         ScenePlan& into = merged.back();
         into.scene.end = std::max(into.scene.end, plan.scene.end);
+        into.used.insert(plan.used.begin(), plan.used.end());
         for (FrameDirective& frame : plan.frames) into.frames.push_back(std::move(frame));
         continue;
       }
       merged.push_back(std::move(plan));
     }
     plans = std::move(merged);
-    const ScenePlan* previous = nullptr;
     for (ScenePlan& plan : plans) {
       if (plan.frames.empty()) continue;
       std::vector<FrameDirective>& frames = plan.frames;
@@ -119,14 +119,12 @@ class StoryDirector {
       const int opening = std::clamp(frames.front().tick - config_.expositionLead, plan.scene.start,
                                      frames.front().tick);
       directive.zone = zoneIdAt(pov_, opening);
-      directive.frames.push_back(expositionFrame(plan.scene, opening, previous));
+      directive.frames.push_back(expositionFrame(
+          plan.scene, opening, script.scenes.empty() ? nullptr : &script.scenes.back()));
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
       captionLongGaps(directive.frames);
       varyShots(directive.frames);
       script.scenes.push_back(std::move(directive));
-      previous = &plan;
-      previousZone_ = script.scenes.back().zone;
-      previousEnd_ = plan.scene.end;
     }
     return script;
   }
@@ -164,7 +162,7 @@ class StoryDirector {
   // ---- exposition ----
 
   FrameDirective expositionFrame(const scener::Scene& scene, int tick,
-                                 const ScenePlan* previous) const {
+                                 const SceneDirective* previous) const {
     FrameDirective frame;
     frame.tick = tick;
     frame.idiom = "exposition";
@@ -189,7 +187,7 @@ class StoryDirector {
       frame.caption = zone.empty() ? "It begins…" : capitalized("in " + zone + "…");
     } else if (zone.empty()) {
       frame.caption = "Later…";
-    } else if (zoneId == previousZone_ && tick - previousEnd_ < config_.stillGap) {
+    } else if (zoneId == previous->zone && tick - previous->end < config_.stillGap) {
       frame.caption = "Still in " + zone + "…";
     } else {
       frame.caption = "Later, in " + zone + "…";
@@ -646,9 +644,7 @@ class StoryDirector {
   int pov_ = -1;
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
-  std::set<size_t> used_;     // occurrences already told in this scene
-  std::string previousZone_;  // where the scene told before opened
-  int previousEnd_ = 0;       // and its last tick
+  std::set<size_t> used_;  // occurrences already told in this scene
 };
 
 }  // namespace

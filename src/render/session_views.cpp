@@ -24,21 +24,28 @@ SessionViews::~SessionViews() = default;
 
 void SessionViews::renderInto(const Camera& camera, int tick, int hiddenEntity,
                               const FrameRequest& request, FrameBuffers& out) {
-  const world::Map map = world::mapAtTick(world_, session_, tick);
-  const std::vector<std::pair<int, int>> heights = world::sectorHeights(map);
-  if (!mapState_ || mapState_->heights != heights) {
-    mapState_.reset();
-    auto state = std::make_unique<MapState>();
-    state->heights = heights;
-    state->mesh = world::buildMesh(map, world_.textures);
-    state->scene = sceneFromWorld(world_, state->mesh);
-    context_.makeCurrent();
-    state->renderer = std::make_unique<Renderer>(context_, state->scene);
-    mapState_ = std::move(state);
+  if (tick != spritesTick_ || !mapState_) {
+    // Doors and lifts as they stand at this tick: the mesh is rebuilt only when they moved.
+    const world::Map map = world::mapAtTick(world_, session_, tick);
+    const std::vector<std::pair<int, int>> heights = world::sectorHeights(map);
+    if (!mapState_ || mapState_->heights != heights) {
+      mapState_.reset();
+      auto state = std::make_unique<MapState>();
+      state->heights = heights;
+      state->mesh = world::buildMesh(map, world_.textures);
+      state->scene = sceneFromWorld(world_, state->mesh);
+      context_.makeCurrent();
+      state->renderer = std::make_unique<Renderer>(context_, state->scene);
+      mapState_ = std::move(state);
+    }
   }
-  replay_.stateAt(tick, state_);
-  const std::vector<SpriteInstance> sprites = entitySprites(world_, session_, state_, hiddenEntity);
-  mapState_->renderer->render(camera, sprites, request, out);
+  if (tick != spritesTick_ || hiddenEntity != spritesHidden_) {
+    replay_.stateAt(tick, state_);
+    sprites_ = entitySprites(world_, session_, state_, hiddenEntity);
+    spritesTick_ = tick;
+    spritesHidden_ = hiddenEntity;
+  }
+  mapState_->renderer->render(camera, sprites_, request, out);
 }
 
 }  // namespace gamecomic::render

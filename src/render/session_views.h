@@ -13,6 +13,7 @@
 #include "log/replay.h"
 #include "log/session.h"
 #include "render/gl_context.h"
+#include "render/renderer.h"
 #include "world/world.h"
 
 namespace gamecomic::render {
@@ -39,6 +40,11 @@ class SessionViews final : public ViewRenderer {
   std::unique_ptr<MapState> mapState_;
   Replay replay_;
   std::vector<EntityState> state_;
+  // The sprites of the last view's tick and hidden entity: the camera solver asks for many
+  // views of one moment.
+  int spritesTick_ = -1;
+  int spritesHidden_ = -1;
+  std::vector<SpriteInstance> sprites_;
 };
 
 }  // namespace gamecomic::render
