@@ -73,7 +73,7 @@ configure_file(src/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/
 # One library per stage, in pipeline order, after core (what all share) and artifacts (the file
 # types stages hand each other, and the seam in front of the renderer); a library depends only
 # on those before it.
-set(GAMECOMIC_MODULES core artifacts log world render sim scener director stylize lettering panels layout publish pipeline)
+set(GAMECOMIC_MODULES core artifacts log world render sim scener director stylize lettering panels layout publish pipeline batch)
 foreach(module IN LISTS GAMECOMIC_MODULES)
   add_subdirectory(src/${module})
 endforeach()

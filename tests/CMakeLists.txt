@@ -35,6 +35,7 @@ add_subdirectory(panels)
 add_subdirectory(layout)
 add_subdirectory(publish)
 add_subdirectory(pipeline)
+add_subdirectory(batch)
 add_subdirectory(cli)
 add_subdirectory(fuzz)
 

@@ -2,6 +2,7 @@
 # truth file), the camera they share, and the interface in front of the renderer.
 add_library(gc_artifacts
   book_xml.cpp
+  books_record.cpp
   camera.cpp
   panel_set.cpp
   truth.cpp)

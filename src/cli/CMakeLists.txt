@@ -1,5 +1,6 @@
 # The program: a thin command line over the stages.
 add_executable(gamecomic
+  cmd_batch.cpp
   cmd_book.cpp
   cmd_direct.cpp
   cmd_layout.cpp
@@ -10,5 +11,5 @@ add_executable(gamecomic
   cmd_snapshot.cpp
   cmd_validate.cpp
   main.cpp)
-target_link_libraries(gamecomic PRIVATE gc_log gc_render gc_sim gc_scener gc_director gc_panels gc_layout gc_publish gc_pipeline CLI11::CLI11 gamecomic_warnings)
+target_link_libraries(gamecomic PRIVATE gc_log gc_render gc_sim gc_scener gc_director gc_panels gc_layout gc_publish gc_pipeline gc_batch CLI11::CLI11 gamecomic_warnings)
 set_target_properties(gamecomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

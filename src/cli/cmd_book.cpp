@@ -33,6 +33,7 @@ struct BookOptions {
   uint64_t seed = 1;
   bool report = false;
   std::string truth;
+  std::string date;
   std::string output;
 };
 
@@ -55,6 +56,7 @@ pipeline::BookRequest requestFrom(const BookOptions& options) {
   request.seed = options.seed;
   request.report = options.report || !options.truth.empty();
   request.truth = options.truth;
+  request.date = options.date;
   request.output = options.output;
   return request;
 }
@@ -117,6 +119,9 @@ void addBookCommand(CLI::App& app) {
       "--truth", options->truth,
       "the simulator's key beats (simulate --truth): the report also gives the share of them "
       "each book shows (implies --report)");
+  command->add_option("--date", options->date,
+                      "when the session was played, YYYY-MM-DD or YYYY-MM-DDThh:mm:ss: the books "
+                      "and their files carry it, unless SOURCE_DATE_EPOCH is set");
   command->add_option("-o,--output", options->output, "folder for the books and the gallery")
       ->required();
   command->callback([options] {

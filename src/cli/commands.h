@@ -17,5 +17,7 @@ void addPublishCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
 void addDirectCommand(CLI::App& app);
 void addSnapshotCommand(CLI::App& app);
+void addBatchCommand(CLI::App& app);
+void addGalleryCommand(CLI::App& app);
 
 }  // namespace gamecomic::cli

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
 
   gamecomic::cli::addDemoCommand(app);
   gamecomic::cli::addBookCommand(app);
+  gamecomic::cli::addBatchCommand(app);
+  gamecomic::cli::addGalleryCommand(app);
   gamecomic::cli::addValidateCommand(app);
   gamecomic::cli::addSimulateCommand(app);
   gamecomic::cli::addSceneCommand(app);

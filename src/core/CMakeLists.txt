@@ -7,6 +7,7 @@ add_library(gc_core
   random.cpp
   strict_toml.cpp
   style_sheet.cpp
+  svg_ids.cpp
   text.cpp
   xml_fields.cpp)
 target_include_directories(gc_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_BINARY_DIR}/generated)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/atomic_file.h"
 #include "core/text.h"
@@ -95,6 +96,59 @@ std::string StrictTable::choice(const std::string& key, const std::string& fallb
     fail(key, "'" + value + "' is not one of " + join(allowed, ", ") + didYouMean(value, allowed));
   }
   return value;
+}
+
+std::vector<std::string> StrictTable::strings(const std::string& key) {
+  const toml::node* node = find(key);
+  std::vector<std::string> out;
+  if (!node) return out;
+  const auto* array = node->as_array();
+  if (!array) fail(key, "expected an array of strings, [\"a\", \"b\"]");
+  for (const auto& element : *array) {
+    const auto* text = element.as_string();
+    if (!text) fail(key, "expected an array of strings, [\"a\", \"b\"]");
+    out.push_back(text->get());
+  }
+  return out;
+}
+
+std::vector<long long> StrictTable::integers(const std::string& key, NumberRange range) {
+  const toml::node* node = find(key);
+  std::vector<long long> out;
+  if (!node) return out;
+  const auto* array = node->as_array();
+  if (!array) fail(key, "expected an array of whole numbers, [1, 2]");
+  for (const auto& element : *array) {
+    const auto* whole = element.as_integer();
+    if (!whole) fail(key, "expected an array of whole numbers, [1, 2]");
+    const long long value = whole->get();
+    if (static_cast<double>(value) < range.min || static_cast<double>(value) > range.max) {
+      fail(key, "each must be " + rangeText(range) + ", not " + std::to_string(value));
+    }
+    out.push_back(value);
+  }
+  return out;
+}
+
+std::string StrictTable::date(const std::string& key) {
+  const toml::node* node = find(key);
+  if (!node) return "";
+  char text[32];
+  if (const auto* day = node->as_date()) {
+    const toml::date& d = day->get();
+    std::snprintf(text, sizeof text, "%04d-%02d-%02d", d.year, d.month, d.day);
+    return text;
+  }
+  if (const auto* moment = node->as_date_time()) {
+    const toml::date_time& t = moment->get();
+    std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d", t.date.year, t.date.month,
+                  t.date.day, t.time.hour, t.time.minute, t.time.second);
+    return text;
+  }
+  const auto* string = node->as_string();
+  if (!string || !isIsoDate(string->get()))
+    fail(key, "expected a date, 2026-12-14 or 2026-12-14T20:15:00");
+  return string->get();
 }
 
 std::optional<StrictTable> StrictTable::table(const std::string& key) {

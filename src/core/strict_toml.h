@@ -44,6 +44,12 @@ class StrictTable {
   // One of the allowed words.
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
+  // An array of strings, or of whole numbers within the range; empty when absent.
+  std::vector<std::string> strings(const std::string& key);
+  std::vector<long long> integers(const std::string& key, NumberRange range = {});
+  // A TOML date or date-time (2026-12-14, 2026-12-14T20:15:00), or a string holding one;
+  // returned as YYYY-MM-DD[Thh:mm:ss]; "" when absent.
+  std::string date(const std::string& key);
   std::optional<StrictTable> table(const std::string& key);
   // Tables of an array of tables ([[player]]).
   std::vector<StrictTable> tableArray(const std::string& key);

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/svg_ids.h"
 #include "log/replay.h"
 
 namespace gamecomic::director {
@@ -32,7 +33,7 @@ void finishSurface(cairo_surface_t* surface, bool png, std::string& bytes,
   if (status != CAIRO_STATUS_SUCCESS)
     throw std::runtime_error("cannot draw " + path.string() + ": " +
                              cairo_status_to_string(status));
-  writeFileAtomically(path, bytes);
+  writeFileAtomically(path, png ? bytes : canonicalSvgIds(bytes));
 }
 
 // Colours of Doom's players, for the path.

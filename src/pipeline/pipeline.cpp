@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "artifacts/book.h"
+#include "artifacts/books_record.h"
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/style_sheet.h"
@@ -50,6 +51,36 @@ struct Made {
   int frames = 0;
 };
 
+BooksRecord recordOf(const Session& session, const BookRequest& request) {
+  BooksRecord record;
+  record.log = request.log.filename().string();
+  record.wad = session.world.wad;
+  record.map = session.world.map;
+  record.seconds = session.seconds();
+  record.date = request.date;
+  for (const Entity& entity : session.entities) {
+    if (entity.entityClass == "player") record.players.push_back({entity.id, entity.name});
+  }
+  return record;
+}
+
+BooksRecord::Made recordOf(const publish::PublishedBook& book) {
+  BooksRecord::Made made;
+  made.id = book.id;
+  made.title = book.title;
+  made.pov = book.pov;
+  made.povName = book.povName;
+  made.levelOfDetail = book.levelOfDetail;
+  made.pages = book.pageCount;
+  made.reader = book.reader;
+  made.thumbnail = book.thumbnail;
+  made.thumbnailWidth = book.thumbnailWidth;
+  made.thumbnailHeight = book.thumbnailHeight;
+  made.pdf = book.pdf;
+  made.cbz = book.cbz;
+  return made;
+}
+
 }  // namespace
 
 BookSummary makeBooks(const BookRequest& request, const std::function<void(int, int)>& progress) {
@@ -59,6 +90,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       throw UsageError("--lod: levels of detail are 1 to 4, not " + std::to_string(level));
   }
   if (request.levels.empty()) throw UsageError("--lod: give at least one level of detail");
+  if (!request.date.empty() && !isIsoDate(request.date))
+    throw UsageError("--date: '" + request.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
   if (request.jobs < 0)
     throw UsageError("--jobs: " + std::to_string(request.jobs) + " threads make no sense");
   // A point of view or a level asked for twice is one book.
@@ -170,6 +203,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       entry.book = layout::layoutBook(entry.panels, layoutStyle, request.seed);
       entry.book.panelsFile = "panels/panels.xml";
       entry.book.styleSheet = request.styleSheet;
+      if (!request.date.empty()) entry.book.date = request.date;
       writeBook(entry.book, dir / "book.xml");
       entry.id = publish::bookIdFor(entry.book);
       made.push_back(std::move(entry));
@@ -205,6 +239,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       }
     }
   }
+  BooksRecord record = recordOf(session, request);
   std::vector<publish::PublishedBook> published;
   for (size_t i = 0; i < made.size(); ++i) {
     const Made& entry = made[i];
@@ -223,12 +258,14 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       writeFileAtomically(request.output / entry.id / "report.json",
                           reportJson(entry.id, entry.book, figures[i], coverage[i]));
     }
+    record.books.push_back(recordOf(done));
     published.push_back(std::move(done));
   }
   if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
     publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
                           request.output);
   }
+  writeBooksRecord(record, request.output / "books.xml");
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();
   if (progress) progress(steps, steps);

@@ -28,6 +28,7 @@ struct BookRequest {
   uint64_t seed = 1;                    // layout's random choices
   bool report = false;                  // write <book>/report.json: book/report.h's figures
   std::filesystem::path truth;          // the simulator's key beats (sim/truth.h); empty: unknown
+  std::string date;                     // when the session was played, YYYY-MM-DD[Thh:mm:ss]
   std::filesystem::path output;
 };
 
@@ -48,7 +49,8 @@ struct BookSummary {
 // reader, CBZ, and report.json when asked, with the
 // share of the point of view's key beats shown when request.truth is given), output/index.html, and
 // output/stages/ (the scened logs, directing scripts, panels and books, with the Figure 3 plots and
-// Figure 6 maps). progress gets (step, steps).
+// Figure 6 maps), and last output/books.xml (artifacts/books_record.h). progress gets (step,
+// steps).
 BookSummary makeBooks(const BookRequest& request,
                       const std::function<void(int, int)>& progress = {});
 

@@ -17,16 +17,8 @@ namespace mustache = kainjow::mustache;
 
 std::string percent(double value) { return formatNumber(std::round(value * 1000) / 1000 + 0.0); }
 
-std::string cssColor(const Color& color) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(color.r * 255)),
-                static_cast<int>(std::lround(color.g * 255)),
-                static_cast<int>(std::lround(color.b * 255)));
-  return text;
-}
-
-std::string render(const std::filesystem::path& templatesDir, const std::string& name,
-                   const mustache::data& data) {
+std::string renderTemplate(const std::filesystem::path& templatesDir, const std::string& name,
+                           const mustache::data& data) {
   mustache::mustache view(readTemplate(templatesDir, name));
   if (!view.is_valid()) {
     throw InputError(FileLoc{(templatesDir / name).string(), 0}, view.error_message());
@@ -36,6 +28,14 @@ std::string render(const std::filesystem::path& templatesDir, const std::string&
     throw InputError(FileLoc{(templatesDir / name).string(), 0}, view.error_message());
   }
   return out;
+}
+
+std::string cssColor(const Color& color) {
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(color.r * 255)),
+                static_cast<int>(std::lround(color.g * 255)),
+                static_cast<int>(std::lround(color.b * 255)));
+  return text;
 }
 
 std::string speakerName(const Book& book, const std::string& speaker) {
@@ -174,7 +174,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     data.set("levels", levelList);
     data.set("lines", transcriptLines(book, *page.page));
     writeFileAtomically(readerDir / page.file,
-                        render(options.templatesDir, "reader.mustache", data));
+                        renderTemplate(options.templatesDir, "reader.mustache", data));
     files.push_back(prefix + page.file);
   }
 
@@ -205,7 +205,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
   }
   data.set("pages", pageList);
   writeFileAtomically(readerDir / "transcript.html",
-                      render(options.templatesDir, "transcript.mustache", data));
+                      renderTemplate(options.templatesDir, "transcript.mustache", data));
   files.push_back(prefix + "transcript.html");
 }
 
@@ -257,7 +257,114 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
   data.set("colorScheme", style.colorScheme);
   data.set("title", "GameComic: every book");
   data.set("povs", povs);
-  writeFileAtomically(outDir / "index.html", render(templatesDir, "index.mustache", data));
+  writeFileAtomically(outDir / "index.html", renderTemplate(templatesDir, "index.mustache", data));
+}
+
+namespace {
+
+// "2 min 40 s", "45 s"
+std::string durationWords(double seconds) {
+  const long total = std::lround(seconds);
+  if (total < 60) return std::to_string(total) + " s";
+  const long minutes = total / 60, rest = total % 60;
+  return std::to_string(minutes) + " min" + (rest ? " " + std::to_string(rest) + " s" : "");
+}
+
+std::string linkIn(const std::string& folder, const std::string& file) {
+  return file.empty() ? file : folder + "/" + file;
+}
+
+mustache::data sessionData(const LibrarySession& session) {
+  const BooksRecord& record = session.record;
+  mustache::data data;
+  data.set("folder", session.folder);
+  data.set("date", record.date.empty() ? "date unknown" : record.date.substr(0, 10));
+  data.set("map", record.map.empty() ? "an unknown map" : record.map);
+  data.set("wad", record.wad);
+  data.set("length", durationWords(record.seconds));
+  std::vector<std::string> names;
+  for (const auto& player : record.players)
+    names.push_back(player.name.empty() ? player.id : player.name);
+  data.set("players", names.empty() ? "no players" : join(names, ", "));
+  std::vector<int> levels;
+  for (const auto& book : record.books) levels.push_back(book.levelOfDetail);
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+  std::vector<std::string> levelNames;
+  for (const int level : levels) levelNames.push_back(std::to_string(level));
+  data.set("levels", (levels.size() == 1 ? "level " : "levels ") + join(levelNames, ", "));
+  data.set("bookCount",
+           std::to_string(record.books.size()) + (record.books.size() == 1 ? " book" : " books"));
+  if (session.hasGallery) data.set("gallery", session.folder + "/index.html");
+  // Each point of view: the cover of its first level, and a link to every level's reader.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const BooksRecord::Made*>> byPov;
+  for (const auto& book : record.books) {
+    if (!byPov.count(book.pov)) order.push_back(book.pov);
+    byPov[book.pov].push_back(&book);
+  }
+  mustache::data povs{mustache::data::type::list};
+  for (const std::string& pov : order) {
+    auto& books = byPov[pov];
+    std::stable_sort(books.begin(), books.end(), [](const auto* a, const auto* b) {
+      return a->levelOfDetail < b->levelOfDetail;
+    });
+    const BooksRecord::Made& first = *books.front();
+    mustache::data item;
+    const std::string name = first.povName.empty() ? pov : first.povName;
+    item.set("name", name);
+    item.set("reader", linkIn(session.folder, first.reader));
+    if (!first.thumbnail.empty()) {
+      item.set("thumbnail", linkIn(session.folder, first.thumbnail));
+      item.set("thumbnailWidth", std::to_string(first.thumbnailWidth));
+      item.set("thumbnailHeight", std::to_string(first.thumbnailHeight));
+      item.set("alt", "Cover of " + (first.title.empty() ? name + "'s story" : first.title));
+    }
+    mustache::data links{mustache::data::type::list};
+    for (const auto* book : books) {
+      mustache::data link;
+      link.set("level", std::to_string(book->levelOfDetail));
+      link.set("reader", linkIn(session.folder, book->reader));
+      link.set("pdf", linkIn(session.folder, book->pdf));
+      link.set("pages", std::to_string(book->pages));
+      links.push_back(link);
+    }
+    item.set("books", links);
+    povs.push_back(item);
+  }
+  data.set("povs", povs);
+  return data;
+}
+
+}  // namespace
+
+void writeLibraryPage(const std::vector<LibrarySession>& sessions,
+                      const std::filesystem::path& templatesDir,
+                      const std::filesystem::path& outDir) {
+  std::vector<const LibrarySession*> ordered;
+  for (const auto& session : sessions) ordered.push_back(&session);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto* a, const auto* b) {
+    const std::string& x = a->record.date;
+    const std::string& y = b->record.date;
+    if (x.empty() != y.empty()) return y.empty();
+    if (x != y) return x > y;
+    return a->folder < b->folder;
+  });
+  mustache::data list{mustache::data::type::list};
+  size_t books = 0;
+  for (const auto* session : ordered) {
+    list.push_back(sessionData(*session));
+    books += session->record.books.size();
+  }
+  mustache::data data;
+  data.set("css", readTemplate(templatesDir, "gallery.css"));
+  data.set("title", "GameComic: the library");
+  data.set("counts", std::to_string(sessions.size()) +
+                         (sessions.size() == 1 ? " session, " : " sessions, ") +
+                         std::to_string(books) + (books == 1 ? " book" : " books"));
+  data.set("sessions", list);
+  writeFileAtomically(outDir / "index.html",
+                      renderTemplate(templatesDir, "library.mustache", data));
 }
 
 }  // namespace gamecomic::publish

@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.h"
 #include "core/progress.h"
+#include "core/svg_ids.h"
 #include "core/text.h"
 #include "publish/image_codec.h"
 #include "publish/outputs.h"
@@ -22,40 +23,6 @@
 
 namespace gamecomic::publish {
 namespace {
-
-// Cairo numbers the images and surfaces of an SVG with a counter shared by the whole process,
-// so the same page drawn after other work gets other ids. Renumbering them in order of first
-// appearance gives the same bytes for the same page, whatever ran before.
-std::string canonicalSvgIds(const std::string& svg) {
-  static const char* const kPrefixes[] = {"image", "surface", "source", "pattern", "clip", "mask"};
-  std::map<std::string, std::string> renamed;
-  std::map<std::string, int> counts;
-  std::string out;
-  out.reserve(svg.size());
-  size_t i = 0;
-  while (i < svg.size()) {
-    const char c = svg[i];
-    out += c;
-    ++i;
-    if (c != '"' && c != '#') continue;
-    for (const char* prefix : kPrefixes) {
-      const size_t length = std::char_traits<char>::length(prefix);
-      if (svg.compare(i, length, prefix) != 0) continue;
-      size_t end = i + length;
-      while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
-      if (end == i + length || end >= svg.size() || (svg[end] != '"' && svg[end] != ')')) break;
-      const std::string id = svg.substr(i, end - i);
-      auto found = renamed.find(id);
-      if (found == renamed.end()) {
-        found = renamed.emplace(id, prefix + std::to_string(++counts[prefix])).first;
-      }
-      out += found->second;
-      i = end;
-      break;
-    }
-  }
-  return out;
-}
 
 cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "artifacts/book.h"
+#include "artifacts/books_record.h"
 #include "artifacts/panel_set.h"
 #include "publish/publish_style.h"
 
@@ -68,6 +69,21 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
 // were published with HTML into outDir.
 void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& style,
                   const std::filesystem::path& templatesDir, const std::filesystem::path& outDir);
+
+// One session's books in a library of many (gamecomic gallery).
+struct LibrarySession {
+  std::string folder;       // relative to the library's root: the session's books and gallery
+  BooksRecord record;       // what `book` wrote in folder/books.xml
+  bool hasGallery = false;  // folder/index.html was written
+};
+
+// outDir/index.html: every session, newest first (those without a date last, then by folder),
+// with its map, players and levels and the cover of each point of view's first book, linking to
+// the session's own gallery and to each book's reader. The page carries its own style: it needs
+// no file beside it.
+void writeLibraryPage(const std::vector<LibrarySession>& sessions,
+                      const std::filesystem::path& templatesDir,
+                      const std::filesystem::path& outDir);
 
 // A folder name for a book: "green-lod2", from its point of view's id made safe (fileNameFor).
 std::string bookIdFor(const Book& book);

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/svg_ids.h"
 #include "core/text.h"
 
 namespace gamecomic::scener {
@@ -283,7 +284,7 @@ void plotStory(const ScenedStory& story, const std::filesystem::path& path) {
     throw std::runtime_error("cannot draw the plot " + path.string() + ": " +
                              cairo_status_to_string(status));
   }
-  writeFileAtomically(path, bytes);
+  writeFileAtomically(path, extension == ".svg" ? canonicalSvgIds(bytes) : bytes);
 }
 
 }  // namespace gamecomic::scener

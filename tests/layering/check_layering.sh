@@ -20,7 +20,8 @@ declare -A allowed=(
   [layout]="core artifacts layout"
   [publish]="core artifacts layout publish"
   [pipeline]="core artifacts log world render sim scener director stylize lettering panels layout publish pipeline"
-  [cli]="core artifacts log world render sim scener director stylize lettering panels layout publish pipeline cli"
+  [batch]="core artifacts render publish pipeline batch"
+  [cli]="core artifacts log world render sim scener director stylize lettering panels layout publish pipeline batch cli"
 )
 status=0
 for dir in */; do
