@@ -6,6 +6,9 @@
 #   ./run.sh bench     build and run the benchmarks
 #   ./run.sh sanitize  build with AddressSanitizer and UndefinedBehaviorSanitizer into
 #                      build-sanitize/ and run the test suite there
+#   ./run.sh cluster-test  start a one-node Slurm cluster here (as root), run the batch recipe
+#                      of deploy/slurm on it and compare its books with a local batch
+#   ./run.sh packages / runtime-packages  print the Debian packages to build / to run
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -23,9 +26,20 @@ PACKAGES=(
   clang libclang-rt-14-dev clang-format time
 )
 
+# What the installed program needs to run (deploy/Containerfile's runtime image).
+RUNTIME_PACKAGES=(
+  libtinyxml2-9 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
+  libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
+  libjpeg62-turbo libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0
+  freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
+)
+
+# The packages named (default: PACKAGES) that are not installed yet, installed.
 install_missing_packages() {
+  local wanted=("$@")
+  [ ${#wanted[@]} -eq 0 ] && wanted=("${PACKAGES[@]}")
   local missing=()
-  for package in "${PACKAGES[@]}"; do
+  for package in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$package")
     fi
@@ -129,6 +143,18 @@ case "$command" in
     done
     bench/bench_book.sh build/gamecomic
     ;;
+  cluster-test)
+    install_missing_packages
+    install_missing_packages slurm-wlm munge
+    build build
+    tests/cluster/slurm_test.sh build/gamecomic build/cluster-test
+    ;;
+  packages)
+    echo "${PACKAGES[*]}"
+    ;;
+  runtime-packages)
+    echo "${RUNTIME_PACKAGES[*]}"
+    ;;
   demo)
     install_missing_packages
     build build
@@ -136,7 +162,7 @@ case "$command" in
     echo "The books are in out/demo: open out/demo/index.html, or out/demo/green-lod2/green-lod2.pdf."
     ;;
   *)
-    echo "usage: ./run.sh demo|test|build|bench|sanitize|fuzz [SECONDS]" >&2
+    echo "usage: ./run.sh demo|test|build|bench|sanitize|fuzz [SECONDS]|cluster-test|packages|runtime-packages" >&2
     exit 2
     ;;
 esac

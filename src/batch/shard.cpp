@@ -56,16 +56,20 @@ Shard shardFromEnvironment(const Environment& environment, int count) {
           "SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT: give --shard I/N");
     }
     const long long tasks = numberOf(environment, "SLURM_ARRAY_TASK_COUNT", 1, 1);
+    if (count > 0) {
+      // The count given: the task's id is the shard (0 to count-1), so that some tasks of an
+      // array can be submitted again on their own (--array=3,7).
+      if (id >= count) {
+        throw UsageError("Slurm array task " + std::to_string(id) + " is not one of the " +
+                         std::to_string(count) + " shards: submit --array=0-" +
+                         std::to_string(count - 1) + " or a part of it");
+      }
+      return Shard{static_cast<int>(id), count, "Slurm array task " + std::to_string(id)};
+    }
     if (id < min || (id - min) % step != 0 || (id - min) / step >= tasks) {
       throw UsageError("Slurm array task " + std::to_string(id) + " is not one of the " +
                        std::to_string(tasks) + " tasks from " + std::to_string(min) +
                        " by steps of " + std::to_string(step));
-    }
-    if (count > 0 && count != tasks) {
-      throw UsageError("the Slurm array has " + std::to_string(tasks) + " tasks but " +
-                       std::to_string(count) + " shards were asked for: size the array to " +
-                       std::to_string(count) + " tasks (--array=0-" + std::to_string(count - 1) +
-                       ")");
     }
     return Shard{static_cast<int>((id - min) / step), static_cast<int>(tasks),
                  "Slurm array task " + std::to_string(id)};

@@ -33,8 +33,10 @@ using Environment = std::function<std::optional<std::string>(const char* name)>;
 Environment processEnvironment();
 
 // The shard the scheduler's variables give, or the whole batch (0 of 1) when none are set.
-// `count` is the shard count from --shards or the manifest, 0 when neither gives one; it must
-// agree with a Slurm array's size. Throws UsageError for variables that do not make a shard.
+// `count` is the shard count from --shards or the manifest, 0 when neither gives one. Without
+// it, a Slurm array task is shard (id - min) / step of the array's task count; with it, the
+// task's id is the shard, so a part of the array can be submitted again (--array=3,7).
+// Throws UsageError for variables that do not make a shard.
 Shard shardFromEnvironment(const Environment& environment, int count);
 
 // The places in the manifest of the sessions of this shard, in manifest order.

@@ -62,17 +62,18 @@ TEST_CASE("a Slurm job array's task is a shard of as many as the array has tasks
                                              0);
   CHECK(stepped.index == 2);
   CHECK(stepped.count == 4);
-  // The same count from --shards agrees; another does not.
-  CHECK(shardFromEnvironment(environmentOf({{"SLURM_ARRAY_TASK_ID", "1"},
-                                            {"SLURM_ARRAY_TASK_MIN", "1"},
-                                            {"SLURM_ARRAY_TASK_COUNT", "2"}}),
-                             2)
-            .index == 0);
-  CHECK_THROWS_WITH(shardFromEnvironment(environmentOf({{"SLURM_ARRAY_TASK_ID", "1"},
-                                                        {"SLURM_ARRAY_TASK_MIN", "1"},
-                                                        {"SLURM_ARRAY_TASK_COUNT", "2"}}),
-                                         3),
-                    Catch::Contains("2 tasks but 3 shards"));
+  // With the count given, the task's id is the shard: tasks 3 and 7 of 8 submitted again alone.
+  const Shard again = shardFromEnvironment(environmentOf({{"SLURM_ARRAY_TASK_ID", "7"},
+                                                          {"SLURM_ARRAY_TASK_MIN", "3"},
+                                                          {"SLURM_ARRAY_TASK_COUNT", "2"}}),
+                                           8);
+  CHECK(again.index == 7);
+  CHECK(again.count == 8);
+  CHECK_THROWS_WITH(shardFromEnvironment(environmentOf({{"SLURM_ARRAY_TASK_ID", "8"},
+                                                        {"SLURM_ARRAY_TASK_MIN", "0"},
+                                                        {"SLURM_ARRAY_TASK_COUNT", "9"}}),
+                                         8),
+                    Catch::Contains("--array=0-7"));
   CHECK_THROWS_AS(shardFromEnvironment(environmentOf({{"SLURM_ARRAY_TASK_ID", "5"},
                                                       {"SLURM_ARRAY_TASK_MIN", "0"},
                                                       {"SLURM_ARRAY_TASK_COUNT", "4"}}),
