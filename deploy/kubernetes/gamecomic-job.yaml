@@ -7,6 +7,7 @@ apiVersion: batch/v1
 kind: Job
 metadata:
   name: gamecomic
+  labels: {app.kubernetes.io/name: gamecomic, app.kubernetes.io/component: books}
 spec:
   completionMode: Indexed
   completions: 8
@@ -19,9 +20,9 @@ spec:
       containers:
         - name: gamecomic
           image: gamecomic:latest
-          args: ["batch", "/data/sessions.toml", "-o", "/data/out", "--shards", "8", "--jobs", "2"]
+          args: ["batch", "/data/sessions.toml", "-o", "/data/out", "--shards", "8", "--jobs", "1"]
           resources:
-            requests: {cpu: "2", memory: 1Gi}
+            requests: {cpu: "1", memory: 1Gi}
             limits: {memory: 2Gi}
           volumeMounts:
             - {name: data, mountPath: /data}
@@ -33,6 +34,7 @@ apiVersion: batch/v1
 kind: Job
 metadata:
   name: gamecomic-gallery
+  labels: {app.kubernetes.io/name: gamecomic, app.kubernetes.io/component: library}
 spec:
   template:
     spec:

@@ -10,7 +10,7 @@
 # the number of shards, so that a part of the array can be submitted again on its own
 # (--array=3,5) and keep its tasks' shards.
 #SBATCH --job-name=gamecomic
-#SBATCH --cpus-per-task=2
+#SBATCH --cpus-per-task=1
 #SBATCH --mem=2G
 #SBATCH --time=04:00:00
 #SBATCH --output=gamecomic-%A_%a.out

@@ -127,8 +127,9 @@ void addGalleryCommand(CLI::App& app) {
     const batch::LibrarySummary summary = batch::writeLibrary(*folder);
     for (const auto& warning : summary.warnings)
       std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
-    std::printf("%d sessions, %d books: the library is %s/index.html\n", summary.sessions,
-                summary.books, terminalSafe(*folder).c_str());
+    std::printf("%d session%s, %d book%s: the library is %s/index.html\n", summary.sessions,
+                summary.sessions == 1 ? "" : "s", summary.books, summary.books == 1 ? "" : "s",
+                terminalSafe(*folder).c_str());
   });
 }
 

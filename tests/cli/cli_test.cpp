@@ -2,6 +2,7 @@
 #include <sys/resource.h>
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -203,4 +204,42 @@ TEST_CASE("a message that quotes what it was given writes its control characters
   CHECK(made.status == 1);
   CHECK(made.output.find('\x1b') == std::string::npos);
   CHECK(made.output.find("'\\x1B[2Jx'") != std::string::npos);
+}
+
+TEST_CASE(
+    "batch takes its shard from a Slurm array task, exits 1 for a bad log, and gallery lists") {
+  namespace fs = std::filesystem;
+  const fs::path dir = gamecomic::testing::scratchDir("cli-batch");
+  const std::string log = gamecomic::readWholeFile(sourceDir() / "samples/logs/courtyard.xml");
+  std::ofstream(dir / "good.xml") << log;
+  std::ofstream(dir / "broken.xml") << log.substr(0, log.size() / 2);
+  std::ofstream(dir / "sessions.toml")
+      << "[[session]]\nlog = \"broken.xml\"\nlod = [1]\nformats = [\"html\"]\n"
+         "[[session]]\nlog = \"good.xml\"\nlod = [1]\npov = [\"green\"]\nformats = [\"html\"]\n";
+  const std::string batch =
+      "batch '" + (dir / "sessions.toml").string() + "' -o '" + (dir / "out").string() + "'";
+  // Task 1 of an array of two is shard 2/2: the good log alone.
+  ::setenv("SLURM_ARRAY_TASK_ID", "1", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "0", 1);
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "2", 1);
+  const auto second = runProgram(batch);
+  for (const char* name : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_COUNT"})
+    ::unsetenv(name);
+  INFO(second.output);
+  CHECK(second.status == 0);
+  CHECK_THAT(second.output, Catch::Contains("shard 2/2 (Slurm array task 1), 1 of 2 sessions"));
+  CHECK_THAT(second.output, Catch::Contains("good: made, 1 book of"));
+  // The whole batch: the good one is done already, the broken one fails with its line.
+  const auto whole = runProgram(batch);
+  INFO(whole.output);
+  CHECK(whole.status == 1);
+  CHECK_THAT(whole.output, Catch::Contains("good: already done"));
+  CHECK_THAT(whole.output, Catch::Contains("broken (") && Catch::Contains("broken.xml:"));
+  CHECK_THAT(whole.output, Catch::Contains("1 of 2 sessions of shard 1/1 have no books yet"));
+  CHECK(runProgram(batch + " --shard 3/2").status == 2);
+  CHECK(runProgram(batch + " --shard 1/2 --shards 3").status == 2);
+  const auto library = runProgram("gallery '" + (dir / "out").string() + "'");
+  CHECK(library.status == 0);
+  CHECK_THAT(library.output, Catch::Contains("1 session, 1 book:"));
+  CHECK(fs::is_regular_file(dir / "out/index.html"));
 }
