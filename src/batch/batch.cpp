@@ -1,17 +1,11 @@
 #include "batch/batch.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <new>
 
 #include "core/atomic_file.h"
+#include "core/file_lock.h"
 #include "core/hash.h"
 #include "core/text.h"
 #include "core/version.h"
@@ -23,59 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Status = SessionOutcome::Status;
-
-// An exclusive lock on OUT/.locks/<folder>.lock for as long as it lives; the system lets go of
-// it when the process ends, however it ends.
-class SessionLock {
- public:
-  explicit SessionLock(const fs::path& path) : path_(path) {
-    fs::create_directories(path.parent_path());
-    // A lock file is removed by the run that held it; a run that opened it just before then
-    // holds a file no longer there, so it tries again on the one that is.
-    for (int attempt = 0; attempt < 100 && !held_; ++attempt) {
-      if (fd_ >= 0) ::close(fd_);
-      fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-      if (fd_ < 0) {
-        throw InputError(FileLoc{path.string(), 0},
-                         std::string("cannot open the lock: ") + std::strerror(errno));
-      }
-      if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) return;  // someone holds it
-      struct stat opened {};
-      struct stat named {};
-      held_ = ::fstat(fd_, &opened) == 0 && ::stat(path.c_str(), &named) == 0 &&
-              opened.st_ino == named.st_ino && opened.st_dev == named.st_dev;
-    }
-    if (!held_) return;
-    char host[256] = "";
-    ::gethostname(host, sizeof host - 1);
-    const std::string who = "process " + std::to_string(::getpid()) + " on " + host + "\n";
-    if (::ftruncate(fd_, 0) == 0) {
-      const ssize_t written = ::pwrite(fd_, who.data(), who.size(), 0);
-      (void)written;  // only for the message of a run that finds it held
-    }
-  }
-  ~SessionLock() {
-    if (held_) ::unlink(path_.c_str());
-    if (fd_ >= 0) ::close(fd_);
-  }
-  SessionLock(const SessionLock&) = delete;
-  SessionLock& operator=(const SessionLock&) = delete;
-
-  bool held() const { return held_; }
-  // Who holds it, as they wrote it.
-  std::string holder() const {
-    char text[300] = "";
-    const ssize_t got = ::pread(fd_, text, sizeof text - 1, 0);
-    std::string who(text, got > 0 ? static_cast<size_t>(got) : 0);
-    while (!who.empty() && who.back() == '\n') who.pop_back();
-    return who.empty() ? "another run" : who;
-  }
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-  bool held_ = false;
-};
 
 std::string markerText(const std::string& digest) {
   return "gamecomic-batch 1\ninputs " + digest + "\n";
@@ -109,15 +50,6 @@ pipeline::BookRequest requestFor(const ManifestSession& session, const BatchOpti
   return request;
 }
 
-// The finished folder takes the place of the old one, whole: no page of an older book survives.
-void moveIntoPlace(const fs::path& partial, const fs::path& target) {
-  const fs::path old = target.parent_path() / ("." + target.filename().string() + ".old");
-  fs::remove_all(old);
-  if (fs::exists(target)) fs::rename(target, old);
-  fs::rename(partial, target);
-  fs::remove_all(old);
-}
-
 void makeSession(const ManifestSession& session, const BatchOptions& options,
                  const std::string& digest, SessionOutcome& outcome) {
   const fs::path target = options.output / session.folder;
@@ -128,7 +60,7 @@ void makeSession(const ManifestSession& session, const BatchOptions& options,
   try {
     made = pipeline::makeBooks(requestFor(session, options, partial));
     writeFileAtomically(partial / kDoneMarker, markerText(digest));
-    moveIntoPlace(partial, target);
+    replaceFolder(partial, target);
   } catch (...) {
     std::error_code ignored;
     fs::remove_all(partial, ignored);  // while the lock is still held
@@ -184,7 +116,7 @@ BatchSummary runBatch(const Manifest& manifest, const BatchOptions& options,
       if (isDone(target, digest)) {
         outcome.status = Status::kSkipped;
       } else {
-        const SessionLock lock(options.output / ".locks" / (session.folder + ".lock"));
+        const FileLock lock(options.output / ".locks" / (session.folder + ".lock"));
         if (!lock.held()) {
           outcome.status = Status::kBusy;
           outcome.error = lock.holder() + " is making it now";

@@ -2,6 +2,7 @@
 add_library(gc_core
   atomic_file.cpp
   error.cpp
+  file_lock.cpp
   hash.cpp
   progress.cpp
   random.cpp

@@ -76,4 +76,12 @@ std::string readWholeFile(const std::filesystem::path& path) {
   return content.str();
 }
 
+void replaceFolder(const std::filesystem::path& made, const std::filesystem::path& target) {
+  const auto old = target.parent_path() / ("." + target.filename().string() + ".old");
+  std::filesystem::remove_all(old);
+  if (std::filesystem::exists(target)) std::filesystem::rename(target, old);
+  std::filesystem::rename(made, target);
+  std::filesystem::remove_all(old);
+}
+
 }  // namespace gamecomic

@@ -36,6 +36,11 @@ class AtomicFile {
 // Writes the whole content atomically. Throws std::runtime_error on I/O failure.
 void writeFileAtomically(const std::filesystem::path& target, std::string_view content);
 
+// Puts the folder `made` in the place of `target`, whole: the old target, when there is one, is
+// moved aside and removed, so nothing of it survives beside what was made. `made` must be on
+// the same file system, best beside target.
+void replaceFolder(const std::filesystem::path& made, const std::filesystem::path& target);
+
 // Reads a whole file. Throws InputError naming the file if it cannot be read.
 std::string readWholeFile(const std::filesystem::path& path);
 

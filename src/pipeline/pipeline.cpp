@@ -9,6 +9,7 @@
 #include "artifacts/book.h"
 #include "artifacts/books_record.h"
 #include "core/atomic_file.h"
+#include "core/file_lock.h"
 #include "core/hash.h"
 #include "core/style_sheet.h"
 #include "core/text.h"
@@ -153,6 +154,17 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
                                             session.locate(session.world.loc));
   const world::World world = world::loadWorld(wad, session.world.map);
 
+  // One run at a time in a folder: a second one would mix its books with this one's.
+  std::error_code error;
+  if (fs::exists(request.output, error) && !fs::is_directory(request.output, error))
+    throw InputError({request.output.string(), 0}, "-o names a file, not a folder");
+  const FileLock lock(request.output / ".gamecomic.lock");
+  if (!lock.held()) {
+    throw InputError(
+        {request.output.string(), 0},
+        lock.holder() + " is making books in this folder now; let it finish, or give another -o");
+  }
+
   // One interaction script for every point of view (paper §5), one renderer for every book.
   const scener::Profile profile = scener::defaultProfile();
   const ContentHash logHash = ContentHash().add(bytes);
@@ -241,17 +253,22 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   }
   BooksRecord record = recordOf(session, request);
   std::vector<publish::PublishedBook> published;
+  // Each book is published beside its place and then takes it whole, so no page of an older
+  // book of the same name survives beside the new one.
+  const fs::path incoming = request.output / ".incoming";
+  fs::remove_all(incoming);
   for (size_t i = 0; i < made.size(); ++i) {
     const Made& entry = made[i];
     publish::PublishOptions options;
     options.formats = formats;
-    options.outDir = request.output;
+    options.outDir = incoming;
     options.bookId = entry.id;
     options.templatesDir = publish::dataDir() / "templates" / "html";
     options.sourceDateEpoch = epoch;
     options.levels = levelsByPov[entry.book.pov];
     publish::PublishedBook done =
         publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
+    replaceFolder(incoming / entry.id, request.output / entry.id);
     for (const auto& warning : done.warnings) summary.warnings.push_back(warning);
     summary.books.push_back({entry.id, entry.frames, done.pageCount});
     if (request.report) {
@@ -265,6 +282,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
                           request.output);
   }
+  fs::remove_all(incoming);
   writeBooksRecord(record, request.output / "books.xml");
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();

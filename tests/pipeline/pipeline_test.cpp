@@ -2,10 +2,15 @@
 // 1): the same bytes.
 #include "pipeline/pipeline.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
 
+#include "artifacts/books_record.h"
 #include "core/atomic_file.h"
 #include "log/writer.h"
 #include "pipeline/report.h"
@@ -100,9 +105,6 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
   for (const auto& entry : fs::recursive_directory_iterator(dir / "second")) {
     if (!entry.is_regular_file()) continue;
     const fs::path file = fs::relative(entry.path(), dir / "second");
-    // Cairo numbers the surfaces of an SVG figure from the count the process has made so far:
-    // the same from run to run of the program, not between two runs in one process.
-    if (file.extension() == ".svg" && file.string().starts_with("stages/")) continue;
     INFO(file.string());
     REQUIRE(fs::exists(dir / "first" / file));
     CHECK(readWholeFile(dir / "first" / file) == readWholeFile(entry.path()));
@@ -130,6 +132,41 @@ TEST_CASE("a book request that does not fit is refused before any work") {
   request.truth = dir / "truth.xml";
   CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("the player 'red' is not in"));
   CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("one run at a time makes books in a folder, and a book made again replaces the old") {
+  const fs::path dir = testing::scratchDir("book-folder");
+  pipeline::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {1};
+  request.formats = {"html", "pdf"};
+  pipeline::makeBooks(request);
+  std::ofstream(dir / "out/green-lod1/reader/0099.html") << "a page of an older book";
+  std::ofstream(dir / "out/green-lod1/old.pdf") << "%PDF-";
+  pipeline::makeBooks(request);
+  CHECK(fs::exists(dir / "out/green-lod1/green-lod1.pdf"));
+  CHECK_FALSE(fs::exists(dir / "out/green-lod1/reader/0099.html"));
+  CHECK_FALSE(fs::exists(dir / "out/green-lod1/old.pdf"));
+  CHECK_FALSE(fs::exists(dir / "out/.incoming"));
+  CHECK_FALSE(fs::exists(dir / "out/.gamecomic.lock"));
+  const BooksRecord record = readBooksRecord(dir / "out/books.xml");
+  REQUIRE(record.books.size() == 1);
+  CHECK(record.books[0].reader == "green-lod1/reader/0001.html");
+  CHECK(record.map == "MAP01");
+
+  // Another run holds the folder: this one says who and leaves it alone.
+  const int fd = ::open((dir / "out/.gamecomic.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(::write(fd, "process 42 on elsewhere\n", 24) == 24);
+  REQUIRE(::flock(fd, LOCK_EX | LOCK_NB) == 0);
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("process 42 on elsewhere is making books in this folder"));
+  ::close(fd);
+
+  // -o naming a file is the user's mistake, told as such.
+  std::ofstream(dir / "a-file") << "not a folder";
+  request.output = dir / "a-file";
+  CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("not a folder"));
 }
 
 TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
