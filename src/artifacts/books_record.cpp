@@ -77,7 +77,7 @@ void writeBooksRecord(const BooksRecord& record, const std::filesystem::path& pa
 
 BooksRecord parseBooksRecord(const std::string& text, const std::string& name) {
   tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-  const tinyxml2::XMLElement& root = parseXmlDocument(document, text, name);
+  const tinyxml2::XMLElement& root = parseXmlDocument(document, text, name, XmlText::kRefused);
   XmlFields fields(root, name);
   if (std::string(root.Name()) != "books")
     fields.fail("the root element is <" + std::string(root.Name()) + ">, not <books>");

@@ -58,7 +58,7 @@ void writeTruthFile(const Truth& truth, const std::filesystem::path& path) {
 
 Truth parseTruth(const std::string& text, const std::string& name) {
   tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-  const tinyxml2::XMLElement& root = parseXmlDocument(document, text, name);
+  const tinyxml2::XMLElement& root = parseXmlDocument(document, text, name, XmlText::kRefused);
   XmlFields fields(root, name);
   if (std::string(root.Name()) != "truth")
     fields.fail("the root element is <" + std::string(root.Name()) + ">, not <truth>");

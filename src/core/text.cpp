@@ -12,6 +12,7 @@ std::optional<double> parseFiniteNumber(std::string_view text) {
   const char* begin = text.data();
   const char* end = begin + text.size();
   if (*begin == '+') ++begin;  // from_chars refuses a leading plus; XML writers may emit one
+  if (begin != text.data() && (begin == end || *begin == '-' || *begin == '+')) return std::nullopt;
   double value = 0;
   const auto [ptr, error] = std::from_chars(begin, end, value);
   if (error != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
@@ -23,9 +24,17 @@ std::optional<long long> parseInteger(std::string_view text) {
   const char* begin = text.data();
   const char* end = begin + text.size();
   if (*begin == '+') ++begin;
+  if (begin != text.data() && (begin == end || *begin == '-' || *begin == '+')) return std::nullopt;
   long long value = 0;
   const auto [ptr, error] = std::from_chars(begin, end, value);
-  if (error != std::errc() || ptr != end) return std::nullopt;
+  if (error != std::errc() || ptr == begin) return std::nullopt;
+  // A whole number may be written with a zero fraction: "100.0".
+  if (ptr != end) {
+    if (*ptr != '.' || ptr + 1 == end) return std::nullopt;
+    for (const char* digit = ptr + 1; digit != end; ++digit) {
+      if (*digit != '0') return std::nullopt;
+    }
+  }
   return value;
 }
 
@@ -191,32 +200,39 @@ std::string fileNameFor(std::string_view id) {
   return name.empty() ? "_" : name;
 }
 
-std::string textProblem(std::string_view text) {
+std::optional<TextProblem> findTextProblem(std::string_view text) {
   static const char kHex[] = "0123456789ABCDEF";
   for (size_t i = 0; i < text.size();) {
     const auto byte = static_cast<unsigned char>(text[i]);
     if (byte < 0x80) {
       if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
-        return std::string("the control character U+00") + kHex[byte >> 4] + kHex[byte & 0xF];
+        return TextProblem{
+            i, std::string("the control character U+00") + kHex[byte >> 4] + kHex[byte & 0xF]};
       }
       ++i;
       continue;
     }
     // The length of the sequence and the least code point it may stand for.
     const size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 0;
-    if (length == 0 || byte > 0xF4 || i + length > text.size()) return "bytes that are not UTF-8";
+    if (length == 0 || byte > 0xF4 || i + length > text.size())
+      return TextProblem{i, "bytes that are not UTF-8"};
     unsigned code = byte & (0x7F >> length);
     for (size_t k = 1; k < length; ++k) {
       const auto next = static_cast<unsigned char>(text[i + k]);
-      if ((next & 0xC0) != 0x80) return "bytes that are not UTF-8";
+      if ((next & 0xC0) != 0x80) return TextProblem{i, "bytes that are not UTF-8"};
       code = (code << 6) | (next & 0x3F);
     }
     const unsigned least = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
     if (code < least || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
-      return "bytes that are not UTF-8";
+      return TextProblem{i, "bytes that are not UTF-8"};
     i += length;
   }
-  return "";
+  return std::nullopt;
+}
+
+std::string textProblem(std::string_view text) {
+  const auto problem = findTextProblem(text);
+  return problem ? problem->what : std::string();
 }
 
 }  // namespace gamecomic

@@ -12,7 +12,8 @@ namespace gamecomic {
 // Parses the whole text as a finite number; nullopt for anything else (empty, trailing
 // characters, NaN, infinity, out of range).
 std::optional<double> parseFiniteNumber(std::string_view text);
-// Parses the whole text as a decimal integer that fits in int64; nullopt otherwise.
+// Parses the whole text as a decimal integer that fits in int64, optionally with a zero
+// fraction ("100.0"); nullopt otherwise (a sign twice, "+-1", included).
 std::optional<long long> parseInteger(std::string_view text);
 
 // The shortest decimal form that reads back as the same double ("12", "0.5", "-3.25").
@@ -44,6 +45,12 @@ std::string terminalSafe(std::string_view text);
 // character other than tab, line feed and carriage return ("the control character U+001B"), or
 // bytes that are not UTF-8 (overlong forms and surrogates included).
 std::string textProblem(std::string_view text);
+// The same with where the first problem starts, in bytes; nullopt when there is none.
+struct TextProblem {
+  size_t offset = 0;
+  std::string what;
+};
+std::optional<TextProblem> findTextProblem(std::string_view text);
 
 // A file or folder name made from an id: ASCII letters, digits and '-' are kept, every other
 // byte is '_' and its two hex digits ("a.b" is "a_2Eb"). No separator, no dot, no control

@@ -4,6 +4,8 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 
 #include "core/text.h"
 
@@ -166,14 +168,206 @@ std::string xmlErrorText(tinyxml2::XMLError error) {
 
 }  // namespace
 
+namespace {
+
+int lineAt(const std::string& text, size_t offset) {
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+}
+
+void appendUtf8(std::string& out, unsigned code) {
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else if (code < 0x10000) {
+    out += static_cast<char>(0xE0 | (code >> 12));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (code >> 18));
+    out += static_cast<char>(0x80 | ((code >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
+
+// A file that starts with a UTF-16 byte order mark, in UTF-8; an InputError at the line of a
+// surrogate without its pair or an odd byte at the end.
+std::string utf8FromUtf16(const std::string& text, bool bigEndian, const std::string& file) {
+  std::string out;
+  out.reserve(text.size() / 2);
+  int line = 1;
+  auto unit = [&](size_t i) {
+    const auto a = static_cast<unsigned char>(text[i]);
+    const auto b = static_cast<unsigned char>(text[i + 1]);
+    return bigEndian ? (a << 8 | b) : (b << 8 | a);
+  };
+  if (text.size() % 2 != 0) throw InputError({file, 0}, "UTF-16 that ends in half a character");
+  for (size_t i = 2; i < text.size(); i += 2) {
+    unsigned code = static_cast<unsigned>(unit(i));
+    if (code >= 0xD800 && code <= 0xDBFF && i + 3 < text.size()) {
+      const auto low = static_cast<unsigned>(unit(i + 2));
+      if (low >= 0xDC00 && low <= 0xDFFF) {
+        code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+        i += 2;
+      }
+    }
+    if (code >= 0xD800 && code <= 0xDFFF)
+      throw InputError({file, line}, "UTF-16 with a surrogate that has no pair");
+    if (code == '\n') ++line;
+    appendUtf8(out, code);
+  }
+  return out;
+}
+
+// The encoding the XML declaration names, "" when it names none.
+std::string declaredEncoding(const std::string& text) {
+  const size_t start = text.rfind("<?xml", 0) == 0               ? 0
+                       : text.rfind("\xEF\xBB\xBF<?xml", 0) == 0 ? 3
+                                                                 : std::string::npos;
+  if (start == std::string::npos) return "";
+  const size_t end = text.find("?>", start);
+  const size_t key = text.find("encoding", start);
+  if (end == std::string::npos || key == std::string::npos || key > end) return "";
+  const size_t open = text.find_first_of("\"'", key);
+  if (open == std::string::npos || open > end) return "";
+  const size_t close = text.find(text[open], open + 1);
+  if (close == std::string::npos || close > end) return "";
+  std::string name = text.substr(open + 1, close - open - 1);
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+bool isXmlChar(unsigned long code) {
+  return code == 0x9 || code == 0xA || code == 0xD || (code >= 0x20 && code <= 0xD7FF) ||
+         (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF);
+}
+
+// Character references (&#…; and &#x…;) outside comments stand for characters XML 1.0 holds.
+void checkCharacterReferences(const std::string& text, const std::string& file) {
+  for (size_t i = text.find_first_of("&<"); i != std::string::npos;
+       i = text.find_first_of("&<", i + 1)) {
+    if (text[i] == '<') {
+      if (text.compare(i, 4, "<!--") == 0) {
+        i = text.find("-->", i + 4);
+        if (i == std::string::npos) return;  // the parser says what is wrong
+      }
+      continue;
+    }
+    if (text.compare(i, 2, "&#") != 0) continue;
+    const bool hex = i + 2 < text.size() && text[i + 2] == 'x';
+    const size_t digits = i + (hex ? 3 : 2);
+    const size_t end = text.find(';', digits);
+    if (end == std::string::npos || end == digits || end - digits > 8) {
+      throw InputError({file, lineAt(text, i)},
+                       "a character reference that is not &#DIGITS; or &#xHEX;");
+    }
+    unsigned long code = 0;
+    for (size_t k = digits; k < end; ++k) {
+      const char c = text[k];
+      const int value = c >= '0' && c <= '9'          ? c - '0'
+                        : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
+                        : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                                      : -1;
+      if (value < 0) {
+        throw InputError({file, lineAt(text, i)},
+                         "a character reference that is not &#DIGITS; or &#xHEX;");
+      }
+      code = code * (hex ? 16 : 10) + static_cast<unsigned long>(value);
+    }
+    if (!isXmlChar(code)) {
+      char name[16];
+      std::snprintf(name, sizeof name, "U+%04lX", code);
+      throw InputError({file, lineAt(text, i)}, "the character reference " +
+                                                    text.substr(i, end - i + 1) + " stands for " +
+                                                    name + ", a character XML 1.0 cannot hold");
+    }
+  }
+}
+
+bool isBlank(const char* text) {
+  for (; text && *text; ++text) {
+    if (*text != ' ' && *text != '\t' && *text != '\n' && *text != '\r') return false;
+  }
+  return true;
+}
+
+// One root element and nothing but elements, comments and blanks: no DOCTYPE, no text or CDATA.
+void checkTree(const tinyxml2::XMLDocument& document, const std::string& file, XmlText text) {
+  const tinyxml2::XMLElement* root = nullptr;
+  for (const tinyxml2::XMLNode* node = document.FirstChild(); node; node = node->NextSibling()) {
+    if (node->ToUnknown()) {
+      throw InputError(
+          {file, node->GetLineNum()},
+          "a DOCTYPE or other declaration; this format has none (no DTD, no entities)");
+    }
+    if (const auto* text = node->ToText(); text && !isBlank(text->Value()))
+      throw InputError({file, node->GetLineNum()}, "text outside the root element");
+    if (const auto* element = node->ToElement()) {
+      if (root) {
+        throw InputError({file, node->GetLineNum()}, std::string("a second root element <") +
+                                                         element->Name() + ">, after <" +
+                                                         root->Name() + ">; a file holds one");
+      }
+      root = element;
+    }
+  }
+  std::vector<const tinyxml2::XMLElement*> stack;
+  if (root) stack.push_back(root);
+  while (!stack.empty()) {
+    const tinyxml2::XMLElement* element = stack.back();
+    stack.pop_back();
+    for (const tinyxml2::XMLNode* node = element->FirstChild(); node; node = node->NextSibling()) {
+      if (const auto* child = node->ToElement()) {
+        stack.push_back(child);
+      } else if (const auto* words = node->ToText()) {
+        if (words->CData() || (text == XmlText::kRefused && !isBlank(words->Value()))) {
+          throw InputError({file, node->GetLineNum()},
+                           std::string(words->CData() ? "CDATA" : "text") + " inside <" +
+                               element->Name() + ">; this format keeps everything in attributes");
+        }
+      } else if (node->ToUnknown()) {
+        throw InputError({file, node->GetLineNum()},
+                         std::string("a declaration inside <") + element->Name() + ">");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
-                                             const std::string& text, const std::string& file) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+                                             const std::string& original, const std::string& file,
+                                             XmlText text) {
+  // UTF-16 with a byte order mark is read as the UTF-8 it stands for.
+  std::string converted;
+  const bool littleEndian = original.rfind("\xFF\xFE", 0) == 0;
+  const bool bigEndian = original.rfind("\xFE\xFF", 0) == 0;
+  if (littleEndian || bigEndian) converted = utf8FromUtf16(original, bigEndian, file);
+  const std::string& bytes = littleEndian || bigEndian ? converted : original;
+  if (bytes.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError({file, 0}, "the file is empty");
-  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+  const std::string encoding = declaredEncoding(bytes);
+  const bool utf16 = encoding == "UTF-16" || encoding == "UTF-16LE" || encoding == "UTF-16BE";
+  if (!encoding.empty() && encoding != "UTF-8" && !(utf16 && !converted.empty())) {
+    throw InputError({file, 1},
+                     "the file declares the encoding " + encoding +
+                         "; this program reads UTF-8, or UTF-16 that starts with a byte order "
+                         "mark (iconv -f " +
+                         encoding + " -t UTF-8 converts it)");
+  }
+  if (const auto problem = findTextProblem(bytes)) {
+    throw InputError({file, lineAt(bytes, problem->offset)},
+                     "the file holds " + problem->what + " (XML 1.0 in UTF-8 cannot)");
+  }
+  checkCharacterReferences(bytes, file);
+  if (document.Parse(bytes.data(), bytes.size()) != tinyxml2::XML_SUCCESS) {
     throw InputError({file, document.ErrorLineNum()},
                      "malformed XML: " + xmlErrorText(document.ErrorID()));
   }
+  checkTree(document, file, text);
   const tinyxml2::XMLElement* root = document.RootElement();
   if (!root) throw InputError({file, 0}, "no root element");
   return *root;

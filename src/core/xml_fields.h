@@ -47,10 +47,18 @@ class XmlFields {
   std::vector<std::string> claimed_;
 };
 
-// Parses a whole XML file into document and returns its root element. An empty file, malformed
-// XML (at the line tinyxml2 stopped) and a missing root are InputErrors naming file.
+// Whether a format holds text between its tags (a balloon's words) or only in attributes.
+enum class XmlText { kAllowed, kRefused };
+
+// Parses a whole XML file into document and returns its root element. Strict: the file is XML
+// 1.0 in UTF-8 (or UTF-16 that starts with a byte order mark, read as the UTF-8 it stands for;
+// no other declared encoding), with no control character or character reference XML cannot
+// hold, one root, no DOCTYPE, no CDATA, and no text between tags when `text` refuses it. An
+// empty file, malformed XML (at the line tinyxml2 stopped) and each of those are InputErrors at
+// their line of file.
 const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
-                                             const std::string& text, const std::string& file);
+                                             const std::string& text, const std::string& file,
+                                             XmlText allowed = XmlText::kAllowed);
 
 // Throws an InputError for the first child element of parent not named in allowed.
 // "attribute 'text' of <event> holds the control character U+001B" when an attribute's value is

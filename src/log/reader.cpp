@@ -67,6 +67,21 @@ class Attributes {
     }
     return *parsed;
   }
+  // A place on the map: a number within the documented range.
+  double coordinate(const char* name, const char* value) const {
+    const auto parsed = parseFiniteNumber(value);
+    if (!parsed || std::fabs(*parsed) > kLogCoordinateLimit) {
+      fail(badValue(name, value,
+                    "a number of map units from -" + formatNumber(kLogCoordinateLimit) + " to " +
+                        formatNumber(kLogCoordinateLimit)));
+    }
+    return *parsed;
+  }
+  std::optional<double> coordinate(const char* name) {
+    const char* value = find(name);
+    if (!value) return std::nullopt;
+    return coordinate(name, value);
+  }
   std::optional<long long> integer(const char* name, long long min, long long max) {
     const char* value = find(name);
     if (!value) return std::nullopt;
@@ -142,7 +157,7 @@ class SessionParser {
       throw InputError({file_, 0}, "the file is empty, not a session log");
     }
     tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-    return parseRoot(parseXmlDocument(document, text, file_));
+    return parseRoot(parseXmlDocument(document, text, file_, XmlText::kRefused));
   }
 
  private:
@@ -172,20 +187,28 @@ class SessionParser {
     session_.tickrate = static_cast<int>(attributes.integer("tickrate", 1, 1000).value_or(35));
     attributes.rejectUnclaimed();
 
+    // Zones and entities come in any order among themselves: the zones first, so that an
+    // entity may name a zone declared after it.
+    for (const auto* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
+      const std::string_view name = child->Name();
+      if (name == "tick") break;
+      if (name == "zone") parseZone(*child);
+    }
     bool haveWorld = false;
+    bool seenOther = false;
     bool inTicks = false;
     for (const auto* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
       const std::string_view name = child->Name();
       if (name == "world") {
         if (haveWorld) fail(*child, "a second <world>; a log has exactly one");
-        if (inTicks || !session_.zones.empty() || !session_.entities.empty()) {
-          fail(*child, "<world> must come first, before zones, entities and ticks");
-        }
+        if (seenOther) fail(*child, "<world> must come first, before zones, entities and ticks");
         parseWorld(*child);
         haveWorld = true;
-      } else if (name == "zone") {
+        continue;
+      }
+      seenOther = true;
+      if (name == "zone") {
         if (inTicks) fail(*child, "<zone> after the first <tick>; zones come before ticks");
-        parseZone(*child);
       } else if (name == "entity") {
         if (inTicks)
           fail(*child,
@@ -208,6 +231,11 @@ class SessionParser {
   void parseWorld(const tinyxml2::XMLElement& element) {
     Attributes attributes(element, file_);
     session_.world.engine = attributes.required("engine");
+    if (session_.world.engine != "doom") {
+      attributes.fail(
+          "engine '" + session_.world.engine +
+          "' is not one this program draws; it renders Doom-format maps (engine=\"doom\")");
+    }
     session_.world.wad = attributes.required("wad");
     session_.world.wadSha1 = attributes.text("wad-sha1");
     session_.world.map = attributes.required("map");
@@ -259,9 +287,9 @@ class SessionParser {
     entity.color = attributes.text("color");
     entity.spawnTick = tick;
     EntityState& state = entity.initial;
-    state.x = attributes.number("x").value_or(0);
-    state.y = attributes.number("y").value_or(0);
-    state.z = attributes.number("z").value_or(0);
+    state.x = attributes.coordinate("x").value_or(0);
+    state.y = attributes.coordinate("y").value_or(0);
+    state.z = attributes.coordinate("z").value_or(0);
     state.angle = normalizedAngle(attributes.number("angle").value_or(0));
     state.health =
         static_cast<int>(attributes.integer("health", -1'000'000, 1'000'000).value_or(0));
@@ -292,6 +320,13 @@ class SessionParser {
     if (t <= session_.lastTick()) {
       attributes.fail("tick " + std::to_string(t) + " does not come after tick " +
                       std::to_string(session_.lastTick()) + "; ticks must strictly increase");
+    }
+    if (t / static_cast<double>(session_.tickrate) > limits_.maxSeconds) {
+      attributes.fail(
+          "tick " + std::to_string(t) + " is " +
+          formatNumber(std::round(t / static_cast<double>(session_.tickrate) / 36) / 100) +
+          " hours into the session; the longest session this program reads is " +
+          formatNumber(limits_.maxSeconds / 3600.0) + " hours");
     }
     if (static_cast<long>(session_.ticks.size()) >= limits_.maxTicks) {
       attributes.fail("more than " + std::to_string(limits_.maxTicks) + " ticks");
@@ -339,13 +374,13 @@ class SessionParser {
         continue;
       } else if (name == "x") {
         change.mark(Attribute::kX);
-        v.x = attributes.number("x", value);
+        v.x = attributes.coordinate("x", value);
       } else if (name == "y") {
         change.mark(Attribute::kY);
-        v.y = attributes.number("y", value);
+        v.y = attributes.coordinate("y", value);
       } else if (name == "z") {
         change.mark(Attribute::kZ);
-        v.z = attributes.number("z", value);
+        v.z = attributes.coordinate("z", value);
       } else if (name == "angle") {
         change.mark(Attribute::kAngle);
         v.angle = normalizedAngle(attributes.number("angle", value));

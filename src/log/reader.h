@@ -13,6 +13,7 @@ struct LogLimits {
   long maxTicks = 2'000'000;  // about 16 hours at 35 ticks a second
   long maxEntities = 200'000;
   long maxZones = 100'000;
+  double maxSeconds = 16 * 3600;  // the longest session: a tick later than this is refused
 };
 
 Session readSession(const std::filesystem::path& path, const LogLimits& limits = {});

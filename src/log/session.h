@@ -18,6 +18,8 @@
 namespace gamecomic {
 
 inline constexpr int kLogFormatVersion = 1;
+// Positions in a log lie within this many map units of the origin (Doom's maps: 32768).
+inline constexpr double kLogCoordinateLimit = 1'048'576;
 
 // The line of the log file an element came from (Session::source names the file); 0 for
 // elements made in memory.

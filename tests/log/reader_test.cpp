@@ -98,16 +98,18 @@ TEST_CASE("a missing required attribute is refused at its line") {
 
 TEST_CASE("a non-numeric attribute is refused at its line") {
   CHECK(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" x=\"far\"/>\n  </tick>\n")) ==
-        "s.xml:8: attribute 'x' of <set> must be a finite number, not 'far'");
+        "s.xml:8: attribute 'x' of <set> must be a number of map units from -1048576 to 1048576, "
+        "not 'far'");
   CHECK(errorOf(withBody("  <tick t=\"soon\"/>\n")) ==
         "s.xml:7: attribute 't' of <tick> must be a whole number from 1 to 1000000000, not 'soon'");
 }
 
 TEST_CASE("NaN and infinite numbers are refused at their line") {
   CHECK(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" y=\"nan\"/>\n  </tick>\n")) ==
-        "s.xml:8: attribute 'y' of <set> must be a finite number, not 'nan'");
-  CHECK(errorOf(withBody("  <entity id=\"x\" class=\"item\" z=\"inf\"/>\n")) ==
-        "s.xml:7: attribute 'z' of <entity> must be a finite number, not 'inf'");
+        "s.xml:8: attribute 'y' of <set> must be a number of map units from -1048576 to 1048576, "
+        "not 'nan'");
+  CHECK_THAT(errorOf(withBody("  <entity id=\"x\" class=\"item\" z=\"inf\"/>\n")),
+             Catch::StartsWith("s.xml:7: attribute 'z' of <entity> must be a number of map units"));
 }
 
 TEST_CASE("ticks that do not strictly increase are refused at the later one") {
@@ -195,11 +197,110 @@ TEST_CASE("text that XML 1.0 in UTF-8 cannot hold is refused at its line") {
   const std::string say = "  <tick t=\"1\">\n    <event kind=\"say\" a=\"green\" text=\"";
   const std::string end = "\"/>\n  </tick>\n";
   CHECK(errorOf(withBody(say + "clear&#27;[2J" + end)) ==
-        "s.xml:8: attribute 'text' of <event> holds the control character U+001B");
+        "s.xml:8: the character reference &#27; stands for U+001B, a character XML 1.0 cannot "
+        "hold");
   CHECK(errorOf(withBody(say + "bell&#7;" + end)).find("U+0007") != std::string::npos);
   CHECK(errorOf(withBody(say + "caf\xe9" + end)) ==
-        "s.xml:8: attribute 'text' of <event> holds bytes that are not UTF-8");
+        "s.xml:8: the file holds bytes that are not UTF-8 (XML 1.0 in UTF-8 cannot)");
   CHECK(errorOf(withBody(say + "\xed\xa0\x80" + end)).find("not UTF-8") != std::string::npos);
   CHECK(errorOf(withBody(say + "\xc0\xaf" + end)).find("not UTF-8") != std::string::npos);
   CHECK(errorOf(withBody(say + "caf\xc3\xa9, tab\there" + end)) == "accepted");
+}
+
+TEST_CASE("character references XML 1.0 cannot hold are refused, not cut short") {
+  const std::string say = "  <tick t=\"1\">\n    <event kind=\"say\" a=\"green\" text=\"";
+  const std::string end = "\"/>\n  </tick>\n";
+  CHECK_THAT(errorOf(withBody(say + "before&#0;after" + end)),
+             Catch::StartsWith("s.xml:8: the character reference &#0; stands for U+0000"));
+  CHECK_THAT(errorOf(withBody(say + "half&#xD800;" + end)), Catch::Contains("U+D800"));
+  CHECK_THAT(errorOf(withBody(say + "big&#x110000;" + end)), Catch::Contains("U+110000"));
+  CHECK_THAT(errorOf(withBody(say + "&#xZZ;" + end)), Catch::Contains("not &#DIGITS;"));
+  CHECK(errorOf(withBody(say + "caf&#233; &#x1F600; &amp; &lt;" + end)) == "accepted");
+  // A reference inside a comment is no reference.
+  CHECK(errorOf(withBody("  <!-- &#0; -->\n")) == "accepted");
+}
+
+TEST_CASE("a log is one root element with everything in attributes") {
+  CHECK_THAT(errorOf("<?xml version=\"1.0\"?>\n<!DOCTYPE gamelog [<!ENTITY x \"y\">]>\n" +
+                     withBody("").substr(22)),
+             Catch::StartsWith("s.xml:2: a DOCTYPE"));
+  CHECK_THAT(errorOf(withBody("") + withBody("").substr(22)),
+             Catch::Contains("a second root element <gamelog>"));
+  CHECK_THAT(errorOf(withBody("  <tick t=\"1\">words</tick>\n")),
+             Catch::StartsWith("s.xml:7: text inside <tick>"));
+  CHECK_THAT(errorOf(withBody("  <tick t=\"1\"><![CDATA[x]]></tick>\n")),
+             Catch::Contains("CDATA inside <tick>"));
+  CHECK_THAT(errorOf(withBody("") + std::string(1, '\0')),
+             Catch::Contains("the control character U+0000"));
+}
+
+TEST_CASE("UTF-16 with a byte order mark is read; another declared encoding is refused") {
+  const std::string utf8 =
+      "<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n" +
+      withBody("  <zone id=\"z2\" name=\"the caf\xc3\xa9 \xf0\x9f\x98\x80\"/>\n").substr(22);
+  // UTF-8 to UTF-16LE, by hand: every character here is below U+10000 but the emoji.
+  std::string utf16 = "\xFF\xFE";
+  for (size_t i = 0; i < utf8.size();) {
+    const auto byte = static_cast<unsigned char>(utf8[i]);
+    unsigned code = byte;
+    size_t length = 1;
+    if (byte >= 0xF0) {
+      code = byte & 0x07, length = 4;
+    } else if (byte >= 0xE0) {
+      code = byte & 0x0F, length = 3;
+    } else if (byte >= 0xC0) {
+      code = byte & 0x1F, length = 2;
+    }
+    for (size_t k = 1; k < length; ++k) code = code << 6 | (utf8[i + k] & 0x3F);
+    i += length;
+    auto unit = [&](unsigned u) {
+      utf16 += static_cast<char>(u & 0xFF);
+      utf16 += static_cast<char>(u >> 8);
+    };
+    if (code >= 0x10000) {
+      unit(0xD800 + ((code - 0x10000) >> 10));
+      unit(0xDC00 + ((code - 0x10000) & 0x3FF));
+    } else {
+      unit(code);
+    }
+  }
+  const Session session = parseSession(utf16, "s.xml");
+  CHECK(session.zones.at(1).name == "the caf\xc3\xa9 \xf0\x9f\x98\x80");
+  CHECK_THAT(errorOf("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n" + withBody("").substr(22)),
+             Catch::StartsWith("s.xml:1: the file declares the encoding ISO-8859-1") &&
+                 Catch::Contains("iconv"));
+  CHECK_THAT(errorOf("<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n" + withBody("").substr(22)),
+             Catch::Contains("declares the encoding UTF-16"));
+}
+
+TEST_CASE("the log format's own promises: any order of zones and entities, whole numbers") {
+  // An entity may name a zone declared after it.
+  const Session session = parseSession(
+      withBody("").replace(withBody("").find("  <zone"), 0,
+                           "  <entity id=\"i1\" class=\"item\" kind=\"medikit\" zone=\"z9\"/>\n"
+                           "  <zone id=\"z9\" name=\"the vault\"/>\n"),
+      "s.xml");
+  CHECK(session.entities.at(0).initial.zone == session.findZone("z9"));
+  // A whole number written with a zero fraction.
+  const Session whole = parseSession(
+      withBody("  <tick t=\"3.0\">\n    <set e=\"green\" health=\"100.0\"/>\n  </tick>\n"),
+      "s.xml");
+  CHECK(whole.ticks.at(0).changes.at(0).values.health == 100);
+  CHECK_THAT(
+      errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" health=\"99.5\"/>\n  </tick>\n")),
+      Catch::Contains("a whole number"));
+  CHECK_THAT(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" y=\"+-160\"/>\n  </tick>\n")),
+             Catch::StartsWith("s.xml:8: attribute 'y'"));
+  CHECK_THAT(errorOf(withBody("  <tick t=\"3\">\n    <set e=\"green\" x=\"1e308\"/>\n  </tick>\n")),
+             Catch::Contains("from -1048576 to 1048576"));
+}
+
+TEST_CASE("a tick past the longest session and an engine not drawn are refused") {
+  CHECK_THAT(errorOf(withBody("  <tick t=\"100000000\"/>\n")),
+             Catch::StartsWith("s.xml:7: tick 100000000 is 793.65 hours into the session") &&
+                 Catch::Contains("longest session this program reads is 16 hours"));
+  CHECK(errorOf(withBody("  <tick t=\"2016000\"/>\n")) == "accepted");  // 16 hours at 35 a second
+  std::string quake = withBody("");
+  quake.replace(quake.find("engine=\"doom\""), 13, "engine=\"quake\"");
+  CHECK_THAT(errorOf(quake), Catch::StartsWith("s.xml:3: engine 'quake' is not one"));
 }
