@@ -18,7 +18,7 @@ PACKAGES=(
   libtinyxml2-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libcairo2-dev libpango1.0-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-photo-dev
-  libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev
+  libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev libssl-dev
   libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
@@ -30,7 +30,7 @@ PACKAGES=(
 RUNTIME_PACKAGES=(
   libtinyxml2-9 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
-  libjpeg62-turbo libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0
+  libjpeg62-turbo libssl3 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
 )
 

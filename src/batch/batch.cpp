@@ -46,6 +46,7 @@ pipeline::BookRequest requestFor(const ManifestSession& session, const BatchOpti
   request.report = session.report;
   request.truth = session.truth;
   request.date = session.date;
+  request.anyWad = session.anyWad;
   request.output = output;
   return request;
 }
@@ -93,6 +94,7 @@ std::string inputDigest(const ManifestSession& session) {
   hash.add(join(session.povs, ",")).add(join(session.formats, ","));
   for (const int level : session.levels) hash.add(static_cast<uint64_t>(level));
   hash.add(session.date).add(session.seed).add(static_cast<uint64_t>(session.report));
+  hash.add(static_cast<uint64_t>(session.anyWad));
   return hash.hex();
 }
 

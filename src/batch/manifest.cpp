@@ -42,6 +42,7 @@ ManifestSession sessionFrom(StrictTable& table, const fs::path& baseDir) {
   session.date = table.date("date");
   session.seed = static_cast<uint64_t>(table.integer("seed", 1, {0, 9.2e18}));
   session.report = table.boolean("report", !session.truth.empty());
+  session.anyWad = table.boolean("any-wad", false);
   table.finish();
   session.folder = fileNameFor(fs::path(log).stem().string());
   return session;

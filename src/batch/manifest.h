@@ -24,8 +24,9 @@ struct ManifestSession {
   std::string date;                     // YYYY-MM-DD[Thh:mm:ss] or empty
   uint64_t seed = 1;
   bool report = false;
-  std::string folder;  // where its books go under the batch's output: the log's stem, made safe
-  FileLoc loc;         // its [[session]] table, for messages
+  bool anyWad = false;  // go on when the WAD's SHA-1 is not the log's wad-sha1
+  std::string folder;   // where its books go under the batch's output: the log's stem, made safe
+  FileLoc loc;          // its [[session]] table, for messages
 };
 
 struct Manifest {

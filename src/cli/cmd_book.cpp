@@ -13,6 +13,7 @@
 #include "scener/script_cache.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
+#include "world/wad_digest.h"
 #include "world/wad_search.h"
 #include "world/world.h"
 
@@ -29,6 +30,7 @@ struct BookOptions {
   std::string style;
   std::string formats;
   std::string wad;
+  bool anyWad = false;
   int jobs = 0;
   uint64_t seed = 1;
   bool report = false;
@@ -51,6 +53,7 @@ pipeline::BookRequest requestFrom(const BookOptions& options) {
   if (!options.style.empty()) request.style = options.style;
   request.formats = splitList(options.formats);
   request.wad = options.wad;
+  request.anyWad = options.anyWad;
   request.cacheDir = scener::defaultCacheDir();
   request.jobs = options.jobs;
   request.seed = options.seed;
@@ -113,6 +116,8 @@ void addBookCommand(CLI::App& app) {
       ->capture_default_str();
   addBookOptions(command, *options);
   command->add_option("--wad", options->wad, "the WAD (default: the one the log names)");
+  command->add_flag("--any-wad", options->anyWad,
+                    "go on when the WAD's SHA-1 is not the one the log gives (wad-sha1)");
   command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")
       ->capture_default_str();
   command->add_option(
@@ -149,10 +154,11 @@ void addDemoCommand(CLI::App& app) {
     const world::World world = world::loadWorld(wadPath, scenario.map);
     fs::create_directories(options->output);
     ProgressBar bar("simulate", 1000);
-    const sim::SimulationResult result =
+    sim::SimulationResult result =
         sim::simulate(scenario, world, wadPath.filename().string(),
                       [&bar](int done, int total) { bar.update(1000L * done / total); });
     bar.finish();
+    result.session.world.wadSha1 = world::wadSha1(wadPath);
     const fs::path log = fs::path(options->output) / "session.xml";
     writeSessionFile(result.session, log);
     const fs::path truth = fs::path(options->output) / "truth.xml";

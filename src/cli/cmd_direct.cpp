@@ -22,7 +22,7 @@
 #include "render/gl_context.h"
 #include "render/session_views.h"
 #include "scener/scened_io.h"
-#include "world/wad_search.h"
+#include "world/wad_digest.h"
 #include "world/world.h"
 
 namespace gamecomic::cli {
@@ -36,6 +36,7 @@ struct DirectOptions {
   std::optional<double> threshold;
   std::string log;
   std::string wad;
+  bool anyWad = false;
   std::string mapPicture;
   std::string candidatesPicture;
   std::optional<int> frame;
@@ -118,10 +119,7 @@ void runDirect(const DirectOptions& options) {
                      std::to_string(script.frameCount()));
   }
 
-  const fs::path wad = !options.wad.empty()
-                           ? fs::path(options.wad)
-                           : world::findWad(session.world.wad, logPath.parent_path(),
-                                            session.locate(session.world.loc));
+  const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
   render::SessionViews views(world, session, context);
@@ -187,6 +185,8 @@ void addDirectCommand(CLI::App& app) {
   command->add_option("--log", options->log,
                       "the session log (default: the one the scened log names)");
   command->add_option("--wad", options->wad, "the WAD (default: the one the session log names)");
+  command->add_flag("--any-wad", options->anyWad,
+                    "go on when the WAD's SHA-1 is not the one the log gives (wad-sha1)");
   command->add_option("--map-picture", options->mapPicture,
                       "also draw the map with the path and the cameras (.svg or .png)");
   command->add_option("--candidates-picture", options->candidatesPicture,

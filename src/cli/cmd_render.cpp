@@ -13,7 +13,7 @@
 #include "publish/publish.h"
 #include "render/gl_context.h"
 #include "render/session_views.h"
-#include "world/wad_search.h"
+#include "world/wad_digest.h"
 
 namespace gamecomic::cli {
 namespace {
@@ -24,6 +24,7 @@ struct RenderOptions {
   std::string directing;
   std::string log;
   std::string wad;
+  bool anyWad = false;
   std::string style;
   std::string styleSheet = "classic";
   int jobs = 0;
@@ -51,10 +52,7 @@ void runRender(const RenderOptions& options) {
     throw InputError({options.directing, 0}, "its point of view '" + script.pov +
                                                  "' is not an entity of " + logPath.string());
   }
-  const fs::path wad = !options.wad.empty()
-                           ? fs::path(options.wad)
-                           : world::findWad(session.world.wad, logPath.parent_path(),
-                                            session.locate(session.world.loc));
+  const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map);
   render::GlContext context;
   render::SessionViews views(world, session, context);
@@ -74,6 +72,8 @@ void addRenderCommand(CLI::App& app) {
   command->add_option("--log", options->log,
                       "the session log (default: the one the directing script names)");
   command->add_option("--wad", options->wad, "the WAD (default: the one the session log names)");
+  command->add_flag("--any-wad", options->anyWad,
+                    "go on when the WAD's SHA-1 is not the one the log gives (wad-sha1)");
   command->add_option("--style", options->style, "cartoon or focus (default: the style sheet's)")
       ->check(CLI::IsMember({"cartoon", "focus"}));
   command

@@ -11,6 +11,7 @@
 #include "log/writer.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
+#include "world/wad_digest.h"
 #include "world/wad_search.h"
 #include "world/world.h"
 
@@ -75,11 +76,12 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
   std::optional<AtomicFile> truth;
   if (!options.truth.empty()) truth.emplace(options.truth);
   ProgressBar bar("simulate", 1);
-  const sim::SimulationResult result =
+  sim::SimulationResult result =
       sim::simulate(scenario, world, wadPath.filename().string(), [&bar](int done, int total) {
         bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
       });
   bar.finish();
+  result.session.world.wadSha1 = world::wadSha1(wadPath);
   writeSession(result.session, log.stream());
   if (truth)
     truth->stream() << formatTruth(

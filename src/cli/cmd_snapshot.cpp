@@ -19,6 +19,7 @@
 #include "render/renderer.h"
 #include "render/world_scene.h"
 #include "world/map_at_tick.h"
+#include "world/wad_digest.h"
 #include "world/world.h"
 
 namespace gamecomic::cli {
@@ -27,12 +28,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // Where Debian's freedoom and doom-wad packages put their WADs.
-constexpr const char* kSystemWadFolder = "/usr/share/games/doom";
 
 struct SnapshotOptions {
   std::string log;
   std::optional<int> tick;
   std::string wad;
+  bool anyWad = false;
   std::string map;
   std::string follow;
   std::optional<int> start;
@@ -83,28 +84,6 @@ fs::path companionPath(const fs::path& output, const std::string& what) {
       output.extension() == ".png" ? output.stem().string() : output.filename().string();
   path.replace_filename(stem + "." + what + ".png");
   return path;
-}
-
-// The log's WAD: as written, next to the log, then in the system's WAD folder.
-fs::path resolveWad(const Session& session, const fs::path& logPath) {
-  const fs::path named = session.world.wad;
-  if (named.empty())
-    throw InputError(session.locate(session.world.loc), "<world> names no wad; give --wad PATH");
-  std::vector<fs::path> candidates{named};
-  if (named.is_relative()) {
-    candidates.push_back(logPath.parent_path() / named);
-    candidates.push_back(fs::path(kSystemWadFolder) / named.filename());
-  }
-  for (const fs::path& candidate : candidates) {
-    std::error_code error;
-    if (fs::is_regular_file(candidate, error)) return candidate;
-  }
-  std::string looked;
-  for (const fs::path& candidate : candidates)
-    looked += (looked.empty() ? "" : ", ") + candidate.string();
-  throw InputError(
-      session.locate(session.world.loc),
-      "the WAD '" + named.string() + "' is not found (looked at " + looked + "); give --wad PATH");
 }
 
 // The Nth start of the map: 1..4 the player starts, then the deathmatch starts in map order.
@@ -174,7 +153,7 @@ void runSnapshot(const SnapshotOptions& options) {
   std::string mapName = options.map;
   if (fromLog) {
     session = readSession(options.log);
-    if (wadPath.empty()) wadPath = resolveWad(*session, options.log);
+    wadPath = world::wadOfSession(*session, options.log, wadPath, options.anyWad);
     mapName = session->world.map;
   }
   const world::World world = world::loadWorld(wadPath, mapName);
@@ -239,6 +218,8 @@ void addSnapshotCommand(CLI::App& app) {
   command->add_option("--tick", options->tick, "the tick of the log to show");
   command->add_option("--wad", options->wad,
                       "a Doom WAD (instead of a LOG, or to override the log's)");
+  command->add_flag("--any-wad", options->anyWad,
+                    "go on when the WAD's SHA-1 is not the one the log gives (wad-sha1)");
   command->add_option("--map", options->map, "the map of --wad (E1M1, MAP01)");
   command->add_option("--follow", options->follow,
                       "look out of this entity's eyes (an id of the log)");

@@ -238,6 +238,11 @@ class SessionParser {
     }
     session_.world.wad = attributes.required("wad");
     session_.world.wadSha1 = attributes.text("wad-sha1");
+    const std::string& sha1 = session_.world.wadSha1;
+    if (!sha1.empty() && (sha1.size() != 40 ||
+                          sha1.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)) {
+      attributes.fail("wad-sha1 '" + sha1 + "' is not a SHA-1 (40 hex digits)");
+    }
     session_.world.map = attributes.required("map");
     session_.world.loc = attributes.line();
     attributes.rejectUnclaimed();

@@ -31,7 +31,7 @@
 #include "scener/scened_io.h"
 #include "scener/scener.h"
 #include "scener/script_cache.h"
-#include "world/wad_search.h"
+#include "world/wad_digest.h"
 #include "world/world.h"
 
 namespace gamecomic::pipeline {
@@ -148,10 +148,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   panelsConfig.jobs = request.jobs > 0 ? std::min(request.jobs, 2 * cores) : cores;
   const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
-  const fs::path wad = !request.wad.empty()
-                           ? request.wad
-                           : world::findWad(session.world.wad, request.log.parent_path(),
-                                            session.locate(session.world.loc));
+  const fs::path wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map);
 
   // One run at a time in a folder: a second one would mix its books with this one's.

@@ -23,6 +23,7 @@ struct BookRequest {
   std::vector<std::string> formats;     // Default: every format
   std::optional<std::string> style;     // cartoon or focus over the style sheet's
   std::filesystem::path wad;            // Default: the one the log names
+  bool anyWad = false;                  // go on when the WAD's SHA-1 is not the log's wad-sha1
   std::filesystem::path cacheDir;       // interaction scripts; empty: no cache
   int jobs = 0;                         // threads; 0: every core
   uint64_t seed = 1;                    // layout's random choices

@@ -10,7 +10,8 @@ add_library(gc_world
   textures.cpp
   things.cpp
   wad.cpp
+  wad_digest.cpp
   wad_search.cpp
   world.cpp
   zones.cpp)
-target_link_libraries(gc_world PUBLIC gc_artifacts gc_log gc_core glm::glm PRIVATE PkgConfig::GLU gamecomic_warnings)
+target_link_libraries(gc_world PUBLIC gc_artifacts gc_log gc_core glm::glm PRIVATE PkgConfig::GLU OpenSSL::Crypto gamecomic_warnings)

@@ -303,4 +303,7 @@ TEST_CASE("a tick past the longest session and an engine not drawn are refused")
   std::string quake = withBody("");
   quake.replace(quake.find("engine=\"doom\""), 13, "engine=\"quake\"");
   CHECK_THAT(errorOf(quake), Catch::StartsWith("s.xml:3: engine 'quake' is not one"));
+  std::string digest = withBody("");
+  digest.replace(digest.find(" map="), 0, " wad-sha1=\"1234\"");
+  CHECK_THAT(errorOf(digest), Catch::Contains("wad-sha1 '1234' is not a SHA-1"));
 }
