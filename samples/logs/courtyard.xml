@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A short hand-written cooperative session on Freedoom's MAP01 that uses every part of the
      session log format: two players, a monster, items, zone changes through a door and up
-     stairs, a fight, a kill, pickups, a shield, and a three-line conversation. -->
+     stairs, a fight, a kill, pickups, a power-up that shields, and a three-line conversation. -->
 <gamelog format="gamecomic-log" version="1" tickrate="35">
     <world engine="doom" wad="freedoom2.wad" map="MAP01"/>
     <zone id="z1" name="the start room"/>
@@ -11,7 +11,7 @@
     <entity id="blue" class="player" name="Blue" color="indigo" x="-192" y="-208" z="0" angle="0" health="100" armor="0" weapon="pistol" zone="z1"/>
     <entity id="m1" class="monster" kind="zombieman" x="352" y="224" z="0" angle="90" health="20" armor="0" zone="z3"/>
     <entity id="i1" class="item" kind="shotgun" x="448" y="-224" z="0" angle="0" health="0" armor="0" zone="z2"/>
-    <entity id="i2" class="item" kind="shield" x="208" y="-128" z="0" angle="0" health="0" armor="0" zone="z2"/>
+    <entity id="i2" class="item" kind="invulnerability" x="208" y="-128" z="0" angle="0" health="0" armor="0" zone="z2"/>
     <tick t="35">
         <event kind="say" a="green" b="blue" text="Stay close. Something is moving out there."/>
     </tick>

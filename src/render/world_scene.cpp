@@ -44,18 +44,19 @@ bool fullBright(std::string_view sprite) {
 
 // The flying sprite of each projectile kind the simulator logs (Doom's missile states; all are
 // drawn unlit).
+constexpr std::pair<std::string_view, std::string_view> kMissiles[] = {
+    {"imp fireball", "BAL1"},
+    {"cacodemon ball", "BAL2"},
+    {"baron ball", "BAL7"},
+    {"revenant missile", "FATB"},
+    {"mancubus fireball", "MANF"},
+    {"arachnotron plasma", "APLS"},
+    {"rocket", "MISL"},
+    {"plasma", "PLSS"},
+    {"bfg ball", "BFS1"},
+};
+
 std::string_view projectileSprite(std::string_view kind) {
-  static constexpr std::pair<std::string_view, std::string_view> kMissiles[] = {
-      {"imp fireball", "BAL1"},
-      {"cacodemon ball", "BAL2"},
-      {"baron ball", "BAL7"},
-      {"revenant missile", "FATB"},
-      {"mancubus fireball", "MANF"},
-      {"arachnotron plasma", "APLS"},
-      {"rocket", "MISL"},
-      {"plasma", "PLSS"},
-      {"bfg ball", "BFS1"},
-  };
   for (const auto& [name, sprite] : kMissiles) {
     if (kind == name) return sprite;
   }
@@ -218,6 +219,23 @@ char lastDeathFrame(std::string_view kind) {
 
 }  // namespace
 
+std::optional<DrawnKind> drawnKind(const Entity& entity) {
+  if (entity.entityClass == "player") return DrawnKind{"PLAY", 'A'};
+  if (const std::string_view missile = projectileSprite(entity.kind);
+      entity.entityClass == "projectile" && !missile.empty())
+    return DrawnKind{std::string(missile), 'A'};
+  if (const world::ThingKind* kind = world::thingKindNamed(entity.kind);
+      kind && !kind->sprite.empty())
+    return DrawnKind{std::string(kind->sprite), kind->frame};
+  return std::nullopt;
+}
+
+std::vector<std::string_view> projectileKinds() {
+  std::vector<std::string_view> kinds;
+  for (const auto& missile : kMissiles) kinds.push_back(missile.first);
+  return kinds;
+}
+
 std::vector<SpriteInstance> entitySprites(const world::World& world, const Session& session,
                                           const std::vector<EntityState>& state, int hiddenEntity,
                                           int tick) {
@@ -230,6 +248,7 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     const bool dead = (player || entity.entityClass == "monster") && now.health <= 0;
     std::string sprite;
     char frame = 'A';
+    bool marker = false;
     if (dead) {
       if (const world::ThingKind* corpse =
               world::thingKindNamed("dead " + (player ? std::string("player") : entity.kind))) {
@@ -243,17 +262,16 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
       } else {
         continue;  // gone when dead (a lost soul, a pain elemental)
       }
-    } else if (player) {
-      sprite = "PLAY";
-    } else if (const std::string_view missile = projectileSprite(entity.kind);
-               entity.entityClass == "projectile" && !missile.empty()) {
-      sprite = std::string(missile);
-    } else if (const world::ThingKind* kind = world::thingKindNamed(entity.kind);
-               kind && !kind->sprite.empty()) {
-      sprite = std::string(kind->sprite);
-      frame = kind->frame;
+    } else if (const auto drawn = drawnKind(entity)) {
+      sprite = drawn->sprite;
+      frame = drawn->frame;
     } else {
-      continue;
+      // A kind this program does not know still shows where it is: a plain figure for a
+      // monster, a shimmer for anything else.
+      const bool figure = entity.entityClass == "monster";
+      sprite = figure ? "PLAY" : "TFOG";
+      frame = figure ? 'A' : 'B';
+      marker = figure;
     }
     if (!hasFrame(world, sprite, frame)) continue;
     bool lit = false;
@@ -283,6 +301,7 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     instance.sprite = sprite;
     instance.frame = frame;
     if (player) instance.translation = translationForColor(entity.color);
+    if (marker) instance.translation = PlayerTranslation::kBrown;
     instance.light = lightAt(world, {now.x, now.y});
     instance.fullBright = lit || fullBright(instance.sprite) || entity.entityClass == "projectile";
     sprites.push_back(std::move(instance));

@@ -121,6 +121,53 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
   CHECK(looks.size() == 4);
 }
 
+TEST_CASE("an entity of a kind without a sprite is drawn as a plain marker, not left out") {
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
+  const world::World world = world::loadWorld(kFreedoom2, "MAP01");
+  Session session;
+  for (const auto& [entityClass, kind] : std::vector<std::pair<std::string, std::string>>{
+           {"monster", "imp"}, {"monster", "alien"}, {"item", "mystery orb"}, {"other", ""}}) {
+    Entity entity;
+    entity.id = kind;
+    entity.entityClass = entityClass;
+    entity.kind = kind;
+    session.entities.push_back(entity);
+  }
+  CHECK(drawnKind(session.entities[0])->sprite == "TROO");
+  CHECK_FALSE(drawnKind(session.entities[1]));
+  std::vector<EntityState> state(session.entities.size());
+  for (EntityState& alive : state) alive.health = 100;
+  const auto sprites = entitySprites(world, session, state);
+  REQUIRE(sprites.size() == 4);
+  CHECK(sprites[1].sprite == "PLAY");
+  CHECK(sprites[1].translation != PlayerTranslation::kNone);
+  CHECK(sprites[2].sprite == "TFOG");
+  CHECK(sprites[3].sprite == "TFOG");
+}
+
+TEST_CASE("the log format lists every kind the renderer draws, with its sprite") {
+  std::string doc;  // one line, whatever the wrapping
+  for (const char c : readWholeFile(gamecomic::testing::sourceDir() / "docs/log-format.md")) {
+    if (c != '\n') {
+      doc += c;
+    } else if (!doc.empty() && doc.back() != ' ') {
+      doc += ' ';
+    }
+  }
+  while (doc.find("  ") != std::string::npos) doc.replace(doc.find("  "), 2, " ");
+  for (const world::ThingKind& kind : world::thingKinds()) {
+    if (kind.sprite.empty() || kind.thingClass == world::ThingClass::kPlayerStart) continue;
+    INFO(kind.name);
+    CHECK_THAT(doc, Catch::Contains("`" + std::string(kind.name) + "` (" +
+                                    std::string(kind.sprite) + kind.frame + ")"));
+  }
+  for (const std::string_view kind : projectileKinds()) {
+    INFO(kind);
+    CHECK_THAT(doc, Catch::Contains("`" + std::string(kind) + "` ("));
+  }
+}
+
 TEST_CASE("snapshot writes a view and its buffers") {
   if (!fs::exists(kFreedoom1))
     FAIL(kFreedoom1.string() << " is not installed (Debian package freedoom)");
