@@ -68,8 +68,8 @@ void printSummary(const pipeline::BookSummary& summary, const fs::path& output) 
   for (const auto& warning : summary.warnings)
     std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
   for (const auto& made : summary.books) {
-    std::printf("%s: %d frames on %d pages\n", (output / made.id).string().c_str(), made.frames,
-                made.pages);
+    std::printf("%s: %d frame%s on %d page%s\n", (output / made.id).string().c_str(), made.frames,
+                made.frames == 1 ? "" : "s", made.pages, made.pages == 1 ? "" : "s");
   }
   std::printf("%d pictures rendered, %d shared between books; the gallery is %s\n",
               summary.panelsRendered, summary.panelsShared,
@@ -119,6 +119,7 @@ void addBookCommand(CLI::App& app) {
   command->add_flag("--any-wad", options->anyWad,
                     "go on when the WAD's SHA-1 is not the one the log gives (wad-sha1)");
   command->add_option("--seed", options->seed, "seed of the layout's random panel sizes")
+      ->check(kSeed)
       ->capture_default_str();
   command->add_option(
       "--truth", options->truth,

@@ -37,6 +37,7 @@ void addLayoutCommand(CLI::App& app) {
                    "a style sheet file, or a shipped style: classic, a4, web, manga")
       ->capture_default_str();
   command->add_option("--seed", args->seed, "seed of the random panel sizes")
+      ->check(kSeed)
       ->capture_default_str();
   command->add_option("-o,--output", args->output, "the book file to write (book.xml)")->required();
   command->callback([args] {

@@ -100,10 +100,12 @@ void runScene(const SceneOptions& options) {
 
   size_t events = 0;
   for (const scener::Scene& scene : story.scenes) events += scene.events.size();
-  std::printf("%s: %zu of %zu scenes interesting, %zu events (interaction script %s)\n",
-              story.pov.c_str(), story.scenes.size(), story.cuts.size() + 1, events,
-              script.fromCache ? "from the cache"
-                               : (cache.dir.empty() ? "computed" : "computed and cached"));
+  std::printf(
+      "%s: %zu of %zu scenes interesting, %zu events (interaction script %s)\n", story.pov.c_str(),
+      story.scenes.size(), story.cuts.size() + 1, events,
+      script.fromCache
+          ? "from the cache"
+          : (cache.dir.empty() || !script.warning.empty() ? "computed" : "computed and cached"));
 }
 
 }  // namespace

@@ -107,6 +107,7 @@ void addSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
   command->add_option("--seed", options->seed, "random seed; the same seed gives the same log")
+      ->check(kSeed)
       ->capture_default_str();
   command->add_flag("--no-monsters", options->noMonsters, "leave the map's monsters out");
   command->add_option("--mode", options->mode, "coop or deathmatch")

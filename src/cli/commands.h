@@ -7,6 +7,16 @@
 
 namespace gamecomic::cli {
 
+// Refuses a seed that is not a whole number from 0 to 2^64 - 1 ("-1" would wrap around).
+inline const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+      const bool digits = !text.empty() && text.size() <= 20 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return "";
+      return "a seed is a whole number from 0 to 18446744073709551615, not '" + text + "'";
+    },
+    "SEED");
+
 void addValidateCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <new>
 
 #include "cli/commands.h"
@@ -53,6 +54,12 @@ int main(int argc, char** argv) {
   } catch (const gamecomic::render::GlUnavailableError& e) {
     std::fprintf(stderr, "gamecomic: %s\n", e.what());
     return 4;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder that cannot be made or moved: the user's disk, permissions or paths.
+    const std::string path = e.path1().empty() ? "" : e.path1().string() + ": ";
+    std::fprintf(stderr, "gamecomic: %s%s\n", gamecomic::terminalSafe(path).c_str(),
+                 gamecomic::terminalSafe(e.code().message()).c_str());
+    return 1;
   } catch (const std::bad_alloc&) {
     std::fprintf(
         stderr, "gamecomic: out of memory; a shorter session, fewer books or --jobs 1 need less\n");

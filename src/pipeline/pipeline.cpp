@@ -215,6 +215,11 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       if (!request.date.empty()) entry.book.date = request.date;
       writeBook(entry.book, dir / "book.xml");
       entry.id = publish::bookIdFor(entry.book);
+      if (entry.frames == 0) {
+        summary.warnings.push_back(entry.id + " tells nothing: the session holds no event of " +
+                                   pov + "'s at level " + std::to_string(level) +
+                                   ", so the book is its cover alone");
+      }
       made.push_back(std::move(entry));
       if (progress) progress(++step, steps);
     }

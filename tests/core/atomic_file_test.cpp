@@ -1,6 +1,10 @@
 #include "core/atomic_file.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <fstream>
 
 #include "core/error.h"
 #include "support/test_paths.h"
@@ -29,7 +33,7 @@ TEST_CASE("a writer abandoned midway leaves nothing under the final name") {
 
 TEST_CASE("reading a missing file is an input error naming it") {
   CHECK_THROWS_WITH(readWholeFile("/nonexistent/session.xml"),
-                    "/nonexistent/session.xml: cannot open file");
+                    "/nonexistent/session.xml: cannot open file (No such file or directory)");
 }
 
 TEST_CASE("a file that cannot be written is an input error naming it and why") {
@@ -43,4 +47,38 @@ TEST_CASE("a file that cannot be written is an input error naming it and why") {
                                     Catch::Contains("No such file or directory"));
   }
   CHECK_FALSE(std::filesystem::exists(target.parent_path()));
+}
+
+TEST_CASE("temporary files that a killed process left are removed at the next write there") {
+  const auto dir = gamecomic::testing::scratchDir("atomic-leftovers");
+  // The form of this machine's temporary names, from one of them.
+  std::string probe;
+  fs::create_directories(dir / "elsewhere");
+  {
+    const gamecomic::AtomicFile file(dir / "elsewhere" / "probe");
+    probe = file.tempPath().filename().string();
+  }
+  const std::string prefix = probe.substr(0, probe.rfind('.', probe.rfind('.') - 1) + 1);
+  // A process that has ended, and one that runs (the test's parent).
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  const std::string dead =
+      "session.xml" + prefix.substr(prefix.find(".tmp.")) + std::to_string(child) + ".0";
+  const std::string alive =
+      "session.xml" + prefix.substr(prefix.find(".tmp.")) + std::to_string(::getppid()) + ".0";
+  const std::string otherHost = "session.xml.tmp.another-machine." + std::to_string(child) + ".0";
+  for (const std::string& name : {dead, alive, otherHost}) std::ofstream(dir / name) << "half";
+  gamecomic::writeFileAtomically(dir / "new.xml", "whole");
+  CHECK_FALSE(std::filesystem::exists(dir / dead));
+  CHECK(std::filesystem::exists(dir / alive));
+  CHECK(std::filesystem::exists(dir / otherHost));
+  CHECK(gamecomic::readWholeFile(dir / "new.xml") == "whole");
+}
+
+TEST_CASE("a device or a pipe is not read as a file") {
+  CHECK_THROWS_WITH(gamecomic::readWholeFile("/dev/zero"),
+                    Catch::Contains("is not a regular file"));
+  CHECK_THROWS_WITH(gamecomic::readWholeFile("/nonexistent/file.xml"),
+                    Catch::Contains("No such file or directory"));
 }

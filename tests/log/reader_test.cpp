@@ -183,7 +183,8 @@ TEST_CASE("a log without a world is refused") {
 }
 
 TEST_CASE("reading a file that does not exist names it") {
-  CHECK_THROWS_WITH(readSession("/nonexistent.xml"), "/nonexistent.xml: cannot open file");
+  CHECK_THROWS_WITH(readSession("/nonexistent.xml"),
+                    "/nonexistent.xml: cannot open file (No such file or directory)");
 }
 
 TEST_CASE("the sample log is accepted") {

@@ -169,6 +169,21 @@ TEST_CASE("one run at a time makes books in a folder, and a book made again repl
   CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("not a folder"));
 }
 
+TEST_CASE("a book that tells nothing is made with a warning") {
+  const fs::path dir = testing::scratchDir("book-empty");
+  std::string log = readWholeFile(testing::sourceDir() / "samples/logs/courtyard.xml");
+  log = log.substr(0, log.find("    <tick")) + "</gamelog>\n";
+  std::ofstream(dir / "quiet.xml") << log;
+  pipeline::BookRequest request = requestFor(dir / "quiet.xml", dir / "out");
+  request.levels = {1};
+  request.formats = {"pdf"};
+  const pipeline::BookSummary summary = pipeline::makeBooks(request);
+  REQUIRE(summary.books.size() == 1);
+  CHECK(summary.books[0].frames == 0);
+  REQUIRE(summary.warnings.size() == 1);
+  CHECK_THAT(summary.warnings[0], Catch::Contains("green-lod1 tells nothing"));
+}
+
 TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
   PanelSet panels;
   Panel firing;
