@@ -64,12 +64,7 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
                                             : std::filesystem::path(options.scenario).parent_path();
   const std::filesystem::path wadPath = world::findWad(scenario.wad, besides, scenario.wadLoc);
   const world::Wad wad = world::Wad::open(wadPath);
-  const auto maps = world::mapNames(wad);
-  if (std::find(maps.begin(), maps.end(), scenario.map) == maps.end()) {
-    throw InputError(scenario.mapLoc,
-                     "the map '" + scenario.map + "' is not in " + wadPath.filename().string() +
-                         didYouMean(scenario.map, maps) + "; its maps are " + join(maps, ", "));
-  }
+  world::requireMap(wad, scenario.map, scenario.mapLoc);
   const world::World world = world::loadWorld(wad, scenario.map);
   // Both files appear, or neither; each is opened (and so checked) before the session is played.
   AtomicFile log(options.output);

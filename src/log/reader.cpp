@@ -244,6 +244,8 @@ class SessionParser {
       attributes.fail("wad-sha1 '" + sha1 + "' is not a SHA-1 (40 hex digits)");
     }
     session_.world.map = attributes.required("map");
+    if (session_.world.map.empty()) attributes.fail("map is empty: name the map, MAP01 or E1M1");
+    if (session_.world.wad.empty()) attributes.fail("wad is empty: name the WAD, freedoom2.wad");
     session_.world.loc = attributes.line();
     attributes.rejectUnclaimed();
     rejectChildren(element);

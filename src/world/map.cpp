@@ -1,6 +1,7 @@
 // Map lumps read record by record, every index checked against the lump it points into.
 #include "world/map.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <map>
@@ -82,6 +83,14 @@ std::vector<std::string> mapNames(const Wad& wad) {
     if (wad.lump(i + 1).name == "THINGS" && !isMapLumpName(wad.lump(i).name))
       names.push_back(wad.lump(i).name);
   return names;
+}
+
+void requireMap(const Wad& wad, const std::string& mapName, const FileLoc& where) {
+  const auto maps = mapNames(wad);
+  if (std::find(maps.begin(), maps.end(), mapName) != maps.end()) return;
+  throw InputError(
+      where, "the map '" + mapName + "' is not in " + wad.label() + didYouMean(mapName, maps) +
+                 (maps.empty() ? "; it has no maps" : "; its maps are " + join(maps, ", ")));
 }
 
 Map readMap(const Wad& wad, const std::string& mapName) {

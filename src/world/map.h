@@ -123,6 +123,10 @@ struct Map {
 // The maps in a WAD, in directory order ("E1M1", ..., "MAP01", ...).
 std::vector<std::string> mapNames(const Wad& wad);
 
+// Throws InputError at `where` (the log's or scenario's line that names the map) when the WAD
+// has no map of that name, with a close name and the maps it has.
+void requireMap(const Wad& wad, const std::string& mapName, const FileLoc& where);
+
 // Reads one map. An unknown map name is an InputError listing a close name (did you mean).
 Map readMap(const Wad& wad, const std::string& mapName);
 

@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include "world/map.h"
+#include "world/wad.h"
 #include "world/wad_search.h"
 
 namespace gamecomic::world {
@@ -72,6 +74,7 @@ std::filesystem::path wadOfSession(const Session& session, const std::filesystem
   const std::filesystem::path wad =
       !given.empty() ? given : findWad(session.world.wad, logPath.parent_path(), where);
   if (!anyWad) checkWadDigest(wad, session.world.wadSha1, where);
+  requireMap(Wad::open(wad), session.world.map, where);
   return wad;
 }
 

@@ -16,6 +16,11 @@ std::filesystem::path findWad(const std::filesystem::path& named,
   for (const auto& candidate : candidates) {
     std::error_code error;
     if (std::filesystem::is_regular_file(candidate, error)) return candidate;
+    if (std::filesystem::is_directory(candidate, error)) {
+      throw InputError(where, "the WAD '" + named.string() + "' is " + candidate.string() +
+                                  ", a folder, not a WAD file; give the file, such as " +
+                                  (candidate / "freedoom2.wad").string());
+    }
   }
   std::string looked;
   for (const auto& candidate : candidates)

@@ -307,4 +307,7 @@ TEST_CASE("a tick past the longest session and an engine not drawn are refused")
   std::string digest = withBody("");
   digest.replace(digest.find(" map="), 0, " wad-sha1=\"1234\"");
   CHECK_THAT(errorOf(digest), Catch::Contains("wad-sha1 '1234' is not a SHA-1"));
+  std::string noMap = withBody("");
+  noMap.replace(noMap.find("map=\"MAP01\""), 11, "map=\"\"");
+  CHECK(errorOf(noMap) == "s.xml:3: map is empty: name the map, MAP01 or E1M1");
 }

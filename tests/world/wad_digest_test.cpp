@@ -2,9 +2,12 @@
 #include "world/wad_digest.h"
 
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <fstream>
 
 #include "support/test_paths.h"
+#include "world/wad.h"
+#include "world/wad_search.h"
 
 using namespace gamecomic;
 namespace fs = std::filesystem;
@@ -17,25 +20,36 @@ TEST_CASE("a WAD's SHA-1 is the file's") {
 }
 
 TEST_CASE("a WAD that is not the one the log was played in is refused, naming both digests") {
-  const fs::path dir = testing::scratchDir("wad-digest-check");
-  std::ofstream(dir / "map.wad") << "abc";
+  const fs::path wad = world::kFreedoom2Path;
+  if (!fs::exists(wad)) FAIL(wad.string() << " is not installed (Debian package freedoom)");
+  const std::string digest = world::wadSha1(wad);
   Session session;
-  session.source = (dir / "s.xml").string();
-  session.world.wad = "map.wad";
+  session.source = "s.xml";
+  session.world.wad = wad.string();
+  session.world.map = "MAP01";
   session.world.loc.line = 3;
-  session.world.wadSha1 = "A9993E364706816ABA3E25717850C26C9CD0D89D";  // any case
-  CHECK(world::wadOfSession(session, dir / "s.xml", {}, false) == dir / "map.wad");
+  std::string upper = digest;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  session.world.wadSha1 = upper;  // any case
+  CHECK(world::wadOfSession(session, "s.xml", {}, false) == wad);
   session.world.wadSha1 = std::string(40, '0');
-  CHECK_THROWS_WITH(world::wadOfSession(session, dir / "s.xml", {}, false),
-                    Catch::StartsWith((dir / "s.xml").string() + ":3:") &&
-                        Catch::Contains(std::string(40, '0')) &&
-                        Catch::Contains("a9993e364706816aba3e25717850c26c9cd0d89d") &&
-                        Catch::Contains("--any-wad"));
-  CHECK(world::wadOfSession(session, dir / "s.xml", {}, true) == dir / "map.wad");
-  // No digest in the log: nothing to check.
-  session.world.wadSha1.clear();
-  CHECK(world::wadOfSession(session, dir / "s.xml", dir / "map.wad", false) == dir / "map.wad");
+  CHECK_THROWS_WITH(world::wadOfSession(session, "s.xml", {}, false),
+                    Catch::StartsWith("s.xml:3:") && Catch::Contains(std::string(40, '0')) &&
+                        Catch::Contains(digest) && Catch::Contains("--any-wad"));
+  CHECK(world::wadOfSession(session, "s.xml", {}, true) == wad);
+  // A map the WAD does not have is the log's line's fault.
+  session.world.map = "MAP99";
+  CHECK_THROWS_WITH(world::wadOfSession(session, "s.xml", {}, true),
+                    Catch::StartsWith("s.xml:3: the map 'MAP99' is not in freedoom2.wad") &&
+                        Catch::Contains("MAP09"));
   session.world.wad.clear();
-  CHECK_THROWS_WITH(world::wadOfSession(session, dir / "s.xml", {}, false),
+  CHECK_THROWS_WITH(world::wadOfSession(session, "s.xml", {}, false),
                     Catch::Contains("names no wad"));
+}
+
+TEST_CASE("a WAD named as a folder is told as such") {
+  const fs::path dir = testing::scratchDir("wad-folder");
+  fs::create_directories(dir / "doom");
+  CHECK_THROWS_WITH(world::findWad(dir / "doom", dir, {"s.toml", 1}),
+                    Catch::StartsWith("s.toml:1:") && Catch::Contains("a folder, not a WAD file"));
 }
