@@ -5,7 +5,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "core/error.h"
 #include "director/frame_rules.h"
@@ -48,6 +47,7 @@ class StoryDirector {
     for (const Tick& tick : session.ticks)
       for (const Event& event : tick.events)
         occurrences_.push_back({tick.t, &event, occurrences_.size()});
+    frameBudget_ = config.maxFrames[static_cast<size_t>(levelIndex())];
   }
 
   DirectingScript direct() {
@@ -253,13 +253,26 @@ class StoryDirector {
     return plans.back();
   }
 
+  // The level whose bounds apply: an explicit threshold is told as finely as level 4.
+  int levelIndex() const {
+    return config_.threshold ? scener::kLevelsOfDetail - 1 : std::clamp(config_.level, 1, 4) - 1;
+  }
+
+  // The book's frames are bounded (DirectorConfig::maxFrames): once it holds that many, nothing
+  // more is told.
+  bool full() const { return framesTold_ >= frameBudget_; }
+
   void tellEventsAt(std::vector<ScenePlan>& plans, double threshold) {
     for (scener::SceneEvents& found : scener::findInterestingEvents(story_, threshold)) {
+      if (full()) return;
       ScenePlan& plan = planOf(plans, story_.scenes[static_cast<size_t>(found.scene)]);
       scene_ = &plan.scene;
       used_ = std::move(plan.used);
       for (const scener::InterestingEvent& event : found.events) {
+        if (full()) break;
+        const size_t before = plan.frames.size();
         if (plan.peaks.insert(event.peak).second) tellEvent(event, plan.frames);
+        framesTold_ += plan.frames.size() - before;
       }
       plan.used = std::move(used_);
     }
@@ -269,11 +282,14 @@ class StoryDirector {
     std::set<size_t> told;
     for (const ScenePlan& plan : plans) told.insert(plan.used.begin(), plan.used.end());
     for (const Occurrence& occurrence : occurrences_) {
+      if (full()) return;
       if (told.count(occurrence.order) || !beats.count(occurrence.order)) continue;
       ScenePlan& plan = planAt(plans, occurrence.tick);
       scene_ = &plan.scene;
       used_ = std::move(plan.used);
+      const size_t before = plan.frames.size();
       tellBeat(occurrence, plan.frames);
+      framesTold_ += plan.frames.size() - before;
       told.insert(used_.begin(), used_.end());
       plan.used = std::move(used_);
     }
@@ -605,6 +621,16 @@ class StoryDirector {
         latest = it->tick;
       }
     }
+    // A long talk is told by the lines nearest the one that starts it; the others are left to
+    // start conversations of their own.
+    const size_t most = config_.conversationLines[static_cast<size_t>(levelIndex())];
+    if (lines.size() > most) {
+      const size_t at =
+          static_cast<size_t>(std::find(lines.begin(), lines.end(), &trigger) - lines.begin());
+      const size_t first = std::min(at > most / 2 ? at - most / 2 : 0, lines.size() - most);
+      lines = std::vector<const Occurrence*>(lines.begin() + static_cast<long>(first),
+                                             lines.begin() + static_cast<long>(first + most));
+    }
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
     int previousSpeaker = -1;
     for (const Occurrence* line : lines) {
@@ -642,6 +668,8 @@ class StoryDirector {
   const DirectorConfig& config_;
   Replay replay_;
   int pov_ = -1;
+  size_t framesTold_ = 0;
+  size_t frameBudget_ = 0;
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
   std::set<size_t> used_;  // occurrences already told in this scene
@@ -654,22 +682,6 @@ DirectingScript directStory(const scener::ScenedStory& story, const Session& ses
   if (!config.threshold && (config.level < 1 || config.level > scener::kLevelsOfDetail))
     throw UsageError("the level of detail must be 1 to 4, not " + std::to_string(config.level));
   return StoryDirector(story, session, config).direct();
-}
-
-std::vector<std::string> splitBalloonText(const std::string& text, size_t limit) {
-  std::vector<std::string> pieces;
-  std::istringstream words(text);
-  std::string word, piece;
-  while (words >> word) {
-    if (!piece.empty() && piece.size() + 1 + word.size() > limit) {
-      pieces.push_back(piece);
-      piece.clear();
-    }
-    piece += (piece.empty() ? "" : " ") + word;
-  }
-  if (!piece.empty()) pieces.push_back(piece);
-  if (pieces.empty()) pieces.push_back(text);
-  return pieces;
 }
 
 }  // namespace gamecomic::director

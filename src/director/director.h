@@ -6,6 +6,7 @@
 //   solveCameras(script, solver);
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,8 +40,13 @@ struct DirectorConfig {
   int talkOverActionGap = 35;      // ticks: a line this near a fight's frame is said on it
   int highlightWindows = 6;        // level 1 tells the strongest key beat of each of this many
                                    // stretches of the session; each finer level twice as many
-  std::string scenedPath;          // written into the script
-  std::string logPath;             // written into the script
+  // Bounds on what a level tells, whatever the session holds (index: level - 1): the frames of
+  // the whole book (what the coarser levels tell comes first, so it is kept), and the lines of
+  // one conversation told around the line that starts it (the others start their own).
+  std::array<size_t, 4> maxFrames{60, 160, 400, 1200};
+  std::array<size_t, 4> conversationLines{4, 6, 10, 16};
+  std::string scenedPath;  // written into the script
+  std::string logPath;     // written into the script
 };
 
 // Throws InputError (at the story) when the story's point of view is not an entity of the

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 #include <utility>
+
+#include "director/director.h"
 
 namespace gamecomic::director {
 
@@ -70,6 +73,22 @@ BalloonKind balloonKindOf(const Event& event) {
     return BalloonKind::kWhisper;
   if (!text.empty() && text.back() == '!') return BalloonKind::kShout;
   return BalloonKind::kSpeech;
+}
+
+std::vector<std::string> splitBalloonText(const std::string& text, size_t limit) {
+  std::vector<std::string> pieces;
+  std::istringstream words(text);
+  std::string word, piece;
+  while (words >> word) {
+    if (!piece.empty() && piece.size() + 1 + word.size() > limit) {
+      pieces.push_back(piece);
+      piece.clear();
+    }
+    piece += (piece.empty() ? "" : " ") + word;
+  }
+  if (!piece.empty()) pieces.push_back(piece);
+  if (pieces.empty()) pieces.push_back(text);
+  return pieces;
 }
 
 }  // namespace gamecomic::director
