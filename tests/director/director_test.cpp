@@ -499,5 +499,25 @@ TEST_CASE("a line said during a fight is a balloon on the fight's frame, not fra
   CHECK(balloons == 1);
 }
 
+TEST_CASE("a session of endless talk gives a bounded book, level 1 its highlights") {
+  StoryFixture fixture(40'000);
+  fixture.scene(0, 40'000, "z1", {"blue"});
+  for (int i = 0; i < 2000; ++i) {
+    const bool green = i % 2 == 0;
+    fixture.say(20 + 20 * i, green ? "green" : "blue", green ? "blue" : "green",
+                "Line " + std::to_string(i) + ".");
+  }
+  DirectorConfig config;
+  for (const int level : {1, 2, 4}) {
+    const DirectingScript script = direct(fixture, level);
+    INFO("level " << level);
+    CHECK(script.frameCount() <= config.maxFrames[static_cast<size_t>(level - 1)] +
+                                     config.conversationLines[static_cast<size_t>(level - 1)]);
+    CHECK(script.frameCount() > 10);
+  }
+  // Level 1: the strongest line of each of six stretches, with the few lines around it.
+  CHECK(direct(fixture, 1).frameCount() <= 6 * (config.conversationLines[0] + 1));
+}
+
 }  // namespace
 }  // namespace gamecomic::director
