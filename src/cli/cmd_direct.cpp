@@ -120,7 +120,7 @@ void runDirect(const DirectOptions& options) {
   }
 
   const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
-  const world::World world = world::loadWorld(wad, session.world.map);
+  const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
   render::GlContext context;
   render::SessionViews views(world, session, context);
   // Cameras are scored in the shape of the panels they will fill.

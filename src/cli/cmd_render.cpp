@@ -53,7 +53,7 @@ void runRender(const RenderOptions& options) {
                                                  "' is not an entity of " + logPath.string());
   }
   const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
-  const world::World world = world::loadWorld(wad, session.world.map);
+  const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
   render::GlContext context;
   render::SessionViews views(world, session, context);
   ProgressBar bar("render", static_cast<long>(script.frameCount()));

@@ -156,7 +156,7 @@ void runSnapshot(const SnapshotOptions& options) {
     wadPath = world::wadOfSession(*session, options.log, wadPath, options.anyWad);
     mapName = session->world.map;
   }
-  const world::World world = world::loadWorld(wadPath, mapName);
+  const world::World world = world::loadWorld(wadPath, mapName, world::Navigation::kSkipped);
 
   std::vector<render::SpriteInstance> sprites;
   std::optional<world::Mesh> meshAtTick;  // doors and lifts where the log has them

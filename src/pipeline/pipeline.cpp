@@ -149,7 +149,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
   const fs::path wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
-  const world::World world = world::loadWorld(wad, session.world.map);
+  const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
 
   // One run at a time in a folder: a second one would mix its books with this one's.
   std::error_code error;

@@ -34,6 +34,10 @@ Walk walkThrough(const std::vector<Spatial::Clearance>& samples, bool reverse, d
   return walk;
 }
 
+// The most grid points the graph is laid on: a million, where Freedoom's largest maps need under
+// 40,000 (32 units apart).
+constexpr size_t kMaxNavPoints = 1'000'000;
+
 constexpr double kNudges[][2] = {{0, 0},  {8, 0},   {-8, 0}, {0, 8},   {0, -8}, {8, 8},  {-8, 8},
                                  {8, -8}, {-8, -8}, {14, 0}, {-14, 0}, {0, 14}, {0, -14}};
 
@@ -76,9 +80,53 @@ NavGraph buildNavGraph(const Map& map, const std::vector<SectorMotion>& motions,
                   std::floor(lo.y / spacing) * spacing + shift};
   graph.columns = static_cast<int>((hi.x - graph.origin.x) / spacing) + 1;
   graph.rows = static_cast<int>((hi.y - graph.origin.y) / spacing) + 1;
-  graph.nodeAtGridPoint.assign(static_cast<size_t>(graph.columns) * graph.rows, kNoIndex);
+  // Only the grid points within some sector's bounds are tried, so that the cost follows what
+  // the map holds, not how far apart its outermost vertices lie.
+  std::vector<glm::dvec2> sectorLo(map.sectors.size(), glm::dvec2(1e9)),
+      sectorHi(map.sectors.size(), glm::dvec2(-1e9));
+  for (const Linedef& line : map.linedefs) {
+    for (const int sector : {map.frontSector(line), map.backSector(line)}) {
+      if (sector == kNoIndex) continue;
+      for (const int v : {line.v1, line.v2}) {
+        const Vertex& vertex = map.vertexes[static_cast<size_t>(v)];
+        auto& low = sectorLo[static_cast<size_t>(sector)];
+        auto& high = sectorHi[static_cast<size_t>(sector)];
+        low = {std::min(low.x, vertex.x), std::min(low.y, vertex.y)};
+        high = {std::max(high.x, vertex.x), std::max(high.y, vertex.y)};
+      }
+    }
+  }
+  const size_t points = static_cast<size_t>(graph.columns) * static_cast<size_t>(graph.rows);
+  std::vector<bool> tried(points, false);
+  size_t candidates = 0;
+  for (size_t s = 0; s < map.sectors.size(); ++s) {
+    if (sectorLo[s].x > sectorHi[s].x) continue;
+    const int i0 =
+        std::max(0, static_cast<int>(std::floor((sectorLo[s].x - graph.origin.x) / spacing)));
+    const int i1 = std::min(
+        graph.columns - 1, static_cast<int>(std::ceil((sectorHi[s].x - graph.origin.x) / spacing)));
+    const int j0 =
+        std::max(0, static_cast<int>(std::floor((sectorLo[s].y - graph.origin.y) / spacing)));
+    const int j1 = std::min(
+        graph.rows - 1, static_cast<int>(std::ceil((sectorHi[s].y - graph.origin.y) / spacing)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const size_t at = static_cast<size_t>(j) * static_cast<size_t>(graph.columns) + i;
+        if (!tried[at]) ++candidates;
+        tried[at] = true;
+      }
+    if (candidates > kMaxNavPoints) {
+      throw InputError({map.name, 0},
+                       "its sectors span more than " + std::to_string(kMaxNavPoints) +
+                           " points of a " + std::to_string(static_cast<int>(spacing)) +
+                           "-unit grid, more ground than the simulator's bots can find their way "
+                           "over (Freedoom's largest maps need under 40,000)");
+    }
+  }
+  graph.nodeAtGridPoint.assign(points, kNoIndex);
   for (int j = 0; j < graph.rows; ++j)
     for (int i = 0; i < graph.columns; ++i) {
+      if (!tried[static_cast<size_t>(j) * static_cast<size_t>(graph.columns) + i]) continue;
       // The grid point, or where it does not fit, a point near it that does (narrow
       // corridors between grid lines).
       const glm::dvec2 gridPoint = graph.origin + glm::dvec2(i * spacing, j * spacing);

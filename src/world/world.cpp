@@ -3,7 +3,7 @@
 
 namespace gamecomic::world {
 
-World loadWorld(const Wad& wad, const std::string& mapName) {
+World loadWorld(const Wad& wad, const std::string& mapName, Navigation navigation) {
   World world;
   world.map = readMap(wad, mapName);
   world.textures = loadTextures(wad, world.map);
@@ -11,12 +11,13 @@ World loadWorld(const Wad& wad, const std::string& mapName) {
   world.motions = sectorMotions(world.map);
   world.spatial = Spatial(world.map);
   world.zones = buildZones(world.map, world.motions);
-  world.nav = buildNavGraph(world.map, world.motions);
+  if (navigation == Navigation::kBuilt) world.nav = buildNavGraph(world.map, world.motions);
   return world;
 }
 
-World loadWorld(const std::filesystem::path& wad, const std::string& mapName) {
-  return loadWorld(Wad::open(wad), mapName);
+World loadWorld(const std::filesystem::path& wad, const std::string& mapName,
+                Navigation navigation) {
+  return loadWorld(Wad::open(wad), mapName, navigation);
 }
 
 }  // namespace gamecomic::world

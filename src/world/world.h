@@ -22,12 +22,19 @@ struct World {
   std::vector<SectorMotion> motions;  // per sector: door, lift
   Spatial spatial;
   Zones zones;
-  NavGraph nav;
+  NavGraph nav;  // empty when loaded with Navigation::kSkipped
 };
 
-// Reads the map from the WAD and builds its textures, mesh, zones and navigation graph.
-// Bad or missing input is an InputError naming the WAD and the lump.
-World loadWorld(const std::filesystem::path& wad, const std::string& mapName);
-World loadWorld(const Wad& wad, const std::string& mapName);
+// What to build beyond the map, its textures, mesh, moving sectors, spatial index and zones:
+// the navigation graph only the simulator's bots need.
+enum class Navigation { kBuilt, kSkipped };
+
+// Reads the map from the WAD and builds its textures, mesh, zones and (unless skipped) its
+// navigation graph. Bad or missing input is an InputError naming the WAD and the lump; a map
+// beyond what the navigation graph can cover is one too.
+World loadWorld(const std::filesystem::path& wad, const std::string& mapName,
+                Navigation navigation = Navigation::kBuilt);
+World loadWorld(const Wad& wad, const std::string& mapName,
+                Navigation navigation = Navigation::kBuilt);
 
 }  // namespace gamecomic::world

@@ -297,5 +297,30 @@ TEST_CASE("a door sector joins a room and the passage through it is a door") {
   CHECK(doorLink);
 }
 
+TEST_CASE("the navigation graph costs what the sectors cover, not the map's extent") {
+  // Two stray vertices at Doom's limits stretch the map's bounds to 65534 units square.
+  SyntheticMap stray;
+  stray.vertexes.push_back({-32767, -32767});
+  stray.vertexes.push_back({32767, 32767});
+  const Map map = syntheticMap(stray);
+  const NavGraph graph = buildNavGraph(map, sectorMotions(map));
+  CHECK(graph.columns > 2000);
+  CHECK(graph.nodes.size() < 400);  // the 512-unit room, as without the strays
+  CHECK(graph.nodes.size() ==
+        buildNavGraph(syntheticMap(), sectorMotions(syntheticMap())).nodes.size());
+
+  // A room that truly spans them is more ground than the bots can be given a way over.
+  SyntheticMap huge;
+  for (auto& [x, y] : huge.vertexes) {
+    if (x == 512) x = 32767;
+    if (y == 512) y = 32767;
+    if (x == 0) x = -32767;
+    if (y == 0) y = -32767;
+  }
+  const Map vast = syntheticMap(huge);
+  CHECK_THROWS_WITH(buildNavGraph(vast, sectorMotions(vast)),
+                    Catch::StartsWith("MAP01: its sectors span more than 1000000 points"));
+}
+
 }  // namespace
 }  // namespace gamecomic::world
