@@ -360,12 +360,23 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   }
 
   PanelImages images(panels, panelsDir);
+  // Screen pages (PNG, CBZ, the reader) at the style's resolution, but never longer than
+  // kMaxPagePixels a side: a poster-sized page is drawn coarser rather than not at all.
+  constexpr double kMaxPagePixels = 8192;
+  const double scale =
+      std::min(style.pngDpi / 72.0, kMaxPagePixels / std::max({g.width, g.height, 1.0}));
+  if (scale < style.pngDpi / 72.0 && (png || html || cbz)) {
+    published.warnings.push_back(options.bookId + ": its pages are too large for screen pages at " +
+                                 formatNumber(style.pngDpi) +
+                                 " dpi; PNG, CBZ and reader pages are drawn at " +
+                                 formatNumber(std::floor(scale * 72)) + " dpi (" +
+                                 formatNumber(kMaxPagePixels) + " pixels a side at most)");
+  }
   RasterCache printRasters(images, style.printDpi, style, book, bookFile, style.jpegQuality);
-  RasterCache screenRasters(images, style.pngDpi, style, book, bookFile,
+  RasterCache screenRasters(images, scale * 72.0, style, book, bookFile,
                             svg ? style.jpegQuality : 0);
   const PanelRaster printRaster = [&](const BookPanel& panel) { return printRasters(panel); };
   const PanelRaster screenRaster = [&](const BookPanel& panel) { return screenRasters(panel); };
-  const double scale = style.pngDpi / 72.0;
   const int pixelWidth = static_cast<int>(std::lround(g.width * scale));
   const int pixelHeight = static_cast<int>(std::lround(g.height * scale));
 

@@ -184,6 +184,30 @@ TEST_CASE("a book that tells nothing is made with a warning") {
   CHECK_THAT(summary.warnings[0], Catch::Contains("green-lod1 tells nothing"));
 }
 
+TEST_CASE("a poster-sized page is drawn coarser on screens, not refused") {
+  const fs::path dir = testing::scratchDir("book-poster");
+  std::string sheet = readWholeFile(testing::sourceDir() / "styles/classic.toml");
+  sheet.replace(sheet.find("size = \"us-comic\""), 17, "size = \"100in 100in\"");
+  std::ofstream(dir / "poster.toml") << sheet;
+  pipeline::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {1};
+  request.formats = {"png"};
+  request.styleSheet = (dir / "poster.toml").string();
+  const pipeline::BookSummary summary = pipeline::makeBooks(request);
+  REQUIRE(summary.warnings.size() == 1);
+  CHECK_THAT(summary.warnings[0], Catch::Contains("8192 pixels a side at most"));
+  const std::string png = readWholeFile(dir / "out/green-lod1/png/0001.png");
+  auto be32 = [&](size_t at) {
+    return static_cast<unsigned>(static_cast<unsigned char>(png[at])) << 24 |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 1])) << 16 |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 2])) << 8 |
+           static_cast<unsigned>(static_cast<unsigned char>(png[at + 3]));
+  };
+  CHECK(be32(16) == 8192);  // the IHDR's width and height
+  CHECK(be32(20) == 8192);
+}
+
 TEST_CASE("a key beat counts as shown when a panel of the book shows it") {
   PanelSet panels;
   Panel firing;
