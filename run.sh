@@ -21,7 +21,7 @@ PACKAGES=(
   libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev libssl-dev
   libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
   catch2 libbenchmark-dev
-  freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
+  freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
   clang libclang-rt-14-dev clang-format time
 )
@@ -31,7 +31,7 @@ RUNTIME_PACKAGES=(
   libtinyxml2-9 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
   libjpeg62-turbo libssl3 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0
-  freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei
+  freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
 )
 
 # The packages named (default: PACKAGES) that are not installed yet, installed.

@@ -235,4 +235,27 @@ std::string textProblem(std::string_view text) {
   return problem ? problem->what : std::string();
 }
 
+namespace {
+
+bool isRightToLeft(unsigned code) {
+  return (code >= 0x0590 && code <= 0x08FF) || (code >= 0xFB1D && code <= 0xFDFF) ||
+         (code >= 0xFE70 && code <= 0xFEFF) || (code >= 0x10800 && code <= 0x10FFF) ||
+         (code >= 0x1E800 && code <= 0x1EFFF);
+}
+
+}  // namespace
+
+std::string bidiIsolated(std::string_view name) {
+  for (size_t i = 0; i < name.size();) {
+    const auto byte = static_cast<unsigned char>(name[i]);
+    const size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 1;
+    unsigned code = length == 1 ? byte : byte & (0x7F >> length);
+    for (size_t k = 1; k < length && i + k < name.size(); ++k)
+      code = (code << 6) | (static_cast<unsigned char>(name[i + k]) & 0x3F);
+    if (isRightToLeft(code)) return "\u2068" + std::string(name) + "\u2069";
+    i += length;
+  }
+  return std::string(name);
+}
+
 }  // namespace gamecomic

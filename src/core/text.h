@@ -57,4 +57,9 @@ std::optional<TextProblem> findTextProblem(std::string_view text);
 // character, never empty; distinct ids give distinct names.
 std::string fileNameFor(std::string_view id);
 
+// A name to put inside other text: when it holds a right-to-left letter (Hebrew, Arabic, …),
+// wrapped in the Unicode isolates FSI … PDI, so that it keeps its own direction without
+// reordering the text around it ("غرين's story, level 4"); otherwise unchanged.
+std::string bidiIsolated(std::string_view name);
+
 }  // namespace gamecomic

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/text.h"
 #include "director/director.h"
 
 namespace gamecomic::director {
@@ -13,7 +14,7 @@ namespace gamecomic::director {
 std::string entityName(const Session& session, int entity) {
   if (entity < 0) return "";
   const Entity& e = session.entities[static_cast<size_t>(entity)];
-  if (e.entityClass == "player" || (e.name != e.id && !e.name.empty())) return e.name;
+  if (e.entityClass == "player" || (e.name != e.id && !e.name.empty())) return bidiIsolated(e.name);
   if (!e.kind.empty()) return "the " + e.kind;
   return e.id;
 }

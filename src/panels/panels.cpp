@@ -229,8 +229,9 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   set.levelOfDetail = script.level;
   set.style = stylize::styleName(config.stylize.style);
   set.title = !config.title.empty() ? config.title
-              : script.level > 0    ? fmt::format("{}'s story, level {}", set.povName, script.level)
-                                    : fmt::format("{}'s story", set.povName);
+              : script.level > 0
+                  ? fmt::format("{}'s story, level {}", bidiIsolated(set.povName), script.level)
+                  : fmt::format("{}'s story", bidiIsolated(set.povName));
 
   std::vector<std::string> entityIds;
   for (const Entity& entity : session.entities) entityIds.push_back(entity.id);

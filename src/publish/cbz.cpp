@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/text.h"
 #include "publish/outputs.h"
 #include "publish/page_painter.h"
 
@@ -41,7 +42,7 @@ std::string joinUnique(const std::vector<std::string>& values) {
 
 std::string comicInfoXml(const Book& book, const PublishStyle& style,
                          const std::vector<PageImage>& pages, const BookDate& date) {
-  const std::string who = book.povName.empty() ? book.pov : book.povName;
+  const std::string who = bidiIsolated(book.povName.empty() ? book.pov : book.povName);
   std::vector<std::string> characters{who};
   std::vector<std::string> locations;
   for (const auto& page : book.pages) {

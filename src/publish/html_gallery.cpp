@@ -40,8 +40,8 @@ std::string cssColor(const Color& color) {
 
 std::string speakerName(const Book& book, const std::string& speaker) {
   if (speaker.empty()) return "Someone";
-  if (speaker == book.pov && !book.povName.empty()) return book.povName;
-  return speaker;
+  if (speaker == book.pov && !book.povName.empty()) return bidiIsolated(book.povName);
+  return bidiIsolated(speaker);
 }
 
 // What a page shows and says, in reading order.
@@ -311,7 +311,7 @@ mustache::data sessionData(const LibrarySession& session) {
     });
     const BooksRecord::Made& first = *books.front();
     mustache::data item;
-    const std::string name = first.povName.empty() ? pov : first.povName;
+    const std::string name = bidiIsolated(first.povName.empty() ? pov : first.povName);
     item.set("name", name);
     item.set("reader", linkIn(session.folder, first.reader));
     if (!first.thumbnail.empty()) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <set>
 
 #include "core/hash.h"
 #include "core/random.h"
@@ -210,6 +211,60 @@ PagePainter::PagePainter(const Book& book, const PublishStyle& style) : book_(bo
     pango_font_description_free(wanted);
   }
   g_object_unref(context);
+  warnMissingGlyphs();
+}
+
+void PagePainter::warnMissingGlyphs() {
+  // The characters no installed font has (Pango marks their glyphs unknown and draws a box).
+  const std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_A8, 8, 8), &cairo_surface_destroy);
+  const std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()),
+                                                              &cairo_destroy);
+  std::set<std::string> seen;
+  std::set<unsigned> missing;
+  std::string example;
+  for (const BookPage& page : book_.pages) {
+    for (const BookRow& row : page.rows) {
+      for (const BookPanel& panel : row.panels) {
+        for (const Balloon& balloon : panel.balloons) {
+          if (!seen.insert(balloon.text).second) continue;
+          const LayoutPtr layout =
+              makeLayout(cr.get(), balloon.text,
+                         familyList(style_.lettering, style_.lettering.font), 10, false, false);
+          if (pango_layout_get_unknown_glyphs_count(layout.get()) == 0) continue;
+          PangoLayoutIter* iter = pango_layout_get_iter(layout.get());
+          do {
+            PangoLayoutRun* run = pango_layout_iter_get_run_readonly(iter);
+            if (!run) continue;
+            for (int g = 0; g < run->glyphs->num_glyphs; ++g) {
+              const PangoGlyph glyph = run->glyphs->glyphs[g].glyph;
+              if (glyph & PANGO_GLYPH_UNKNOWN_FLAG)
+                missing.insert(glyph & ~PANGO_GLYPH_UNKNOWN_FLAG);
+            }
+          } while (pango_layout_iter_next_run(iter));
+          pango_layout_iter_free(iter);
+          if (example.empty()) example = balloon.text;
+        }
+      }
+    }
+  }
+  if (missing.empty()) return;
+  std::string codes;
+  int listed = 0;
+  for (const unsigned code : missing) {
+    if (++listed > 8) {
+      codes += " …";
+      break;
+    }
+    char name[16];
+    std::snprintf(name, sizeof name, "%sU+%04X", codes.empty() ? "" : " ", code);
+    codes += name;
+  }
+  warnings_.push_back(std::to_string(missing.size()) +
+                      " characters of the balloons have no glyph in any installed font (" + codes +
+                      ", in '" + example +
+                      "'), and print as boxes: install a font that has them (Debian's "
+                      "fonts-noto-color-emoji for emoji, fonts-symbola for symbols)");
 }
 
 cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, double dpi,
@@ -461,6 +516,10 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   // The title, as a comic's logo: outlined letters in the accent colour, with a drop shadow.
   const std::string title = book_.title.empty() ? "A GameComic" : book_.title;
   LayoutPtr logo = makeLayout(cr, title, families, 40, true, true);
+  // The title's words are ours, left to right, whatever the first letter of a name in it.
+  pango_layout_set_auto_dir(logo.get(), FALSE);
+  pango_context_set_base_dir(pango_layout_get_context(logo.get()), PANGO_DIRECTION_LTR);
+  pango_layout_context_changed(logo.get());
   pango_layout_set_alignment(logo.get(), PANGO_ALIGN_CENTER);
   const double titleBand = live.height * 0.2;
   double size = 40;

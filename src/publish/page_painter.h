@@ -32,6 +32,8 @@ class PagePainter {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  // A warning for the characters of the balloons no installed font can draw.
+  void warnMissingGlyphs();
   void paintPanel(cairo_t* cr, const BookPanel& panel, const PanelRaster& raster) const;
   void paintBalloon(cairo_t* cr, const Balloon& balloon) const;
   void paintTitlePage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;

@@ -459,8 +459,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
           ReaderPanel cover = cutTile(raster.get(), Rect{0, 0, g.width, g.height}, book, scale,
                                       tilesDir, stem + "-cover", published.files, tilesPrefix);
           cover.alt = "Cover: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
-                      ", " + (book.povName.empty() ? book.pov : book.povName) + "'s story on " +
-                      book.map + ", " + levelOfDetailWords(book.levelOfDetail);
+                      ", " + bidiIsolated(book.povName.empty() ? book.pov : book.povName) +
+                      "'s story on " + book.map + ", " + levelOfDetailWords(book.levelOfDetail);
           reader.panels.push_back(std::move(cover));
         } else {
           int number = 0;

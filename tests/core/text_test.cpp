@@ -70,3 +70,11 @@ TEST_CASE("text an XML document cannot hold is named") {
   CHECK(gamecomic::textProblem("\xe0\x80\xaf") == "bytes that are not UTF-8");      // overlong
   CHECK(gamecomic::textProblem("\xf4\x90\x80\x80") == "bytes that are not UTF-8");  // > U+10FFFF
 }
+
+TEST_CASE("a name of the other direction is isolated inside other text, others are unchanged") {
+  CHECK(bidiIsolated("Green") == "Green");
+  CHECK(bidiIsolated("Zoë") == "Zoë");
+  CHECK(bidiIsolated("\u063a\u0631\u064a\u0646") == "\u2068\u063a\u0631\u064a\u0646\u2069");
+  CHECK(bidiIsolated("team \u05d0") == "\u2068team \u05d0\u2069");
+  CHECK(bidiIsolated("").empty());
+}

@@ -515,6 +515,30 @@ TEST_CASE("a font family that is not installed is a warning naming it") {
   CHECK(done.warnings[0].find("'No Such Lettering'") != std::string::npos);
 }
 
+TEST_CASE("characters no installed font has are a warning naming them; emoji have a font") {
+  const auto root = testing::scratchDir("publish-glyphs");
+  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 4});
+  const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
+  Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  int balloons = 0;
+  for (BookPage& page : book.pages)
+    for (BookRow& row : page.rows)
+      for (BookPanel& panel : row.panels)
+        for (Balloon& balloon : panel.balloons)
+          balloon.text = ++balloons == 1 ? "Nice \U0001F600" : "Odd \U0010FFFD";
+  REQUIRE(balloons >= 2);
+  publish::PublishOptions options;
+  options.formats = {"pdf"};
+  options.outDir = root / "out";
+  options.bookId = "book";
+  options.templatesDir = kTemplates;
+  const auto done = publish::publishBook(book, panels, root / "panels",
+                                         publish::readPublishStyle(sheet), options);
+  REQUIRE(done.warnings.size() == 1);
+  CHECK_THAT(done.warnings[0], Catch::Contains("U+10FFFD") && Catch::Contains("boxes"));
+  CHECK_THAT(done.warnings[0], !Catch::Contains("U+1F600"));  // fonts-noto-color-emoji has it
+}
+
 TEST_CASE("gamecomic layout and publish make a book from panels.xml") {
   const auto root = testing::scratchDir("cli-publish");
   testing::makeSyntheticPanels(root / "panels", {.panels = 10});
