@@ -15,7 +15,7 @@ cd "$(dirname "$0")"
 # The Debian 12 packages GameComic needs to build, run and test: the one list.
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libtinyxml2-dev libtomlplusplus-dev libcli11-dev libfmt-dev
+  libtinyxml2-dev libpugixml-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libcairo2-dev libpango1.0-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-photo-dev
   libzip-dev libkainjow-mustache-dev libqpdf-dev libpng-dev libjpeg-dev libssl-dev
@@ -28,7 +28,7 @@ PACKAGES=(
 
 # What the installed program needs to run (deploy/Containerfile's runtime image).
 RUNTIME_PACKAGES=(
-  libtinyxml2-9 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
+  libtinyxml2-9 libpugixml1v5 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
   libjpeg62-turbo libssl3 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji

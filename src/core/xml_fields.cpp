@@ -245,45 +245,55 @@ bool isXmlChar(unsigned long code) {
          (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF);
 }
 
-// Character references (&#…; and &#x…;) outside comments stand for characters XML 1.0 holds.
-void checkCharacterReferences(const std::string& text, const std::string& file) {
-  for (size_t i = text.find_first_of("&<"); i != std::string::npos;
-       i = text.find_first_of("&<", i + 1)) {
-    if (text[i] == '<') {
-      if (text.compare(i, 4, "<!--") == 0) {
-        i = text.find("-->", i + 4);
-        if (i == std::string::npos) return;  // the parser says what is wrong
-      }
-      continue;
-    }
-    if (text.compare(i, 2, "&#") != 0) continue;
-    const bool hex = i + 2 < text.size() && text[i + 2] == 'x';
-    const size_t digits = i + (hex ? 3 : 2);
-    const size_t end = text.find(';', digits);
-    if (end == std::string::npos || end == digits || end - digits > 8) {
+// One character reference at i ("&#…;" or "&#x…;") stands for a character XML 1.0 holds.
+void checkReference(const std::string& text, size_t i, const std::string& file) {
+  const bool hex = i + 2 < text.size() && text[i + 2] == 'x';
+  const size_t digits = i + (hex ? 3 : 2);
+  const size_t end = text.find(';', digits);
+  if (end == std::string::npos || end == digits || end - digits > 8) {
+    throw InputError({file, lineAt(text, i)},
+                     "a character reference that is not &#DIGITS; or &#xHEX;");
+  }
+  unsigned long code = 0;
+  for (size_t k = digits; k < end; ++k) {
+    const char c = text[k];
+    const int value = c >= '0' && c <= '9'          ? c - '0'
+                      : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
+                      : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                                    : -1;
+    if (value < 0) {
       throw InputError({file, lineAt(text, i)},
                        "a character reference that is not &#DIGITS; or &#xHEX;");
     }
-    unsigned long code = 0;
-    for (size_t k = digits; k < end; ++k) {
-      const char c = text[k];
-      const int value = c >= '0' && c <= '9'          ? c - '0'
-                        : hex && c >= 'a' && c <= 'f' ? c - 'a' + 10
-                        : hex && c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                                      : -1;
-      if (value < 0) {
-        throw InputError({file, lineAt(text, i)},
-                         "a character reference that is not &#DIGITS; or &#xHEX;");
-      }
-      code = code * (hex ? 16 : 10) + static_cast<unsigned long>(value);
+    code = code * (hex ? 16 : 10) + static_cast<unsigned long>(value);
+  }
+  if (!isXmlChar(code)) {
+    char name[16];
+    std::snprintf(name, sizeof name, "U+%04lX", code);
+    throw InputError({file, lineAt(text, i)}, "the character reference " +
+                                                  text.substr(i, end - i + 1) + " stands for " +
+                                                  name + ", a character XML 1.0 cannot hold");
+  }
+}
+
+// Character references outside comments stand for characters XML 1.0 holds.
+void checkCharacterReferences(const std::string& text, const std::string& file) {
+  std::vector<std::pair<size_t, size_t>> comments;  // [start, end) of each comment, in order
+  for (size_t open = text.find("<!--"); open != std::string::npos;
+       open = text.find("<!--", open + 4)) {
+    const size_t close = text.find("-->", open + 4);
+    if (close == std::string::npos) {
+      comments.push_back({open, text.size()});  // the parser says what is wrong
+      break;
     }
-    if (!isXmlChar(code)) {
-      char name[16];
-      std::snprintf(name, sizeof name, "U+%04lX", code);
-      throw InputError({file, lineAt(text, i)}, "the character reference " +
-                                                    text.substr(i, end - i + 1) + " stands for " +
-                                                    name + ", a character XML 1.0 cannot hold");
-    }
+    comments.push_back({open, close + 3});
+    open = close;
+  }
+  size_t comment = 0;
+  for (size_t i = text.find("&#"); i != std::string::npos; i = text.find("&#", i + 2)) {
+    while (comment < comments.size() && comments[comment].second <= i) ++comment;
+    if (comment < comments.size() && comments[comment].first <= i) continue;
+    checkReference(text, i, file);
   }
 }
 
@@ -338,11 +348,9 @@ void checkTree(const tinyxml2::XMLDocument& document, const std::string& file, X
 
 }  // namespace
 
-const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
-                                             const std::string& original, const std::string& file,
-                                             XmlText text) {
+const std::string& checkedXmlText(const std::string& original, std::string& converted,
+                                  const std::string& file) {
   // UTF-16 with a byte order mark is read as the UTF-8 it stands for.
-  std::string converted;
   const bool littleEndian = original.rfind("\xFF\xFE", 0) == 0;
   const bool bigEndian = original.rfind("\xFE\xFF", 0) == 0;
   if (littleEndian || bigEndian) converted = utf8FromUtf16(original, bigEndian, file);
@@ -351,7 +359,7 @@ const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
     throw InputError({file, 0}, "the file is empty");
   const std::string encoding = declaredEncoding(bytes);
   const bool utf16 = encoding == "UTF-16" || encoding == "UTF-16LE" || encoding == "UTF-16BE";
-  if (!encoding.empty() && encoding != "UTF-8" && !(utf16 && !converted.empty())) {
+  if (!encoding.empty() && encoding != "UTF-8" && !(utf16 && (littleEndian || bigEndian))) {
     throw InputError({file, 1},
                      "the file declares the encoding " + encoding +
                          "; this program reads UTF-8, or UTF-16 that starts with a byte order "
@@ -363,6 +371,14 @@ const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
                      "the file holds " + problem->what + " (XML 1.0 in UTF-8 cannot)");
   }
   checkCharacterReferences(bytes, file);
+  return bytes;
+}
+
+const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
+                                             const std::string& original, const std::string& file,
+                                             XmlText text) {
+  std::string converted;
+  const std::string& bytes = checkedXmlText(original, converted, file);
   if (document.Parse(bytes.data(), bytes.size()) != tinyxml2::XML_SUCCESS) {
     throw InputError({file, document.ErrorLineNum()},
                      "malformed XML: " + xmlErrorText(document.ErrorID()));

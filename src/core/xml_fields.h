@@ -47,6 +47,11 @@ class XmlFields {
   std::vector<std::string> claimed_;
 };
 
+// The checks of the file's text that come before any parse (see parseXmlDocument): returns the
+// text as UTF-8, which is `original` or, for UTF-16, `converted`. Throws InputError at the line.
+const std::string& checkedXmlText(const std::string& original, std::string& converted,
+                                  const std::string& file);
+
 // Whether a format holds text between its tags (a balloon's words) or only in attributes.
 enum class XmlText { kAllowed, kRefused };
 

@@ -5,4 +5,4 @@ add_library(gc_log
   session.cpp
   summary.cpp
   writer.cpp)
-target_link_libraries(gc_log PUBLIC gc_core PRIVATE PkgConfig::TINYXML2 fmt::fmt gamecomic_warnings)
+target_link_libraries(gc_log PUBLIC gc_core PRIVATE pugixml::pugixml PkgConfig::TINYXML2 fmt::fmt gamecomic_warnings)

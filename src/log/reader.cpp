@@ -1,9 +1,9 @@
 #include "log/reader.h"
 
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <pugixml.hpp>
 #include <string_view>
 #include <unordered_map>
 
@@ -16,33 +16,65 @@ namespace {
 
 constexpr long long kMaxFileBytes = 4LL << 30;  // a log beyond 4 GiB is refused up front
 
+using Node = pugi::xml_node;
+
+// Lines of the file by the offset of their first byte, for the line of an element (pugixml
+// gives offsets).
+class LineIndex {
+ public:
+  explicit LineIndex(const std::string& text) {
+    for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 1))
+      newlines_.push_back(at);
+  }
+  // Elements are asked for in file order, so the search starts where the last one ended.
+  int lineAt(ptrdiff_t offset) const {
+    if (offset < 0) return 0;
+    const auto at = static_cast<size_t>(offset);
+    if (hint_ > 0 && newlines_[hint_ - 1] >= at) hint_ = 0;  // an earlier place: start over
+    while (hint_ < newlines_.size() && newlines_[hint_] < at) ++hint_;
+    return 1 + static_cast<int>(hint_);
+  }
+  int lineOf(const Node& node) const { return lineAt(node.offset_debug()); }
+
+ private:
+  std::vector<size_t> newlines_;
+  mutable size_t hint_ = 0;  // newlines before the last offset asked for
+};
+
 const std::vector<std::string> kPassageKinds = {"door",    "stairs",  "lift",
                                                 "outdoor", "opening", "teleport"};
 
 // Walks one element's attributes: each is claimed by name, and any left unclaimed is an error.
 class Attributes {
  public:
-  Attributes(const tinyxml2::XMLElement& element, const std::string& file)
-      : element_(element), file_(file) {}
+  // An attribute written twice is not well-formed XML (pugixml does not look).
+  Attributes(const Node& element, const std::string& file, const LineIndex& lines)
+      : element_(element), file_(file), line_(lines.lineOf(element)) {
+    for (pugi::xml_attribute a = element.first_attribute(); a; a = a.next_attribute()) {
+      for (pugi::xml_attribute b = a.next_attribute(); b; b = b.next_attribute()) {
+        if (std::strcmp(a.name(), b.name()) == 0) {
+          fail(std::string("malformed XML: an attribute here is repeated: '") + a.name() +
+               "' in <" + element.name() + ">");
+        }
+      }
+    }
+  }
 
-  LogLine line() const { return LogLine{element_.GetLineNum()}; }
-  FileLoc loc() const { return FileLoc{file_, element_.GetLineNum()}; }
+  LogLine line() const { return LogLine{line_}; }
+  FileLoc loc() const { return FileLoc{file_, line_}; }
 
   [[noreturn]] void fail(const std::string& message) const { throw InputError(loc(), message); }
 
   // name must be a string literal: only the pointer is kept.
   const char* find(const char* name) {
     if (claimedCount_ < kMaxClaimed) claimed_[claimedCount_++] = name;
-    const char* value = element_.Attribute(name);
-    if (value) {
-      if (const std::string problem = attributeTextProblem(element_, name, value); !problem.empty())
-        fail(problem);
-    }
-    return value;
+    // The text itself was checked with the whole file (checkedXmlText).
+    const pugi::xml_attribute attribute = element_.attribute(name);
+    return attribute ? attribute.value() : nullptr;
   }
   std::string required(const char* name) {
     const char* value = find(name);
-    if (!value) fail(std::string("missing attribute '") + name + "' in <" + element_.Name() + ">");
+    if (!value) fail(std::string("missing attribute '") + name + "' in <" + element_.name() + ">");
     return value;
   }
   std::string text(const char* name, const std::string& fallback = "") {
@@ -100,26 +132,24 @@ class Attributes {
   }
   // Throws for the first attribute nobody claimed.
   void rejectUnclaimed() const {
-    for (const auto* attribute = element_.FirstAttribute(); attribute;
-         attribute = attribute->Next()) {
-      if (!isClaimed(attribute->Name())) {
-        fail(std::string("unknown attribute '") + attribute->Name() + "' in <" + element_.Name() +
-             ">" + didYouMean(attribute->Name(), claimedNames()));
+    for (const pugi::xml_attribute attribute : element_.attributes()) {
+      if (!isClaimed(attribute.name())) {
+        fail(std::string("unknown attribute '") + attribute.name() + "' in <" + element_.name() +
+             ">" + didYouMean(attribute.name(), claimedNames()));
       }
     }
   }
   // The attributes nobody claimed, for open elements.
   std::map<std::string, std::string> unclaimed() const {
     std::map<std::string, std::string> out;
-    for (const auto* attribute = element_.FirstAttribute(); attribute;
-         attribute = attribute->Next()) {
-      if (!isClaimed(attribute->Name())) out.emplace(attribute->Name(), attribute->Value());
+    for (const pugi::xml_attribute attribute : element_.attributes()) {
+      if (!isClaimed(attribute.name())) out.emplace(attribute.name(), attribute.value());
     }
     return out;
   }
 
   std::string badValue(const char* name, const char* value, const std::string& expected) const {
-    return std::string("attribute '") + name + "' of <" + element_.Name() + "> must be " +
+    return std::string("attribute '") + name + "' of <" + element_.name() + "> must be " +
            expected + ", not '" + value + "'";
   }
 
@@ -134,8 +164,9 @@ class Attributes {
   }
   std::vector<std::string> claimedNames() const { return {claimed_, claimed_ + claimedCount_}; }
 
-  const tinyxml2::XMLElement& element_;
+  const Node element_;
   const std::string& file_;
+  int line_ = 0;
   const char* claimed_[kMaxClaimed] = {};
   int claimedCount_ = 0;
 };
@@ -156,20 +187,80 @@ class SessionParser {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
       throw InputError({file_, 0}, "the file is empty, not a session log");
     }
-    tinyxml2::XMLDocument document(true, tinyxml2::PRESERVE_WHITESPACE);
-    return parseRoot(parseXmlDocument(document, text, file_, XmlText::kRefused));
+    std::string converted;
+    const std::string& bytes = checkedXmlText(text, converted, file_);
+    lines_ = LineIndex(bytes);
+    pugi::xml_document document;
+    // Entities and character references decoded, line ends normalized, attribute values as
+    // written; DOCTYPE and CDATA kept only to be refused; comments and PIs dropped.
+    const unsigned options =
+        pugi::parse_escapes | pugi::parse_eol | pugi::parse_doctype | pugi::parse_cdata;
+    const pugi::xml_parse_result result =
+        document.load_buffer(bytes.data(), bytes.size(), options, pugi::encoding_utf8);
+    if (!result) {
+      throw InputError({file_, lines_.lineAt(result.offset)},
+                       std::string("malformed XML: ") + parseErrorText(result.status));
+    }
+    Node root;
+    for (Node node = document.first_child(); node; node = node.next_sibling()) {
+      if (node.type() == pugi::node_doctype) {
+        fail(node, "a DOCTYPE or other declaration; this format has none (no DTD, no entities)");
+      }
+      if (node.type() != pugi::node_element) fail(node, "text outside the root element");
+      if (root) {
+        fail(node, std::string("a second root element <") + node.name() + ">, after <" +
+                       root.name() + ">; a file holds one");
+      }
+      root = node;
+    }
+    if (!root) throw InputError({file_, 0}, "no root element");
+    return parseRoot(root);
   }
 
  private:
-  [[noreturn]] void fail(const tinyxml2::XMLElement& element, const std::string& message) const {
-    throw InputError({file_, element.GetLineNum()}, message);
+  [[noreturn]] void fail(const Node& node, const std::string& message) const {
+    throw InputError({file_, lines_.lineOf(node)}, message);
   }
 
-  Session parseRoot(const tinyxml2::XMLElement& root) {
-    if (std::string_view(root.Name()) != "gamelog") {
-      fail(root, std::string("the root element is <") + root.Name() + ">, not <gamelog>");
+  static const char* parseErrorText(pugi::xml_parse_status status) {
+    switch (status) {
+      case pugi::status_end_element_mismatch:
+        return "an element is closed by the wrong tag here, or not closed";
+      case pugi::status_bad_start_element:
+        return "an element that starts here is cut off or badly formed";
+      case pugi::status_bad_attribute:
+        return "an attribute here is badly formed (unquoted, unterminated or repeated)";
+      case pugi::status_bad_end_element:
+        return "an end tag here is badly formed";
+      case pugi::status_bad_pcdata:
+        return "text here is badly formed";
+      case pugi::status_bad_cdata:
+        return "a CDATA section here is not closed";
+      case pugi::status_bad_comment:
+        return "a comment here is not closed";
+      case pugi::status_bad_doctype:
+        return "a DOCTYPE here is badly formed";
+      case pugi::status_bad_pi:
+        return "the XML declaration or a processing instruction here is badly formed";
+      case pugi::status_no_document_element:
+        return "the document holds no element";
+      default:
+        return "the XML cannot be parsed";
     }
-    Attributes attributes(root, file_);
+  }
+
+  // An element among the children of parent, or an error for text or CDATA there.
+  void requireElement(const Node& node, const Node& parent) const {
+    if (node.type() == pugi::node_element) return;
+    fail(node, std::string(node.type() == pugi::node_cdata ? "CDATA" : "text") + " inside <" +
+                   parent.name() + ">; this format keeps everything in attributes");
+  }
+
+  Session parseRoot(const Node& root) {
+    if (std::string_view(root.name()) != "gamelog") {
+      fail(root, std::string("the root element is <") + root.name() + ">, not <gamelog>");
+    }
+    Attributes attributes(root, file_, lines_);
     const std::string format = attributes.required("format");
     if (format != "gamecomic-log") {
       attributes.fail("format is '" + format + "', not 'gamecomic-log'");
@@ -189,47 +280,49 @@ class SessionParser {
 
     // Zones and entities come in any order among themselves: the zones first, so that an
     // entity may name a zone declared after it.
-    for (const auto* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
-      const std::string_view name = child->Name();
+    for (Node child = root.first_child(); child; child = child.next_sibling()) {
+      requireElement(child, root);
+      const std::string_view name = child.name();
       if (name == "tick") break;
-      if (name == "zone") parseZone(*child);
+      if (name == "zone") parseZone(child);
     }
     bool haveWorld = false;
     bool seenOther = false;
     bool inTicks = false;
-    for (const auto* child = root.FirstChildElement(); child; child = child->NextSiblingElement()) {
-      const std::string_view name = child->Name();
+    for (Node child = root.first_child(); child; child = child.next_sibling()) {
+      requireElement(child, root);
+      const std::string_view name = child.name();
       if (name == "world") {
-        if (haveWorld) fail(*child, "a second <world>; a log has exactly one");
-        if (seenOther) fail(*child, "<world> must come first, before zones, entities and ticks");
-        parseWorld(*child);
+        if (haveWorld) fail(child, "a second <world>; a log has exactly one");
+        if (seenOther) fail(child, "<world> must come first, before zones, entities and ticks");
+        parseWorld(child);
         haveWorld = true;
         continue;
       }
       seenOther = true;
       if (name == "zone") {
-        if (inTicks) fail(*child, "<zone> after the first <tick>; zones come before ticks");
+        if (inTicks) fail(child, "<zone> after the first <tick>; zones come before ticks");
       } else if (name == "entity") {
         if (inTicks)
-          fail(*child,
+          fail(child,
                "<entity> after the first <tick>; later entities go inside the <tick> where they "
                "appear");
-        parseEntity(*child, 0);
+        parseEntity(child, 0);
       } else if (name == "tick") {
-        if (!haveWorld) fail(*child, "<tick> before <world>");
+        if (!haveWorld) fail(child, "<tick> before <world>");
         inTicks = true;
-        parseTick(*child);
+        parseTick(child);
       } else {
-        fail(*child, std::string("unknown element <") + child->Name() + "> in <gamelog>" +
-                         didYouMean(child->Name(), {"world", "zone", "entity", "tick"}));
+        fail(child, std::string("unknown element <") + child.name() + "> in <gamelog>" +
+                        didYouMean(child.name(), {"world", "zone", "entity", "tick"}));
       }
     }
     if (!haveWorld) fail(root, "no <world> element: the log must say which map it was played on");
     return std::move(session_);
   }
 
-  void parseWorld(const tinyxml2::XMLElement& element) {
-    Attributes attributes(element, file_);
+  void parseWorld(const Node& element) {
+    Attributes attributes(element, file_, lines_);
     session_.world.engine = attributes.required("engine");
     if (session_.world.engine != "doom") {
       attributes.fail(
@@ -251,8 +344,8 @@ class SessionParser {
     rejectChildren(element);
   }
 
-  void parseZone(const tinyxml2::XMLElement& element) {
-    Attributes attributes(element, file_);
+  void parseZone(const Node& element) {
+    Attributes attributes(element, file_, lines_);
     Zone zone;
     zone.id = attributes.required("id");
     zone.name = attributes.text("name", zone.id);
@@ -284,8 +377,8 @@ class SessionParser {
     return found->second;
   }
 
-  void parseEntity(const tinyxml2::XMLElement& element, int tick) {
-    Attributes attributes(element, file_);
+  void parseEntity(const Node& element, int tick) {
+    Attributes attributes(element, file_, lines_);
     Entity entity;
     entity.id = attributes.required("id");
     entity.entityClass = attributes.required("class");
@@ -318,8 +411,8 @@ class SessionParser {
     session_.entities.push_back(std::move(entity));
   }
 
-  void parseTick(const tinyxml2::XMLElement& element) {
-    Attributes attributes(element, file_);
+  void parseTick(const Node& element) {
+    Attributes attributes(element, file_, lines_);
     const char* value = attributes.find("t");
     if (!value) attributes.fail("missing attribute 't' in <tick>");
     const int t = static_cast<int>(attributes.integer("t", value, 1, 1'000'000'000));
@@ -342,39 +435,37 @@ class SessionParser {
     tick.t = t;
     tick.loc = attributes.line();
     size_t sets = 0, events = 0;
-    for (const auto* child = element.FirstChildElement(); child;
-         child = child->NextSiblingElement()) {
-      const char first = child->Name()[0];
+    for (Node child = element.first_child(); child; child = child.next_sibling()) {
+      requireElement(child, element);
+      const char first = child.name()[0];
       sets += first == 's';
       events += first == 'e';
     }
     tick.changes.reserve(sets);
     tick.events.reserve(events);
-    for (const auto* child = element.FirstChildElement(); child;
-         child = child->NextSiblingElement()) {
-      const std::string_view name = child->Name();
+    for (Node child = element.first_child(); child; child = child.next_sibling()) {
+      const std::string_view name = child.name();
       if (name == "set") {
-        tick.changes.push_back(parseSet(*child));
+        tick.changes.push_back(parseSet(child));
       } else if (name == "event") {
-        tick.events.push_back(parseEvent(*child));
+        tick.events.push_back(parseEvent(child));
       } else if (name == "entity") {
-        parseEntity(*child, t);
+        parseEntity(child, t);
         tick.spawned.push_back(static_cast<int>(session_.entities.size()) - 1);
       } else {
-        fail(*child, std::string("unknown element <") + child->Name() + "> in <tick>" +
-                         didYouMean(child->Name(), {"set", "event", "entity"}));
+        fail(child, std::string("unknown element <") + child.name() + "> in <tick>" +
+                        didYouMean(child.name(), {"set", "event", "entity"}));
       }
     }
   }
 
-  Change parseSet(const tinyxml2::XMLElement& element) {
-    Attributes attributes(element, file_);
+  Change parseSet(const Node& element) {
+    Attributes attributes(element, file_, lines_);
     Change change;
     change.loc = attributes.line();
-    for (const auto* attribute = element.FirstAttribute(); attribute;
-         attribute = attribute->Next()) {
-      const std::string_view name = attribute->Name();
-      const char* value = attribute->Value();
+    for (const pugi::xml_attribute attribute : element.attributes()) {
+      const std::string_view name = attribute.name();
+      const char* value = attribute.value();
       EntityState& v = change.values;
       if (name == "e") {
         change.entity = entityReference(attributes, "e", value);
@@ -410,7 +501,7 @@ class SessionParser {
         change.mark(Attribute::kShielded);
         v.shielded = attributes.flag("shielded", value);
       } else {
-        attributes.fail(std::string("unknown attribute '") + attribute->Name() + "' in <set>" +
+        attributes.fail(std::string("unknown attribute '") + attribute.name() + "' in <set>" +
                         didYouMean(name, {"e", "x", "y", "z", "angle", "health", "armor", "weapon",
                                           "zone", "present", "shielded"}));
       }
@@ -421,8 +512,8 @@ class SessionParser {
     return change;
   }
 
-  Event parseEvent(const tinyxml2::XMLElement& element) {
-    Attributes attributes(element, file_);
+  Event parseEvent(const Node& element) {
+    Attributes attributes(element, file_, lines_);
     Event event;
     event.loc = attributes.line();
     event.kind = attributes.required("kind");
@@ -451,13 +542,15 @@ class SessionParser {
     return event;
   }
 
-  void rejectChildren(const tinyxml2::XMLElement& element) const {
-    if (const auto* child = element.FirstChildElement()) {
-      fail(*child, std::string("<") + element.Name() + "> cannot contain <" + child->Name() + ">");
+  void rejectChildren(const Node& element) const {
+    if (const Node child = element.first_child()) {
+      requireElement(child, element);
+      fail(child, std::string("<") + element.name() + "> cannot contain <" + child.name() + ">");
     }
   }
 
   std::string file_;
+  LineIndex lines_{std::string()};
   LogLimits limits_;
   Session session_;
   std::unordered_map<std::string, int> entityIndex_;

@@ -63,8 +63,7 @@ TEST_CASE("an empty file is refused") {
 
 TEST_CASE("malformed XML is refused at its line") {
   CHECK(errorOf(withBody("  <tick t=\"1\">\n  </tik>\n")) ==
-        "s.xml:7: malformed XML: an element that starts here is not closed, or closed by the wrong "
-        "tag");
+        "s.xml:8: malformed XML: an element is closed by the wrong tag here, or not closed");
   CHECK(errorOf(withBody("  <tick t=\"1\" t=\"2\"/>\n"))
             .rfind("s.xml:7: malformed XML: an attribute", 0) == 0);
 }
