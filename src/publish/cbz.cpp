@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 #include <zip.h>
 
+#include <cstring>
 #include <ctime>
 #include <set>
 #include <stdexcept>
@@ -125,7 +126,13 @@ void writeCbz(const std::filesystem::path& path, const Book& book, const Publish
   AtomicFile file(path);
   int error = 0;
   zip_t* archive = zip_open(file.tempPath().c_str(), ZIP_CREATE | ZIP_TRUNCATE, &error);
-  if (!archive) throw std::runtime_error("cannot create " + path.string());
+  if (!archive) {
+    zip_error_t why;
+    zip_error_init_with_code(&why, error);
+    const std::string message = zip_error_strerror(&why);
+    zip_error_fini(&why);
+    throw InputError({path.string(), 0}, "cannot be written (" + message + ")");
+  }
   auto add = [&](const std::string& name, const std::string& bytes, bool store) {
     zip_source_t* source = zip_source_buffer(archive, bytes.data(), bytes.size(), 0);
     if (!source) throw std::runtime_error(std::string("libzip: ") + zip_strerror(archive));
@@ -146,9 +153,13 @@ void writeCbz(const std::filesystem::path& path, const Book& book, const Publish
     throw;
   }
   if (zip_close(archive) != 0) {
-    const std::string message = zip_strerror(archive);
+    // The archive is written at close: a full disk or a lost folder is the user's to fix.
+    const int system = zip_error_code_system(zip_get_error(archive));
+    const std::string message = zip_error_system_type(zip_get_error(archive)) == ZIP_ET_SYS
+                                    ? std::string(std::strerror(system))
+                                    : std::string(zip_strerror(archive));
     zip_discard(archive);
-    throw std::runtime_error("cannot write " + path.string() + ": " + message);
+    throw InputError({path.string(), 0}, "cannot be written (" + message + ")");
   }
   file.commit();
 }
