@@ -181,7 +181,8 @@ void addDirectCommand(CLI::App& app) {
       "direct", "Direct a scened log: the frames that tell each scene, with a camera for each");
   command->add_option("SCENED", options->scened, "scened log (XML)")->required();
   command->add_option("--lod", options->level, "level of detail, 1 (highlights) to 4 (detailed)");
-  command->add_option("--threshold", options->threshold, "an explicit threshold on the smoothed l");
+  command->add_option("--threshold", options->threshold, "an explicit threshold on the smoothed l")
+      ->check(kFiniteNumber);
   command->add_option("--log", options->log,
                       "the session log (default: the one the scened log names)");
   command->add_option("--wad", options->wad, "the WAD (default: the one the session log names)");

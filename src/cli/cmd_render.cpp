@@ -80,7 +80,8 @@ void addRenderCommand(CLI::App& app) {
       ->add_option("--style-sheet", options->styleSheet,
                    "a shipped style (classic, a4, web, manga) or a file")
       ->capture_default_str();
-  command->add_option("--jobs", options->jobs, "threads for stylization (default: all cores)");
+  command->add_option("--jobs", options->jobs, "threads for stylization (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("-o,--output", options->output, "folder for the panels and panels.xml")
       ->required();
   command->callback([options] { runRender(*options); });

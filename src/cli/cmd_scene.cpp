@@ -116,8 +116,10 @@ void addSceneCommand(CLI::App& app) {
       app.add_subcommand("scene", "Cut a session log into scenes for one point of view");
   command->add_option("LOG", options->log, "session log (XML)")->required();
   command->add_option("--pov", options->pov, "id of the point-of-view entity")->required();
-  command->add_option("--granularity", options->granularity,
-                      "cut scenes at valleys of h below this (default: the profile's)");
+  command
+      ->add_option("--granularity", options->granularity,
+                   "cut scenes at valleys of h below this (default: the profile's)")
+      ->check(kFiniteNumber);
   command->add_option("--profile", options->profile,
                       "scener profile (TOML); default: the built-in one");
   command->add_option("--plot", options->plot,

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace gamecomic::cli {
 
@@ -16,6 +19,16 @@ inline const CLI::Validator kSeed(
       return "a seed is a whole number from 0 to 18446744073709551615, not '" + text + "'";
     },
     "SEED");
+
+// Refuses nan and inf, which the CLI's own number parsing lets through.
+inline const CLI::Validator kFiniteNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (!text.empty() && end && *end == '\0' && std::isfinite(value)) return "";
+      return "expected a finite number, not '" + text + "'";
+    },
+    "NUMBER");
 
 void addValidateCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);

@@ -243,3 +243,17 @@ TEST_CASE(
   CHECK_THAT(library.output, Catch::Contains("1 session, 1 book:"));
   CHECK(fs::is_regular_file(dir / "out/index.html"));
 }
+
+TEST_CASE("numbers on the command line are range-checked: no nan, no negative count, no wrap") {
+  const std::string log = "'" + (sourceDir() / "samples/logs/courtyard.xml").string() + "'";
+  for (const std::string& arguments :
+       std::vector<std::string>{"scene " + log + " --pov green --granularity nan -o unused.xml",
+                                "book " + log + " --seed -1 -o unused",
+                                "book " + log + " --seed 18446744073709551616 -o unused",
+                                std::string("render /nonexistent.xml --jobs -3 -o unused"),
+                                "direct /nonexistent.xml --threshold inf -o unused.xml"}) {
+    INFO(arguments);
+    const auto result = runProgram(arguments);
+    CHECK(result.status == 2);
+  }
+}
