@@ -152,14 +152,15 @@ void addDemoCommand(CLI::App& app) {
     const sim::Scenario scenario = sim::readScenario(scenarioPath);
     const fs::path wadPath =
         world::findWad(scenario.wad, scenarioPath.parent_path(), scenario.wadLoc);
-    const world::World world = world::loadWorld(wadPath, scenario.map);
+    const world::Wad wad = world::Wad::open(wadPath);
+    const world::World world = world::loadWorld(wad, scenario.map);
     fs::create_directories(options->output);
     ProgressBar bar("simulate", 1000);
     sim::SimulationResult result =
         sim::simulate(scenario, world, wadPath.filename().string(),
                       [&bar](int done, int total) { bar.update(1000L * done / total); });
     bar.finish();
-    result.session.world.wadSha1 = world::wadSha1(wadPath);
+    result.session.world.wadSha1 = world::wadSha1(wad);
     const fs::path log = fs::path(options->output) / "session.xml";
     writeSessionFile(result.session, log);
     const fs::path truth = fs::path(options->output) / "truth.xml";

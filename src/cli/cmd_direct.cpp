@@ -119,7 +119,7 @@ void runDirect(const DirectOptions& options) {
                      std::to_string(script.frameCount()));
   }
 
-  const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
+  const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
   render::GlContext context;
   render::SessionViews views(world, session, context);

@@ -52,7 +52,7 @@ void runRender(const RenderOptions& options) {
     throw InputError({options.directing, 0}, "its point of view '" + script.pov +
                                                  "' is not an entity of " + logPath.string());
   }
-  const fs::path wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
+  const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
   render::GlContext context;
   render::SessionViews views(world, session, context);

@@ -76,7 +76,7 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
         bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
       });
   bar.finish();
-  result.session.world.wadSha1 = world::wadSha1(wadPath);
+  result.session.world.wadSha1 = world::wadSha1(wad);
   writeSession(result.session, log.stream());
   if (truth)
     truth->stream() << formatTruth(

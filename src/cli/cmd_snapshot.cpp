@@ -149,14 +149,12 @@ void runSnapshot(const SnapshotOptions& options) {
   render::GlContext context;
 
   std::optional<Session> session;
-  fs::path wadPath = options.wad;
-  std::string mapName = options.map;
-  if (fromLog) {
-    session = readSession(options.log);
-    wadPath = world::wadOfSession(*session, options.log, wadPath, options.anyWad);
-    mapName = session->world.map;
-  }
-  const world::World world = world::loadWorld(wadPath, mapName, world::Navigation::kSkipped);
+  if (fromLog) session = readSession(options.log);
+  const world::Wad wad =
+      session ? world::wadOfSession(*session, options.log, options.wad, options.anyWad)
+              : world::Wad::open(options.wad);
+  const std::string mapName = session ? session->world.map : options.map;
+  const world::World world = world::loadWorld(wad, mapName, world::Navigation::kSkipped);
 
   std::vector<render::SpriteInstance> sprites;
   std::optional<world::Mesh> meshAtTick;  // doors and lifts where the log has them

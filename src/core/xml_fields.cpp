@@ -24,20 +24,8 @@ std::string XmlFields::badValue(const char* name, const std::string& value,
 
 const char* XmlFields::find(const char* name) {
   claimed_.emplace_back(name);
-  const char* value = element_.Attribute(name);
-  if (value) {
-    if (const std::string problem = attributeTextProblem(element_, name, value); !problem.empty())
-      fail(problem);
-  }
-  return value;
-}
-
-std::string attributeTextProblem(const tinyxml2::XMLElement& element, const char* name,
-                                 const char* value) {
-  const std::string problem = textProblem(value);
-  return problem.empty()
-             ? problem
-             : std::string("attribute '") + name + "' of <" + element.Name() + "> holds " + problem;
+  // Its text was checked with the whole file (parseXmlDocument).
+  return element_.Attribute(name);
 }
 
 std::string XmlFields::text(const char* name, const std::string& fallback) {

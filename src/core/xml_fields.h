@@ -66,11 +66,6 @@ const tinyxml2::XMLElement& parseXmlDocument(tinyxml2::XMLDocument& document,
                                              XmlText allowed = XmlText::kAllowed);
 
 // Throws an InputError for the first child element of parent not named in allowed.
-// "attribute 'text' of <event> holds the control character U+001B" when an attribute's value is
-// text that XML 1.0 in UTF-8 cannot hold (see textProblem); "" when it is fine.
-std::string attributeTextProblem(const tinyxml2::XMLElement& element, const char* name,
-                                 const char* value);
-
 void rejectUnknownChildren(const tinyxml2::XMLElement& parent, const std::string& file,
                            const std::vector<std::string>& allowed);
 

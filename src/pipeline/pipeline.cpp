@@ -148,7 +148,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   panelsConfig.jobs = request.jobs > 0 ? std::min(request.jobs, 2 * cores) : cores;
   const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
-  const fs::path wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
+  const world::Wad wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
 
   // One run at a time in a folder: a second one would mix its books with this one's.

@@ -30,6 +30,24 @@ std::string renderTemplate(const std::filesystem::path& templatesDir, const std:
   return out;
 }
 
+// Books by point of view, in the order the points of view first come, each one's books by level.
+template <class Made>
+std::vector<std::vector<const Made*>> booksByPov(const std::vector<Made>& books) {
+  std::vector<std::vector<const Made*>> groups;
+  for (const Made& book : books) {
+    auto group = std::find_if(groups.begin(), groups.end(),
+                              [&](const auto& g) { return g.front()->pov == book.pov; });
+    if (group == groups.end()) group = groups.insert(groups.end(), std::vector<const Made*>{});
+    group->push_back(&book);
+  }
+  for (auto& group : groups) {
+    std::stable_sort(group.begin(), group.end(), [](const Made* a, const Made* b) {
+      return a->levelOfDetail < b->levelOfDetail;
+    });
+  }
+  return groups;
+}
+
 std::string cssColor(const Color& color) {
   char text[8];
   std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround(color.r * 255)),
@@ -215,19 +233,9 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
   for (const char* asset : {"gallery.css", "reader.js"}) {
     writeFileAtomically(outDir / "assets" / asset, readTemplate(templatesDir, asset));
   }
-  // Books by point of view, in the order given, each point of view's levels in order.
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<const PublishedBook*>> byPov;
-  for (const auto& book : books) {
-    if (!byPov.count(book.pov)) order.push_back(book.pov);
-    byPov[book.pov].push_back(&book);
-  }
   mustache::data povs{mustache::data::type::list};
-  for (const auto& pov : order) {
-    auto& list = byPov[pov];
-    std::stable_sort(list.begin(), list.end(), [](const PublishedBook* a, const PublishedBook* b) {
-      return a->levelOfDetail < b->levelOfDetail;
-    });
+  for (const auto& list : booksByPov(books)) {
+    const std::string& pov = list.front()->pov;
     mustache::data section;
     section.set("name", list.front()->povName.empty() ? (pov.empty() ? "Books" : pov)
                                                       : list.front()->povName);
@@ -297,18 +305,9 @@ mustache::data sessionData(const LibrarySession& session) {
            std::to_string(record.books.size()) + (record.books.size() == 1 ? " book" : " books"));
   if (session.hasGallery) data.set("gallery", session.folder + "/index.html");
   // Each point of view: the cover of its first level, and a link to every level's reader.
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<const BooksRecord::Made*>> byPov;
-  for (const auto& book : record.books) {
-    if (!byPov.count(book.pov)) order.push_back(book.pov);
-    byPov[book.pov].push_back(&book);
-  }
   mustache::data povs{mustache::data::type::list};
-  for (const std::string& pov : order) {
-    auto& books = byPov[pov];
-    std::stable_sort(books.begin(), books.end(), [](const auto* a, const auto* b) {
-      return a->levelOfDetail < b->levelOfDetail;
-    });
+  for (const auto& books : booksByPov(record.books)) {
+    const std::string& pov = books.front()->pov;
     const BooksRecord::Made& first = *books.front();
     mustache::data item;
     const std::string name = bidiIsolated(first.povName.empty() ? pov : first.povName);

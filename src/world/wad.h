@@ -35,7 +35,8 @@ class Wad {
   // The same from bytes in memory; label names the file in error messages.
   static Wad fromBytes(std::string label, std::vector<uint8_t> bytes);
 
-  const std::string& label() const { return label_; }  // the file name used in messages
+  const std::string& label() const { return label_; }          // the file name used in messages
+  std::span<const uint8_t> contents() const { return data_; }  // the whole file
   size_t lumpCount() const { return lumps_.size(); }
   // REQUIRES: index < lumpCount().
   const LumpInfo& lump(size_t index) const { return lumps_[index]; }

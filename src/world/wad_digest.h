@@ -1,7 +1,8 @@
 // The SHA-1 of a WAD, which a session log may give (wad-sha1) so that a WAD of the same name but
 // other contents (another release of Freedoom, a modified map) is noticed before it is drawn.
 //
-//   world::checkWadDigest(wadPath, session.world.wadSha1, session.locate(session.world.loc));
+//   const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
+//   const world::World world = world::loadWorld(wad, session.world.map);
 #pragma once
 
 #include <filesystem>
@@ -9,22 +10,20 @@
 
 #include "core/error.h"
 #include "log/session.h"
+#include "world/wad.h"
 
 namespace gamecomic::world {
 
-// 40 lowercase hex digits. Throws InputError naming the file when it cannot be read.
-std::string wadSha1(const std::filesystem::path& wad);
+// 40 lowercase hex digits, of an opened WAD or of a file. The file's form throws InputError
+// naming it when it cannot be read.
+std::string wadSha1(const Wad& wad);
+std::string wadSha1(const std::filesystem::path& file);
 
-// Throws InputError at `where` when `expected` (the log's wad-sha1; nothing is checked when it is
-// empty) is not the SHA-1 of the WAD, naming both digests and the --any-wad flag that goes on
-// anyway.
-void checkWadDigest(const std::filesystem::path& wad, const std::string& expected,
-                    const FileLoc& where);
-
-// The WAD a session log was played in: `given` (--wad) when not empty, else the one the log
-// names, found as findWad finds it beside the log; then its SHA-1 checked against the log's
-// wad-sha1 unless anyWad. Throws InputError at the log's <world>.
-std::filesystem::path wadOfSession(const Session& session, const std::filesystem::path& logPath,
-                                   const std::filesystem::path& given, bool anyWad);
+// The WAD a session log was played in, opened (read once): `given` (--wad) when not empty, else
+// the one the log names, found as findWad finds it beside the log. Unless anyWad, its SHA-1 must
+// be the log's wad-sha1 (when it gives one): a mismatch names both digests and --any-wad. The
+// log's map must be in it. Throws InputError at the log's <world>.
+Wad wadOfSession(const Session& session, const std::filesystem::path& logPath,
+                 const std::filesystem::path& given, bool anyWad);
 
 }  // namespace gamecomic::world

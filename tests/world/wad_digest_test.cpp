@@ -31,12 +31,12 @@ TEST_CASE("a WAD that is not the one the log was played in is refused, naming bo
   std::string upper = digest;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   session.world.wadSha1 = upper;  // any case
-  CHECK(world::wadOfSession(session, "s.xml", {}, false) == wad);
+  CHECK(world::wadSha1(world::wadOfSession(session, "s.xml", {}, false)) == digest);
   session.world.wadSha1 = std::string(40, '0');
   CHECK_THROWS_WITH(world::wadOfSession(session, "s.xml", {}, false),
                     Catch::StartsWith("s.xml:3:") && Catch::Contains(std::string(40, '0')) &&
                         Catch::Contains(digest) && Catch::Contains("--any-wad"));
-  CHECK(world::wadOfSession(session, "s.xml", {}, true) == wad);
+  CHECK(world::wadSha1(world::wadOfSession(session, "s.xml", {}, true)) == digest);
   // A map the WAD does not have is the log's line's fault.
   session.world.map = "MAP99";
   CHECK_THROWS_WITH(world::wadOfSession(session, "s.xml", {}, true),
