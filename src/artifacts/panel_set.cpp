@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -63,6 +64,29 @@ Balloon readBalloon(const tinyxml2::XMLElement& element, const std::string& file
   return balloon;
 }
 
+// A larger render of the panel's picture: the same aspect, larger than the last one.
+PanelPrint readPrint(const tinyxml2::XMLElement& element, const std::string& file,
+                     const Panel& panel) {
+  XmlFields fields(element, file);
+  PanelPrint print;
+  print.image = fields.required("image");
+  if (!isSafeRelativePath(print.image)) {
+    fields.fail("image '" + print.image + "' must be a path inside the panels folder");
+  }
+  const int smallest = panel.prints.empty() ? panel.width : panel.prints.back().width;
+  print.width = static_cast<int>(fields.requiredInteger("width", smallest + 1, kMaxImageSide));
+  print.height = static_cast<int>(fields.requiredInteger("height", 1, kMaxImageSide));
+  const double scale = static_cast<double>(print.width) / panel.width;
+  if (std::abs(print.height - scale * panel.height) > scale + 1) {
+    fields.fail("a print of a " + std::to_string(panel.width) + "x" + std::to_string(panel.height) +
+                " panel keeps its aspect, not " + std::to_string(print.width) + "x" +
+                std::to_string(print.height));
+  }
+  fields.finish();
+  rejectUnknownChildren(element, file, {});
+  return print;
+}
+
 Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, int sceneCount) {
   XmlFields fields(element, file);
   Panel panel;
@@ -88,7 +112,7 @@ Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, in
   panel.mainEntity = fields.text("main");
   panel.description = fields.text("description");
   fields.finish();
-  rejectUnknownChildren(element, file, {"foreground", "entity", "balloon"});
+  rejectUnknownChildren(element, file, {"foreground", "entity", "balloon", "print"});
   const double limit = 4.0 * kMaxImageSide;
   for (const auto* child = element.FirstChildElement(); child;
        child = child->NextSiblingElement()) {
@@ -106,6 +130,8 @@ Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, in
       seen.box = readRect(entity, limit);
       entity.finish();
       panel.entities.push_back(std::move(seen));
+    } else if (name == "print") {
+      panel.prints.push_back(readPrint(*child, file, panel));
     } else {
       panel.balloons.push_back(readBalloon(*child, file));
     }
@@ -254,6 +280,13 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
         out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
       out.PushText(balloon.text.c_str());
       out.CloseElement(true);
+    }
+    for (const auto& print : panel.prints) {
+      out.OpenElement("print");
+      out.PushAttribute("image", print.image.c_str());
+      out.PushAttribute("width", print.width);
+      out.PushAttribute("height", print.height);
+      out.CloseElement();
     }
     out.CloseElement();
   }

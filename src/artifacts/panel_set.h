@@ -53,6 +53,15 @@ struct PanelEntity {
   Rect box;    // bounding box of its pixels
 };
 
+// The same picture rendered larger, for print where the panel is placed larger than its image
+// (a big panel, a stretched row, the cover art): every length of the panel scales by
+// width / Panel::width.
+struct PanelPrint {
+  std::string image;  // file name, relative to the panels folder
+  int width = 0;      // pixels
+  int height = 0;
+};
+
 struct Panel {
   std::string id;     // unique in the set, also the image's base name
   std::string image;  // file name, relative to the panels folder
@@ -67,6 +76,7 @@ struct Panel {
   Rect foreground;          // bounding box of every foreground entity; empty when none
   std::vector<PanelEntity> entities;
   std::vector<Balloon> balloons;
+  std::vector<PanelPrint> prints;  // larger renders of image, smallest first
   FileLoc loc;
 };
 

@@ -36,6 +36,10 @@ struct FrameRequest {
   int height = 768;
   unsigned buffers = kAllBuffers;  // FrameBuffers vectors of buffers not asked for are left empty
   Antialiasing antialiasing = Antialiasing::kEdges;  // ignored for frames without colour
+  // Sprites drawn from their pictures magnified this many times (1, 2 or 4) by Scale2x, for
+  // frames large enough that a sprite's texel covers several pixels (print pictures): their
+  // staircases become diagonals instead of hard blocks. 1 draws the texels as they are.
+  int spriteMagnify = 1;
 };
 
 class ViewRenderer {

@@ -71,9 +71,11 @@ void printSummary(const pipeline::BookSummary& summary, const fs::path& output) 
     std::printf("%s: %d frame%s on %d page%s\n", (output / made.id).string().c_str(), made.frames,
                 made.frames == 1 ? "" : "s", made.pages, made.pages == 1 ? "" : "s");
   }
-  std::printf("%d pictures rendered, %d shared between books; the gallery is %s\n",
-              summary.panelsRendered, summary.panelsShared,
-              (output / "index.html").string().c_str());
+  std::printf(
+      "%d pictures rendered (and %d again larger for print), %d shared between books; the "
+      "gallery is %s\n",
+      summary.panelsRendered, summary.printsRendered, summary.panelsShared,
+      (output / "index.html").string().c_str());
 }
 
 pipeline::BookSummary runBooks(const pipeline::BookRequest& request) {

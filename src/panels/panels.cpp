@@ -8,6 +8,7 @@
 #include <mutex>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <thread>
 
 #include "artifacts/camera.h"
@@ -75,6 +76,23 @@ Camera cameraFor(const director::FrameDirective& frame, const Session& session,
   }
   const director::Point3 p = frame.point.value_or(director::Point3{});
   return lookAt({p.x - 256, p.y, p.z + 96}, {p.x, p.y, p.z + 32});
+}
+
+// Where a frame's picture is taken from, and who is left out of it.
+struct FrameView {
+  Camera camera;
+  int hidden = -1;  // entity index left out (the eyes of a first-person picture), -1 for none
+};
+
+FrameView frameView(const director::FrameDirective& frame, const Session& session,
+                    const Replay& replay, std::vector<EntityState>& state) {
+  replay.stateAt(frame.tick, state);
+  const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
+  return {cameraFor(frame, session, state), firstPerson ? session.findEntity(frame.main) : -1};
+}
+
+std::string pictureBase(size_t scene, size_t frame) {
+  return fmt::format("s{:02}-f{:03}", scene + 1, frame + 1);
 }
 
 std::string encodePng(const cv::Mat& image) {
@@ -185,17 +203,37 @@ struct PanelCache::Data {
     lettering::PanelForeground foreground;
     int call = 0;  // the makePanels call that writes it; only later calls copy it
   };
+  struct Print {
+    std::filesystem::path image;  // where it was first written
+    int width = 0;
+    int call = 0;  // the addPrints call that writes it
+  };
   std::mutex mutex;
   int calls = 0;
   std::map<uint64_t, Entry> entries;
+  std::map<std::string, uint64_t> keyOfImage;  // every picture file written -> its key
+  std::map<uint64_t, double> printScales;      // key -> the largest scale a book needs
+  std::map<uint64_t, Print> prints;
+  int printCalls = 0;
   int hits = 0;
   int misses = 0;
+  int printsRendered = 0;
 };
 
 PanelCache::PanelCache() : data_(std::make_unique<Data>()) {}
 PanelCache::~PanelCache() = default;
 int PanelCache::hits() const { return data_->hits; }
 int PanelCache::misses() const { return data_->misses; }
+int PanelCache::printsRendered() const { return data_->printsRendered; }
+
+void PanelCache::needPrint(const std::filesystem::path& image, double scale) {
+  std::lock_guard lock(data_->mutex);
+  const auto found = data_->keyOfImage.find(image.lexically_normal().string());
+  // Within half a percent (299 ppi for 300) the picture serves as it is.
+  if (found == data_->keyOfImage.end() || !(scale > 1.005)) return;
+  double& needed = data_->printScales[found->second];
+  needed = std::max(needed, std::min(scale, kMaxPrintScale));
+}
 
 namespace {
 
@@ -255,12 +293,8 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     std::vector<lettering::Utterance> carried;
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
       const director::FrameDirective& frame = sceneDirective.frames[f];
-      replay.stateAt(frame.tick, state);
-      const int main = session.findEntity(frame.main);
-      const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
-      const int hidden = firstPerson ? main : -1;
-      const Camera camera = cameraFor(frame, session, state);
-      const std::string base = fmt::format("s{:02}-f{:03}", s + 1, f + 1);
+      const auto [camera, hidden] = frameView(frame, session, replay, state);
+      const std::string base = pictureBase(s, f);
       const uint64_t key = pictureKey(frame, camera, config, hidden);
       std::shared_ptr<FrameBuffers> buffers;
       lettering::PanelForeground foreground;
@@ -302,7 +336,6 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         lettering::LetteredPanel lettered = letterer.letterPanel(
             {config.width, config.height, foreground.mask, foreground.entities}, utterances);
         panel.balloons = std::move(lettered.balloons);
-        if (!panel.balloons.empty()) panel.type = PanelType::kFixed;
         set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
         // The next frame of the scene may be the equivalent frame that goes on with the words.
@@ -313,6 +346,10 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
       carried = std::move(utterances);
       const std::filesystem::path image = outputDir / (base + ".png");
       const std::filesystem::path mask = outputDir / (base + ".ids.png");
+      if (cache) {
+        std::lock_guard lock(cache->data_->mutex);
+        cache->data_->keyOfImage[image.lexically_normal().string()] = key;
+      }
       if (cached) {
         // The same picture another book needed: a copy, written atomically like the rest.
         writeFileAtomically(image, readWholeFile(cached->image));
@@ -338,6 +375,88 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   workers.finish();
   writePanelSet(set, outputDir / "panels.xml");
   return set;
+}
+
+void addPrints(const director::DirectingScript& script, const Session& session, ViewRenderer& views,
+               const PanelsConfig& config, PanelSet& set, const std::filesystem::path& outputDir,
+               PanelCache& cache) {
+  PanelCache::Data& data = *cache.data_;
+  const int call = ++data.printCalls;
+  const Replay replay(session);
+  std::vector<EntityState> state;
+  std::map<std::string, PanelPrint> printOf;  // picture file -> its print
+  Workers workers(config.jobs);
+  for (size_t s = 0; s < script.scenes.size(); ++s) {
+    const auto& frames = script.scenes[s].frames;
+    for (size_t f = 0; f < frames.size(); ++f) {
+      const std::string base = pictureBase(s, f);
+      uint64_t key = 0;
+      double scale = 0;
+      {
+        std::lock_guard lock(data.mutex);
+        const auto found =
+            data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
+        if (found == data.keyOfImage.end()) continue;
+        key = found->second;
+        const auto needed = data.printScales.find(key);
+        if (needed == data.printScales.end()) continue;
+        // In quarters, so that the file says its scale plainly.
+        scale = std::ceil(needed->second * 4 - 1e-9) / 4;
+      }
+      PanelPrint print;
+      print.width = static_cast<int>(std::ceil(config.width * scale));
+      print.height = static_cast<int>(
+          std::lround(static_cast<double>(print.width) * config.height / config.width));
+      if (std::max(print.width, print.height) > 8192) continue;  // the renderer's limit
+      print.image = fmt::format("{}@{}x.png", base, formatNumber(scale));
+      const std::filesystem::path image = outputDir / print.image;
+      printOf[base + ".png"] = print;
+      std::optional<std::filesystem::path> copyFrom;
+      {
+        std::lock_guard lock(data.mutex);
+        const auto found = data.prints.find(key);
+        if (found != data.prints.end() && found->second.call < call &&
+            found->second.width == print.width) {
+          copyFrom = found->second.image;
+        } else if (found == data.prints.end()) {
+          data.prints.emplace(key, PanelCache::Data::Print{image, print.width, call});
+        }
+      }
+      if (copyFrom) {
+        writeFileAtomically(image, readWholeFile(*copyFrom));
+        continue;
+      }
+      ++data.printsRendered;
+      const auto [camera, hidden] = frameView(frames[f], session, replay, state);
+      FrameRequest request;
+      request.width = print.width;
+      request.height = print.height;
+      // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
+      request.spriteMagnify = scale >= 3 ? 4 : scale >= 1.5 ? 2 : 1;
+      auto buffers =
+          std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
+      // The colours are clustered and the strokes found at the working size of the panel's own
+      // picture: the print is the same drawing, its ink lines and edges drawn finer.
+      stylize::StylizeOptions options = config.stylize;
+      options.workScale *= static_cast<double>(config.width) / print.width;
+      workers.add([buffers, image, options] {
+        // Large pictures compress for speed: they are read once per book that prints them.
+        std::vector<uint8_t> bytes;
+        if (!cv::imencode(".png", stylize::stylizePanel(*buffers, options), bytes,
+                          {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+          throw std::runtime_error("cannot encode a print picture as PNG");
+        }
+        writeFileAtomically(image, std::string(bytes.begin(), bytes.end()));
+      });
+    }
+  }
+  workers.finish();
+  for (Panel& panel : set.panels) {
+    const auto found = printOf.find(panel.image);
+    panel.prints.clear();
+    if (found != printOf.end()) panel.prints.push_back(found->second);
+  }
+  writePanelSet(set, outputDir / "panels.xml");
 }
 
 }  // namespace gamecomic::panels

@@ -48,17 +48,39 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
                     const std::filesystem::path& outputDir, PanelCache* cache = nullptr,
                     const std::function<void(int, int)>& progress = {});
 
+// Print pictures: the PDF places some panels larger than their image (a big panel, a stretched
+// row, the cover art). Every book that places a picture says how much larger it must be
+// (PanelCache::needPrint), then addPrints renders each picture once at the largest scale any
+// book needs, and adds it to each panel set as a PanelPrint.
+//
+//   cache.needPrint(dir / panel.image, 2.4);   // for every placement of every book
+//   addPrints(script, session, views, config, set, dir, cache);   // for every book
+inline constexpr double kMaxPrintScale = 4;
+
+// Renders (or copies from an earlier book) the prints of the pictures of set that cache says
+// are needed, adds them to set's panels, and rewrites outputDir/panels.xml. REQUIRES: set was
+// made by makePanels(script, session, views, config, outputDir, &cache).
+void addPrints(const director::DirectingScript& script, const Session& session, ViewRenderer& views,
+               const PanelsConfig& config, PanelSet& set, const std::filesystem::path& outputDir,
+               PanelCache& cache);
+
 class PanelCache {
  public:
   PanelCache();
   ~PanelCache();
   int hits() const;
   int misses() const;
+  int printsRendered() const;
+  // The picture in `image` (a file makePanels wrote) is placed scale times its size; scales
+  // up to 1.005 need nothing, and the largest one counts, up to kMaxPrintScale.
+  void needPrint(const std::filesystem::path& image, double scale);
 
  private:
   friend PanelSet makePanels(const director::DirectingScript&, const Session&, ViewRenderer&,
                              const PanelsConfig&, const std::filesystem::path&, PanelCache*,
                              const std::function<void(int, int)>&);
+  friend void addPrints(const director::DirectingScript&, const Session&, ViewRenderer&,
+                        const PanelsConfig&, PanelSet&, const std::filesystem::path&, PanelCache&);
   struct Data;
   std::unique_ptr<Data> data_;
 };

@@ -46,6 +46,7 @@ std::string relativeTo(const fs::path& path, const fs::path& folder) {
 
 struct Made {
   Book book;
+  director::DirectingScript directing;
   PanelSet panels;
   fs::path panelsDir;
   std::string id;
@@ -103,6 +104,9 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   const std::vector<std::string> formats =
       request.formats.empty() ? publish::formatNames() : publish::checkedFormats(request.formats);
   const auto epoch = publish::sourceDateEpoch();
+  auto wantsFormat = [&](const char* format) {
+    return std::find(formats.begin(), formats.end(), format) != formats.end();
+  };
   const std::string bytes = readWholeFile(request.log);
   const Session session = parseSession(bytes, request.log.string());
   std::vector<std::string> povs;
@@ -214,6 +218,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       entry.book.styleSheet = request.styleSheet;
       if (!request.date.empty()) entry.book.date = request.date;
       writeBook(entry.book, dir / "book.xml");
+      entry.directing = std::move(directing);
       entry.id = publish::bookIdFor(entry.book);
       if (entry.frames == 0) {
         summary.warnings.push_back(entry.id + " tells nothing: the session holds no event of " +
@@ -223,6 +228,30 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       made.push_back(std::move(entry));
       if (progress) progress(++step, steps);
     }
+  }
+
+  // Pictures placed larger than they were rendered (big panels, stretched rows, the cover art)
+  // are rendered again at the size the largest placement of any book needs, once each.
+  const double neededDpi = std::max(
+      wantsFormat("pdf") ? publishStyle.printDpi : 0.0,
+      wantsFormat("png") || wantsFormat("cbz") || wantsFormat("html") ? publishStyle.pngDpi : 0.0);
+  for (const Made& entry : made) {
+    std::map<std::string, std::string> imageOf;
+    for (const Panel& panel : entry.panels.panels) imageOf[panel.id] = panel.image;
+    auto need = [&](const BookPanel& placed) {
+      panelCache.needPrint(entry.panelsDir / imageOf[placed.panel],
+                           publish::placedScale(placed, neededDpi));
+    };
+    for (const BookPage& page : entry.book.pages) {
+      for (const BookPanel& art : page.art) need(art);
+      for (const BookRow& row : page.rows) {
+        for (const BookPanel& placed : row.panels) need(placed);
+      }
+    }
+  }
+  for (Made& entry : made) {
+    panels::addPrints(entry.directing, session, views, panelsConfig, entry.panels, entry.panelsDir,
+                      panelCache);
   }
 
   std::map<std::string, std::vector<publish::LevelLink>> levelsByPov;
@@ -280,7 +309,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     record.books.push_back(recordOf(done));
     published.push_back(std::move(done));
   }
-  if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
+  if (wantsFormat("html")) {
     publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
                           request.output);
   }
@@ -288,6 +317,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   writeBooksRecord(record, request.output / "books.xml");
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();
+  summary.printsRendered = panelCache.printsRendered();
   if (progress) progress(steps, steps);
   return summary;
 }

@@ -42,6 +42,7 @@ struct BookSummary {
   std::vector<Made> books;
   int panelsRendered = 0;  // pictures rendered and stylized
   int panelsShared = 0;    // pictures another book had already made
+  int printsRendered = 0;  // pictures rendered again larger, where a book places them larger
   std::vector<std::string> warnings;
 };
 

@@ -52,7 +52,8 @@ std::string pageName(size_t index, const char* extension) {
 }
 
 // The panel images of one page. The next page's images are decoded on a second thread
-// while this page is painted: decoding the panels' PNGs is the largest fixed cost.
+// while this page is painted: decoding the panels' PNGs is the largest fixed cost. A panel
+// placed larger than its image is drawn from the smallest of its prints that is large enough.
 class PanelImages {
  public:
   PanelImages(const PanelSet& panels, std::filesystem::path dir) : dir_(std::move(dir)) {
@@ -62,60 +63,77 @@ class PanelImages {
     if (next_.valid()) next_.wait();
   }
 
+  // The picture drawn for a placement that needs `scale` times the panel's own pixels, and
+  // its size over the panel's.
+  struct Picture {
+    cairo_surface_t* surface = nullptr;
+    double factor = 1;
+  };
+
   // Takes the page's prefetched images, if any, and starts decoding the next page's.
-  void beginPage(const BookPage* page, const BookPage* nextPage, const std::string& bookFile) {
+  void beginPage(const BookPage* nextPage, const std::string& bookFile, double dpi) {
     images_.clear();
     if (next_.valid()) images_ = next_.get();  // rethrows the worker's InputError
     if (!nextPage) return;
     std::vector<Job> jobs;
-    for (const std::string& id : panelIds(*nextPage)) {
-      if (images_.count(id)) continue;
-      jobs.push_back(job(id, bookFile));
+    for (const BookPanel* placed : placedPanels(*nextPage)) {
+      Job j = job(*placed, bookFile, dpi);
+      if (!images_.count(j.image)) jobs.push_back(std::move(j));
     }
-    (void)page;
     next_ = std::async(std::launch::async, [jobs = std::move(jobs)] {
       std::map<std::string, SurfacePtr> loaded;
-      for (const Job& j : jobs) loaded.emplace(j.id, load(j));
+      for (const Job& j : jobs) {
+        if (!loaded.count(j.image)) loaded.emplace(j.image, load(j));
+      }
       return loaded;
     });
   }
 
-  cairo_surface_t* get(const std::string& id, const std::string& bookFile) {
-    const auto cached = images_.find(id);
-    if (cached != images_.end()) return cached->second.get();
-    SurfacePtr image = load(job(id, bookFile));
-    cairo_surface_t* raw = image.get();
-    images_.emplace(id, std::move(image));
-    return raw;
+  Picture get(const BookPanel& placed, const std::string& bookFile, double dpi) {
+    const Job j = job(placed, bookFile, dpi);
+    auto cached = images_.find(j.image);
+    if (cached == images_.end()) cached = images_.emplace(j.image, load(j)).first;
+    return {cached->second.get(), j.factor};
   }
 
  private:
   struct Job {
-    std::string id;
     std::filesystem::path path;
     std::string image;
     int width = 0;
     int height = 0;
+    double factor = 1;
     FileLoc loc;
   };
 
-  static std::vector<std::string> panelIds(const BookPage& page) {
-    std::vector<std::string> ids;
-    for (const auto& art : page.art) ids.push_back(art.panel);
+  static std::vector<const BookPanel*> placedPanels(const BookPage& page) {
+    std::vector<const BookPanel*> placed;
+    for (const auto& art : page.art) placed.push_back(&art);
     for (const auto& row : page.rows) {
-      for (const auto& panel : row.panels) ids.push_back(panel.panel);
+      for (const auto& panel : row.panels) placed.push_back(&panel);
     }
-    return ids;
+    return placed;
   }
 
-  Job job(const std::string& id, const std::string& bookFile) const {
-    const auto found = byId_.find(id);
+  Job job(const BookPanel& placed, const std::string& bookFile, double dpi) const {
+    const auto found = byId_.find(placed.panel);
     if (found == byId_.end()) {
-      throw InputError(FileLoc{bookFile, 0},
-                       "the book places panel '" + id + "', which panels.xml does not have");
+      throw InputError(FileLoc{bookFile, 0}, "the book places panel '" + placed.panel +
+                                                 "', which panels.xml does not have");
     }
     const Panel& panel = *found->second;
-    return Job{id, dir_ / panel.image, panel.image, panel.width, panel.height, panel.loc};
+    Job j{dir_ / panel.image, panel.image, panel.width, panel.height, 1.0, panel.loc};
+    const double needed = placedScale(placed, dpi);
+    for (const PanelPrint& print : panel.prints) {
+      if (needed <= 1.005 || j.width >= panel.width * needed - 0.5) break;
+      j = Job{dir_ / print.image,
+              print.image,
+              print.width,
+              print.height,
+              static_cast<double>(print.width) / panel.width,
+              panel.loc};
+    }
+    return j;
   }
 
   static SurfacePtr load(const Job& j) {
@@ -137,7 +155,7 @@ class PanelImages {
 
   std::filesystem::path dir_;
   std::map<std::string, const Panel*> byId_;
-  std::map<std::string, SurfacePtr> images_;
+  std::map<std::string, SurfacePtr> images_;  // by file
   std::future<std::map<std::string, SurfacePtr>> next_;
 };
 
@@ -157,8 +175,12 @@ class RasterCache {
   cairo_surface_t* operator()(const BookPanel& panel) {
     const auto cached = rasters_.find(&panel);
     if (cached != rasters_.end()) return cached->second.get();
-    cairo_surface_t* image = images_.get(panel.panel, bookFile_);
-    SurfacePtr raster(rasterizeCrop(image, panel, dpi_, style_.paper, book_.geometry.grayscale));
+    const PanelImages::Picture picture = images_.get(panel, bookFile_, dpi_);
+    BookPanel scaled = panel;  // the crop in the picture's pixels
+    scaled.crop = Rect{panel.crop.x * picture.factor, panel.crop.y * picture.factor,
+                       panel.crop.width * picture.factor, panel.crop.height * picture.factor};
+    SurfacePtr raster(
+        rasterizeCrop(picture.surface, scaled, dpi_, style_.paper, book_.geometry.grayscale));
     if (jpegQuality_ > 0) attachJpeg(raster.get(), jpegQuality_, book_.geometry.grayscale);
     cairo_surface_t* raw = raster.get();
     rasters_.emplace(&panel, std::move(raster));
@@ -297,6 +319,10 @@ std::optional<int64_t> sourceDateEpoch() {
   return *value;
 }
 
+double placedScale(const BookPanel& panel, double dpi) {
+  return panel.rect.width / 72.0 * dpi / std::max(panel.crop.width, 1e-9);
+}
+
 std::string bookIdFor(const Book& book) {
   std::string id = book.pov.empty() ? std::string("book") : fileNameFor(book.pov);
   if (book.levelOfDetail > 0) id += "-lod" + std::to_string(book.levelOfDetail);
@@ -387,8 +413,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   ProgressBar progress("publish " + options.bookId, static_cast<long>(book.pages.size()));
   for (size_t index = 0; index < book.pages.size(); ++index) {
     const BookPage& page = book.pages[index];
-    images.beginPage(&page, index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr,
-                     bookFile);
+    images.beginPage(index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr, bookFile,
+                     pdf ? style.printDpi : scale * 72.0);
     if (pdf) {
       ContextPtr cr(cairo_create(pdfSurface.get()));
       cairo_translate(cr.get(), g.bleed + g.slug, g.bleed + g.slug);

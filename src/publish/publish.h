@@ -85,6 +85,10 @@ void writeLibraryPage(const std::vector<LibrarySession>& sessions,
                       const std::filesystem::path& templatesDir,
                       const std::filesystem::path& outDir);
 
+// How many times its image's own pixels a placed panel needs to be drawn at dpi: above 1 it is
+// placed larger than its image, and a print of the picture serves it (artifacts/panel_set.h).
+double placedScale(const BookPanel& panel, double dpi);
+
 // A folder name for a book: "green-lod2", from its point of view's id made safe (fileNameFor).
 std::string bookIdFor(const Book& book);
 

@@ -1,7 +1,9 @@
 // Shelf packing of pictures into one texture: rows of pictures, tallest first.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace gamecomic::render {
 
@@ -27,5 +29,11 @@ class ShelfPacker {
   int shelfY_ = 0;
   int shelfHeight_ = 0;
 };
+
+// Scale2x (EPX) of a picture of width x height texels, two bytes each (palette index and
+// coverage), compared whole: each texel becomes four, and a diagonal staircase of texels a
+// smooth diagonal, while edges along the axes and every colour stay as they were (no colour is
+// invented, so a paletted picture stays paletted). Returns the 2*width x 2*height texels.
+std::vector<uint8_t> scale2x(const std::vector<uint8_t>& texels, int width, int height);
 
 }  // namespace gamecomic::render

@@ -60,7 +60,7 @@ struct Renderer::Impl {
   const RenderScene& scene;
   struct ScenePass {
     GLuint program = 0;
-    GLint viewProjection = -1, eye = -1, forward = -1;
+    GLint viewProjection = -1, eye = -1, forward = -1, spriteMagnify = -1;
   };
   ScenePass scenePasses[2];  // opaque, then alpha-tested (masked walls and sprites)
   GLuint resolveProgram = 0;
@@ -79,7 +79,8 @@ struct Renderer::Impl {
 
   // Where each sprite picture lies in the sprite atlas, uploaded on first use.
   ShelfPacker spritePacker{kSpriteAtlasSide, kSpriteAtlasSide};
-  std::unordered_map<int, ShelfPacker::Place> spritePlaces;
+  std::unordered_map<int, ShelfPacker::Place> spritePlaces;  // by picture * 8 + magnification
+  int spriteMagnify = 1;                                     // the frame being built's
   int spriteAtlasGeneration = 0;  // counts the restarts of a full sprite atlas
 
   // Frame targets, remade when the size or the sample count changes.
@@ -116,6 +117,7 @@ void Renderer::Impl::upload() {
     program.viewProjection = glGetUniformLocation(program.program, "uViewProjection");
     program.eye = glGetUniformLocation(program.program, "uEye");
     program.forward = glGetUniformLocation(program.program, "uForward");
+    program.spriteMagnify = glGetUniformLocation(program.program, "uSpriteMagnify");
     glUseProgram(program.program);
     glUniform1i(glGetUniformLocation(program.program, "uWorldAtlas"), 0);
     glUniform1i(glGetUniformLocation(program.program, "uSpriteAtlas"), 1);
@@ -365,26 +367,30 @@ void Renderer::Impl::makeTargets(int width, int height, int samples) {
 }
 
 ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
-  if (auto found = spritePlaces.find(pictureIndex); found != spritePlaces.end())
-    return found->second;
+  const int key = pictureIndex * 8 + spriteMagnify;
+  if (auto found = spritePlaces.find(key); found != spritePlaces.end()) return found->second;
   const IndexedPicture& picture = scene.spritePictures[static_cast<size_t>(pictureIndex)];
   checkPicture(picture, "sprite");
-  auto place = spritePacker.place(picture.width, picture.height);
+  const int width = picture.width * spriteMagnify;
+  const int height = picture.height * spriteMagnify;
+  auto place = spritePacker.place(width, height);
   if (!place) {
     // Full: start again; the frame being built re-adds what it needs.
     spritePacker.clear();
     spritePlaces.clear();
     ++spriteAtlasGeneration;
-    place = spritePacker.place(picture.width, picture.height);
+    place = spritePacker.place(width, height);
     if (!place)
       throw std::invalid_argument("renderer: a sprite picture is larger than the sprite atlas");
   }
-  const std::vector<uint8_t> texels = pictureTexels(picture);
+  std::vector<uint8_t> texels = pictureTexels(picture);
+  for (int magnified = 1; magnified < spriteMagnify; magnified *= 2)
+    texels = scale2x(texels, picture.width * magnified, picture.height * magnified);
   glBindTexture(GL_TEXTURE_2D, spriteAtlas);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexSubImage2D(GL_TEXTURE_2D, 0, place->x, place->y, picture.width, picture.height,
-                  GL_RG_INTEGER, GL_UNSIGNED_BYTE, texels.data());
-  spritePlaces.emplace(pictureIndex, *place);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, place->x, place->y, width, height, GL_RG_INTEGER,
+                  GL_UNSIGNED_BYTE, texels.data());
+  spritePlaces.emplace(key, *place);
   return *place;
 }
 
@@ -428,7 +434,7 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     const SpriteInstance& sprite = sprites[i];
     const SpriteRotation& rotation = *rotations[i];
     const IndexedPicture& picture = scene.spritePictures[static_cast<size_t>(rotation.picture)];
-    const ShelfPacker::Place place = spritePlaces.at(rotation.picture);
+    const ShelfPacker::Place place = spritePlaces.at(rotation.picture * 8 + spriteMagnify);
     // Doom: the left edge is leftOffset left of the thing; mirrored, the picture turns over
     // about the thing's position.
     const double left =
@@ -514,7 +520,12 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   const Antialiasing antialiasing =
       (request.buffers & kColorBuffer) ? request.antialiasing : Antialiasing::kNone;
   const int samples = antialiasing == Antialiasing::kMultisample ? std::min(4, s.maxSamples) : 1;
+  if (request.spriteMagnify != 1 && request.spriteMagnify != 2 && request.spriteMagnify != 4) {
+    throw std::invalid_argument("renderer: sprites magnify 1, 2 or 4 times, not " +
+                                std::to_string(request.spriteMagnify));
+  }
   s.makeTargets(request.width, request.height, samples);
+  s.spriteMagnify = request.spriteMagnify;
   s.buildSprites(camera, sprites);
 
   // Edge anti-aliasing finds edges in the depth, id and material buffers.
@@ -571,6 +582,7 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
     glUniformMatrix4fv(program.viewProjection, 1, GL_FALSE, &viewProjection[0][0]);
     glUniform3fv(program.eye, 1, &eye[0]);
     glUniform3fv(program.forward, 1, &forward[0]);
+    glUniform1i(program.spriteMagnify, s.spriteMagnify);
     s.drawCounts.clear();
     s.drawOffsets.clear();
     for (const auto& [distance, c] : s.visibleCells) {

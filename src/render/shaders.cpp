@@ -39,6 +39,7 @@ flat in uvec4 vInfo;
 flat in uint vEntity;
 uniform usampler2D uWorldAtlas;   // r: palette index, g: 255 where opaque
 uniform usampler2D uSpriteAtlas;
+uniform int uSpriteMagnify;  // sprite pictures are in the atlas this many times their size
 uniform sampler2D uColormap;      // 256 x 34: the palette colour of COLORMAP[level][index]
 uniform vec3 uEye;
 uniform vec3 uForward;
@@ -84,7 +85,8 @@ void main() {
     float row = floor(100.0 - 160.0 * toFragment.z / max(length(toFragment.xy), 1e-4));
     texel = ivec2(int(mod(column, float(size.x))), clamp(int(row), 0, size.y - 1));
   } else if ((flags & kFlagSprite) != 0u) {
-    texel = clamp(ivec2(floor(vTexel)), ivec2(0), size - 1);
+    texel = clamp(ivec2(floor(vTexel * float(uSpriteMagnify))), ivec2(0),
+                  size * uSpriteMagnify - 1);
   } else {
     texel = ivec2(mod(floor(vTexel), vec2(size)));
     if ((flags & kFlagClampV) != 0u) texel.y = clamp(int(floor(vTexel.y)), 0, size.y - 1);

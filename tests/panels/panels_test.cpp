@@ -105,7 +105,7 @@ TEST_CASE("a first-person frame leaves out whoever it looks out of") {
   for (const PanelEntity& entity : set.panels[0].entities) CHECK(entity.id != "green");
 }
 
-TEST_CASE("a frame with words said is a fixed panel with its balloon inside the picture") {
+TEST_CASE("a frame with words said keeps the director's type, its balloon inside the picture") {
   const Session session = twoOfThem();
   testing::SyntheticViews views(session);
   director::FrameDirective frame = frameAt(0, "green");
@@ -118,7 +118,7 @@ TEST_CASE("a frame with words said is a fixed panel with its balloon inside the 
                                   testing::scratchDir("panels-balloon"));
   REQUIRE(set.panels.size() == 1);
   const Panel& panel = set.panels[0];
-  CHECK(panel.type == PanelType::kFixed);
+  CHECK(panel.type == PanelType::kBig);  // words do not make a panel fixed (§8's types kept)
   REQUIRE(panel.balloons.size() == 1);
   const Balloon& balloon = panel.balloons[0];
   CHECK(balloon.kind == BalloonKind::kShout);
@@ -159,6 +159,41 @@ TEST_CASE("a frame two books need is rendered once and both get the same picture
   for (size_t i = 0; i < a.panels.size(); ++i) {
     CHECK(readWholeFile(first / a.panels[i].image) == readWholeFile(second / b.panels[i].image));
   }
+}
+
+TEST_CASE("a picture placed larger is rendered again once, at the largest size a book needs") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  PanelCache cache;
+  const director::DirectingScript script = scriptOf({frameAt(0, "green"), frameAt(10, "imp")});
+  const fs::path first = testing::scratchDir("panels-print-1");
+  const fs::path second = testing::scratchDir("panels-print-2");
+  PanelSet a = makePanels(script, session, views, smallPanels(), first, &cache);
+  PanelSet b = makePanels(script, session, views, smallPanels(), second, &cache);
+  REQUIRE(a.panels.size() == 2);
+  // The first book places the first picture 1.6 times its size, the second 2.1 times; the
+  // second picture is placed at its size (within half a percent) by both.
+  cache.needPrint(first / a.panels[0].image, 1.6);
+  cache.needPrint(second / b.panels[0].image, 2.1);
+  cache.needPrint(first / a.panels[1].image, 1.004);
+  cache.needPrint(first / "not-a-picture.png", 3);
+  const size_t before = views.calls().size();
+  addPrints(script, session, views, smallPanels(), a, first, cache);
+  addPrints(script, session, views, smallPanels(), b, second, cache);
+  REQUIRE(views.calls().size() == before + 1);
+  CHECK(views.calls().back().width == 720);  // 320 x 2.25, the next quarter up
+  CHECK(views.calls().back().height == 540);
+  CHECK(cache.printsRendered() == 1);
+  REQUIRE(a.panels[0].prints.size() == 1);
+  CHECK(a.panels[0].prints[0].image == "s01-f001@2.25x.png");
+  CHECK(a.panels[0].prints[0].width == 720);
+  CHECK(a.panels[1].prints.empty());
+  CHECK(readWholeFile(first / a.panels[0].prints[0].image) ==
+        readWholeFile(second / b.panels[0].prints[0].image));
+  // panels.xml names the print, and reads back with it.
+  const PanelSet read = readPanelSet(second / "panels.xml");
+  REQUIRE(read.panels[0].prints.size() == 1);
+  CHECK(read.panels[0].prints[0].height == 540);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "render/atlas.h"
 #include "render/edge_antialias.h"
 #include "render/test_scene.h"
 
@@ -110,6 +111,54 @@ TEST_CASE("transparent texels of a sprite leave the world behind them") {
   REQUIRE(inner);
   CHECK(frame.ids[at(frame, static_cast<int>(edge->x), static_cast<int>(edge->y))] == 0u);
   CHECK(frame.ids[at(frame, static_cast<int>(inner->x), static_cast<int>(inner->y))] == 1u);
+}
+
+TEST_CASE("Scale2x turns a staircase of texels into a diagonal and invents no colour") {
+  // Two bytes a texel (index, coverage): a 2x2 picture whose top-left and bottom-right are A.
+  const std::vector<uint8_t> texels = {7, 255, 9, 255,  //
+                                       9, 255, 7, 255};
+  const std::vector<uint8_t> big = scale2x(texels, 2, 2);
+  REQUIRE(big.size() == 4 * 4 * 2);
+  auto index = [&](int x, int y) { return big[static_cast<size_t>(y * 4 + x) * 2]; };
+  // The top-right texel (9) between two 7s along the diagonal keeps its outer corner and gives
+  // its inner corner to the diagonal.
+  CHECK(index(2, 0) == 9);
+  CHECK(index(2, 1) == 7);
+  CHECK(index(3, 1) == 9);
+  for (size_t i = 0; i < big.size(); i += 2) {
+    CHECK((big[i] == 7 || big[i] == 9));
+    CHECK(big[i + 1] == 255);
+  }
+  // A flat picture stays flat.
+  const std::vector<uint8_t> flat(3 * 3 * 2, 5);
+  CHECK(scale2x(flat, 3, 3) == std::vector<uint8_t>(6 * 6 * 2, 5));
+}
+
+TEST_CASE("a sprite drawn magnified covers the same place") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const Camera camera = roomCamera();
+  SpriteInstance sprite;
+  sprite.entity = 6;
+  sprite.sprite = "TEST";
+  sprite.position = {200, testing::kRoomWidth / 2 + 30, 0};
+  sprite.angle = 180;
+  auto covered = [&](int magnify) {
+    FrameRequest request{640, 480};
+    request.spriteMagnify = magnify;
+    const FrameBuffers frame = renderer.render(camera, std::span(&sprite, 1), request);
+    size_t count = 0;
+    for (uint32_t id : frame.ids) count += id == 7u;
+    return static_cast<double>(count);
+  };
+  const double plain = covered(1);
+  REQUIRE(plain > 100);
+  CHECK(covered(2) == Approx(plain).epsilon(0.05));
+  CHECK(covered(4) == Approx(plain).epsilon(0.05));
+  CHECK(covered(1) == plain);  // the plain pictures are still there after the magnified ones
+  FrameRequest odd{64, 48};
+  odd.spriteMagnify = 3;
+  CHECK_THROWS_AS(renderer.render(camera, std::span(&sprite, 1), odd), std::invalid_argument);
 }
 
 TEST_CASE("the rotation drawn is the one facing the viewer, mirrored frames turned over") {
