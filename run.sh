@@ -22,6 +22,7 @@ PACKAGES=(
   libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
+  icc-profiles-free
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
   clang libclang-rt-14-dev clang-format time
 )
@@ -32,6 +33,7 @@ RUNTIME_PACKAGES=(
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
   libjpeg62-turbo libssl3 libglib2.0-0 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0 libglu1-mesa
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
+  icc-profiles-free
 )
 
 # The packages named (default: PACKAGES) that are not installed yet, installed.

@@ -78,6 +78,11 @@ void addPublishCommand(CLI::App& app) {
     const std::filesystem::path outDir(args->output);
     std::vector<publish::PublishedBook> published;
     std::optional<publish::PublishStyle> galleryStyle;
+    std::string profileWarning;
+    const bool pdf = std::find(formats.begin(), formats.end(), "pdf") != formats.end();
+    const std::string profile = pdf ? publish::srgbProfile(profileWarning) : "";
+    if (!profileWarning.empty())
+      std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(profileWarning).c_str());
     for (const auto& entry : loaded) {
       std::string styleName = args->styleSheet;
       if (styleName.empty()) {
@@ -98,6 +103,7 @@ void addPublishCommand(CLI::App& app) {
       options.templatesDir = templatesDir;
       options.sourceDateEpoch = epoch;
       options.levels = levelsByPov[entry.book.pov];
+      options.outputProfile = profile;
       publish::PublishedBook done =
           publish::publishBook(entry.book, entry.panels, entry.panelsDir, style, options);
       for (const auto& warning : done.warnings)

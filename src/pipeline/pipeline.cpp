@@ -288,6 +288,12 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   // book of the same name survives beside the new one.
   const fs::path incoming = request.output / ".incoming";
   fs::remove_all(incoming);
+  std::vector<std::string> keywords = {session.world.map, session.world.wad};
+  for (const auto& player : record.players)
+    keywords.push_back(player.name.empty() ? player.id : player.name);
+  std::string profileWarning;
+  const std::string outputProfile = wantsFormat("pdf") ? publish::srgbProfile(profileWarning) : "";
+  if (!profileWarning.empty()) summary.warnings.push_back(profileWarning);
   for (size_t i = 0; i < made.size(); ++i) {
     const Made& entry = made[i];
     publish::PublishOptions options;
@@ -297,6 +303,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     options.templatesDir = publish::dataDir() / "templates" / "html";
     options.sourceDateEpoch = epoch;
     options.levels = levelsByPov[entry.book.pov];
+    options.keywords = keywords;
+    options.outputProfile = outputProfile;
     publish::PublishedBook done =
         publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
     replaceFolder(incoming / entry.id, request.output / entry.id);

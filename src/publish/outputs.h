@@ -17,12 +17,15 @@ namespace gamecomic::publish {
 struct BookDate {
   int year = 1980, month = 1, day = 1, hour = 0, minute = 0, second = 0;
   std::string iso() const;  // "1980-01-01T00:00:00"
+  std::string pdf() const;  // "D:19800101000000Z"
 };
 BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoch);
 
 // Cairo's PDF, finished with qpdf: TrimBox and BleedBox on every page, page labels, the
-// reading direction, and a deterministic /ID. Returns the new file's bytes.
-std::string finishPdf(const std::string& cairoPdf, const Book& book);
+// reading direction, the dates in the D: form, an output intent with iccProfile (RGB; none
+// when empty), and a deterministic /ID. Returns the new file's bytes.
+std::string finishPdf(const std::string& cairoPdf, const Book& book, const BookDate& date,
+                      const std::string& iccProfile);
 
 // One page as the CBZ and the HTML reader see it.
 struct PageImage {

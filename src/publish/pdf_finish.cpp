@@ -45,7 +45,8 @@ QPDFObjectHandle pageLabels(const Book& book) {
 
 }  // namespace
 
-std::string finishPdf(const std::string& cairoPdf, const Book& book) {
+std::string finishPdf(const std::string& cairoPdf, const Book& book, const BookDate& date,
+                      const std::string& iccProfile) {
   QPDF pdf;
   pdf.setSuppressWarnings(true);
   pdf.processMemoryFile("book.pdf", cairoPdf.data(), cairoPdf.size());
@@ -57,7 +58,29 @@ std::string finishPdf(const std::string& cairoPdf, const Book& book) {
     object.replaceKey("/BleedBox",
                       box(g.slug, g.slug, g.mediaWidth() - g.slug, g.mediaHeight() - g.slug));
   }
+  // Cairo 1.16 writes its dates without the D: of the PDF's date form.
+  QPDFObjectHandle info = pdf.getTrailer().getKey("/Info");
+  if (info.isDictionary()) {
+    info.replaceKey("/CreationDate", QPDFObjectHandle::newString(date.pdf()));
+    info.replaceKey("/ModDate", QPDFObjectHandle::newString(date.pdf()));
+  }
   QPDFObjectHandle root = pdf.getRoot();
+  if (!iccProfile.empty()) {
+    // What the colours mean, for a print shop: sRGB.
+    QPDFObjectHandle profile = QPDFObjectHandle::newStream(&pdf, iccProfile);
+    profile.getDict().replaceKey("/N", QPDFObjectHandle::newInteger(3));
+    QPDFObjectHandle intent = QPDFObjectHandle::newDictionary();
+    intent.replaceKey("/Type", QPDFObjectHandle::newName("/OutputIntent"));
+    intent.replaceKey("/S", QPDFObjectHandle::newName("/GTS_PDFX"));
+    intent.replaceKey("/OutputConditionIdentifier",
+                      QPDFObjectHandle::newString("sRGB IEC61966-2.1"));
+    intent.replaceKey("/Info", QPDFObjectHandle::newString("sRGB IEC61966-2.1"));
+    intent.replaceKey("/RegistryName", QPDFObjectHandle::newString("http://www.color.org"));
+    intent.replaceKey("/DestOutputProfile", profile);
+    QPDFObjectHandle intents = QPDFObjectHandle::newArray();
+    intents.appendItem(pdf.makeIndirectObject(intent));
+    root.replaceKey("/OutputIntents", intents);
+  }
   root.replaceKey("/PageLabels", pageLabels(book));
   root.replaceKey("/PageMode",
                   QPDFObjectHandle::newName(book.scenes.empty() ? "/UseNone" : "/UseOutlines"));

@@ -379,7 +379,14 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title.c_str());
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, style.author.c_str());
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, style.subject.c_str());
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, style.keywords.c_str());
+    std::vector<std::string> keywords = options.keywords;
+    if (keywords.empty()) keywords = {book.map, book.povName.empty() ? book.pov : book.povName};
+    std::string words = style.keywords;
+    for (const std::string& word : keywords) {
+      if (word.empty()) continue;
+      words += (words.empty() ? "" : ", ") + word;
+    }
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, words.c_str());
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "GameComic");
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date.iso().c_str());
     cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date.iso().c_str());
@@ -534,7 +541,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     cairo_surface_finish(pdfSurface.get());
     check(cairo_surface_status(pdfSurface.get()), "writing the PDF");
     pdfSurface.reset();
-    writeFileAtomically(bookDir / (options.bookId + ".pdf"), finishPdf(pdfBytes, book));
+    writeFileAtomically(bookDir / (options.bookId + ".pdf"),
+                        finishPdf(pdfBytes, book, date, options.outputProfile));
     published.pdf = prefix + options.bookId + ".pdf";
     published.files.push_back(published.pdf);
   }
@@ -549,6 +557,24 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     published.transcript = prefix + "reader/transcript.html";
   }
   return published;
+}
+
+std::string BookDate::pdf() const {
+  char text[32];
+  std::snprintf(text, sizeof text, "D:%04d%02d%02d%02d%02d%02dZ", year, month, day, hour, minute,
+                second);
+  return text;
+}
+
+std::string srgbProfile(std::string& warning) {
+  const std::filesystem::path path = "/usr/share/color/icc/sRGB.icc";
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    warning = "no sRGB colour profile at " + path.string() +
+              " (Debian's icc-profiles-free): the PDFs say nothing of what their colours mean";
+    return {};
+  }
+  return readWholeFile(path);
 }
 
 std::string BookDate::iso() const {

@@ -33,7 +33,16 @@ struct PublishOptions {
   // 1980-01-01 (the earliest a ZIP archive can say). Never the clock.
   std::optional<int64_t> sourceDateEpoch;
   std::vector<LevelLink> levels;  // every level of this point of view, this one included
+  // What the PDF's keywords add to the style sheet's: the session's map, WAD and players.
+  // Empty: the book's map and point of view.
+  std::vector<std::string> keywords;
+  // The ICC profile the PDF's output intent carries (sRGB); empty: no output intent.
+  std::string outputProfile;
 };
+
+// The sRGB profile of Debian's icc-profiles-free, for PublishOptions::outputProfile; empty
+// (and a warning in `warning`) when it is not installed.
+std::string srgbProfile(std::string& warning);
 
 // What the gallery's index needs to know of a published book.
 struct PublishedBook {

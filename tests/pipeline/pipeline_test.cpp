@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "artifacts/books_record.h"
 #include "core/atomic_file.h"
@@ -90,6 +91,30 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
     CHECK(fs::exists(dir / "first" / file));
   }
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+  // Every picture of the PDF is at 300 ppi where it is placed, the cover art included: the
+  // pictures placed larger than they were rendered were rendered again larger.
+  CHECK(first.printsRendered > 0);
+  for (const char* book : {"green-lod1/green-lod1.pdf", "green-lod3/green-lod3.pdf"}) {
+    const fs::path list = dir / "images.txt";
+    REQUIRE(run("pdfimages -list '" + (dir / "first" / book).string() + "' | tee '" +
+                list.string() + "'") == 0);
+    std::istringstream lines(readWholeFile(list));
+    std::string line;
+    std::getline(lines, line);
+    std::getline(lines, line);
+    int images = 0;
+    while (std::getline(lines, line)) {
+      std::istringstream words(line);
+      std::vector<std::string> columns;
+      for (std::string word; words >> word;) columns.push_back(word);
+      REQUIRE(columns.size() >= 14);
+      INFO(book << ": " << line);
+      CHECK(std::stoi(columns[12]) >= 299);  // x-ppi
+      CHECK(std::stoi(columns[13]) >= 299);  // y-ppi
+      ++images;
+    }
+    CHECK(images > 1);
+  }
   const std::string report = readWholeFile(dir / "first/green-lod3/report.json");
   CHECK(report.find("\"level\": 3") != std::string::npos);
   CHECK(report.find("\"main_visible_share\": ") != std::string::npos);

@@ -87,6 +87,9 @@ Published publishWith(const std::string& styleName, const std::string& scratch,
   options.templatesDir = kTemplates;
   options.sourceDateEpoch = kEpoch;
   options.levels = levels;
+  options.keywords = {"MAP01", "freedoom2.wad", "Green"};
+  std::string warning;
+  options.outputProfile = publish::srgbProfile(warning);
   out.result = publish::publishBook(out.book, out.panels, out.root / "panels",
                                     publish::readPublishStyle(sheet), options);
   publish::writeGallery({out.result}, publish::readPublishStyle(sheet), kTemplates, options.outDir);
@@ -162,6 +165,20 @@ TEST_CASE("pdfinfo shows the page count, the title and the print boxes") {
   CHECK(field(info.output, "MediaBox") == "0.00     0.00   531.00   792.00");
   CHECK(field(info.output, "TrimBox") == "27.00    27.00   504.00   765.00");
   CHECK(field(info.output, "BleedBox") == "18.00    18.00   513.00   774.00");
+}
+
+TEST_CASE("the PDF's dates are in the D: form, its keywords name the session, its colours sRGB") {
+  const Published& p = published("classic");
+  const Shell info = shell("pdfinfo " + quoted(pdfOf(p)));
+  CHECK(field(info.output, "Keywords") == "comic, game, session, MAP01, freedoom2.wad, Green");
+  const Shell objects = shell("qpdf --qdf --object-streams=disable " + quoted(pdfOf(p)) + " -");
+  REQUIRE(objects.status == 0);
+  CHECK(objects.output.find("/CreationDate (D:20260101000000Z)") != std::string::npos);
+  CHECK(objects.output.find("/ModDate (D:20260101000000Z)") != std::string::npos);
+  CHECK(objects.output.find("/OutputIntents [") != std::string::npos);
+  CHECK(objects.output.find("/OutputConditionIdentifier (sRGB IEC61966-2.1)") != std::string::npos);
+  // The profile itself, as the ICC header says: an RGB display profile.
+  CHECK(objects.output.find("mntrRGB XYZ ") != std::string::npos);
 }
 
 TEST_CASE("every font in the PDF is embedded") {
