@@ -3,7 +3,6 @@
 
 #include <tinyxml2.h>
 
-#include <cmath>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -64,7 +63,7 @@ Balloon readBalloon(const tinyxml2::XMLElement& element, const std::string& file
   return balloon;
 }
 
-// A larger render of the panel's picture: the same aspect, larger than the last one.
+// A larger render of the panel's picture: it covers the whole image.
 PanelPrint readPrint(const tinyxml2::XMLElement& element, const std::string& file,
                      const Panel& panel) {
   XmlFields fields(element, file);
@@ -73,14 +72,16 @@ PanelPrint readPrint(const tinyxml2::XMLElement& element, const std::string& fil
   if (!isSafeRelativePath(print.image)) {
     fields.fail("image '" + print.image + "' must be a path inside the panels folder");
   }
-  const int smallest = panel.prints.empty() ? panel.width : panel.prints.back().width;
-  print.width = static_cast<int>(fields.requiredInteger("width", smallest + 1, kMaxImageSide));
+  print.width = static_cast<int>(fields.requiredInteger("width", 1, kMaxImageSide));
   print.height = static_cast<int>(fields.requiredInteger("height", 1, kMaxImageSide));
-  const double scale = static_cast<double>(print.width) / panel.width;
-  if (std::abs(print.height - scale * panel.height) > scale + 1) {
+  print.scale = fields.requiredNumber("scale", 0.01, 64);
+  print.x = fields.number("x", 0, -4.0 * kMaxImageSide, 0);
+  print.y = fields.number("y", 0, -4.0 * kMaxImageSide, 0);
+  const Rect area = print.area();
+  if (area.right() < panel.width - 1 || area.bottom() < panel.height - 1) {
     fields.fail("a print of a " + std::to_string(panel.width) + "x" + std::to_string(panel.height) +
-                " panel keeps its aspect, not " + std::to_string(print.width) + "x" +
-                std::to_string(print.height));
+                " panel covers the whole image, this one ends at " + formatNumber(area.right()) +
+                "," + formatNumber(area.bottom()));
   }
   fields.finish();
   rejectUnknownChildren(element, file, {});
@@ -286,6 +287,9 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
       out.PushAttribute("image", print.image.c_str());
       out.PushAttribute("width", print.width);
       out.PushAttribute("height", print.height);
+      out.PushAttribute("scale", formatNumber(print.scale).c_str());
+      if (print.x != 0) out.PushAttribute("x", formatNumber(print.x).c_str());
+      if (print.y != 0) out.PushAttribute("y", formatNumber(print.y).c_str());
       out.CloseElement();
     }
     out.CloseElement();

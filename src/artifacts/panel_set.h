@@ -53,13 +53,21 @@ struct PanelEntity {
   Rect box;    // bounding box of its pixels
 };
 
-// The same picture rendered larger, for print where the panel is placed larger than its image
-// (a big panel, a stretched row, the cover art): every length of the panel scales by
-// width / Panel::width.
+// The same picture rendered again, larger and reaching further, for a PDF that places the
+// panel larger than its image (a big panel, a stretched row, the cover art) or wider or taller
+// than its aspect: the same camera, the same centre, more pixels and a wider field of view.
 struct PanelPrint {
   std::string image;  // file name, relative to the panels folder
   int width = 0;      // pixels
   int height = 0;
+  double scale = 1;  // its pixels per pixel of the panel's image
+  // Where its top left corner lies in the panel image's pixels (0 or less: it reaches past
+  // the image by as much on the other side).
+  double x = 0;
+  double y = 0;
+
+  // The part of the panel's picture plane it shows, in the panel image's pixels.
+  Rect area() const { return Rect{x, y, width / scale, height / scale}; }
 };
 
 struct Panel {
@@ -76,7 +84,7 @@ struct Panel {
   Rect foreground;          // bounding box of every foreground entity; empty when none
   std::vector<PanelEntity> entities;
   std::vector<Balloon> balloons;
-  std::vector<PanelPrint> prints;  // larger renders of image, smallest first
+  std::vector<PanelPrint> prints;  // larger renders of the picture
   FileLoc loc;
 };
 

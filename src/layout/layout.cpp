@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
 
 namespace gamecomic::layout {
 namespace {
@@ -76,7 +77,8 @@ RowPlan regularRow(size_t count, RowFit fit) {
 
 }  // namespace
 
-RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, Rng& rng) {
+RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, Rng& rng,
+                bool everyPanel) {
   assert(!window.empty());
   const size_t k = static_cast<size_t>(style.panelsPerRow);
   const size_t n = std::min(window.size(), k);
@@ -112,8 +114,8 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
   const size_t filler = static_cast<size_t>(firstBig - window.begin());
   // Two B panels side by side open the row: they share it evenly, a double spread of action.
   const double half = style.panelsPerRow / 2.0;
-  if (filler == 0 && n >= 2 && window[1] == PanelType::kBig && half >= style.bigMin &&
-      half <= style.bigMax) {
+  if (filler == 0 && n >= 2 && (n == 2 || !everyPanel) && window[1] == PanelType::kBig &&
+      half >= style.bigMin && half <= style.bigMax) {
     RowPlan plan;
     plan.count = 2;
     plan.ratios = {half, half};
@@ -132,7 +134,7 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
     // The filler alone first, then with the other B and the N panels giving or taking; the
     // most panels first.
     for (const bool adjust : {false, true}) {
-      for (size_t count = n; count > filler; --count) {
+      for (size_t count = n; count > (everyPanel ? n - 1 : filler); --count) {
         std::vector<double> trial = ratios;
         if (fitPrefix(window, count, filler, trial, style, adjust)) {
           RowPlan plan;
@@ -147,17 +149,18 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
   return n == k ? regularRow(n, RowFit::kFallback) : shortRow();
 }
 
-Rect pruneToAspect(const Panel& panel, double aspect) {
+Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
   assert(aspect > 0);
+  assert(keep >= 0 && keep <= 1);
   const double width = panel.width;
   const double height = panel.height;
   Rect crop;
   if (width / height > aspect) {
-    crop.height = height;
-    crop.width = height * aspect;
+    crop.width = std::max(height * aspect, width * keep);
+    crop.height = crop.width / aspect;
   } else {
-    crop.width = width;
-    crop.height = width / aspect;
+    crop.height = std::max(width / aspect, height * keep);
+    crop.width = crop.height * aspect;
   }
 
   bool hasBalloons = false;
@@ -202,13 +205,13 @@ Rect pruneToAspect(const Panel& panel, double aspect) {
 
 namespace {
 
-BookPanel placePanel(const Panel& panel, Rect rect, double ratio) {
+BookPanel placePanel(const Panel& panel, Rect rect, double ratio, double keep) {
   BookPanel placed;
   placed.panel = panel.id;
   placed.type = panel.type;
   placed.ratio = ratio;
   placed.rect = rect;
-  placed.crop = pruneToAspect(panel, rect.width / rect.height);
+  placed.crop = pruneToAspect(panel, rect.width / rect.height, keep);
   placed.scene = panel.scene;
   placed.description = panel.description;
   const double scale = rect.width / placed.crop.width;
@@ -224,6 +227,27 @@ BookPanel placePanel(const Panel& panel, Rect rect, double ratio) {
     placed.balloons.push_back(std::move(onPage));
   }
   return placed;
+}
+
+// The last story page at least half full: rows from the page before it move over until both
+// are; a book of one page that is not gets taller rows.
+void balanceLastPage(Book& book, const LayoutStyle& style) {
+  if (book.pages.empty() || book.pages.back().kind != PageKind::kStory) return;
+  std::vector<BookRow>& last = book.pages.back().rows;
+  if (last.empty()) return;
+  const size_t half = (static_cast<size_t>(style.rowsPerPage) + 1) / 2;
+  if (book.pages.size() >= 2 && book.pages[book.pages.size() - 2].kind == PageKind::kStory) {
+    std::vector<BookRow>& before = book.pages[book.pages.size() - 2].rows;
+    while (last.size() < half && before.size() > half) {
+      last.insert(last.begin(), std::move(before.back()));
+      before.pop_back();
+    }
+    if (last.size() >= half) return;
+  }
+  // Rows with their gutters filling half the live area at least.
+  const double room = (style.geometry.live.height + style.gutter) / 2;
+  const double height = room / static_cast<double>(last.size()) - style.gutter;
+  for (BookRow& row : last) row.height = std::max(row.height, height);
 }
 
 }  // namespace
@@ -268,26 +292,50 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       Panel clean = *art;
       clean.balloons.clear();
       const Rect rect{live.x, live.y + live.height * 0.24, live.width, live.height * 0.54};
-      title.art.push_back(placePanel(clean, rect, style.panelsPerRow));
+      title.art.push_back(placePanel(clean, rect, style.panelsPerRow, style.keepPicture));
     }
     book.pages.push_back(std::move(title));
   }
 
   Rng rng(seed, 0x6c61796f7574ULL);  // a stream of its own for layout
+  std::map<std::string, const Panel*> panelOf;
+  for (const Panel& panel : panels.panels) panelOf[panel.id] = &panel;
+  // The panels of the scene from i on (all of them when scenes do not start rows).
+  auto leftInScene = [&](size_t i) {
+    size_t end = i;
+    while (end < panels.panels.size() &&
+           (!style.sceneStartsRow || panels.panels[end].scene == panels.panels[i].scene))
+      ++end;
+    return end - i;
+  };
+  const size_t k = static_cast<size_t>(style.panelsPerRow);
   size_t next = 0;
   int storyPage = 0;
-  int previousScene = -1;
   BookPage* page = nullptr;
   while (next < panels.panels.size()) {
-    // The window: the next k panels, cut at a scene break when scenes start rows.
+    // The window: the next k panels, cut at a scene break when scenes start rows. A scene's
+    // one panel does not make a row alone, stretched past its type: the next scene's panels
+    // complete the row.
+    const size_t left = leftInScene(next);
+    const bool lone = left == 1 && next + 1 < panels.panels.size();
     std::vector<PanelType> window;
-    const int scene = panels.panels[next].scene;
-    for (size_t i = next; i < panels.panels.size() && window.size() < size_t(style.panelsPerRow);
-         ++i) {
-      if (style.sceneStartsRow && panels.panels[i].scene != scene) break;
+    for (size_t i = next; i < panels.panels.size() && window.size() < k; ++i) {
+      if (i >= next + left && !lone) break;
       window.push_back(panels.panels[i].type);
     }
-    const RowPlan plan = planRow(window, style, rng);
+    RowPlan plan = planRow(window, style, rng);
+    // The panel after the row, when it is the last of its scene and would be alone on its row.
+    const size_t after = next + static_cast<size_t>(plan.count);
+    const bool orphan = after < panels.panels.size() && leftInScene(after) == 1 &&
+                        panels.panels[after].scene == panels.panels[after - 1].scene;
+    if (orphan && window.size() > static_cast<size_t>(plan.count)) {
+      // The row takes it too.
+      plan = planRow({window.begin(), window.begin() + plan.count + 1}, style, rng, true);
+    } else if (orphan && plan.count >= 3) {
+      // The row leaves it a partner.
+      window.resize(static_cast<size_t>(plan.count) - 1);
+      plan = planRow(window, style, rng);
+    }
 
     if (!page || page->rows.size() >= size_t(style.rowsPerPage)) {
       BookPage fresh;
@@ -300,24 +348,43 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     BookRow row;
     row.fit = plan.fit;
     row.height = book.rowHeight;
-    row.y = live.y + static_cast<double>(page->rows.size()) * (book.rowHeight + style.gutter);
     double offset = 0;  // in units from the row's reading start
     for (int i = 0; i < plan.count; ++i) {
       const Panel& panel = panels.panels[next + static_cast<size_t>(i)];
-      if (panel.scene != previousScene) {
-        page->scenesStarting.push_back(panel.scene);
-        previousScene = panel.scene;
-      }
       const double cell = plan.ratios[static_cast<size_t>(i)] * book.regularWidth;
       const double width = cell - style.gutter;
       const double x =
           style.geometry.rightToLeft ? live.x + live.width - offset - width : live.x + offset;
-      row.panels.push_back(placePanel(panel, Rect{x, row.y, width, row.height},
-                                      plan.ratios[static_cast<size_t>(i)]));
+      row.panels.push_back(placePanel(panel, Rect{x, 0, width, row.height},
+                                      plan.ratios[static_cast<size_t>(i)], style.keepPicture));
       offset += cell;
     }
     page->rows.push_back(std::move(row));
     next += static_cast<size_t>(plan.count);
+  }
+  balanceLastPage(book, style);
+  // Rows top down from the live area's top, each panel placed again at its row's place.
+  for (BookPage& story : book.pages) {
+    double y = live.y;
+    for (BookRow& row : story.rows) {
+      row.y = y;
+      for (BookPanel& placed : row.panels) {
+        placed = placePanel(*panelOf.at(placed.panel),
+                            Rect{placed.rect.x, row.y, placed.rect.width, row.height}, placed.ratio,
+                            style.keepPicture);
+      }
+      y += row.height + style.gutter;
+    }
+  }
+  // Where each scene starts.
+  int previousScene = -1;
+  for (BookPage& story : book.pages) {
+    for (const BookRow& row : story.rows) {
+      for (const BookPanel& placed : row.panels) {
+        if (placed.scene != previousScene) story.scenesStarting.push_back(placed.scene);
+        previousScene = placed.scene;
+      }
+    }
   }
   return book;
 }

@@ -206,13 +206,19 @@ struct PanelCache::Data {
   struct Print {
     std::filesystem::path image;  // where it was first written
     int width = 0;
+    int height = 0;
     int call = 0;  // the addPrints call that writes it
   };
   std::mutex mutex;
   int calls = 0;
   std::map<uint64_t, Entry> entries;
   std::map<std::string, uint64_t> keyOfImage;  // every picture file written -> its key
-  std::map<uint64_t, double> printScales;      // key -> the largest scale a book needs
+  struct Need {
+    double scale = 1;  // the most pixels per pixel of the image a book needs
+    int reachX = 0;    // the furthest a book's panel reaches past the image, left and right
+    int reachY = 0;    // and above and below
+  };
+  std::map<uint64_t, Need> needs;
   std::map<uint64_t, Print> prints;
   int printCalls = 0;
   int hits = 0;
@@ -226,13 +232,20 @@ int PanelCache::hits() const { return data_->hits; }
 int PanelCache::misses() const { return data_->misses; }
 int PanelCache::printsRendered() const { return data_->printsRendered; }
 
-void PanelCache::needPrint(const std::filesystem::path& image, double scale) {
+void PanelCache::needPrint(const std::filesystem::path& image, double scale, double reachX,
+                           double reachY) {
   std::lock_guard lock(data_->mutex);
   const auto found = data_->keyOfImage.find(image.lexically_normal().string());
-  // Within half a percent (299 ppi for 300) the picture serves as it is.
-  if (found == data_->keyOfImage.end() || !(scale > 1.005)) return;
-  double& needed = data_->printScales[found->second];
-  needed = std::max(needed, std::min(scale, kMaxPrintScale));
+  if (found == data_->keyOfImage.end()) return;
+  // Within half a percent (299 ppi for 300) and a pixel the picture serves as it is.
+  const bool larger = scale > 1.005;
+  const int x = static_cast<int>(std::ceil(std::clamp(reachX, 0.0, 8192.0) - 0.5));
+  const int y = static_cast<int>(std::ceil(std::clamp(reachY, 0.0, 8192.0) - 0.5));
+  if (!larger && x == 0 && y == 0) return;
+  Data::Need& need = data_->needs[found->second];
+  if (larger) need.scale = std::max(need.scale, std::min(scale, kMaxPrintScale));
+  need.reachX = std::max(need.reachX, x);
+  need.reachY = std::max(need.reachY, y);
 }
 
 namespace {
@@ -391,24 +404,30 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
     for (size_t f = 0; f < frames.size(); ++f) {
       const std::string base = pictureBase(s, f);
       uint64_t key = 0;
-      double scale = 0;
+      PanelCache::Data::Need need;
       {
         std::lock_guard lock(data.mutex);
         const auto found =
             data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
         if (found == data.keyOfImage.end()) continue;
         key = found->second;
-        const auto needed = data.printScales.find(key);
-        if (needed == data.printScales.end()) continue;
-        // In quarters, so that the file says its scale plainly.
-        scale = std::ceil(needed->second * 4 - 1e-9) / 4;
+        const auto needed = data.needs.find(key);
+        if (needed == data.needs.end()) continue;
+        need = needed->second;
       }
+      // In quarters, so that the file says its scale plainly.
+      const double scale = std::ceil(need.scale * 4 - 1e-9) / 4;
       PanelPrint print;
-      print.width = static_cast<int>(std::ceil(config.width * scale));
-      print.height = static_cast<int>(
-          std::lround(static_cast<double>(print.width) * config.height / config.width));
+      print.scale = scale;
+      print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));
+      print.height = static_cast<int>(std::ceil((config.height + 2 * need.reachY) * scale));
       if (std::max(print.width, print.height) > 8192) continue;  // the renderer's limit
-      print.image = fmt::format("{}@{}x.png", base, formatNumber(scale));
+      print.x = (config.width - print.width / scale) / 2;
+      print.y = (config.height - print.height / scale) / 2;
+      print.image = need.reachX || need.reachY
+                        ? fmt::format("{}@{}x-{}x{}.png", base, formatNumber(scale), print.width,
+                                      print.height)
+                        : fmt::format("{}@{}x.png", base, formatNumber(scale));
       const std::filesystem::path image = outputDir / print.image;
       printOf[base + ".png"] = print;
       std::optional<std::filesystem::path> copyFrom;
@@ -416,10 +435,10 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
         std::lock_guard lock(data.mutex);
         const auto found = data.prints.find(key);
         if (found != data.prints.end() && found->second.call < call &&
-            found->second.width == print.width) {
+            found->second.width == print.width && found->second.height == print.height) {
           copyFrom = found->second.image;
         } else if (found == data.prints.end()) {
-          data.prints.emplace(key, PanelCache::Data::Print{image, print.width, call});
+          data.prints.emplace(key, PanelCache::Data::Print{image, print.width, print.height, call});
         }
       }
       if (copyFrom) {
@@ -427,7 +446,11 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
         continue;
       }
       ++data.printsRendered;
-      const auto [camera, hidden] = frameView(frames[f], session, replay, state);
+      auto [camera, hidden] = frameView(frames[f], session, replay, state);
+      // The same centre and focal length in pixels, the field of view as far as it reaches.
+      const double half = camera.verticalFov * std::acos(-1.0) / 360;
+      camera.verticalFov =
+          std::atan(std::tan(half) * print.height / scale / config.height) * 360 / std::acos(-1.0);
       FrameRequest request;
       request.width = print.width;
       request.height = print.height;
@@ -438,7 +461,8 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
       // The colours are clustered and the strokes found at the working size of the panel's own
       // picture: the print is the same drawing, its ink lines and edges drawn finer.
       stylize::StylizeOptions options = config.stylize;
-      options.workScale *= static_cast<double>(config.width) / print.width;
+      options.workScale /= scale;
+      options.panelWidth = config.width * scale;
       workers.add([buffers, image, options] {
         // Large pictures compress for speed: they are read once per book that prints them.
         std::vector<uint8_t> bytes;

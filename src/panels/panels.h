@@ -71,9 +71,12 @@ class PanelCache {
   int hits() const;
   int misses() const;
   int printsRendered() const;
-  // The picture in `image` (a file makePanels wrote) is placed scale times its size; scales
-  // up to 1.005 need nothing, and the largest one counts, up to kMaxPrintScale.
-  void needPrint(const std::filesystem::path& image, double scale);
+  // The picture in `image` (a file makePanels wrote) is placed scale times its size, and its
+  // panel reaches reachX past the image on the left and right and reachY above and below
+  // (image pixels). Scales up to 1.005 and reaches under half a pixel need nothing; the
+  // largest scale (up to kMaxPrintScale) and the furthest reach count.
+  void needPrint(const std::filesystem::path& image, double scale, double reachX = 0,
+                 double reachY = 0);
 
  private:
   friend PanelSet makePanels(const director::DirectingScript&, const Session&, ViewRenderer&,

@@ -150,7 +150,10 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   // More threads than cores (and their queues of pictures) cost memory and help nobody.
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   panelsConfig.jobs = request.jobs > 0 ? std::min(request.jobs, 2 * cores) : cores;
-  const layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
+  layout::LayoutStyle layoutStyle = layout::readLayoutStyle(sheet);
+  // Pictures are rendered again to cover their panels: a panel far wider (or taller) than its
+  // picture keeps three quarters of it and shows more of the world around it.
+  layoutStyle.keepPicture = 0.75;
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
   const world::Wad wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
@@ -236,11 +239,14 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       wantsFormat("pdf") ? publishStyle.printDpi : 0.0,
       wantsFormat("png") || wantsFormat("cbz") || wantsFormat("html") ? publishStyle.pngDpi : 0.0);
   for (const Made& entry : made) {
-    std::map<std::string, std::string> imageOf;
-    for (const Panel& panel : entry.panels.panels) imageOf[panel.id] = panel.image;
+    std::map<std::string, const Panel*> panelOf;
+    for (const Panel& panel : entry.panels.panels) panelOf[panel.id] = &panel;
     auto need = [&](const BookPanel& placed) {
-      panelCache.needPrint(entry.panelsDir / imageOf[placed.panel],
-                           publish::placedScale(placed, neededDpi));
+      const Panel& panel = *panelOf.at(placed.panel);
+      const Rect& crop = placed.crop;
+      panelCache.needPrint(entry.panelsDir / panel.image, publish::placedScale(placed, neededDpi),
+                           std::max(-crop.x, crop.right() - panel.width),
+                           std::max(-crop.y, crop.bottom() - panel.height));
     };
     for (const BookPage& page : entry.book.pages) {
       for (const BookPanel& art : page.art) need(art);

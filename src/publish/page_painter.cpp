@@ -514,7 +514,12 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   const std::string families = familyList(style_.lettering, style_.titleFont);
 
   // The title, as a comic's logo: outlined letters in the accent colour, with a drop shadow.
-  const std::string title = book_.title.empty() ? "A GameComic" : book_.title;
+  // Its last two words are bound by a no-break space, so no word or number is left alone on
+  // the last line ("level 4").
+  std::string title = book_.title.empty() ? "A GameComic" : book_.title;
+  const size_t lastSpace = title.rfind(' ');
+  if (lastSpace != std::string::npos && title.find(' ') < lastSpace)
+    title.replace(lastSpace, 1, "\u00a0");
   LayoutPtr logo = makeLayout(cr, title, families, 40, true, true);
   // The title's words are ours, left to right, whatever the first letter of a name in it.
   pango_layout_set_auto_dir(logo.get(), FALSE);

@@ -63,11 +63,12 @@ class PanelImages {
     if (next_.valid()) next_.wait();
   }
 
-  // The picture drawn for a placement that needs `scale` times the panel's own pixels, and
-  // its size over the panel's.
+  // The picture drawn for a placement, and where the panel's image lies in it: a pixel (x, y)
+  // of the image is (x - origin.x, y - origin.y) * factor of the picture.
   struct Picture {
     cairo_surface_t* surface = nullptr;
     double factor = 1;
+    Point origin;
   };
 
   // Takes the page's prefetched images, if any, and starts decoding the next page's.
@@ -93,7 +94,7 @@ class PanelImages {
     const Job j = job(placed, bookFile, dpi);
     auto cached = images_.find(j.image);
     if (cached == images_.end()) cached = images_.emplace(j.image, load(j)).first;
-    return {cached->second.get(), j.factor};
+    return {cached->second.get(), j.factor, j.origin};
   }
 
  private:
@@ -103,6 +104,7 @@ class PanelImages {
     int width = 0;
     int height = 0;
     double factor = 1;
+    Point origin;
     FileLoc loc;
   };
 
@@ -122,16 +124,31 @@ class PanelImages {
                                                  "', which panels.xml does not have");
     }
     const Panel& panel = *found->second;
-    Job j{dir_ / panel.image, panel.image, panel.width, panel.height, 1.0, panel.loc};
+    Job j{dir_ / panel.image, panel.image, panel.width, panel.height, 1.0, {}, panel.loc};
     const double needed = placedScale(placed, dpi);
+    const Rect& crop = placed.crop;
+    auto covers = [&](const Rect& area) {
+      return area.x <= crop.x + 0.5 && area.y <= crop.y + 0.5 &&
+             area.right() >= crop.right() - 0.5 && area.bottom() >= crop.bottom() - 0.5;
+    };
+    if (needed <= 1.005 && covers(Rect{0, 0, double(panel.width), double(panel.height)})) return j;
+    // The first print that covers the crop at the resolution needed, else the first that
+    // covers it, else the last.
+    const PanelPrint* chosen = nullptr;
     for (const PanelPrint& print : panel.prints) {
-      if (needed <= 1.005 || j.width >= panel.width * needed - 0.5) break;
-      j = Job{dir_ / print.image,
-              print.image,
-              print.width,
-              print.height,
-              static_cast<double>(print.width) / panel.width,
-              panel.loc};
+      if (covers(print.area()) && print.scale >= needed - 0.005) {
+        chosen = &print;
+        break;
+      }
+    }
+    for (const PanelPrint& print : panel.prints) {
+      if (!chosen && covers(print.area())) chosen = &print;
+    }
+    if (!chosen && !panel.prints.empty()) chosen = &panel.prints.back();
+    if (chosen) {
+      j = Job{
+          dir_ / chosen->image,        chosen->image, chosen->width, chosen->height, chosen->scale,
+          Point{chosen->x, chosen->y}, panel.loc};
     }
     return j;
   }
@@ -177,7 +194,8 @@ class RasterCache {
     if (cached != rasters_.end()) return cached->second.get();
     const PanelImages::Picture picture = images_.get(panel, bookFile_, dpi_);
     BookPanel scaled = panel;  // the crop in the picture's pixels
-    scaled.crop = Rect{panel.crop.x * picture.factor, panel.crop.y * picture.factor,
+    scaled.crop = Rect{(panel.crop.x - picture.origin.x) * picture.factor,
+                       (panel.crop.y - picture.origin.y) * picture.factor,
                        panel.crop.width * picture.factor, panel.crop.height * picture.factor};
     SurfacePtr raster(
         rasterizeCrop(picture.surface, scaled, dpi_, style_.paper, book_.geometry.grayscale));

@@ -323,7 +323,7 @@ cv::Mat stylizePanel(const FrameBuffers& buffers, const StylizeOptions& options)
   const cv::Mat color = colorImage(buffers);
   const cv::Size size = color.size();
   const ToneCurve tone(options);
-  const double scale = buffers.width / 1024.0;
+  const double scale = (options.panelWidth > 0 ? options.panelWidth : buffers.width) / 1024.0;
 
   const Breaks breaks = findBreaks(buffers, options);
   const cv::Mat small = backgroundOnly(color, foregroundMask(buffers), options);

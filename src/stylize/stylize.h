@@ -56,6 +56,10 @@ struct StylizeOptions {
   double depthThreshold = 0.03;  // relative break of 1/depth that makes a line
   double creaseAngle = 30;       // degrees between neighbouring normals that make a line
   bool materialLines = true;     // a line where the material changes (wall to floor, to sky)
+
+  // Not a style key: the panel's width the line widths scale with, when the frame is more
+  // than the panel (a print reaching past it); 0: the frame's own width.
+  double panelWidth = 0;
 };
 
 // Reads a style sheet's [stylize] table; every key optional, unknown keys left for the

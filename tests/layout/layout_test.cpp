@@ -274,6 +274,98 @@ TEST_CASE("rows fill the live area and a new scene starts a new row") {
   CHECK(scenesStarted == 6);
 }
 
+// Panels of the given types, scene by scene, as tall as the regular panel is.
+PanelSet scenesOf(const std::vector<std::vector<PanelType>>& scenes) {
+  PanelSet set;
+  int n = 0;
+  for (size_t s = 0; s < scenes.size(); ++s) {
+    set.scenes.push_back(PanelScene{"Scene", "z", int(s) * 100, int(s) * 100 + 99});
+    for (const PanelType type : scenes[s]) {
+      Panel panel = makePanel("p" + std::to_string(n++), type, 537, 656);
+      panel.scene = static_cast<int>(s);
+      set.panels.push_back(panel);
+    }
+  }
+  return set;
+}
+
+std::vector<size_t> rowSizes(const Book& book) {
+  std::vector<size_t> sizes;
+  forEachRow(book, [&](const BookRow& row) { sizes.push_back(row.panels.size()); });
+  return sizes;
+}
+
+TEST_CASE("a scene's last panel is not left alone on its row") {
+  const LayoutStyle style = styleNamed("classic");  // three a row
+  using T = PanelType;
+  const Book book = layout::layoutBook(
+      scenesOf({{T::kNeutral, T::kNeutral, T::kNeutral, T::kNeutral}, {T::kNeutral, T::kNeutral}}),
+      style, 1);
+  CHECK(rowSizes(book) == std::vector<size_t>{2, 2, 2});
+  forEachRow(book, [&](const BookRow& row) {
+    for (const BookPanel& panel : row.panels) CHECK(panel.ratio == Approx(1.5));
+  });
+}
+
+TEST_CASE("a scene of one panel completes its row with the next scene's panels") {
+  const LayoutStyle style = styleNamed("classic");
+  using T = PanelType;
+  const Book book = layout::layoutBook(
+      scenesOf({{T::kNeutral, T::kNeutral, T::kNeutral}, {T::kBig}, {T::kNeutral, T::kNeutral}}),
+      style, 1);
+  const std::vector<size_t> sizes = rowSizes(book);
+  REQUIRE(sizes.size() == 2);
+  CHECK(sizes[1] == 3);  // the lone panel and the next scene's two
+  // The scene breaks are still recorded where they fall.
+  CHECK(book.pages[1].scenesStarting == std::vector<int>{0, 1, 2});
+  // Nobody is stretched past a B panel's widest.
+  forEachRow(book, [&](const BookRow& row) {
+    for (const BookPanel& panel : row.panels) CHECK(panel.ratio <= style.bigMax + 1e-9);
+  });
+}
+
+TEST_CASE("a caption keeps a big exposition frame big") {
+  const LayoutStyle style = styleNamed("classic");
+  PanelSet set = scenesOf({{PanelType::kBig, PanelType::kNeutral, PanelType::kNeutral}});
+  set.panels[0].balloons.push_back(
+      Balloon{BalloonKind::kCaption, "", "In the courtyard…", Rect{10, 10, 200, 60}, {}, 0});
+  const Book book = layout::layoutBook(set, style, 1);
+  const BookPanel& first = book.pages[1].rows[0].panels[0];
+  CHECK(first.type == PanelType::kBig);
+  CHECK(first.ratio >= style.bigMin);
+}
+
+TEST_CASE("the last page is at least half full") {
+  const LayoutStyle style = styleNamed("classic");  // four rows a page
+  using T = PanelType;
+  // Five rows of three: four on the first page would leave one on the last.
+  const Book book = layout::layoutBook(scenesOf({std::vector<T>(15, T::kNeutral)}), style, 1);
+  REQUIRE(book.pages.size() == 3);
+  CHECK(book.pages[1].rows.size() == 3);
+  CHECK(book.pages[2].rows.size() == 2);
+  CHECK(book.pages[2].rows[0].y == Approx(book.geometry.live.y));
+  // One page of one row: the row grows to half the page.
+  const Book short1 = layout::layoutBook(scenesOf({std::vector<T>(3, T::kNeutral)}), style, 1);
+  REQUIRE(short1.pages.size() == 2);
+  const BookRow& row = short1.pages[1].rows.at(0);
+  CHECK(row.height + style.gutter >= (short1.geometry.live.height + style.gutter) / 2 - 1e-6);
+  for (const BookPanel& panel : row.panels) CHECK(panel.rect.height == Approx(row.height));
+}
+
+TEST_CASE("a panel far wider than its picture keeps three quarters of it, reaching past it") {
+  Panel panel = makePanel("p", PanelType::kBig, 537, 656);
+  const Rect pruned = layout::pruneToAspect(panel, 2.5);
+  CHECK(pruned.height / 656 == Approx(537 / 2.5 / 656));  // pruning alone keeps a third
+  const Rect kept = layout::pruneToAspect(panel, 2.5, 0.75);
+  CHECK(kept.height == Approx(0.75 * 656));
+  CHECK(kept.width / kept.height == Approx(2.5));
+  CHECK(kept.x == Approx(-(kept.width - 537) / 2));  // as far past the picture on either side
+  // A panel of the picture's own aspect is the picture.
+  const Rect same = layout::pruneToAspect(panel, 537.0 / 656, 0.75);
+  CHECK(same.width == Approx(537));
+  CHECK(same.x == Approx(0));
+}
+
 TEST_CASE("a right-to-left book puts the first panel of a row at the right") {
   const Book book = layout::layoutBook(mixedPanels(40), styleNamed("manga"), 1);
   const BookRow& row = book.pages.at(1).rows.at(0);
