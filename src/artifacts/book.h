@@ -23,9 +23,20 @@ struct PageGeometry {
   bool cropMarks = false;
   bool rightToLeft = false;
   bool grayscale = false;
+  // Print on demand: the bleed only on the top, the bottom and the edge away from the spine
+  // (the right of a right-hand page), and the cover a PDF of its own (back, spine, front).
+  bool outsideBleed = false;
+  bool separateCover = false;
+  double paperThickness = 0.002252 * 72;  // points a page adds to the spine
 
-  double mediaWidth() const { return width + 2 * (bleed + slug); }
+  double mediaWidth() const { return width + (outsideBleed ? 1 : 2) * bleed + 2 * slug; }
   double mediaHeight() const { return height + 2 * (bleed + slug); }
+  // The trimmed page's left edge on the sheet of the PDF's page `index` (0-based): the first
+  // page is a right-hand page, or a left-hand one in a right-to-left book.
+  double trimLeft(size_t index) const {
+    const bool bleedOnLeft = !outsideBleed || ((index % 2 == 0) == rightToLeft);
+    return slug + (bleedOnLeft ? bleed : 0);
+  }
 };
 
 // A panel placed on a page.
@@ -56,7 +67,9 @@ struct BookRow {
   std::vector<BookPanel> panels;  // in reading order
 };
 
-enum class PageKind { kTitle, kStory };
+// The title page (the cover), story pages, and the pages that pad a printed book to its
+// page count: an end page with the book's details, then blank pages.
+enum class PageKind { kTitle, kStory, kEnd, kBlank };
 
 struct BookPage {
   PageKind kind = PageKind::kStory;

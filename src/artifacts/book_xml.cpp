@@ -16,6 +16,7 @@ const std::vector<std::string> kTypeLetters = {"B", "S", "F", "N"};
 const std::vector<std::string> kBalloonKinds = {"speech",  "shout",   "whisper",
                                                 "thought", "caption", "sound"};
 const std::vector<std::string> kFits = {"regular", "expanded", "fallback", "short"};
+const std::vector<std::string> kPageKinds = {"title", "story", "end", "blank"};
 constexpr double kLimit = 1e6;
 
 void pushNumber(tinyxml2::XMLPrinter& out, const char* name, double value) {
@@ -137,6 +138,11 @@ void writeBook(const Book& book, const std::filesystem::path& path) {
   out.PushAttribute("marks", g.cropMarks ? "crop" : "none");
   out.PushAttribute("direction", g.rightToLeft ? "rtl" : "ltr");
   out.PushAttribute("color", g.grayscale ? "gray" : "color");
+  if (g.outsideBleed) out.PushAttribute("bleed-edges", "outside");
+  if (g.separateCover) {
+    out.PushAttribute("cover", "separate");
+    pushNumber(out, "paper-thickness", g.paperThickness);
+  }
   out.PushAttribute("panels-per-row", book.panelsPerRow);
   pushNumber(out, "regular-width", book.regularWidth);
   pushNumber(out, "gutter", book.gutter);
@@ -153,7 +159,7 @@ void writeBook(const Book& book, const std::filesystem::path& path) {
   }
   for (const auto& page : book.pages) {
     out.OpenElement("page");
-    out.PushAttribute("kind", page.kind == PageKind::kTitle ? "title" : "story");
+    out.PushAttribute("kind", kPageKinds[static_cast<size_t>(page.kind)].c_str());
     out.PushAttribute("number", page.number);
     out.PushAttribute("label", page.label.c_str());
     if (!page.scenesStarting.empty()) {
@@ -222,6 +228,9 @@ Book readBook(const std::filesystem::path& path) {
     out.cropMarks = g.choice("marks", {"none", "crop"}, 0) == 1;
     out.rightToLeft = g.choice("direction", {"ltr", "rtl"}, 0) == 1;
     out.grayscale = g.choice("color", {"color", "gray"}, 0) == 1;
+    out.outsideBleed = g.choice("bleed-edges", {"all", "outside"}, 0) == 1;
+    out.separateCover = g.choice("cover", {"inside", "separate"}, 0) == 1;
+    out.paperThickness = g.number("paper-thickness", out.paperThickness, 0, 72);
     book.panelsPerRow = static_cast<int>(g.integer("panels-per-row", 4, 1, 8));
     book.regularWidth = g.number("regular-width", 0, 0, kLimit);
     book.gutter = g.number("gutter", 0, 0, kLimit);
@@ -243,8 +252,7 @@ Book readBook(const std::filesystem::path& path) {
     } else if (name == "page") {
       XmlFields p(*child, file);
       BookPage page;
-      page.kind =
-          p.choice("kind", {"title", "story"}, 1) == 0 ? PageKind::kTitle : PageKind::kStory;
+      page.kind = static_cast<PageKind>(p.choice("kind", kPageKinds, 1));
       page.number = static_cast<int>(p.integer("number", 0, 0, 1'000'000));
       page.label = p.text("label", std::to_string(page.number));
       std::istringstream scenes(p.text("scenes"));

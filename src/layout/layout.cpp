@@ -376,6 +376,27 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       y += row.height + style.gutter;
     }
   }
+  // A printed book's pages a multiple of padPagesTo: an end page, then blank pages.
+  if (style.padPagesTo > 1) {
+    auto printed = [&] {
+      return static_cast<int>(
+          std::count_if(book.pages.begin(), book.pages.end(), [&](const BookPage& p) {
+            return !(style.geometry.separateCover && p.kind == PageKind::kTitle);
+          }));
+    };
+    if (printed() % style.padPagesTo != 0) {
+      BookPage end;
+      end.kind = PageKind::kEnd;
+      end.label = "End";
+      book.pages.push_back(std::move(end));
+    }
+    while (printed() % style.padPagesTo != 0) {
+      BookPage blank;
+      blank.kind = PageKind::kBlank;
+      blank.label = "Blank";
+      book.pages.push_back(std::move(blank));
+    }
+  }
   // Where each scene starts.
   int previousScene = -1;
   for (BookPage& story : book.pages) {

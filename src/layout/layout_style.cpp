@@ -148,6 +148,11 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   if (!geometry.cropMarks) page.string("slug", "");
   geometry.rightToLeft = page.choice("direction", "ltr", {"ltr", "rtl"}) == "rtl";
   geometry.grayscale = page.choice("color", "color", {"color", "gray"}) == "gray";
+  geometry.outsideBleed = page.choice("bleed-edges", "all", {"all", "outside"}) == "outside";
+  geometry.separateCover = page.choice("cover", "inside", {"inside", "separate"}) == "separate";
+  geometry.paperThickness = readLength(page, "paper-thickness", geometry.paperThickness);
+  if (geometry.paperThickness <= 0 || geometry.paperThickness > 7.2)
+    page.fail("paper-thickness", "a page of paper is more than 0 and at most 0.1in thick");
   page.finish();
 
   StrictTable layout = sheet.section("layout");
@@ -164,6 +169,7 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   style.sceneStartsRow = layout.boolean("scene-starts-row", true);
   style.titlePage = layout.boolean("title-page", true);
   style.pageNumbers = layout.boolean("page-numbers", true);
+  style.padPagesTo = static_cast<int>(layout.integer("pad-pages-to", 1, {1, 64}));
   layout.finish();
   if (style.gutter * (style.panelsPerRow - 1) >= geometry.live.width * 0.8 ||
       style.gutter * (style.rowsPerPage - 1) >= geometry.live.height * 0.8) {

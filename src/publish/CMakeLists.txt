@@ -3,7 +3,9 @@ add_library(gc_publish
   cbz.cpp
   html_gallery.cpp
   image_codec.cpp
+  book_matter.cpp
   page_painter.cpp
+  pango_text.cpp
   pdf_finish.cpp
   publish.cpp
   publish_style.cpp)

@@ -1,6 +1,8 @@
 // Inside the publishing stage: the writers that the page loop in publish.cpp feeds.
 #pragma once
 
+#include <cairo.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -21,11 +23,21 @@ struct BookDate {
 };
 BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoch);
 
-// Cairo's PDF, finished with qpdf: TrimBox and BleedBox on every page, page labels, the
-// reading direction, the dates in the D: form, an output intent with iccProfile (RGB; none
-// when empty), and a deterministic /ID. Returns the new file's bytes.
+// The document information Cairo writes: title, author, subject, keywords (the style's,
+// then `keywords`), creator and dates.
+void setPdfMetadata(cairo_surface_t* pdf, const Book& book, const PublishStyle& style,
+                    const std::vector<std::string>& keywords, const BookDate& date);
+
+// Cairo's PDF of the book's pages at the indices `pages` (in order), finished with qpdf:
+// TrimBox and BleedBox on every page, page labels, the reading direction, the dates in the D:
+// form, an output intent with iccProfile (RGB; none when empty), and a deterministic /ID.
+// Returns the new file's bytes.
 std::string finishPdf(const std::string& cairoPdf, const Book& book, const BookDate& date,
-                      const std::string& iccProfile);
+                      const std::string& iccProfile, const std::vector<size_t>& pages);
+// The same for the cover spread of a book printed with its cover apart (one page: back
+// cover, spine `spine` points wide, front cover, with bleed all round).
+std::string finishCoverPdf(const std::string& cairoPdf, const Book& book, double spine,
+                           const BookDate& date, const std::string& iccProfile);
 
 // One page as the CBZ and the HTML reader see it.
 struct PageImage {

@@ -11,72 +11,12 @@
 
 #include "core/hash.h"
 #include "core/random.h"
+#include "publish/pango_text.h"
 
 namespace gamecomic::publish {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-struct LayoutDeleter {
-  void operator()(PangoLayout* layout) const { g_object_unref(layout); }
-};
-using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
-
-void setColor(cairo_t* cr, const Color& color) {
-  cairo_set_source_rgb(cr, color.r, color.g, color.b);
-}
-
-// A layout at 72 dpi (user space is points) with unhinted metrics, so that the PDF, the SVG
-// and the PNG break lines in the same places.
-LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families, double size,
-                     bool bold, bool upper) {
-  PangoContext* context = pango_cairo_create_context(cr);
-  pango_cairo_context_set_resolution(context, 72);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  pango_cairo_context_set_font_options(context, options);
-  cairo_font_options_destroy(options);
-  LayoutPtr layout(pango_layout_new(context));
-  g_object_unref(context);
-
-  PangoFontDescription* description = pango_font_description_from_string(families.c_str());
-  pango_font_description_set_absolute_size(description, size * PANGO_SCALE);
-  pango_font_description_set_weight(description, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
-  pango_layout_set_font_description(layout.get(), description);
-  pango_font_description_free(description);
-
-  PangoAttrList* attributes = pango_attr_list_new();
-#if PANGO_VERSION_CHECK(1, 50, 0)
-  if (upper)
-    pango_attr_list_insert(attributes,
-                           pango_attr_text_transform_new(PANGO_TEXT_TRANSFORM_UPPERCASE));
-  pango_layout_set_text(layout.get(), text.data(), static_cast<int>(text.size()));
-#else
-  if (upper) {
-    gchar* shouted = g_utf8_strup(text.data(), static_cast<gssize>(text.size()));
-    pango_layout_set_text(layout.get(), shouted, -1);
-    g_free(shouted);
-  } else {
-    pango_layout_set_text(layout.get(), text.data(), static_cast<int>(text.size()));
-  }
-#endif
-  pango_layout_set_attributes(layout.get(), attributes);
-  pango_attr_list_unref(attributes);
-  pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD_CHAR);
-  return layout;
-}
-
-struct Extent {
-  double width = 0;
-  double height = 0;
-};
-
-Extent extentOf(PangoLayout* layout) {
-  PangoRectangle logical;
-  pango_layout_get_extents(layout, nullptr, &logical);
-  return Extent{logical.width / double(PANGO_SCALE), logical.height / double(PANGO_SCALE)};
-}
 
 // The narrowest width that keeps the number of lines: balanced lines make the block of text
 // round (widest in the middle lines when centred), as lettering is.
@@ -99,10 +39,6 @@ void balanceLines(PangoLayout* layout, double width) {
     }
   }
   pango_layout_set_width(layout, static_cast<int>(high * PANGO_SCALE));
-}
-
-std::string familyList(const LetteringStyle& lettering, const std::string& first) {
-  return first + ", " + lettering.fallback;
 }
 
 void ellipsePath(cairo_t* cr, double cx, double cy, double rx, double ry) {
@@ -317,7 +253,9 @@ void PagePainter::paint(cairo_t* cr, const BookPage& page, const PanelRaster& ra
   cairo_fill(cr);
   if (page.kind == PageKind::kTitle) {
     paintTitlePage(cr, page, raster);
-  } else {
+  } else if (page.kind == PageKind::kEnd) {
+    paintEndPage(cr);
+  } else if (page.kind == PageKind::kStory) {
     for (const auto& row : page.rows) {
       for (const auto& panel : row.panels) paintPanel(cr, panel, raster);
     }
@@ -586,25 +524,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   const double boxTop = artBottom + live.height * 0.04;
   const double boxHeight = live.bottom() - boxTop;
   if (boxHeight > 24) {
-    std::string credits;
-    auto line = [&](const std::string& label, const std::string& value) {
-      if (value.empty()) return;
-      gchar* escaped = g_markup_escape_text(value.c_str(), -1);
-      credits += std::string(credits.empty() ? "" : "\n") + "<span foreground=\"#" +
-                 [&] {
-                   char hex[8];
-                   g_snprintf(hex, sizeof hex, "%02x%02x%02x", int(style_.titleAccent.r * 255),
-                              int(style_.titleAccent.g * 255), int(style_.titleAccent.b * 255));
-                   return std::string(hex);
-                 }() +
-                 "\" weight=\"bold\">" + label + "</span>  " + escaped;
-      g_free(escaped);
-    };
-    line("POINT OF VIEW", book_.povName.empty() ? book_.pov : book_.povName);
-    line("MAP", book_.map);
-    line("SESSION", book_.session);
-    line("DETAIL", levelOfDetailWords(book_.levelOfDetail));
-    if (!book_.scenes.empty()) line("SCENES", std::to_string(book_.scenes.size()));
+    const std::string credits = creditsMarkup();
     LayoutPtr layout = makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font),
                                   std::min(11.0, boxHeight / 7), true, false);
     pango_layout_set_markup(layout.get(), credits.c_str(), -1);

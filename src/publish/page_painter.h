@@ -27,6 +27,12 @@ class PagePainter {
   void paint(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;
   // Crop marks in the slug, at the trim's corners.
   void paintCropMarks(cairo_t* cr) const;
+  // A printed book's cover as one spread, cr's user space in points with the origin at the
+  // trimmed spread's top left: the back cover (the book's summary and details), the spine
+  // (`spine` points wide, its title when there is room) and the front cover (the title page),
+  // the front on the left in a right-to-left book. Paints the bleed too.
+  void paintCoverSpread(cairo_t* cr, const BookPage& title, double spine,
+                        const PanelRaster& raster) const;
 
   // Warnings found so far (missing fonts), for the command to print.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -38,6 +44,13 @@ class PagePainter {
   void paintBalloon(cairo_t* cr, const Balloon& balloon) const;
   void paintTitlePage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;
   void paintFolio(cairo_t* cr, const BookPage& page) const;
+  // The end page that pads a printed book: "The end" and the book's details.
+  void paintEndPage(cairo_t* cr) const;
+  // The book's details as Pango markup, each label in the accent colour: point of view, map,
+  // session, level of detail, scenes.
+  std::string creditsMarkup() const;
+  // "Green's story of session.xml on MAP01, level 2 of 4: a short telling. 3 scenes: …"
+  std::string summary() const;
 
   const Book& book_;
   const PublishStyle& style_;

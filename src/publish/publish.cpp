@@ -371,7 +371,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   published.pov = book.pov;
   published.povName = book.povName;
   published.levelOfDetail = book.levelOfDetail;
-  published.pageCount = static_cast<int>(book.pages.size());
+  published.pageCount = static_cast<int>(
+      std::count_if(book.pages.begin(), book.pages.end(),
+                    [](const BookPage& page) { return page.kind != PageKind::kBlank; }));
 
   const auto bookDir = options.outDir / options.bookId;
   const std::string prefix = options.bookId + "/";
@@ -388,26 +390,13 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
 
   std::string pdfBytes;
   SurfacePtr pdfSurface;
+  std::vector<std::string> keywords = options.keywords;
+  if (keywords.empty()) keywords = {book.map, book.povName.empty() ? book.pov : book.povName};
   if (pdf) {
     pdfSurface.reset(cairo_pdf_surface_create_for_stream(appendToString, &pdfBytes, g.mediaWidth(),
                                                          g.mediaHeight()));
     check(cairo_surface_status(pdfSurface.get()), "creating the PDF");
-    cairo_surface_t* s = pdfSurface.get();
-    const std::string title = book.title.empty() ? "A GameComic" : book.title;
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, title.c_str());
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_AUTHOR, style.author.c_str());
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_SUBJECT, style.subject.c_str());
-    std::vector<std::string> keywords = options.keywords;
-    if (keywords.empty()) keywords = {book.map, book.povName.empty() ? book.pov : book.povName};
-    std::string words = style.keywords;
-    for (const std::string& word : keywords) {
-      if (word.empty()) continue;
-      words += (words.empty() ? "" : ", ") + word;
-    }
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_KEYWORDS, words.c_str());
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "GameComic");
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATE_DATE, date.iso().c_str());
-    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_MOD_DATE, date.iso().c_str());
+    setPdfMetadata(pdfSurface.get(), book, style, keywords, date);
   }
 
   PanelImages images(panels, panelsDir);
@@ -432,6 +421,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   const int pixelHeight = static_cast<int>(std::lround(g.height * scale));
 
   std::vector<PageImage> cbzPages;
+  std::vector<size_t> pdfPages;  // the book's pages in the PDF, in order
   std::vector<ReaderPage> readerPages;
   std::map<std::string, int> tickOf;  // panel id -> the moment it shows
   for (const Panel& panel : panels.panels) tickOf[panel.id] = panel.tick;
@@ -440,9 +430,11 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     const BookPage& page = book.pages[index];
     images.beginPage(index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr, bookFile,
                      pdf ? style.printDpi : scale * 72.0);
-    if (pdf) {
+    // A cover printed apart is not a page of the interior; blank pages are not read on screens.
+    if (pdf && !(g.separateCover && page.kind == PageKind::kTitle)) {
       ContextPtr cr(cairo_create(pdfSurface.get()));
-      cairo_translate(cr.get(), g.bleed + g.slug, g.bleed + g.slug);
+      cairo_translate(cr.get(), g.trimLeft(pdfPages.size()), g.bleed + g.slug);
+      pdfPages.push_back(index);
       painter.paint(cr.get(), page, printRaster);
       painter.paintCropMarks(cr.get());
       cairo_show_page(cr.get());
@@ -451,12 +443,12 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
                                          !book.scenes[size_t(scene)].title.empty()
                                      ? book.scenes[size_t(scene)].title
                                      : "Scene " + std::to_string(scene + 1);
-        const std::string link = "page=" + std::to_string(index + 1);
+        const std::string link = "page=" + std::to_string(pdfPages.size());
         cairo_pdf_surface_add_outline(pdfSurface.get(), CAIRO_PDF_OUTLINE_ROOT, name.c_str(),
                                       link.c_str(), static_cast<cairo_pdf_outline_flags_t>(0));
       }
     }
-    if (png || cbz || html) {
+    if ((png || cbz || html) && page.kind != PageKind::kBlank) {
       SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixelWidth, pixelHeight));
       {
         ContextPtr cr(cairo_create(raster.get()));
@@ -532,7 +524,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         readerPages.push_back(std::move(reader));
       }
     }
-    if (svg) {
+    if (svg && page.kind != PageKind::kBlank) {
       std::string svgBytes;
       {
         SurfacePtr surface(
@@ -560,9 +552,34 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     check(cairo_surface_status(pdfSurface.get()), "writing the PDF");
     pdfSurface.reset();
     writeFileAtomically(bookDir / (options.bookId + ".pdf"),
-                        finishPdf(pdfBytes, book, date, options.outputProfile));
+                        finishPdf(pdfBytes, book, date, options.outputProfile, pdfPages));
     published.pdf = prefix + options.bookId + ".pdf";
     published.files.push_back(published.pdf);
+    const auto title = std::find_if(book.pages.begin(), book.pages.end(),
+                                    [](const BookPage& p) { return p.kind == PageKind::kTitle; });
+    if (g.separateCover && title != book.pages.end()) {
+      // The cover spread: back cover, spine, front cover, with bleed all round.
+      const double spine = static_cast<double>(pdfPages.size()) * g.paperThickness;
+      std::string coverBytes;
+      {
+        SurfacePtr surface(cairo_pdf_surface_create_for_stream(
+            appendToString, &coverBytes, 2 * g.width + spine + 2 * (g.bleed + g.slug),
+            g.mediaHeight()));
+        check(cairo_surface_status(surface.get()), "creating the cover PDF");
+        setPdfMetadata(surface.get(), book, style, keywords, date);
+        {
+          ContextPtr cr(cairo_create(surface.get()));
+          cairo_translate(cr.get(), g.bleed + g.slug, g.bleed + g.slug);
+          painter.paintCoverSpread(cr.get(), *title, spine, printRaster);
+        }
+        cairo_surface_finish(surface.get());
+        check(cairo_surface_status(surface.get()), "writing the cover PDF");
+      }
+      const std::string name = options.bookId + "-cover.pdf";
+      writeFileAtomically(bookDir / name,
+                          finishCoverPdf(coverBytes, book, spine, date, options.outputProfile));
+      published.files.push_back(prefix + name);
+    }
   }
   if (cbz) {
     writeCbz(bookDir / (options.bookId + ".cbz"), book, style, cbzPages, date);

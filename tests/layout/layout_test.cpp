@@ -52,7 +52,7 @@ void forEachRow(const Book& book, F f) {
 }  // namespace
 
 TEST_CASE("every row is k regular widths long within half a point") {
-  for (const std::string name : {"classic", "a4", "web", "manga"}) {
+  for (const std::string name : {"classic", "a4", "web", "manga", "pod"}) {
     const LayoutStyle style = styleNamed(name);
     const Book book = layout::layoutBook(mixedPanels(200), style, 7);
     int checked = 0;
@@ -438,7 +438,7 @@ TEST_CASE("a panel image path that leaves the panels folder is refused") {
 }
 
 TEST_CASE("every shipped style sheet loads") {
-  for (const std::string name : {"classic", "a4", "web", "manga"}) {
+  for (const std::string name : {"classic", "a4", "web", "manga", "pod"}) {
     INFO(name);
     const StyleSheet sheet = StyleSheet::load(name, {kStyles});
     CHECK(sheet.name() == name);

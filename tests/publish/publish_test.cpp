@@ -138,7 +138,7 @@ std::pair<int, int> pngSize(const std::filesystem::path& path) {
   return {word(16), word(20)};
 }
 
-const std::vector<std::string> kShippedStyles = {"classic", "a4", "web", "manga"};
+const std::vector<std::string> kShippedStyles = {"classic", "a4", "web", "manga", "pod"};
 
 }  // namespace
 
@@ -179,6 +179,63 @@ TEST_CASE("the PDF's dates are in the D: form, its keywords name the session, it
   CHECK(objects.output.find("/OutputConditionIdentifier (sRGB IEC61966-2.1)") != std::string::npos);
   // The profile itself, as the ICC header says: an RGB display profile.
   CHECK(objects.output.find("mntrRGB XYZ ") != std::string::npos);
+}
+
+// The four numbers of a "Page    N Name:  llx lly urx ury" line of `pdfinfo -box -f -l`.
+std::vector<double> pageBox(const std::string& output, int page, const std::string& name) {
+  std::istringstream lines(output);
+  const std::string prefix =
+      "Page " + std::string(page < 10 ? "   " : "  ") + std::to_string(page) + " " + name + ":";
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream numbers(line.substr(prefix.size()));
+    std::vector<double> box;
+    for (double value; numbers >> value;) box.push_back(value);
+    return box;
+  }
+  return {};
+}
+
+TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
+  const Published& p = published("pod");
+  const Shell info = shell("pdfinfo " + quoted(pdfOf(p)));
+  const int pages = std::stoi(field(info.output, "Pages"));
+  CHECK(pages % 4 == 0);
+  CHECK(pages > 1);
+  const Shell boxes =
+      shell("pdfinfo -box -f 1 -l " + std::to_string(pages) + " " + quoted(pdfOf(p)));
+  INFO(boxes.output);
+  for (int page = 1; page <= pages; ++page) {
+    // Trim plus the outside bleed: 477 + 9 by 738 + 2 x 9; the trim away from the spine.
+    CHECK(pageBox(boxes.output, page, "MediaBox") == std::vector<double>{0, 0, 486, 756});
+    const double left = page % 2 == 1 ? 0 : 9;  // a right-hand page, then a left-hand one
+    CHECK(pageBox(boxes.output, page, "TrimBox") == std::vector<double>{left, 9, left + 477, 747});
+  }
+  // The interior starts with the story; an end page and blank pages pad it.
+  const Shell first = shell("pdftotext -f 1 -l 1 " + quoted(pdfOf(p)) + " -");
+  CHECK(first.output.find("GREEN IN") == std::string::npos);
+  const int story = static_cast<int>(
+      std::count_if(p.book.pages.begin(), p.book.pages.end(),
+                    [](const BookPage& page) { return page.kind == PageKind::kStory; }));
+  CHECK(pages == (story + 3) / 4 * 4);
+  const Shell text = shell("pdftotext " + quoted(pdfOf(p)) + " -");
+  CHECK((lower(text.output).find("the end") != std::string::npos) == (story % 4 != 0));
+
+  const std::filesystem::path cover = p.bookDir / (p.result.id + "-cover.pdf");
+  REQUIRE(std::filesystem::exists(cover));
+  CHECK(shell("qpdf --check " + quoted(cover)).status == 0);
+  const Shell spread = shell("pdfinfo -box " + quoted(cover));
+  INFO(spread.output);
+  CHECK(field(spread.output, "Pages") == "1");
+  const double spine = pages * 0.002252 * 72;
+  std::istringstream media(field(spread.output, "MediaBox"));
+  std::vector<double> box;
+  for (double value; media >> value;) box.push_back(value);
+  REQUIRE(box.size() == 4);
+  CHECK(box[2] == Approx(2 * 477 + spine + 2 * 9).margin(0.01));
+  CHECK(box[3] == Approx(738 + 2 * 9).margin(0.01));
+  const Shell back = shell("pdftotext " + quoted(cover) + " -");
+  CHECK(back.output.find("story of") != std::string::npos);  // the summary on the back
 }
 
 TEST_CASE("every font in the PDF is embedded") {

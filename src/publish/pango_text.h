@@ -1,0 +1,36 @@
+// Text on Cairo with Pango, as every page painter draws it: layouts at 72 dpi with unhinted
+// metrics (the PDF, the SVG and the PNG break lines in the same places).
+#pragma once
+
+#include <cairo.h>
+#include <pango/pangocairo.h>
+
+#include <memory>
+#include <string>
+
+#include "publish/publish_style.h"
+
+namespace gamecomic::publish {
+
+struct LayoutDeleter {
+  void operator()(PangoLayout* layout) const { g_object_unref(layout); }
+};
+using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
+
+void setColor(cairo_t* cr, const Color& color);
+
+// A layout of text in the families at size points, bold or not, upper-cased or not, wrapping
+// at word boundaries (and inside a word too long for its line).
+LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families, double size,
+                     bool bold, bool upper);
+
+struct Extent {
+  double width = 0;
+  double height = 0;
+};
+Extent extentOf(PangoLayout* layout);
+
+// "Comic Neue, DejaVu Sans": a family and the style's fallback.
+std::string familyList(const LetteringStyle& lettering, const std::string& first);
+
+}  // namespace gamecomic::publish
