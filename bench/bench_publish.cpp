@@ -44,6 +44,7 @@ void publishOnce(benchmark::State& state, const std::string& styleName,
   const auto styles = testing::sourceDir() / "styles";
   const auto templates = testing::sourceDir() / "templates" / "html";
   size_t pages = 0;
+  double pdfBytes = 0;
   for (auto _ : state) {
     const StyleSheet sheet = StyleSheet::load(styleName, {styles});
     Book book = layoutFor(sheet, f.panels);
@@ -62,8 +63,12 @@ void publishOnce(benchmark::State& state, const std::string& styleName,
       publish::writeGallery({done}, publish::readPublishStyle(sheet), templates, options.outDir);
     }
     benchmark::DoNotOptimize(done.files.size());
+    if (!done.pdf.empty())
+      pdfBytes = static_cast<double>(std::filesystem::file_size(options.outDir / done.pdf));
   }
   state.counters["pages"] = static_cast<double>(pages);
+  if (pdfBytes > 0)
+    state.counters["pdf_kB_per_page"] = pdfBytes / 1000 / static_cast<double>(pages);
   state.counters["s_per_page"] =
       benchmark::Counter(static_cast<double>(pages), benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
@@ -100,6 +105,7 @@ BENCHMARK_CAPTURE(BM_PublishEveryFormat, classic, "classic")
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, a4, "a4")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, web, "web")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishEveryFormat, manga, "manga")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PublishEveryFormat, pod, "pod")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishOneFormat, pdf, "pdf")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishOneFormat, svg, "svg")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishOneFormat, png, "png")->Unit(benchmark::kSecond)->Iterations(1);

@@ -415,8 +415,8 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
         if (needed == data.needs.end()) continue;
         need = needed->second;
       }
-      // In quarters, so that the file says its scale plainly.
-      const double scale = std::ceil(need.scale * 4 - 1e-9) / 4;
+      // In eighths, so that the file says its scale plainly.
+      const double scale = std::ceil(need.scale * 8 - 1e-9) / 8;
       PanelPrint print;
       print.scale = scale;
       print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));

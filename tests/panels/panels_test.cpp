@@ -181,19 +181,28 @@ TEST_CASE("a picture placed larger is rendered again once, at the largest size a
   addPrints(script, session, views, smallPanels(), a, first, cache);
   addPrints(script, session, views, smallPanels(), b, second, cache);
   REQUIRE(views.calls().size() == before + 1);
-  CHECK(views.calls().back().width == 720);  // 320 x 2.25, the next quarter up
-  CHECK(views.calls().back().height == 540);
+  CHECK(views.calls().back().width == 680);  // 320 x 2.125, the next eighth up
+  CHECK(views.calls().back().height == 510);
   CHECK(cache.printsRendered() == 1);
+  // A panel far wider than the second picture reaches 40 pixels past it on either side: the
+  // print at the picture's own scale covers it, centred on it.
+  cache.needPrint(second / b.panels[1].image, 1.0, 40.2, 0);
+  addPrints(script, session, views, smallPanels(), b, second, cache);
+  REQUIRE(b.panels[1].prints.size() == 1);
+  CHECK(b.panels[1].prints[0].width == 400);
+  CHECK(b.panels[1].prints[0].height == 240);
+  CHECK(b.panels[1].prints[0].x == Approx(-40));
+  CHECK(b.panels[1].prints[0].area().right() == Approx(360));
   REQUIRE(a.panels[0].prints.size() == 1);
-  CHECK(a.panels[0].prints[0].image == "s01-f001@2.25x.png");
-  CHECK(a.panels[0].prints[0].width == 720);
+  CHECK(a.panels[0].prints[0].image == "s01-f001@2.125x.png");
+  CHECK(a.panels[0].prints[0].width == 680);
   CHECK(a.panels[1].prints.empty());
   CHECK(readWholeFile(first / a.panels[0].prints[0].image) ==
         readWholeFile(second / b.panels[0].prints[0].image));
   // panels.xml names the print, and reads back with it.
   const PanelSet read = readPanelSet(second / "panels.xml");
   REQUIRE(read.panels[0].prints.size() == 1);
-  CHECK(read.panels[0].prints[0].height == 540);
+  CHECK(read.panels[0].prints[0].height == 510);
 }
 
 }  // namespace
