@@ -366,6 +366,30 @@ TEST_CASE("a panel far wider than its picture keeps three quarters of it, reachi
   CHECK(same.x == Approx(0));
 }
 
+TEST_CASE("with pictures rendered to cover their panels every panel keeps 60% of its picture") {
+  for (const std::string name : {"classic", "a4", "manga", "pod"}) {
+    LayoutStyle style = styleNamed(name);
+    style.keepPicture = 0.75;
+    const PanelSet panels = mixedPanels(120, 7);
+    const Book book = layout::layoutBook(panels, style, 5);
+    int placed = 0;
+    for (const BookPage& page : book.pages) {
+      std::vector<BookPanel> all = page.art;
+      for (const BookRow& row : page.rows)
+        all.insert(all.end(), row.panels.begin(), row.panels.end());
+      for (const BookPanel& panel : all) {
+        const Rect& c = panel.crop;
+        const double w = std::min(800.0, c.right()) - std::max(0.0, c.x);
+        const double h = std::min(600.0, c.bottom()) - std::max(0.0, c.y);
+        INFO(name << " " << panel.panel << " ratio " << panel.ratio);
+        CHECK(w * h / (800.0 * 600.0) >= 0.6 - 1e-9);
+        ++placed;
+      }
+    }
+    CHECK(placed > 120);
+  }
+}
+
 TEST_CASE("a right-to-left book puts the first panel of a row at the right") {
   const Book book = layout::layoutBook(mixedPanels(40), styleNamed("manga"), 1);
   const BookRow& row = book.pages.at(1).rows.at(0);
