@@ -54,6 +54,8 @@ void writePanel(tinyxml2::XMLPrinter& out, const BookPanel& panel, const char* e
     out.OpenElement("balloon");
     out.PushAttribute("kind", kBalloonKinds[static_cast<size_t>(balloon.kind)].c_str());
     if (!balloon.speaker.empty()) out.PushAttribute("speaker", balloon.speaker.c_str());
+    if (!balloon.speakerName.empty())
+      out.PushAttribute("speaker-name", balloon.speakerName.c_str());
     pushRect(out, balloon.box, "");
     if (balloon.tail) {
       pushNumber(out, "tail-x", balloon.tail->x);
@@ -86,6 +88,7 @@ BookPanel readPanel(const tinyxml2::XMLElement& element, const std::string& file
     Balloon balloon;
     balloon.kind = static_cast<BalloonKind>(b.choice("kind", kBalloonKinds, 0));
     balloon.speaker = b.text("speaker");
+    balloon.speakerName = b.text("speaker-name");
     balloon.box = readRect(b, "");
     const auto tailX = b.optionalNumber("tail-x", -kLimit, kLimit);
     const auto tailY = b.optionalNumber("tail-y", -kLimit, kLimit);
@@ -153,6 +156,7 @@ void writeBook(const Book& book, const std::filesystem::path& path) {
     out.OpenElement("scene");
     out.PushAttribute("title", scene.title.c_str());
     out.PushAttribute("zone", scene.zone.c_str());
+    if (!scene.zoneName.empty()) out.PushAttribute("zone-name", scene.zoneName.c_str());
     out.PushAttribute("start", scene.startTick);
     out.PushAttribute("end", scene.endTick);
     out.CloseElement();
@@ -244,6 +248,7 @@ Book readBook(const std::filesystem::path& path) {
       PanelScene scene;
       scene.title = s.text("title");
       scene.zone = s.text("zone");
+      scene.zoneName = s.text("zone-name");
       scene.startTick = static_cast<int>(s.integer("start", 0, 0, 2'000'000'000));
       scene.endTick =
           static_cast<int>(s.integer("end", scene.startTick, scene.startTick, 2'000'000'000));

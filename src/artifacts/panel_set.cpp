@@ -50,6 +50,7 @@ Balloon readBalloon(const tinyxml2::XMLElement& element, const std::string& file
   Balloon balloon;
   balloon.kind = static_cast<BalloonKind>(fields.choice("kind", kBalloonKinds, 0));
   balloon.speaker = fields.text("speaker");
+  balloon.speakerName = fields.text("speaker-name");
   balloon.box = readRect(fields, 1e6);
   const auto tailX = fields.optionalNumber("tail-x", -1e6, 1e6);
   const auto tailY = fields.optionalNumber("tail-y", -1e6, 1e6);
@@ -203,6 +204,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
       PanelScene entry;
       entry.title = scene.text("title");
       entry.zone = scene.text("zone");
+      entry.zoneName = scene.text("zone-name");
       entry.startTick = static_cast<int>(scene.integer("start", 0, 0, 2'000'000'000));
       entry.endTick =
           static_cast<int>(scene.integer("end", entry.startTick, entry.startTick, 2'000'000'000));
@@ -239,6 +241,7 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
     out.OpenElement("scene");
     out.PushAttribute("title", scene.title.c_str());
     out.PushAttribute("zone", scene.zone.c_str());
+    if (!scene.zoneName.empty()) out.PushAttribute("zone-name", scene.zoneName.c_str());
     out.PushAttribute("start", scene.startTick);
     out.PushAttribute("end", scene.endTick);
     out.CloseElement();
@@ -272,6 +275,8 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
       out.OpenElement("balloon");
       out.PushAttribute("kind", balloonKindName(balloon.kind));
       if (!balloon.speaker.empty()) out.PushAttribute("speaker", balloon.speaker.c_str());
+      if (!balloon.speakerName.empty())
+        out.PushAttribute("speaker-name", balloon.speakerName.c_str());
       writeRect(out, balloon.box);
       if (balloon.tail) {
         out.PushAttribute("tail-x", formatNumber(balloon.tail->x).c_str());

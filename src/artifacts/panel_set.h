@@ -41,6 +41,8 @@ struct Balloon {
   Rect box;                   // the balloon's body
   std::optional<Point> tail;  // tip of the tail, at the speaker's mouth
   double fontSize = 0;        // in image pixels; 0 lets the style sheet decide
+  std::string speakerName;    // the speaker's name, for words about the balloon (alt text,
+                              // transcript, comic-library metadata); empty: unknown
 };
 
 // B, S, F, N of the paper's §8.
@@ -90,9 +92,10 @@ struct Panel {
 
 struct PanelScene {
   std::string title;  // "In the courtyard"
-  std::string zone;
+  std::string zone;   // its id
   int startTick = 0;
   int endTick = 0;
+  std::string zoneName;  // "the courtyard"; empty: unknown
 };
 
 struct PanelSet {

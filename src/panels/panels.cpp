@@ -300,8 +300,10 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   std::vector<EntityState> state;
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const director::SceneDirective& sceneDirective = script.scenes[s];
+    const int zone = session.findZone(sceneDirective.zone);
     set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone,
-                          sceneDirective.start, sceneDirective.end});
+                          sceneDirective.start, sceneDirective.end,
+                          zone >= 0 ? session.zones[static_cast<size_t>(zone)].name : ""});
     letterer.resetSides();
     std::vector<lettering::Utterance> carried;
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
@@ -349,6 +351,11 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         lettering::LetteredPanel lettered = letterer.letterPanel(
             {config.width, config.height, foreground.mask, foreground.entities}, utterances);
         panel.balloons = std::move(lettered.balloons);
+        for (Balloon& balloon : panel.balloons) {
+          const int speaker = session.findEntity(balloon.speaker);
+          if (speaker >= 0)
+            balloon.speakerName = session.entities[static_cast<size_t>(speaker)].name;
+        }
         set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
         // The next frame of the scene may be the equivalent frame that goes on with the words.

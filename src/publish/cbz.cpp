@@ -1,4 +1,4 @@
-// The comic book archive: pages 0001.png... stored uncompressed in reading order, and
+// The comic book archive: pages 0001.jpg... stored uncompressed in reading order, and
 // ComicInfo.xml (the Anansi v2.0 schema, whose elements are a sequence: order matters).
 #include <tinyxml2.h>
 #include <zip.h>
@@ -39,38 +39,83 @@ std::string joinUnique(const std::vector<std::string>& values) {
   return out;
 }
 
-}  // namespace
+// What both the ComicInfo.xml and the ComicBookInfo of the ZIP comment say.
+struct ComicMetadata {
+  std::string who;     // the point of view's name
+  std::string title;   // the level's name
+  std::string series;  // one per session and point of view: "MAP01: Green"
+  std::string summary;
+  std::vector<std::string> characters;  // names, the point of view first
+  std::vector<std::string> locations;   // zone names, as the scenes go
+};
 
-std::string comicInfoXml(const Book& book, const PublishStyle& style,
-                         const std::vector<PageImage>& pages, const BookDate& date) {
-  const std::string who = bidiIsolated(book.povName.empty() ? book.pov : book.povName);
-  std::vector<std::string> characters{who};
-  std::vector<std::string> locations;
+ComicMetadata comicMetadata(const Book& book) {
+  ComicMetadata meta;
+  meta.who = bidiIsolated(book.povName.empty() ? book.pov : book.povName);
+  meta.title = book.levelOfDetail > 0 ? levelOfDetailWords(book.levelOfDetail)
+               : book.title.empty()   ? std::string("A GameComic")
+                                      : book.title;
+  meta.series = (book.map.empty() ? std::string("GameComic") : book.map) + ": " + meta.who;
+  meta.summary = meta.who + "'s story of " +
+                 (book.session.empty() ? std::string("a game session") : book.session) +
+                 (book.map.empty() ? "" : " on " + book.map) + ", " +
+                 levelOfDetailWords(book.levelOfDetail) + ".";
+  meta.characters.push_back(meta.who);
   for (const auto& page : book.pages) {
     for (const auto& row : page.rows) {
       for (const auto& panel : row.panels) {
         for (const auto& balloon : panel.balloons) {
-          if (balloon.speaker == book.pov) continue;
-          characters.push_back(balloon.speaker);
+          if (balloon.speaker == book.pov || balloon.speakerName.empty()) continue;
+          meta.characters.push_back(bidiIsolated(balloon.speakerName));
         }
       }
     }
   }
   for (const auto& scene : book.scenes)
-    locations.push_back(scene.zone.empty() ? scene.title : scene.zone);
+    meta.locations.push_back(!scene.zoneName.empty() ? scene.zoneName : scene.title);
+  return meta;
+}
+
+// ComicBookInfo 1.0 (the JSON that Calibre and ComicRack read from a CBZ's ZIP comment).
+std::string comicBookInfo(const Book& book, const PublishStyle& style, const BookDate& date) {
+  const ComicMetadata meta = comicMetadata(book);
+  std::string tags;
+  for (const std::string& tag : {std::string("GameComic"), book.map, style.genre}) {
+    if (!tag.empty()) tags += (tags.empty() ? "" : ", ") + jsonQuoted(tag);
+  }
+  std::string json = "{\"appID\": \"GameComic\", \"lastModified\": " + jsonQuoted(date.iso()) +
+                     ", \"ComicBookInfo/1.0\": {";
+  json += "\"series\": " + jsonQuoted(meta.series);
+  json += ", \"title\": " + jsonQuoted(meta.title);
+  if (book.levelOfDetail > 0) json += ", \"issue\": " + std::to_string(book.levelOfDetail);
+  json += ", \"publicationYear\": " + std::to_string(date.year);
+  json += ", \"publicationMonth\": " + std::to_string(date.month);
+  if (!style.publisher.empty()) json += ", \"publisher\": " + jsonQuoted(style.publisher);
+  json += ", \"genre\": " + jsonQuoted(style.genre);
+  json += ", \"language\": " + jsonQuoted(style.language);
+  json += ", \"comments\": " + jsonQuoted(meta.summary);
+  json +=
+      ", \"credits\": [{\"person\": \"GameComic\", \"role\": \"Writer\", \"primary\": true}, "
+      "{\"person\": \"GameComic\", \"role\": \"Artist\"}]";
+  json += ", \"tags\": [" + tags + "]}}";
+  return json;
+}
+
+}  // namespace
+
+std::string comicInfoXml(const Book& book, const PublishStyle& style,
+                         const std::vector<PageImage>& pages, const BookDate& date) {
+  const ComicMetadata meta = comicMetadata(book);
 
   tinyxml2::XMLPrinter out;
   out.PushHeader(false, true);
   out.OpenElement("ComicInfo");
   out.PushAttribute("xmlns:xsi", "http://www.w3.org/2001/XMLSchema-instance");
   out.PushAttribute("xmlns:xsd", "http://www.w3.org/2001/XMLSchema");
-  element(out, "Title", book.title.empty() ? "A GameComic" : book.title);
-  element(out, "Series", book.map.empty() ? std::string("GameComic") : "GameComic: " + book.map);
+  element(out, "Title", meta.title);
+  element(out, "Series", meta.series);
   if (book.levelOfDetail > 0) element(out, "Number", std::to_string(book.levelOfDetail));
-  element(out, "Summary",
-          who + "'s story of " + (book.session.empty() ? "a game session" : book.session) +
-              (book.map.empty() ? "" : " on " + book.map) + ", " +
-              levelOfDetailWords(book.levelOfDetail) + ".");
+  element(out, "Summary", meta.summary);
   element(out, "Year", date.year);
   element(out, "Month", date.month);
   element(out, "Day", date.day);
@@ -82,15 +127,16 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
   element(out, "LanguageISO", style.language);
   element(out, "BlackAndWhite", book.geometry.grayscale ? "Yes" : "No");
   element(out, "Manga", book.geometry.rightToLeft ? "YesAndRightToLeft" : "No");
-  element(out, "Characters", joinUnique(characters));
-  element(out, "Locations", joinUnique(locations));
+  element(out, "Characters", joinUnique(meta.characters));
+  element(out, "Locations", joinUnique(meta.locations));
+  element(out, "AgeRating", style.ageRating);
   out.OpenElement("Pages");
   for (size_t i = 0; i < pages.size() && i < book.pages.size(); ++i) {
     const BookPage& page = book.pages[i];
     out.OpenElement("Page");
     out.PushAttribute("Image", static_cast<int>(i));
     if (page.kind == PageKind::kTitle) out.PushAttribute("Type", "FrontCover");
-    out.PushAttribute("ImageSize", static_cast<int64_t>(pages[i].png.size()));
+    out.PushAttribute("ImageSize", static_cast<int64_t>(pages[i].bytes.size()));
     if (!page.scenesStarting.empty()) {
       const int scene = page.scenesStarting.front();
       const std::string mark =
@@ -146,8 +192,12 @@ void writeCbz(const std::filesystem::path& path, const Book& book, const Publish
     zip_file_set_mtime(archive, entry, mtime, 0);
   };
   try {
-    for (const auto& page : pages) add(page.name, page.png, true);
+    for (const auto& page : pages) add(page.name, page.bytes, true);
     add("ComicInfo.xml", info, false);
+    const std::string comment = comicBookInfo(book, style, date);
+    if (zip_set_archive_comment(archive, comment.data(),
+                                static_cast<zip_uint16_t>(comment.size())) != 0)
+      throw std::runtime_error(std::string("libzip: ") + zip_strerror(archive));
   } catch (...) {
     zip_discard(archive);
     throw;

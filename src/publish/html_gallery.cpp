@@ -56,10 +56,12 @@ std::string cssColor(const Color& color) {
   return text;
 }
 
-std::string speakerName(const Book& book, const std::string& speaker) {
-  if (speaker.empty()) return "Someone";
-  if (speaker == book.pov && !book.povName.empty()) return bidiIsolated(book.povName);
-  return bidiIsolated(speaker);
+std::string speakerName(const Book& book, const std::string& speaker,
+                        const std::string& name = "") {
+  if (!name.empty()) return bidiIsolated(name);
+  if (!speaker.empty() && speaker == book.pov)
+    return bidiIsolated(book.povName.empty() ? book.pov : book.povName);
+  return "Someone";  // another's id is no name to read out
 }
 
 // What a page shows and says, in reading order.
@@ -77,7 +79,7 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
       } else if (balloon.kind == BalloonKind::kSound) {
         words.set("who", "Sound:");
       } else {
-        words.set("who", speakerName(book, balloon.speaker) +
+        words.set("who", speakerName(book, balloon.speaker, balloon.speakerName) +
                              (balloon.kind == BalloonKind::kThought   ? " thinks:"
                               : balloon.kind == BalloonKind::kWhisper ? " whispers:"
                               : balloon.kind == BalloonKind::kShout   ? " shouts:"
@@ -151,8 +153,19 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     data.set("pageName", pageName(*page.page));
     data.set("pageCount", std::to_string(pages.size()));
     data.set("position", std::to_string(i + 1));
-    data.set("prev", i > 0 ? pages[i - 1].file : std::string());
-    data.set("next", i + 1 < pages.size() ? pages[i + 1].file : std::string());
+    // No link where there is no page to go to (a false section, not an empty href).
+    data.set("prevFile", i > 0 ? pages[i - 1].file : std::string());
+    data.set("nextFile", i + 1 < pages.size() ? pages[i + 1].file : std::string());
+    if (i > 0) {
+      data.set("prev", pages[i - 1].file);
+    } else {
+      data.set("prev", false);
+    }
+    if (i + 1 < pages.size()) {
+      data.set("next", pages[i + 1].file);
+    } else {
+      data.set("next", false);
+    }
     data.set("first", pages.front().file);
     data.set("last", pages.back().file);
     data.set("pageTicks", pageTicks);

@@ -41,8 +41,8 @@ std::string finishCoverPdf(const std::string& cairoPdf, const Book& book, double
 
 // One page as the CBZ and the HTML reader see it.
 struct PageImage {
-  std::string name;  // "0001.png"
-  std::string png;   // the bytes
+  std::string name;   // "0001.jpg"
+  std::string bytes;  // the encoded picture
   int width = 0;
   int height = 0;
 };

@@ -276,6 +276,10 @@ ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, d
 }
 
 std::string altText(const BookPanel& panel) {
+  // Whoever says it by name; an id is no name to read out.
+  auto speakerOf = [](const Balloon& balloon) {
+    return balloon.speakerName.empty() ? std::string("Someone") : bidiIsolated(balloon.speakerName);
+  };
   std::string alt = panel.description.empty() ? "A panel" : panel.description;
   for (const auto& balloon : panel.balloons) {
     if (balloon.kind == BalloonKind::kSound) {
@@ -283,8 +287,7 @@ std::string altText(const BookPanel& panel) {
     } else if (balloon.kind == BalloonKind::kCaption) {
       alt += ". Caption: " + balloon.text;
     } else {
-      alt += ". " + (balloon.speaker.empty() ? std::string("Someone") : balloon.speaker) + ": " +
-             balloon.text;
+      alt += ". " + speakerOf(balloon) + ": " + balloon.text;
     }
   }
   return alt;
@@ -457,12 +460,17 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       }
       cairo_surface_flush(raster.get());
       if (png || cbz) {
-        PageImage image{pageName(index, "png"), encodePng(raster.get()), pixelWidth, pixelHeight};
         if (png) {
-          writeFileAtomically(bookDir / "png" / image.name, image.png);
-          published.files.push_back(prefix + "png/" + image.name);
+          const std::string name = pageName(index, "png");
+          writeFileAtomically(bookDir / "png" / name, encodePng(raster.get()));
+          published.files.push_back(prefix + "png/" + name);
         }
-        if (cbz) cbzPages.push_back(std::move(image));
+        // Comic readers take JPEG pages: a quarter of PNG's bytes; gray for gray books.
+        if (cbz) {
+          cbzPages.push_back({pageName(index, "jpg"),
+                              encodeJpeg(raster.get(), style.cbzJpegQuality, g.grayscale),
+                              pixelWidth, pixelHeight});
+        }
       }
       if (html) {
         ReaderPage reader;

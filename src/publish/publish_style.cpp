@@ -104,6 +104,12 @@ PublishStyle readPublishStyle(const StyleSheet& sheet) {
   StrictTable cbz = sheet.section("cbz");
   style.publisher = cbz.string("publisher", style.publisher);
   style.genre = cbz.string("genre", style.genre);
+  style.ageRating = cbz.choice("age-rating", style.ageRating,
+                               {"Unknown", "Adults Only 18+", "Early Childhood", "Everyone",
+                                "Everyone 10+", "G", "Kids to Adults", "M", "MA15+", "Mature 17+",
+                                "PG", "R18+", "Rating Pending", "Teen", "X18+"});
+  style.cbzJpegQuality =
+      static_cast<int>(cbz.integer("jpeg-quality", style.cbzJpegQuality, {1, 100}));
   cbz.finish();
   return style;
 }

@@ -56,6 +56,8 @@ struct PublishStyle {
   // [cbz]
   std::string publisher;  // ComicInfo Publisher, empty for none
   std::string genre = "Action";
+  std::string ageRating = "Teen";  // ComicInfo AgeRating, one of the v2.0 schema's words
+  int cbzJpegQuality = 90;         // CBZ pages are JPEG at this quality
 };
 
 // Reads the publishing sections; InputError for a bad or unknown key.

@@ -91,6 +91,18 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
     CHECK(fs::exists(dir / "first" / file));
   }
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+  // The reader names speakers by name, never by id, and has no link to nowhere.
+  int readerPages = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "first/green-lod3/reader")) {
+    if (entry.path().extension() != ".html") continue;
+    const std::string html = readWholeFile(entry.path());
+    INFO(entry.path().string());
+    CHECK(html.find("href=\"\"") == std::string::npos);
+    CHECK(html.find(". green: ") == std::string::npos);
+    CHECK(html.find(". blue: ") == std::string::npos);
+    ++readerPages;
+  }
+  CHECK(readerPages > 2);
   // Every picture of the PDF is at 300 ppi where it is placed, the cover art included: the
   // pictures placed larger than they were rendered were rendered again larger.
   CHECK(first.printsRendered > 0);

@@ -385,16 +385,35 @@ TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the sc
     zip_t* archive = zip_open(cbz.c_str(), ZIP_RDONLY, &error);
     REQUIRE(archive);
     const zip_int64_t entries = zip_get_num_entries(archive, 0);
-    REQUIRE(entries == static_cast<zip_int64_t>(p.book.pages.size() + 1));
+    // Every page but the blank pages that pad a printed book.
+    const auto screenPages =
+        std::count_if(p.book.pages.begin(), p.book.pages.end(),
+                      [](const BookPage& b) { return b.kind != PageKind::kBlank; });
+    REQUIRE(entries == static_cast<zip_int64_t>(screenPages + 1));
     for (zip_int64_t i = 0; i + 1 < entries; ++i) {
       zip_stat_t stat;
       REQUIRE(zip_stat_index(archive, static_cast<zip_uint64_t>(i), 0, &stat) == 0);
       char expected[32];
-      std::snprintf(expected, sizeof expected, "%04lld.png", static_cast<long long>(i + 1));
+      std::snprintf(expected, sizeof expected, "%04lld.jpg", static_cast<long long>(i + 1));
       CHECK(std::string(stat.name) == expected);
       CHECK(stat.comp_method == ZIP_CM_STORE);
     }
+    // The ComicBookInfo that Calibre and ComicRack read, in the archive's comment.
+    int length = 0;
+    const char* comment = zip_get_archive_comment(archive, &length, ZIP_FL_ENC_RAW);
+    REQUIRE(comment);
+    const std::string info(comment, static_cast<size_t>(length));
+    CHECK(info.find("\"ComicBookInfo/1.0\": {\"series\": \"MAP01: Green\"") != std::string::npos);
+    CHECK(info.find("\"issue\": 2") != std::string::npos);
     zip_close(archive);
+    // Pages are JPEG, one channel for a gray book.
+    const std::string first = zipEntry(cbz, "0001.jpg");
+    REQUIRE(first.size() > 200);
+    CHECK(static_cast<unsigned char>(first[0]) == 0xFF);
+    CHECK(static_cast<unsigned char>(first[1]) == 0xD8);
+    const size_t frame = first.find("\xFF\xC0");
+    REQUIRE(frame != std::string::npos);
+    CHECK(static_cast<int>(first[frame + 9]) == (style == "manga" ? 1 : 3));
     const std::string xml = zipEntry(cbz, "ComicInfo.xml");
     const auto extracted = p.root / "ComicInfo.xml";
     writeFileAtomically(extracted, xml);
@@ -404,8 +423,10 @@ TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the sc
     INFO(xml << "\n" << valid.output);
     CHECK(valid.status == 0);
     CHECK(xml.find("<Page Image=\"0\" Type=\"FrontCover\"") != std::string::npos);
-    CHECK(xml.find("<PageCount>" + std::to_string(p.book.pages.size()) + "</PageCount>") !=
+    CHECK(xml.find("<PageCount>" + std::to_string(screenPages) + "</PageCount>") !=
           std::string::npos);
+    CHECK(xml.find("<Series>MAP01: Green</Series>") != std::string::npos);
+    CHECK(xml.find("<AgeRating>Teen</AgeRating>") != std::string::npos);
     CHECK(xml.find(style == "manga" ? "<Manga>YesAndRightToLeft</Manga>" : "<Manga>No</Manga>") !=
           std::string::npos);
   }
