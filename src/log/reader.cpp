@@ -276,6 +276,9 @@ class SessionParser {
     }
     session_.source = file_;
     session_.tickrate = static_cast<int>(attributes.integer("tickrate", 1, 1000).value_or(35));
+    session_.date = attributes.text("date");
+    if (!session_.date.empty() && !isIsoDate(session_.date))
+      attributes.fail("date '" + session_.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
     attributes.rejectUnclaimed();
 
     // Zones and entities come in any order among themselves: the zones first, so that an

@@ -125,6 +125,7 @@ struct Tick {
 struct Session {
   std::string source;  // the file it was read from, for messages
   int tickrate = 35;   // ticks per second
+  std::string date;    // when it was played, "YYYY-MM-DD[Thh:mm:ss]"; empty when unknown
   WorldRef world;
   std::vector<Zone> zones;
   std::vector<Entity> entities;

@@ -28,6 +28,7 @@ class LogPrinter {
     text("format", "gamecomic-log");
     number("version", kLogFormatVersion);
     number("tickrate", session_.tickrate);
+    if (!session_.date.empty()) text("date", session_.date);
     printer_.OpenElement("world");
     text("engine", session_.world.engine);
     text("wad", session_.world.wad);

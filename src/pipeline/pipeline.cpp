@@ -59,7 +59,7 @@ BooksRecord recordOf(const Session& session, const BookRequest& request) {
   record.wad = session.world.wad;
   record.map = session.world.map;
   record.seconds = session.seconds();
-  record.date = request.date;
+  record.date = request.date.empty() ? session.date : request.date;
   for (const Entity& entity : session.entities) {
     if (entity.entityClass == "player") record.players.push_back({entity.id, entity.name});
   }
@@ -113,6 +113,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   for (const std::string& pov : request.povs) {
     if (std::find(povs.begin(), povs.end(), pov) == povs.end()) povs.push_back(pov);
   }
+  // When the session was played: --date, else the log's own date.
+  const std::string date = request.date.empty() ? session.date : request.date;
   if (povs.empty()) {
     for (const Entity& entity : session.entities) {
       if (entity.entityClass == "player") povs.push_back(entity.id);
@@ -219,7 +221,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       entry.book = layout::layoutBook(entry.panels, layoutStyle, request.seed);
       entry.book.panelsFile = "panels/panels.xml";
       entry.book.styleSheet = request.styleSheet;
-      if (!request.date.empty()) entry.book.date = request.date;
+      if (!date.empty()) entry.book.date = date;
       writeBook(entry.book, dir / "book.xml");
       entry.directing = std::move(directing);
       entry.id = publish::bookIdFor(entry.book);

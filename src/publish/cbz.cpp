@@ -55,6 +55,9 @@ ComicMetadata comicMetadata(const Book& book) {
   meta.title = book.levelOfDetail > 0 ? levelOfDetailWords(book.levelOfDetail)
                : book.title.empty()   ? std::string("A GameComic")
                                       : book.title;
+  if (!meta.title.empty() && meta.title[0] >= 'a' && meta.title[0] <= 'z')
+    meta.title[0] = static_cast<char>(meta.title[0] - 'a' + 'A');  // "Level 2 of 4: …"
+
   meta.series = (book.map.empty() ? std::string("GameComic") : book.map) + ": " + meta.who;
   meta.summary = meta.who + "'s story of " +
                  (book.session.empty() ? std::string("a game session") : book.session) +

@@ -56,6 +56,16 @@ TEST_CASE("a well-formed log is read into a typed session") {
   CHECK(event.loc.line == 9);
 }
 
+TEST_CASE("a log may say when the session was played") {
+  std::string text = withBody("");
+  const std::string root = "tickrate=\"35\"";
+  text.replace(text.find(root), root.size(), root + " date=\"2026-03-14T15:09:26\"");
+  CHECK(parseSession(text, "s.xml").date == "2026-03-14T15:09:26");
+  std::string bad = withBody("");
+  bad.replace(bad.find(root), root.size(), root + " date=\"14/03/2026\"");
+  CHECK(errorOf(bad) == "s.xml:2: date '14/03/2026' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
+}
+
 TEST_CASE("an empty file is refused") {
   CHECK(errorOf("") == "s.xml: the file is empty, not a session log");
   CHECK(errorOf("  \n") == "s.xml: the file is empty, not a session log");
