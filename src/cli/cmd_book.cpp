@@ -79,9 +79,12 @@ void printSummary(const pipeline::BookSummary& summary, const fs::path& output) 
 }
 
 pipeline::BookSummary runBooks(const pipeline::BookRequest& request) {
-  ProgressBar bar("book", 1000);
-  const auto summary = pipeline::makeBooks(
-      request, [&bar](int done, int total) { bar.update(1000L * done / total); });
+  // A bar on a terminal, a line a stage otherwise.
+  ProgressBar bar("book", 1000, true);
+  const auto summary =
+      pipeline::makeBooks(request, [&bar](const std::string& stage, int done, int total) {
+        bar.update(1000L * done / std::max(1, total), stage);
+      });
   bar.finish();
   return summary;
 }

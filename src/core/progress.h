@@ -1,4 +1,5 @@
-// A progress bar for long stages, drawn on stderr only when stderr is a terminal.
+// A progress bar for long stages, drawn on stderr only when stderr is a terminal; with
+// `lines`, a plain line for each new stage when it is not (a log file, a batch job).
 #pragma once
 
 #include <string>
@@ -7,13 +8,15 @@ namespace gamecomic {
 
 class ProgressBar {
  public:
-  // total: the number of steps. The bar is silent unless stderr is a terminal.
-  ProgressBar(std::string label, long total);
+  // total: the number of steps. The bar is silent unless stderr is a terminal or `lines`.
+  ProgressBar(std::string label, long total, bool lines = false);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void update(long done);
+  // The same, now at the stage `label` ("rendering green-lod2").
+  void update(long done, const std::string& label);
   void finish();
 
  private:
@@ -21,6 +24,7 @@ class ProgressBar {
   long total_;
   int lastPercent_ = -1;
   bool enabled_;
+  bool lines_;
   bool finished_ = false;
 };
 

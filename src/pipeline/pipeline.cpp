@@ -85,7 +85,15 @@ BooksRecord::Made recordOf(const publish::PublishedBook& book) {
 
 }  // namespace
 
-BookSummary makeBooks(const BookRequest& request, const std::function<void(int, int)>& progress) {
+BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
+  // Steps: reading, the interaction script, each book directed and rendered, the print
+  // pictures, each book published, the gallery.
+  int steps = 4;
+  int step = 0;
+  auto stage = [&](const std::string& what) {
+    if (progress) progress(what, step, steps);
+  };
+  stage("reading " + request.log.filename().string());
   // Everything that can be checked is checked before the work starts.
   for (const int level : request.levels) {
     if (level < 1 || level > 4)
@@ -176,8 +184,12 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   const ContentHash logHash = ContentHash().add(bytes);
   scener::CacheOptions cacheOptions;
   cacheOptions.dir = request.cacheDir;
+  steps += 2 * static_cast<int>(povs.size() * levels.size());
+  ++step;
+  stage("finding what matters");
   const scener::ScriptResult script =
       scener::obtainInteractionScript(session, logHash.value(), profile, cacheOptions);
+  ++step;
   BookSummary summary;
   if (!script.warning.empty()) summary.warnings.push_back(script.warning);
   render::GlContext context;
@@ -187,8 +199,6 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   panels::PanelCache panelCache;
 
   const fs::path stages = request.output / "stages";
-  const int steps = static_cast<int>(povs.size() * levels.size()) + 1;
-  int step = 0;
   std::vector<Made> made;
   for (const std::string& pov : povs) {
     // Folder names are made from ids safely: an id is no path.
@@ -203,6 +213,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     scener::writeScenedFile(story, povDir / "scened.xml");
     scener::plotStory(story, povDir / "figure3.svg");
     for (const int level : levels) {
+      stage(fmt::format("directing and rendering {}-lod{}", fileNameFor(pov), level));
       const fs::path dir = stages / fmt::format("{}-lod{}", fileNameFor(pov), level);
       fs::create_directories(dir);
       director::DirectorConfig directorConfig;
@@ -231,7 +242,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
                                    ", so the book is its cover alone");
       }
       made.push_back(std::move(entry));
-      if (progress) progress(++step, steps);
+      ++step;
     }
   }
 
@@ -257,11 +268,13 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
       }
     }
   }
+  stage("rendering pictures for print");
   for (Made& entry : made) {
     panels::addPrints(entry.directing, session, views, panelsConfig, entry.panels, entry.panelsDir,
                       panelCache);
   }
 
+  ++step;
   std::map<std::string, std::vector<publish::LevelLink>> levelsByPov;
   for (const Made& entry : made)
     levelsByPov[entry.book.pov].push_back({entry.id, entry.book.levelOfDetail});
@@ -304,6 +317,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   if (!profileWarning.empty()) summary.warnings.push_back(profileWarning);
   for (size_t i = 0; i < made.size(); ++i) {
     const Made& entry = made[i];
+    stage("publishing " + entry.id);
     publish::PublishOptions options;
     options.formats = formats;
     options.outDir = incoming;
@@ -313,6 +327,7 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     options.levels = levelsByPov[entry.book.pov];
     options.keywords = keywords;
     options.outputProfile = outputProfile;
+    options.showProgress = false;  // the stages say where the work is
     publish::PublishedBook done =
         publish::publishBook(entry.book, entry.panels, entry.panelsDir, publishStyle, options);
     replaceFolder(incoming / entry.id, request.output / entry.id);
@@ -324,7 +339,9 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
     }
     record.books.push_back(recordOf(done));
     published.push_back(std::move(done));
+    ++step;
   }
+  stage("writing the gallery");
   if (wantsFormat("html")) {
     publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
                           request.output);
@@ -334,7 +351,8 @@ BookSummary makeBooks(const BookRequest& request, const std::function<void(int, 
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();
   summary.printsRendered = panelCache.printsRendered();
-  if (progress) progress(steps, steps);
+  step = steps;
+  stage("done");
   return summary;
 }
 

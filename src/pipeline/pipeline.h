@@ -51,9 +51,9 @@ struct BookSummary {
 // reader, CBZ, and report.json when asked, with the
 // share of the point of view's key beats shown when request.truth is given), output/index.html, and
 // output/stages/ (the scened logs, directing scripts, panels and books, with the Figure 3 plots and
-// Figure 6 maps), and last output/books.xml (artifacts/books_record.h). progress gets (step,
-// steps).
-BookSummary makeBooks(const BookRequest& request,
-                      const std::function<void(int, int)>& progress = {});
+// Figure 6 maps), and last output/books.xml (artifacts/books_record.h). progress gets the stage
+// starting now ("rendering green-lod2") and (steps done, steps in all), from the start.
+using Progress = std::function<void(const std::string& stage, int done, int total)>;
+BookSummary makeBooks(const BookRequest& request, const Progress& progress = {});
 
 }  // namespace gamecomic::pipeline

@@ -12,6 +12,7 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/progress.h"
@@ -428,7 +429,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   std::vector<ReaderPage> readerPages;
   std::map<std::string, int> tickOf;  // panel id -> the moment it shows
   for (const Panel& panel : panels.panels) tickOf[panel.id] = panel.tick;
-  ProgressBar progress("publish " + options.bookId, static_cast<long>(book.pages.size()));
+  std::optional<ProgressBar> progress;
+  if (options.showProgress)
+    progress.emplace("publish " + options.bookId, static_cast<long>(book.pages.size()));
   for (size_t index = 0; index < book.pages.size(); ++index) {
     const BookPage& page = book.pages[index];
     images.beginPage(index + 1 < book.pages.size() ? &book.pages[index + 1] : nullptr, bookFile,
@@ -551,9 +554,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     }
     printRasters.clear();
     screenRasters.clear();
-    progress.update(static_cast<long>(index + 1));
+    if (progress) progress->update(static_cast<long>(index + 1));
   }
-  progress.finish();
+  if (progress) progress->finish();
 
   if (pdf) {
     cairo_surface_finish(pdfSurface.get());

@@ -38,6 +38,7 @@ struct PublishOptions {
   std::vector<std::string> keywords;
   // The ICC profile the PDF's output intent carries (sRGB); empty: no output intent.
   std::string outputProfile;
+  bool showProgress = true;  // a progress bar of the pages on a terminal
 };
 
 // The sRGB profile of Debian's icc-profiles-free, for PublishOptions::outputProfile; empty
