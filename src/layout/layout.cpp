@@ -355,8 +355,13 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       const double width = cell - style.gutter;
       const double x =
           style.geometry.rightToLeft ? live.x + live.width - offset - width : live.x + offset;
-      row.panels.push_back(placePanel(panel, Rect{x, 0, width, row.height},
-                                      plan.ratios[static_cast<size_t>(i)], style.keepPicture));
+      // Where it goes across the row; it is placed (pruned, its balloons moved onto the page)
+      // once the pages are balanced and the rows' heights known.
+      BookPanel placed;
+      placed.panel = panel.id;
+      placed.ratio = plan.ratios[static_cast<size_t>(i)];
+      placed.rect = Rect{x, 0, width, row.height};
+      row.panels.push_back(std::move(placed));
       offset += cell;
     }
     page->rows.push_back(std::move(row));

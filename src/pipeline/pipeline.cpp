@@ -53,13 +53,13 @@ struct Made {
   int frames = 0;
 };
 
-BooksRecord recordOf(const Session& session, const BookRequest& request) {
+BooksRecord recordOf(const Session& session, const BookRequest& request, const std::string& date) {
   BooksRecord record;
   record.log = request.log.filename().string();
   record.wad = session.world.wad;
   record.map = session.world.map;
   record.seconds = session.seconds();
-  record.date = request.date.empty() ? session.date : request.date;
+  record.date = date;
   for (const Entity& entity : session.entities) {
     if (entity.entityClass == "player") record.players.push_back({entity.id, entity.name});
   }
@@ -303,7 +303,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
       }
     }
   }
-  BooksRecord record = recordOf(session, request);
+  BooksRecord record = recordOf(session, request, date);
   std::vector<publish::PublishedBook> published;
   // Each book is published beside its place and then takes it whole, so no page of an older
   // book of the same name survives beside the new one.

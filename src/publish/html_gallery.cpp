@@ -56,14 +56,6 @@ std::string cssColor(const Color& color) {
   return text;
 }
 
-std::string speakerName(const Book& book, const std::string& speaker,
-                        const std::string& name = "") {
-  if (!name.empty()) return bidiIsolated(name);
-  if (!speaker.empty() && speaker == book.pov)
-    return bidiIsolated(book.povName.empty() ? book.pov : book.povName);
-  return "Someone";  // another's id is no name to read out
-}
-
 // What a page shows and says, in reading order.
 mustache::data transcriptLines(const Book& book, const BookPage& page) {
   mustache::data lines{mustache::data::type::list};
@@ -121,6 +113,13 @@ void setCommon(mustache::data& data, const Book& book, const PublishStyle& style
 }
 
 }  // namespace
+
+std::string speakerName(const Book& book, const std::string& speaker, const std::string& name) {
+  if (!name.empty()) return bidiIsolated(name);
+  if (!speaker.empty() && speaker == book.pov)
+    return bidiIsolated(book.povName.empty() ? book.pov : book.povName);
+  return "Someone";  // another's id is no name to read out
+}
 
 std::string readTemplate(const std::filesystem::path& templatesDir, const std::string& name) {
   return readWholeFile(templatesDir / name);

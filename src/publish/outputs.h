@@ -75,6 +75,10 @@ void writeReader(const Book& book, const PanelSet& panels, const PublishStyle& s
                  std::vector<std::string>& files);
 
 // Reads a template file; InputError naming it when it is missing.
+// Who says a balloon, in words for a reader: its speaker's name, the point of view's name for
+// its own lines, "Someone" otherwise (an id is no name to read out).
+std::string speakerName(const Book& book, const std::string& speaker, const std::string& name = "");
+
 std::string readTemplate(const std::filesystem::path& templatesDir, const std::string& name);
 
 }  // namespace gamecomic::publish

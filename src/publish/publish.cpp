@@ -276,11 +276,7 @@ ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, d
   return tile;
 }
 
-std::string altText(const BookPanel& panel) {
-  // Whoever says it by name; an id is no name to read out.
-  auto speakerOf = [](const Balloon& balloon) {
-    return balloon.speakerName.empty() ? std::string("Someone") : bidiIsolated(balloon.speakerName);
-  };
+std::string altText(const Book& book, const BookPanel& panel) {
   std::string alt = panel.description.empty() ? "A panel" : panel.description;
   for (const auto& balloon : panel.balloons) {
     if (balloon.kind == BalloonKind::kSound) {
@@ -288,7 +284,7 @@ std::string altText(const BookPanel& panel) {
     } else if (balloon.kind == BalloonKind::kCaption) {
       alt += ". Caption: " + balloon.text;
     } else {
-      alt += ". " + speakerOf(balloon) + ": " + balloon.text;
+      alt += ". " + speakerName(book, balloon.speaker, balloon.speakerName) + ": " + balloon.text;
     }
   }
   return alt;
@@ -527,7 +523,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
               std::snprintf(name, sizeof name, "%s-%02d", stem.c_str(), ++number);
               ReaderPanel tile = cutTile(raster.get(), area, book, scale, tilesDir, name,
                                          published.files, tilesPrefix);
-              tile.alt = altText(panel);
+              tile.alt = altText(book, panel);
               reader.panels.push_back(std::move(tile));
             }
           }

@@ -23,6 +23,16 @@ Camera roomCamera() {
   return camera;
 }
 
+// Entity 6's TEST sprite, facing the room camera from 136 units ahead, a little to its left.
+SpriteInstance spriteAhead() {
+  SpriteInstance sprite;
+  sprite.entity = 6;
+  sprite.sprite = "TEST";
+  sprite.position = {200, testing::kRoomWidth / 2 + 30, 0};
+  sprite.angle = 180;
+  return sprite;
+}
+
 size_t at(const FrameBuffers& frame, int x, int y) {
   return static_cast<size_t>(y) * frame.width + x;
 }
@@ -69,11 +79,7 @@ TEST_CASE("a sprite in front of the camera shows in the id buffer where its proj
   const RenderScene scene = roomScene();
   Renderer renderer(testContext(), scene);
   const Camera camera = roomCamera();
-  SpriteInstance sprite;
-  sprite.entity = 6;
-  sprite.sprite = "TEST";
-  sprite.position = {200, testing::kRoomWidth / 2 + 30, 0};
-  sprite.angle = 180;
+  const SpriteInstance sprite = spriteAhead();
   const FrameBuffers frame = renderer.render(camera, std::span(&sprite, 1), {160, 120});
   const auto middle = projectToPixel(camera, 160, 120, sprite.position + glm::dvec3(0, 0, 28));
   REQUIRE(middle);
@@ -138,11 +144,7 @@ TEST_CASE("a sprite drawn magnified covers the same place") {
   const RenderScene scene = roomScene();
   Renderer renderer(testContext(), scene);
   const Camera camera = roomCamera();
-  SpriteInstance sprite;
-  sprite.entity = 6;
-  sprite.sprite = "TEST";
-  sprite.position = {200, testing::kRoomWidth / 2 + 30, 0};
-  sprite.angle = 180;
+  const SpriteInstance sprite = spriteAhead();
   auto covered = [&](int magnify) {
     FrameRequest request{640, 480};
     request.spriteMagnify = magnify;
