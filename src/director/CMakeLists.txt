@@ -5,6 +5,7 @@ add_library(gc_director
   camera_solver.cpp
   directing.cpp
   directing_io.cpp
+  fights.cpp
   frame_rules.cpp
   director.cpp
   idioms.cpp

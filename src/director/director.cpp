@@ -111,6 +111,7 @@ class StoryDirector {
           [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
       dropRepeatedFalls(frames, config_.eventLead);
       dropShotsBeforeKills(session_, occurrences_, plan.used, config_.eventLead, frames);
+      tellFightsActionToAction(frames, killsTold(plan), session_, config_.fights);
       SceneDirective directive;
       directive.number = plan.scene.number;
       directive.start = plan.scene.start;
@@ -157,6 +158,18 @@ class StoryDirector {
   }
   std::string idOf(int entity) const {
     return entity < 0 ? std::string() : session_.entities[static_cast<size_t>(entity)].id;
+  }
+
+  // The point of view's kills a scene tells.
+  std::vector<ToldKill> killsTold(const ScenePlan& plan) const {
+    std::vector<ToldKill> kills;
+    for (const size_t order : plan.used) {
+      const Occurrence& occurrence = occurrences_[order];
+      if (occurrence.event->kind == "kill" && occurrence.event->a == pov_ &&
+          occurrence.event->b >= 0)
+        kills.push_back({occurrence.tick, idOf(pov_), idOf(occurrence.event->b)});
+    }
+    return kills;
   }
 
   // ---- exposition ----

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "director/directing.h"
+#include "director/fights.h"
 #include "director/idioms.h"
 #include "log/session.h"
 #include "scener/scened.h"
@@ -38,6 +39,7 @@ struct DirectorConfig {
   int beatSceneReach = 350;        // ticks around key beats outside every scene of the story:
                                    // a scene of its own, which takes in beats this close
   int talkOverActionGap = 35;      // ticks: a line this near a fight's frame is said on it
+  FightRules fights;               // how a run of kills is told (fights.h)
   int highlightWindows = 6;        // level 1 tells the strongest key beat of each of this many
                                    // stretches of the session; each finer level twice as many
   // Bounds on what a level tells, whatever the session holds (index: level - 1): the frames of

@@ -19,6 +19,26 @@ std::string entityName(const Session& session, int entity) {
   return e.id;
 }
 
+namespace {
+
+bool endsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// "zombiemen", "imps", "boxes of rockets", "health bonuses", "shotgun shells".
+std::string plural(const std::string& name) {
+  const size_t of = name.find(" of ");
+  if (of != std::string::npos) return plural(name.substr(0, of)) + name.substr(of);
+  if (endsWith(name, "man")) return name.substr(0, name.size() - 3) + "men";
+  if (endsWith(name, "x") || endsWith(name, "ch") || endsWith(name, "sh") || endsWith(name, "us") ||
+      endsWith(name, "ss"))
+    return name + "es";
+  if (endsWith(name, "s")) return name;  // already a plural: "shotgun shells"
+  return name + "s";
+}
+
+}  // namespace
+
 std::string entityNames(const Session& session, const std::vector<int>& entities) {
   std::vector<std::pair<std::string, int>> counted;
   for (int entity : entities) {
@@ -35,11 +55,7 @@ std::string entityNames(const Session& session, const std::vector<int>& entities
   for (size_t i = 0; i < counted.size(); ++i) {
     auto [name, count] = counted[i];
     if (count > 1 && name.rfind("the ", 0) == 0) {
-      name = name.substr(4);
-      if (name.size() >= 3 && name.compare(name.size() - 3, 3, "man") == 0)
-        name.replace(name.size() - 3, 3, "men");
-      else
-        name += "s";
+      name = plural(name.substr(4));
       name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
     }
     text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;

@@ -10,6 +10,7 @@
 
 #include "director/directing_io.h"
 #include "director/story_fixture.h"
+#include "director/wording.h"
 
 namespace gamecomic::director {
 namespace {
@@ -92,6 +93,22 @@ TEST_CASE("a target the shot kills goes down, and the kill is not told again") {
     CHECK(firing[1]->description == "The imp goes down");
     CHECK(framesOf(script, "kill").empty());
   }
+}
+
+TEST_CASE("names of several entities of a kind are counted and in the plural") {
+  StoryFixture fixture(10);
+  fixture.entity("a", "item", "box of rockets", 0, 0).entity("b", "item", "box of rockets", 0, 0);
+  fixture.entity("c", "item", "health bonus", 0, 0).entity("d", "item", "health bonus", 0, 0);
+  fixture.entity("e", "item", "shotgun shells", 0, 0).entity("f", "item", "shotgun shells", 0, 0);
+  fixture.entity("g", "monster", "zombieman", 0, 0).entity("h", "monster", "zombieman", 0, 0);
+  fixture.entity("i", "monster", "imp", 0, 0);
+  const Session session = fixture.session();
+  std::vector<int> all;
+  for (const char* id : {"a", "b", "c", "d", "e", "f", "g", "h", "m1", "i", "blue"})
+    all.push_back(session.findEntity(id));
+  CHECK(entityNames(session, all) ==
+        "two boxes of rockets, two health bonuses, two shotgun shells, two zombiemen, two imps and "
+        "Blue");
 }
 
 TEST_CASE("a pistol shot sounds different from a shotgun's") {
@@ -467,8 +484,13 @@ TEST_CASE("the highlights are the strongest beats of the whole session, not its 
   std::vector<size_t> burst(5);
   for (int level = 1; level <= 4; ++level) {
     const DirectingScript script = direct(fixture, level);
-    for (const FrameDirective* frame : framesNear(script, 300, 250))
-      burst[level] += frame->idiom == "firing" && frame->main == "green";
+    std::set<std::string> down;
+    for (const FrameDirective* frame : framesNear(script, 300, 250)) {
+      for (int i = 0; i < 8; ++i)
+        if (frame->idiom == "firing" && shows(*frame, "k" + std::to_string(i)))
+          down.insert("k" + std::to_string(i));
+    }
+    burst[level] = down.size();
   }
   CHECK(burst[1] >= 1);
   CHECK(burst[1] < burst[3]);
@@ -497,6 +519,77 @@ TEST_CASE("a line said during a fight is a balloon on the fight's frame, not fra
     }
   }
   CHECK(balloons == 1);
+}
+
+// Frames within a second (35 ticks) of each of the ticks, on average.
+double framesPerKill(const DirectingScript& script, const std::vector<int>& kills) {
+  size_t frames = 0;
+  for (const int kill : kills) frames += framesNear(script, kill, 34).size();
+  return static_cast<double>(frames) / static_cast<double>(kills.size());
+}
+
+TEST_CASE("a run of kills is told by the first shot and each fall, without the rest of the fight") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 450, 45);
+  std::vector<int> kills;
+  for (int i = 0; i < 5; ++i) {  // a kill every 40 ticks, with hits that kill nobody between
+    const std::string victim = "k" + std::to_string(i);
+    const int t = 200 + 40 * i;
+    fixture.entity(victim, "monster", "zombieman", 200 + 30 * i, 50);
+    fixture.event(t, "shoot", "green", victim).weapon = "shotgun";
+    fixture.event(t + 2, "kill", "green", victim).weapon = "shotgun";
+    fixture.event(t + 20, "shoot", "green", "m1").weapon = "shotgun";
+    fixture.event(t + 22, "hit", "green", "m1").damage = 10;
+    kills.push_back(t + 2);
+  }
+  fixture.event(250, "pickup", "green", "m1");  // nothing worth a frame in the fight
+  for (const int level : {2, 4}) {
+    const DirectingScript script = direct(fixture, level);
+    INFO("level " << level);
+    const auto fight = framesNear(script, 280, 150);
+    size_t shots = 0;
+    for (const FrameDirective* frame : fight) {
+      CHECK(frame->idiom == "firing");
+      CHECK(frame->main != "m1");  // the hits that kill nobody are left out
+      shots += frame->main == "green";
+    }
+    CHECK(shots <= 1);
+    CHECK(framesPerKill(script, kills) <= 3.0);
+  }
+  const DirectingScript detailed = direct(fixture, 4);
+  for (int i = 0; i < 5; ++i) {
+    const std::string victim = "k" + std::to_string(i);
+    const auto near = framesNear(detailed, kills[static_cast<size_t>(i)], 34);
+    CHECK(std::any_of(near.begin(), near.end(), [&](const auto* f) { return shows(*f, victim); }));
+  }
+  CHECK(framesOf(detailed, "firing").size() == 6);  // the first shot and five falls
+}
+
+TEST_CASE(
+    "kills close together go down in one frame, and a line said by the shooter is a balloon") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 230, 350, 45);
+  std::vector<int> kills;
+  for (int i = 0; i < 3; ++i) {
+    const std::string victim = "k" + std::to_string(i);
+    fixture.entity(victim, "monster", "imp", 200 + 30 * i, 50);
+    fixture.event(200 + 6 * i, "shoot", "green", victim).weapon = "chaingun";
+    fixture.event(202 + 6 * i, "kill", "green", victim).weapon = "chaingun";
+    kills.push_back(202 + 6 * i);
+  }
+  fixture.say(208, "green", "blue", "Eat this!");
+  fixture.say(240, "blue", "green", "Behind you!");
+  const DirectingScript detailed = direct(fixture, 4);
+  const auto fight = framesNear(detailed, 220, 60);
+  REQUIRE(fight.size() == 3);  // the shot, all three down, and Blue, who is in neither
+  CHECK(fight[0]->main == "green");
+  REQUIRE(fight[0]->balloons.size() == 1);
+  CHECK(fight[0]->balloons[0].text == "Eat this!");  // said over the shot
+  for (int i = 0; i < 3; ++i) CHECK(shows(*fight[1], "k" + std::to_string(i)));
+  CHECK(fight[1]->description == "Three imps go down");
+  CHECK(fight[2]->idiom == "conversation");
+  CHECK(fight[2]->main == "blue");
+  CHECK(framesPerKill(detailed, kills) <= 3.0);
 }
 
 TEST_CASE("a session of endless talk gives a bounded book, level 1 its highlights") {
