@@ -118,7 +118,7 @@ void addSceneCommand(CLI::App& app) {
   command->add_option("--pov", options->pov, "id of the point-of-view entity")->required();
   command
       ->add_option("--granularity", options->granularity,
-                   "cut scenes at valleys of h below this (default: the profile's)")
+                   "scenes are where h is at or above this (default: the profile's)")
       ->check(kFiniteNumber);
   command->add_option("--profile", options->profile,
                       "scener profile (TOML); default: the built-in one");

@@ -212,14 +212,14 @@ void draw(cairo_t* cr, const ScenedStory& story) {
   const double topB = a.bottom() + kGap;
   Panel b(cr, story, topB, lowH, highH);
   for (const Scene& scene : story.scenes) b.shade(scene.start, scene.end, {0.85, 0.93, 0.86});
-  b.axes("(b) h(t) = G * (l - s): scenes cut at valleys below the granularity (kept scenes shaded)",
-         "h");
+  b.axes("(b) h(t) = G * (l - s): scenes where h is above the granularity (kept ones shaded)", "h");
   for (const int cut : story.cuts) b.cut(cut);
   b.level(story.granularity, kGranularity, "granularity", true);
   b.curve(story.sceneSignal, kSignal, 1.6);
   cairo_set_font_size(cr, 12);
   setColor(cr, kInk);
   for (size_t i = 0; i < segments.size(); ++i) {
+    if (story.sceneSignal[static_cast<size_t>(segments[i].first)] < story.granularity) continue;
     const double middle = (b.x(segments[i].first) + b.x(segments[i].second + 1)) / 2;
     if (b.x(segments[i].second + 1) - b.x(segments[i].first) > 14) {
       showText(cr, middle, b.top() + 4, std::to_string(i + 1), 0.5, 0);

@@ -40,7 +40,7 @@ struct Profile {
   std::map<std::string, double> passageHeight;  // c_k by passage (the via of an enter event)
 
   double sceneSigma = 2;   // seconds: standard deviation of G in h = G * (l - s)
-  double granularity = 1;  // scenes are cut at valleys of h below this
+  double granularity = 1;  // scenes are where h is at or above this
   double eventSigma = 1;   // seconds: standard deviation of the smoothing of l for events
   double eventFloor = 2;   // no tick with a smoothed l at or below this is interesting
   // Quantiles of the story's smoothed l (over its ticks where it is above the floor) that give

@@ -81,7 +81,7 @@ struct ScenedStory {
   double sceneSigma = 0;   // seconds, the Gaussian of h
   double eventSigma = 0;   // seconds, the smoothing of l
   double eventFloor = 0;   // no tick with a smoothed l at or below this is interesting
-  double granularity = 0;  // the threshold on h below which valleys cut scenes
+  double granularity = 0;  // scenes are where h is at or above this threshold
   std::array<double, kLevelsOfDetail> thresholds{};  // on smoothed l, level 1 .. 4, non-increasing
   // Per tick 0 .. lastTick, rounded to 1e-4.
   std::vector<double> interactionLevel;      // l(pov, t)

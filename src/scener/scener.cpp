@@ -156,7 +156,8 @@ ScenedStory sceneStory(const Session& session, const InteractionScript& script,
                                          : quantile(active, profile.levelQuantiles[k]);
   }
 
-  // Every scene of the segmentation, its events at level 4; keep the interesting ones.
+  // Every stretch of the segmentation, its events at level 4; keep the scenes (h at or above
+  // the granularity) that hold an interesting event.
   story.cuts = cutScenes(story.sceneSignal, story.granularity);
   std::vector<Scene> all;
   for (size_t i = 0; i <= story.cuts.size(); ++i) {
@@ -171,7 +172,10 @@ ScenedStory sceneStory(const Session& session, const InteractionScript& script,
       findInterestingEvents(story, story.thresholds[kLevelsOfDetail - 1]);
   std::vector<Scene> kept;
   for (SceneEvents& found : events) {
-    Scene scene = std::move(story.scenes[found.scene]);
+    Scene& segment = story.scenes[found.scene];
+    // Where h is below the granularity lies between scenes, whatever happens there.
+    if (story.sceneSignal[static_cast<size_t>(segment.start)] < story.granularity) continue;
+    Scene scene = std::move(segment);
     scene.events = std::move(found.events);
     scene.level = kLevelsOfDetail;
     for (const InterestingEvent& event : scene.events)

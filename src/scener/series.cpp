@@ -32,24 +32,8 @@ std::vector<double> gaussianSmooth(const std::vector<double>& series, double sig
 
 std::vector<int> cutScenes(const std::vector<double>& h, double granularity) {
   std::vector<int> cuts;
-  const int n = static_cast<int>(h.size());
-  int t = 0;
-  while (t < n) {
-    if (h[t] >= granularity) {
-      ++t;
-      continue;
-    }
-    const int begin = t;
-    while (t < n && h[t] < granularity) ++t;
-    const int end = t;  // one past the run
-    if (begin == 0 || end == n) continue;
-    int lowest = begin;
-    for (int u = begin; u < end; ++u) {
-      if (h[u] < h[lowest]) lowest = u;
-    }
-    int last = lowest;
-    while (last + 1 < end && h[last + 1] == h[lowest]) ++last;
-    cuts.push_back((lowest + last + 1) / 2);
+  for (size_t t = 1; t < h.size(); ++t) {
+    if ((h[t] >= granularity) != (h[t - 1] >= granularity)) cuts.push_back(static_cast<int>(t));
   }
   return cuts;
 }

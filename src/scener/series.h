@@ -15,9 +15,10 @@ double roundToStep(double value);
 // REQUIRES: sigmaTicks > 0.
 std::vector<double> gaussianSmooth(const std::vector<double>& series, double sigmaTicks);
 
-// The scene cuts of h: for every maximal run of ticks where h < granularity that touches
-// neither end of the series, the tick of its lowest value (the middle of the first run of
-// equal lowest values). Each cut is the first tick of a new scene; strictly increasing.
+// The scene cuts of h (paper §5): every tick where h rises to the granularity or falls below
+// it. The stretches between cuts alternate: a scene, where h is at or above the granularity
+// (it begins where h rises and ends where it falls), and a stretch between scenes, which is no
+// scene of the story. Each cut is the first tick of the next stretch; strictly increasing.
 std::vector<int> cutScenes(const std::vector<double>& h, double granularity);
 
 // The q-quantile of the values (the element at rank floor(q * (n - 1)) in sorted order);

@@ -88,6 +88,9 @@ TEST_CASE("a finer granularity from the command line cuts more scenes") {
       0);
   REQUIRE(testing::runProgram(common + "--granularity 0.5 -o " + quoted(dir / "fine.xml")).status ==
           0);
-  CHECK(scener::readScened(dir / "coarse.xml").cuts.empty());
-  CHECK(scener::readScened(dir / "fine.xml").cuts.size() == 2);
+  const scener::ScenedStory coarse = scener::readScened(dir / "coarse.xml");
+  CHECK(coarse.cuts.empty());
+  CHECK(coarse.scenes.size() == 1);
+  CHECK(scener::readScened(dir / "fine.xml").scenes.size() ==
+        testing::plantedFights().fights.size());
 }

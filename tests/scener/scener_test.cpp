@@ -1,6 +1,7 @@
 // The scener on stories with planted structure and on generated sessions (paper §5).
 #include "scener/scener.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -40,15 +41,31 @@ const Scene* sceneAt(const ScenedStory& story, int tick) {
   return nullptr;
 }
 
+// A scene begins where h rises to the granularity and ends where it falls below it: at cuts (or
+// the ends of the story), h at or above the granularity all through.
+void checkScenesAtCuts(const ScenedStory& story) {
+  const auto isCut = [&](int t) {
+    return std::find(story.cuts.begin(), story.cuts.end(), t) != story.cuts.end();
+  };
+  for (const Scene& scene : story.scenes) {
+    CHECK((scene.start == 0 || isCut(scene.start)));
+    CHECK((scene.end == story.lastTick || isCut(scene.end + 1)));
+    for (int t = scene.start; t <= scene.end; ++t)
+      REQUIRE(story.sceneSignal[static_cast<size_t>(t)] >= story.granularity);
+    if (scene.start > 0)
+      CHECK(story.sceneSignal[static_cast<size_t>(scene.start) - 1] < story.granularity);
+  }
+}
+
 }  // namespace
 
-TEST_CASE("planted fights give exactly the planted scenes, cut within one Gaussian width") {
+TEST_CASE("planted fights give exactly the planted scenes, the walks between them") {
   const testing::PlantedStory planted = testing::plantedFights();
   const ScenedStory story = storyOf(planted.session, "green");
   const double width = story.sceneSigma * story.tickrate;
-  REQUIRE(story.cuts.size() == planted.passages.size());
-  for (size_t i = 0; i < story.cuts.size(); ++i)
-    CHECK(std::abs(story.cuts[i] - planted.passages[i]) <= width);
+  // Each walk from one room to the next lies between scenes; scenes begin and end at cuts.
+  for (const int passage : planted.passages) CHECK(sceneAt(story, passage) == nullptr);
+  checkScenesAtCuts(story);
   REQUIRE(story.scenes.size() == planted.fights.size());
   for (size_t i = 0; i < planted.fights.size(); ++i) {
     const Scene& scene = story.scenes[i];
@@ -104,7 +121,7 @@ TEST_CASE("raising a kind's weight makes a scene of that kind interesting") {
   const Session session = builder.build(5600);
 
   const ScenedStory quiet = storyOf(session, "green");
-  REQUIRE(quiet.cuts.size() == 2);
+  CHECK(quiet.scenes.size() == 2);
   CHECK(sceneAt(quiet, 2700) == nullptr);
 
   Profile loud = defaultProfile();
@@ -144,11 +161,10 @@ TEST_CASE("a scene with no interesting event is left out") {
   builder.enter(3300, "green", "cellar", "door");
   const Session session = builder.build(5400);
   const ScenedStory story = storyOf(session, "green");
-  REQUIRE(story.cuts.size() == 2);
   REQUIRE(story.scenes.size() == 2);
-  CHECK(story.scenes[0].number == 1);
-  CHECK(story.scenes[1].number == 3);
+  CHECK(story.scenes[1].number >= story.scenes[0].number + 2);  // something left out between
   CHECK(sceneAt(story, 2600) == nullptr);
+  checkScenesAtCuts(story);
 }
 
 TEST_CASE(
@@ -251,8 +267,7 @@ TEST_CASE("the weights of the profile change the interaction level") {
   }
 }
 
-TEST_CASE(
-    "random planted fights and walks give the planted scenes, cut within one Gaussian width") {
+TEST_CASE("random planted fights and walks give the planted scenes, the walks between them") {
   for (uint64_t seed = 1; seed <= 12; ++seed) {
     Rng rng(seed);
     testing::SessionBuilder builder;
@@ -284,10 +299,8 @@ TEST_CASE(
     const Session session = builder.build(t + static_cast<int>(rng.uniformInt(1, 20 * 35)));
     const ScenedStory story = storyOf(session, "green");
     INFO("seed " << seed);
-    REQUIRE(story.cuts.size() == passages.size());
-    for (size_t i = 0; i < passages.size(); ++i) {
-      CHECK(std::abs(story.cuts[i] - passages[i]) <= story.sceneSigma * story.tickrate);
-    }
+    for (const int passage : passages) CHECK(sceneAt(story, passage) == nullptr);
+    checkScenesAtCuts(story);
     CHECK(story.scenes.size() == static_cast<size_t>(fights));
   }
 }

@@ -22,17 +22,18 @@ TEST_CASE("a Gaussian smooths a spike into a bell of the same area") {
   CHECK(bell[500 - 61] == 0);  // local support: 3 sigma
 }
 
-TEST_CASE("a scene is cut at the lowest tick of each valley below the granularity") {
+TEST_CASE("scenes begin where h rises to the granularity and end where it falls below it") {
   //                            0  1  2    3  4   5  6  7  8  9  10 11
   const std::vector<double> h = {3, 3, 0.2, -1, 0.1, 3, 3, 0, 0, 0, 3, 3};
-  CHECK(cutScenes(h, 0.5) == std::vector<int>{3, 8});
-  CHECK(cutScenes(h, -2).empty());
-  CHECK(cutScenes(h, 3.5).empty());  // one valley that touches both ends
+  CHECK(cutScenes(h, 0.5) == std::vector<int>{2, 5, 7, 10});
+  CHECK(cutScenes(h, -2).empty());                          // one scene
+  CHECK(cutScenes(h, 3.5).empty());                         // no scene at all
+  CHECK(cutScenes(h, 3) == std::vector<int>{2, 5, 7, 10});  // at the granularity is in a scene
 }
 
-TEST_CASE("valleys that touch the ends of the story cut nothing") {
+TEST_CASE("a story that starts or ends quiet starts or ends between scenes") {
   const std::vector<double> h = {0, 0, 3, 3, 0.1, 3, 0, 0};
-  CHECK(cutScenes(h, 0.5) == std::vector<int>{4});
+  CHECK(cutScenes(h, 0.5) == std::vector<int>{2, 4, 5, 6});
 }
 
 TEST_CASE("a quantile is an element at its rank") {
