@@ -500,7 +500,7 @@ class StoryDirector {
         expandConversation(idiom, *trigger, event, frames);
         break;
       case IdiomForm::kMomentToMoment:
-        expandMoments(idiom, cast, frames);
+        expandMoments(idiom, cast, trigger, frames);
         break;
       case IdiomForm::kWide:
         expandWide(idiom, cast, event, frames);
@@ -558,9 +558,14 @@ class StoryDirector {
     }
   }
 
-  void expandMoments(const Idiom& idiom, const Cast& cast, std::vector<FrameDirective>& frames) {
+  // Moment to moment, for the moment that deserves it: the point of view's first death. A death
+  // after it is told in two moments, the blow and the fall.
+  void expandMoments(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
+                     std::vector<FrameDirective>& frames) {
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
-    const int count = std::max(1, idiom.moments);
+    const bool again = trigger && trigger->event->kind == "die" &&
+                       firstDeathOf(occurrences_, trigger->event->a) != trigger->order;
+    const int count = std::max(1, again ? std::min(2, idiom.moments) : idiom.moments);
     for (int i = 0; i < count; ++i) {
       const int tick =
           count == 1 ? cast.tick : cast.tick - idiom.span + idiom.span * i / (count - 1);

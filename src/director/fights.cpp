@@ -26,11 +26,25 @@ bool isShotOf(const FrameDirective& frame, const ToldKill& kill, int reach) {
          frame.tick >= kill.tick - reach && frame.tick <= kill.tick;
 }
 
-// The frame that shows the victim going down, or the killer over it.
-bool isFallOf(const FrameDirective& frame, const ToldKill& kill, int reach) {
-  if (frame.tick < kill.tick || frame.tick > kill.tick + reach) return false;
+// The frame that shows the victim going down, or the killer over it; or, before the kill, the
+// victim hit by the killer (which can be retimed to show the fall).
+bool isFallOf(const FrameDirective& frame, const ToldKill& kill, int reach, bool before) {
+  if (before ? frame.tick < kill.tick - reach || frame.tick >= kill.tick
+             : frame.tick < kill.tick || frame.tick > kill.tick + reach)
+    return false;
   return (frame.idiom == "firing" && withFront(frame, kill.victim, kill.killer)) ||
-         (frame.idiom == "kill" && withFront(frame, kill.killer, kill.victim));
+         (!before && frame.idiom == "kill" && withFront(frame, kill.killer, kill.victim));
+}
+
+// Where the kill's fall frame is: one at or after the kill, else the victim hit before it.
+std::optional<size_t> fallOf(const std::vector<FrameDirective>& frames,
+                             const std::vector<bool>& inFight, const ToldKill& kill, int reach) {
+  for (const bool before : {false, true}) {
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (inFight[i] && isFallOf(frames[i], kill, reach, before)) return i;
+    }
+  }
+  return std::nullopt;
 }
 
 // Frames a fight keeps whatever else happens in it: the scene's opening, the point of view's
@@ -83,28 +97,34 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     if (fate[i] != Fate::kOutside && isShotOf(frames[i], run.front(), rules.reach)) shot = i;
   }
   if (shot) fate[*shot] = Fate::kKeep;
+  std::vector<bool> inFight(frames.size());
+  for (size_t i = 0; i < frames.size(); ++i) inFight[i] = fate[i] != Fate::kOutside;
   for (const ToldKill& kill : run) {
-    for (size_t i = 0; i < frames.size(); ++i) {
-      if (fate[i] == Fate::kOutside || !isFallOf(frames[i], kill, rules.reach)) continue;
-      // Falls close together are one frame: the later victim joins the frame before.
-      if (!falls.empty()) {
-        FrameDirective& before = frames[falls.back()];
-        const size_t victims = before.secondary.size();  // the killer and the victims after it
-        if (frames[i].tick - before.tick <= rules.mergeGap && victims < rules.victimsPerFrame &&
-            before.idiom == "firing") {
-          if (!shows(before, kill.victim)) before.secondary.push_back(kill.victim);
-          std::vector<int> down = {session.findEntity(before.main)};
-          for (size_t k = 1; k < before.secondary.size(); ++k)
-            down.push_back(session.findEntity(before.secondary[k]));
-          before.description = capitalized(entityNames(session, down)) + " go down";
-          if (fate[i] != Fate::kKeep) fate[i] = Fate::kDrop;
-          break;
-        }
-      }
-      fate[i] = Fate::kKeep;
-      falls.push_back(i);
-      break;
+    const std::optional<size_t> found = fallOf(frames, inFight, kill, rules.reach);
+    if (!found) continue;
+    const size_t i = *found;
+    if (frames[i].tick < kill.tick) {  // the victim hit: shown at its fall instead
+      frames[i].tick = kill.tick;
+      frames[i].description =
+          capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
     }
+    // Falls close together are one frame: the later victim joins the frame before.
+    if (!falls.empty()) {
+      FrameDirective& before = frames[falls.back()];
+      const size_t victims = before.secondary.size();  // the killer and the victims after it
+      if (frames[i].tick - before.tick <= rules.mergeGap && victims < rules.victimsPerFrame &&
+          before.idiom == "firing") {
+        if (!shows(before, kill.victim)) before.secondary.push_back(kill.victim);
+        std::vector<int> down = {session.findEntity(before.main)};
+        for (size_t k = 1; k < before.secondary.size(); ++k)
+          down.push_back(session.findEntity(before.secondary[k]));
+        before.description = capitalized(entityNames(session, down)) + " go down";
+        if (fate[i] != Fate::kKeep) fate[i] = Fate::kDrop;
+        continue;
+      }
+    }
+    fate[i] = Fate::kKeep;
+    falls.push_back(i);
   }
   // Talk over action: each line said in the fight goes on its nearest frame without words.
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -134,6 +154,9 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
   for (size_t i = 0; i < frames.size(); ++i) {
     if (fate[i] != Fate::kDrop) kept.push_back(std::move(frames[i]));
   }
+  std::stable_sort(kept.begin(), kept.end(), [](const FrameDirective& a, const FrameDirective& b) {
+    return a.tick < b.tick;
+  });
   frames = std::move(kept);
 }
 

@@ -2,6 +2,7 @@
 #include "director/key_beats.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "scener/scened.h"
 #include "world/things.h"
@@ -9,10 +10,15 @@
 namespace gamecomic::director {
 namespace {
 
-// How much a beat is worth as a highlight: its kind first, then how busy the moment is.
-double strength(const Session& session, const scener::ScenedStory& story, const Occurrence& beat) {
+// How much a beat is worth as a highlight: its kind first, then how busy the moment is. The
+// first death is the story's turn; a death after it weighs less than a kill.
+double strength(const Session& session, const scener::ScenedStory& story, const Occurrence& beat,
+                size_t firstDeath) {
   const Event& event = *beat.event;
-  double kind = event.kind == "die" ? 5 : event.kind == "kill" ? 4 : event.kind == "say" ? 1 : 2;
+  double kind = event.kind == "die"    ? (beat.order == firstDeath ? 5 : 3.5)
+                : event.kind == "kill" ? 4
+                : event.kind == "say"  ? 1
+                                       : 2;
   if (event.kind == "pickup" &&
       world::thingKindNamed(session.entities[static_cast<size_t>(event.b)].kind)->thingClass ==
           world::ThingClass::kPowerup)
@@ -32,6 +38,13 @@ std::vector<const Occurrence*> occurrencesIn(const std::vector<Occurrence>& occu
                                 [](const Occurrence& o, int t) { return o.tick < t; });
   for (auto it = first; it != occurrences.end() && it->tick <= end; ++it) found.push_back(&*it);
   return found;
+}
+
+size_t firstDeathOf(const std::vector<Occurrence>& occurrences, int entity) {
+  for (const Occurrence& occurrence : occurrences) {
+    if (occurrence.event->kind == "die" && occurrence.event->a == entity) return occurrence.order;
+  }
+  return SIZE_MAX;
 }
 
 bool isKeyBeat(const Session& session, int pov, const Event& event) {
@@ -57,6 +70,7 @@ std::set<size_t> beatsForLevel(const Session& session, const scener::ScenedStory
     for (const Occurrence* beat : beats) chosen.insert(beat->order);
     return chosen;
   }
+  const size_t firstDeath = firstDeathOf(occurrences, pov);
   const int windows = highlightWindows << (level - 1);
   const int first = beats.front()->tick;
   const double width = static_cast<double>(beats.back()->tick - first + 1) / windows;
@@ -64,7 +78,8 @@ std::set<size_t> beatsForLevel(const Session& session, const scener::ScenedStory
   for (const Occurrence* beat : beats) {
     const auto window =
         static_cast<size_t>(std::min(windows - 1, static_cast<int>((beat->tick - first) / width)));
-    if (!best[window] || strength(session, story, *beat) > strength(session, story, *best[window]))
+    if (!best[window] || strength(session, story, *beat, firstDeath) >
+                             strength(session, story, *best[window], firstDeath))
       best[window] = beat;
   }
   for (const Occurrence* beat : best) {

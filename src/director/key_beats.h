@@ -26,6 +26,9 @@ std::vector<const Occurrence*> occurrencesIn(const std::vector<Occurrence>& occu
 
 bool isKeyBeat(const Session& session, int pov, const Event& event);
 
+// The order of the entity's first death in the session, or SIZE_MAX when it never dies.
+size_t firstDeathOf(const std::vector<Occurrence>& occurrences, int entity);
+
 // Whether the shooter kills the one shot at within `window` ticks of the shot.
 bool killsWith(const std::vector<Occurrence>& occurrences, const Occurrence& shot, int window);
 

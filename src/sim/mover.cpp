@@ -75,7 +75,7 @@ Movers::Movers(const world::World& world, const world::Spatial& spatial) {
     mover.door = motion.door;
     mover.rest = motion.door ? heights.ceiling : heights.floor;
     mover.away = motion.door ? std::max(motion.openCeiling, heights.floor + 1)
-                             : std::min(motion.lowFloor, heights.floor);
+                             : motion.liftFloor(heights.floor);
     if (mover.away == mover.rest) continue;
     mover.current = mover.rest;
     mover.boundsMin = lo[s];

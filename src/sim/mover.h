@@ -1,5 +1,6 @@
 // Doors and lifts: a door's ceiling rises to let bodies through and comes down again; a lift's
-// floor lowers for them and rises again. Each waits a while away from rest before it returns.
+// floor lowers for them and rises again (a pit's floor, which has nothing lower, rises to let
+// them out and comes down again). Each waits a while away from rest before it returns.
 #pragma once
 
 #include <functional>

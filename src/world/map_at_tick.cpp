@@ -31,7 +31,10 @@ Map mapAtTick(const World& world, const Session& session, int tick) {
     const SectorMotion& motion = world.motions[index];
     if (door && motion.door)
       map.sectors[index].ceilingHeight = static_cast<int>(motion.openCeiling);
-    if (!door && motion.lift) map.sectors[index].floorHeight = static_cast<int>(motion.lowFloor);
+    if (!door && motion.lift) {
+      Sector& moving = map.sectors[index];
+      moving.floorHeight = static_cast<int>(motion.liftFloor(moving.floorHeight));
+    }
   }
   return map;
 }

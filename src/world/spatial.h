@@ -39,6 +39,10 @@ struct SectorMotion {
   double openCeiling = 0;          // doors: lowest neighbouring ceiling - 4 (Doom's rule)
   double lowFloor = 0;             // lowest neighbouring floor (or its own, if lower)
   double highFloor = 0;            // next higher neighbouring floor (or its own, if none)
+
+  // Where a moving floor at `floor` goes when it moves: down to lowFloor, or where nothing is
+  // lower (a pit whose switch raises it), up to highFloor.
+  double liftFloor(double floor) const { return lowFloor < floor ? lowFloor : highFloor; }
 };
 std::vector<SectorMotion> sectorMotions(const Map& map);
 

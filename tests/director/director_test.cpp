@@ -592,6 +592,31 @@ TEST_CASE(
   CHECK(framesPerKill(detailed, kills) <= 3.0);
 }
 
+TEST_CASE(
+    "only the first death is told moment to moment; the highlights prefer kills to deaths after "
+    "it") {
+  StoryFixture fixture(6000);
+  fixture.scene(0, 6000, "z1", {"m1"});
+  for (const int t : {1000, 3000, 5000}) fixture.event(t, "die", "green", "m1");
+  fixture.entity("k1", "monster", "zombieman", 300, 0).entity("k2", "monster", "zombieman", 0, 300);
+  fixture.event(2990, "shoot", "green", "k1").weapon = "pistol";
+  fixture.event(2992, "kill", "green", "k1").weapon = "pistol";
+  fixture.event(4990, "shoot", "green", "k2").weapon = "pistol";
+  fixture.event(4992, "kill", "green", "k2").weapon = "pistol";
+  DirectorConfig config;
+  config.level = 4;
+  const DirectingScript detailed = directStory(fixture.story(), fixture.session(), config);
+  CHECK(framesNear(detailed, 980, 50).size() == 4);
+  size_t later = 0;
+  for (const FrameDirective* frame : framesOf(detailed, "death")) later += frame->tick > 2000;
+  CHECK(later == 4);  // two moments for each later death
+  config.level = 1;
+  config.highlightWindows = 3;
+  const DirectingScript highlights = directStory(fixture.story(), fixture.session(), config);
+  for (const FrameDirective* frame : framesOf(highlights, "death")) CHECK(frame->tick < 2000);
+  CHECK(!framesOf(highlights, "firing").empty());
+}
+
 TEST_CASE("a session of endless talk gives a bounded book, level 1 its highlights") {
   StoryFixture fixture(40'000);
   fixture.scene(0, 40'000, "z1", {"blue"});

@@ -1,6 +1,7 @@
 // Simulated sessions on real Freedoom maps: deterministic, eventful, and physically sound.
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
@@ -155,6 +156,31 @@ TEST_CASE("sessions on other maps of both WADs are eventful and sound") {
     CHECK(zones >= 2);
     CHECK(t.events["shoot"] > 0);
     CHECK(t.events["see"] > 0);
+    checkPositions(result.session, world);
+  }
+}
+
+TEST_CASE("on MAP07 the bots raise their start pit's floor with its switch and get out to fight") {
+  const world::World& world = worldOf(world::kFreedoom2Path, "MAP07");
+  // The players start in a pit whose floor a switch raises; nothing around it is lower.
+  const auto start = std::find_if(world.map.things.begin(), world.map.things.end(),
+                                  [](const world::Thing& thing) { return thing.type == 1; });
+  REQUIRE(start != world.map.things.end());
+  const int pit = world.spatial.sectorAt({start->x, start->y});
+  REQUIRE(pit != world::kNoIndex);
+  const world::SectorMotion& motion = world.motions[static_cast<size_t>(pit)];
+  const double floor = world.spatial.heights(pit).floor;
+  CHECK(motion.lift);
+  CHECK(motion.liftFloor(floor) > floor);
+  for (uint64_t seed : {1, 2}) {
+    INFO("seed " << seed);
+    const auto result =
+        sim::simulate(scenarioFor("MAP07", sim::Mode::kCoop, 60, seed), world, "freedoom2.wad");
+    Tally t = tally(result.session);
+    CHECK(t.zonesOf["green"].size() >= 3);
+    CHECK(t.zonesOf["blue"].size() >= 3);
+    CHECK(t.events["lift"] > 0);
+    CHECK(t.events["kill"] > 0);
     checkPositions(result.session, world);
   }
 }
