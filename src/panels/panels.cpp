@@ -108,6 +108,11 @@ std::string encodePng(const cv::Mat& image) {
 class Workers {
  public:
   explicit Workers(int count) {
+    // Each worker is one of the cores: OpenCV's own threads would only compete with them. The
+    // setting is the whole process's, and changing it while another thread does is a race
+    // inside its thread pool (a crash now and then): it is set once, before any worker starts.
+    static std::once_flag sequentialOpenCv;
+    std::call_once(sequentialOpenCv, [] { cv::setNumThreads(1); });
     for (int i = 0; i < std::max(1, count); ++i) threads_.emplace_back([this] { loop(); });
   }
   ~Workers() { finish(); }
@@ -133,7 +138,6 @@ class Workers {
 
  private:
   void loop() {
-    cv::setNumThreads(1);
     for (;;) {
       std::function<void()> job;
       {
