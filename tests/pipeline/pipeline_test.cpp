@@ -67,6 +67,21 @@ Book bookOf(const std::vector<std::string>& ids) {
 
 int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
 
+// A figure of a report.json: the number after "name": (the first one).
+double figure(const std::string& report, const std::string& name) {
+  const size_t at = report.find("\"" + name + "\": ");
+  if (at == std::string::npos) return -1;
+  return std::stod(report.substr(at + name.size() + 4));
+}
+
+// The beats of one kind in a report and how many of them are shown.
+std::pair<int, int> beatsOfKind(const std::string& report, const std::string& kind) {
+  const size_t at = report.find("\"" + kind + "\": {");
+  if (at == std::string::npos) return {-1, -1};
+  const std::string rest = report.substr(at);
+  return {static_cast<int>(figure(rest, "beats")), static_cast<int>(figure(rest, "shown"))};
+}
+
 }  // namespace
 
 TEST_CASE("a simulated session becomes books in every format, the same bytes with 1 and 2 jobs") {
@@ -307,4 +322,65 @@ TEST_CASE("a book's figures count the panels that show nobody and the speakers n
   CHECK(figures.panels == 3);
   CHECK(figures.panelsWithNoEntity == 1);
   CHECK(figures.speakerInPictureShare == Approx(0.5));
+}
+
+TEST_CASE("books of sessions on maps of both WADs tell their points of view's stories") {
+  struct Case {
+    const char* wad;
+    const char* map;
+    uint64_t seed;
+  };
+  const Case cases[] = {{world::kFreedoom2Path, "MAP07", 4}, {world::kFreedoom1Path, "E1M2", 3}};
+  for (const Case& c : cases) {
+    INFO(c.map);
+    const fs::path dir = testing::scratchDir(std::string("story-") + c.map);
+    const world::World world = world::loadWorld(c.wad, c.map);
+    sim::Scenario scenario;
+    scenario.map = c.map;
+    scenario.seconds = 90;
+    scenario.seed = c.seed;
+    scenario.players = sim::defaultPlayers({"green", "blue"});
+    const sim::SimulationResult result =
+        sim::simulate(scenario, world, fs::path(c.wad).filename().string());
+    writeSessionFile(result.session, dir / "session.xml");
+    writeTruthFile(truthOf(result.truth, result.session.tickrate, result.session.playerIds()),
+                   dir / "truth.xml");
+    pipeline::BookRequest request;
+    request.log = dir / "session.xml";
+    request.wad = c.wad;
+    request.formats = {"pdf"};
+    request.report = true;
+    request.truth = dir / "truth.xml";
+    request.output = dir / "books";
+    pipeline::makeBooks(request);
+    for (const char* pov : {"green", "blue"}) {
+      std::vector<std::string> reports;
+      for (int level = 1; level <= 4; ++level) {
+        const std::string book = std::string(pov) + "-lod" + std::to_string(level);
+        reports.push_back(readWholeFile(dir / "books" / book / "report.json"));
+      }
+      for (size_t level = 1; level <= 4; ++level) {
+        const std::string& report = reports[level - 1];
+        INFO(pov << " level " << level << "\n" << report);
+        CHECK(figure(report, "panels_with_no_entity") == 0);
+        CHECK(figure(report, "speaker_in_picture_share") >= 0.97);
+        // MAP07's players start in a narrow pit, where a camera cannot stand back from them.
+        CHECK(figure(report, "balloon_over_foreground_share") <= 0.04);
+        CHECK(figure(report, "frames_per_shown_kill") <= 3.0);
+        if (level < 4) CHECK(figure(report, "shown_at_next_level_share") >= 0.95);
+      }
+      // The detailed level shows the key beats; level 1 spans the story in two pages or fewer.
+      const std::string& detailed = reports[3];
+      INFO(pov << " level 4\n" << detailed);
+      CHECK(figure(detailed, "shown") >= 0.9 * figure(detailed, "beats"));
+      for (const char* kind : {"kill", "conversation"}) {
+        const auto [beats, shown] = beatsOfKind(detailed, kind);
+        CHECK(shown >= 0.9 * beats);
+      }
+      const std::string& highlights = reports[0];
+      INFO(pov << " level 1\n" << highlights);
+      CHECK(figure(highlights, "span_covered_share") >= 0.6);
+      CHECK(figure(highlights, "pages") <= 3);  // the cover and two story pages
+    }
+  }
 }
