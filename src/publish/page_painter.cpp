@@ -90,7 +90,9 @@ void inkShape(cairo_t* cr, const LetteringStyle& lettering, const Color& fill, b
   cairo_fill(cr);
 }
 
-void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Color& ink) {
+// lines: where the lines drawn are noted, or nullptr.
+void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Color& ink,
+                std::vector<DrawnLine>* lines) {
   const Extent extent = extentOf(layout);
   PangoRectangle logical;
   pango_layout_get_extents(layout, nullptr, &logical);
@@ -98,6 +100,7 @@ void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Co
   setColor(cr, ink);
   cairo_move_to(cr, cx - extent.width / 2 - logical.x / double(PANGO_SCALE),
                 cy - extent.height / 2);
+  if (lines) collectLines(cr, layout, *lines);
   pango_cairo_show_layout(cr, layout);
   cairo_restore(cr);
 }
@@ -325,6 +328,7 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     cairo_stroke(cr);
     setColor(cr, lettering.soundFill);
     cairo_move_to(cr, -extent.width / 2, -extent.height / 2);
+    if (lettering_) collectLines(cr, layout.get(), *lettering_);
     pango_cairo_show_layout(cr, layout.get());
     cairo_restore(cr);
     return;
@@ -425,9 +429,10 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     const Extent extent = extentOf(layout.get());
     setColor(cr, lettering.ink);
     cairo_move_to(cr, box.x + lettering.padding, cy - extent.height / 2);
+    if (lettering_) collectLines(cr, layout.get(), *lettering_);
     pango_cairo_show_layout(cr, layout.get());
   } else {
-    paintLines(cr, layout.get(), cx, cy, lettering.ink);
+    paintLines(cr, layout.get(), cx, cy, lettering.ink, lettering_);
   }
   cairo_restore(cr);
 }
@@ -442,7 +447,7 @@ void PagePainter::paintFolio(cairo_t* cr, const BookPage& page) const {
       makeLayout(cr, std::to_string(page.number),
                  familyList(style_.lettering, style_.lettering.font), size, true, false);
   paintLines(cr, layout.get(), g.live.x + g.live.width / 2, g.live.bottom() + bottomMargin / 2,
-             style_.lettering.ink);
+             style_.lettering.ink, nullptr);
 }
 
 void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,

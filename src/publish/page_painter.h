@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "artifacts/book.h"
+#include "publish/pango_text.h"
 #include "publish/publish_style.h"
 
 namespace gamecomic::publish {
@@ -37,6 +38,9 @@ class PagePainter {
   // Warnings found so far (missing fonts), for the command to print.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
+  // While set, the lines of lettering painted are added to `lines` (for a text layer).
+  void collectLettering(std::vector<DrawnLine>* lines) { lettering_ = lines; }
+
  private:
   // A warning for the characters of the balloons no installed font can draw.
   void warnMissingGlyphs();
@@ -55,6 +59,7 @@ class PagePainter {
   const Book& book_;
   const PublishStyle& style_;
   std::vector<std::string> warnings_;
+  std::vector<DrawnLine>* lettering_ = nullptr;
 };
 
 // Rasterizes the part of an image that a panel shows at dpi (never above the image's own

@@ -1,6 +1,8 @@
 // Text on Cairo with Pango (see pango_text.h).
 #include "publish/pango_text.h"
 
+#include <fmt/format.h>
+
 namespace gamecomic::publish {
 
 void setColor(cairo_t* cr, const Color& color) {
@@ -56,6 +58,109 @@ Extent extentOf(PangoLayout* layout) {
 
 std::string familyList(const LetteringStyle& lettering, const std::string& first) {
   return first + ", " + lettering.fallback;
+}
+
+namespace {
+
+bool upperCased(PangoLayout* layout) {
+#if PANGO_VERSION_CHECK(1, 50, 0)
+  PangoAttrList* attributes = pango_layout_get_attributes(layout);
+  if (!attributes) return false;
+  bool upper = false;
+  PangoAttrIterator* it = pango_attr_list_get_iterator(attributes);
+  do {
+    const PangoAttribute* transform = pango_attr_iterator_get(it, PANGO_ATTR_TEXT_TRANSFORM);
+    if (transform &&
+        reinterpret_cast<const PangoAttrInt*>(transform)->value == PANGO_TEXT_TRANSFORM_UPPERCASE)
+      upper = true;
+  } while (!upper && pango_attr_iterator_next(it));
+  pango_attr_iterator_destroy(it);
+  return upper;
+#else
+  (void)layout;
+  return false;  // the text itself was upper-cased
+#endif
+}
+
+std::string number(double value) { return fmt::format("{:.2f}", value); }
+
+// XML's five characters written as references where they would be read as markup.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& lines) {
+  double x0 = 0, y0 = 0;
+  if (cairo_has_current_point(cr)) cairo_get_current_point(cr, &x0, &y0);
+  const PangoFontDescription* font = pango_layout_get_font_description(layout);
+  const std::string text = pango_layout_get_text(layout);
+  const bool upper = upperCased(layout);
+  PangoLayoutIter* it = pango_layout_get_iter(layout);
+  do {
+    PangoLayoutLine* line = pango_layout_iter_get_line_readonly(it);
+    const auto start = static_cast<size_t>(line->start_index);
+    const auto length = static_cast<size_t>(line->length);
+    if (start >= text.size() || length == 0) continue;
+    std::string words = text.substr(start, length);
+    while (!words.empty() && (words.back() == ' ' || words.back() == '\n')) words.pop_back();
+    if (words.empty()) continue;
+    if (upper) {
+      gchar* shouted = g_utf8_strup(words.data(), static_cast<gssize>(words.size()));
+      words = shouted;
+      g_free(shouted);
+    }
+    PangoRectangle logical;
+    pango_layout_iter_get_line_extents(it, nullptr, &logical);
+    DrawnLine drawn;
+    drawn.text = std::move(words);
+    cairo_get_matrix(cr, &drawn.matrix);
+    drawn.x = x0 + logical.x / double(PANGO_SCALE);
+    drawn.y = y0 + pango_layout_iter_get_baseline(it) / double(PANGO_SCALE);
+    drawn.width = logical.width / double(PANGO_SCALE);
+    drawn.size = font ? pango_font_description_get_size(font) / double(PANGO_SCALE) : 12;
+    drawn.families = font && pango_font_description_get_family(font)
+                         ? pango_font_description_get_family(font)
+                         : "sans-serif";
+    drawn.bold = font && pango_font_description_get_weight(font) >= PANGO_WEIGHT_BOLD;
+    lines.push_back(std::move(drawn));
+  } while (pango_layout_iter_next_line(it));
+  pango_layout_iter_free(it);
+}
+
+std::string svgTextLayer(const std::vector<DrawnLine>& lines) {
+  if (lines.empty()) return "";
+  std::string out = "<g id=\"lettering\" fill=\"#000\" fill-opacity=\"0\">\n";
+  for (const DrawnLine& line : lines) {
+    const cairo_matrix_t& m = line.matrix;
+    out += "<text xml:space=\"preserve\" transform=\"matrix(" + number(m.xx) + " " + number(m.yx) +
+           " " + number(m.xy) + " " + number(m.yy) + " " + number(m.x0) + " " + number(m.y0) +
+           ")\" x=\"" + number(line.x) + "\" y=\"" + number(line.y) + "\" font-family=\"" +
+           escaped(line.families) + "\" font-size=\"" + number(line.size) + "\"" +
+           (line.bold ? " font-weight=\"bold\"" : "") + " textLength=\"" + number(line.width) +
+           "\" lengthAdjust=\"spacingAndGlyphs\">" + escaped(line.text) + "</text>\n";
+  }
+  return out + "</g>\n";
 }
 
 }  // namespace gamecomic::publish

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "publish/publish_style.h"
 
@@ -32,5 +33,24 @@ Extent extentOf(PangoLayout* layout);
 
 // "Comic Neue, DejaVu Sans": a family and the style's fallback.
 std::string familyList(const LetteringStyle& lettering, const std::string& first);
+
+// One line of lettering as it was drawn: its words (as shown, upper-cased where the style
+// shouts), where its baseline starts in the user space of `matrix` (user to device), how wide
+// it is, and its font.
+struct DrawnLine {
+  std::string text;
+  cairo_matrix_t matrix{};
+  double x = 0, y = 0, width = 0;
+  double size = 0;  // in user units
+  std::string families;
+  bool bold = false;
+};
+
+// The lines of a layout about to be drawn at the current point, added to lines.
+void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& lines);
+
+// The lines as SVG <text> elements in their fonts, each exactly over the drawn letters and
+// transparent: the page looks the same, and its words can be found, selected and read aloud.
+std::string svgTextLayer(const std::vector<DrawnLine>& lines);
 
 }  // namespace gamecomic::publish

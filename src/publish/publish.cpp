@@ -382,7 +382,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   if (png) std::filesystem::create_directories(bookDir / "png");
   if (html) std::filesystem::create_directories(bookDir / "reader" / "tiles");
 
-  const PagePainter painter(book, style);
+  PagePainter painter(book, style);
   published.warnings = painter.warnings();
   const BookDate date = bookDate(book, options.sourceDateEpoch);
   const PageGeometry& g = book.geometry;
@@ -537,12 +537,18 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         SurfacePtr surface(
             cairo_svg_surface_create_for_stream(appendToString, &svgBytes, g.width, g.height));
         cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PT);
+        std::vector<DrawnLine> lettering;
         {
           ContextPtr cr(cairo_create(surface.get()));
+          painter.collectLettering(&lettering);
           painter.paint(cr.get(), page, screenRaster);
+          painter.collectLettering(nullptr);
         }
         cairo_surface_finish(surface.get());
         check(cairo_surface_status(surface.get()), "writing an SVG page");
+        // The words as text over the drawn letters, last in the page.
+        const size_t end = svgBytes.rfind("</svg>");
+        if (end != std::string::npos) svgBytes.insert(end, svgTextLayer(lettering));
       }
       const std::string name = pageName(index, "svg");
       writeFileAtomically(bookDir / "svg" / name, canonicalSvgIds(svgBytes));

@@ -354,6 +354,45 @@ TEST_CASE("the same book gives the same PDF, CBZ and HTML bytes") {
   CHECK(compared > 10);
 }
 
+TEST_CASE("the SVG pages hold every balloon's words as text over the drawn letters") {
+  for (const auto& style : {"classic", "manga"}) {
+    const Published& p = published(style);
+    std::string found;  // the text of every <text> element of every page
+    int lines = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(p.bookDir / "svg")) {
+      const std::string svg = readWholeFile(entry.path());
+      for (size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at)) {
+        const size_t open = svg.find('>', at), close = svg.find("</text>", at);
+        REQUIRE(open < close);
+        const std::string element = svg.substr(at, open - at);
+        CHECK(element.find("font-family=\"") != std::string::npos);  // in the book's fonts
+        CHECK(element.find("textLength=\"") != std::string::npos);   // as wide as drawn
+        found += lower(svg.substr(open + 1, close - open - 1)) + " ";
+        ++lines;
+        at = close;
+      }
+      // Transparent over the outlines: the page looks the same with or without the fonts.
+      if (svg.find("<text ") != std::string::npos)
+        CHECK(svg.find("<g id=\"lettering\" fill=\"#000\" fill-opacity=\"0\">") !=
+              std::string::npos);
+    }
+    INFO(style << ": " << found);
+    CHECK(lines > 10);
+    int words = 0;
+    for (const auto& panel : p.panels.panels) {
+      for (const auto& balloon : panel.balloons) {
+        std::istringstream in(lower(balloon.text));
+        for (std::string word; in >> word;) {
+          INFO(word);
+          CHECK(found.find(word) != std::string::npos);
+          ++words;
+        }
+      }
+    }
+    CHECK(words > 20);
+  }
+}
+
 TEST_CASE("every SVG page renders with rsvg-convert") {
   for (const auto& style : {"classic", "manga"}) {
     const Published& p = published(style);
