@@ -29,7 +29,7 @@ PACKAGES=(
 
 # What the installed program needs to run (deploy/Containerfile's runtime image).
 RUNTIME_PACKAGES=(
-  libtinyxml2-9 libpugixml1v5 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0
+  libtinyxml2-9 libpugixml1v5 libtomlplusplus3 libfmt9 libcairo2 libpango-1.0-0 libpangocairo-1.0-0 libfontconfig1
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
   libjpeg62-turbo libssl3 libglib2.0-0 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0 libglu1-mesa
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji

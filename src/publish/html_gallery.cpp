@@ -187,6 +187,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
       panelList.push_back(item);
     }
     data.set("panels", panelList);
+    data.set("lettering", page.lettering);
     mustache::data levelList{mustache::data::type::list};
     if (levels.size() > 1) {
       for (const auto& level : levels) {
@@ -245,6 +246,7 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
   for (const char* asset : {"gallery.css", "reader.js"}) {
     writeFileAtomically(outDir / "assets" / asset, readTemplate(templatesDir, asset));
   }
+  shipFonts(style.lettering, outDir / "assets");
   mustache::data povs{mustache::data::type::list};
   for (const auto& list : booksByPov(books)) {
     const std::string& pov = list.front()->pov;

@@ -67,12 +67,19 @@ struct ReaderPage {
   std::string file;                 // "0001.html"
   std::vector<ReaderPanel> panels;  // the cover is one panel of the whole page
   int tick = -1;  // the first moment the page shows, for the level switch; -1: no story panel
+  std::string lettering;  // the words of its balloons and captions, an inline SVG over the page
 };
 
 // The reader pages, the transcript and the book's thumbnail reference; appends to files.
 void writeReader(const Book& book, const PanelSet& panels, const PublishStyle& style,
                  const PublishOptions& options, const std::vector<ReaderPage>& pages,
                  std::vector<std::string>& files);
+
+// The lettering's font files (the style's fonts for balloons and sound effects, regular and
+// bold, each with its licence) in assetsDir/fonts, and assetsDir/fonts.css naming them; a font
+// whose licence is not found beside its package is not shipped (the reader then uses the
+// installed one, or the browser's fallback).
+void shipFonts(const LetteringStyle& lettering, const std::filesystem::path& assetsDir);
 
 // Reads a template file; InputError naming it when it is missing.
 // Who says a balloon, in words for a reader: its speaker's name, the point of view's name for

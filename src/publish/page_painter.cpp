@@ -92,7 +92,7 @@ void inkShape(cairo_t* cr, const LetteringStyle& lettering, const Color& fill, b
 
 // lines: where the lines drawn are noted, or nullptr.
 void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Color& ink,
-                std::vector<DrawnLine>* lines) {
+                std::vector<DrawnLine>* lines, bool draw = true) {
   const Extent extent = extentOf(layout);
   PangoRectangle logical;
   pango_layout_get_extents(layout, nullptr, &logical);
@@ -101,7 +101,7 @@ void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Co
   cairo_move_to(cr, cx - extent.width / 2 - logical.x / double(PANGO_SCALE),
                 cy - extent.height / 2);
   if (lines) collectLines(cr, layout, *lines);
-  pango_cairo_show_layout(cr, layout);
+  if (draw) pango_cairo_show_layout(cr, layout);
   cairo_restore(cr);
 }
 
@@ -328,7 +328,7 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     cairo_stroke(cr);
     setColor(cr, lettering.soundFill);
     cairo_move_to(cr, -extent.width / 2, -extent.height / 2);
-    if (lettering_) collectLines(cr, layout.get(), *lettering_);
+    if (lettering_ && wordsDrawn_) collectLines(cr, layout.get(), *lettering_);
     pango_cairo_show_layout(cr, layout.get());
     cairo_restore(cr);
     return;
@@ -430,9 +430,9 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     setColor(cr, lettering.ink);
     cairo_move_to(cr, box.x + lettering.padding, cy - extent.height / 2);
     if (lettering_) collectLines(cr, layout.get(), *lettering_);
-    pango_cairo_show_layout(cr, layout.get());
+    if (wordsDrawn_) pango_cairo_show_layout(cr, layout.get());
   } else {
-    paintLines(cr, layout.get(), cx, cy, lettering.ink, lettering_);
+    paintLines(cr, layout.get(), cx, cy, lettering.ink, lettering_, wordsDrawn_);
   }
   cairo_restore(cr);
 }

@@ -40,6 +40,10 @@ class PagePainter {
 
   // While set, the lines of lettering painted are added to `lines` (for a text layer).
   void collectLettering(std::vector<DrawnLine>* lines) { lettering_ = lines; }
+  // Whether balloons and captions are drawn with their words (true) or empty, for words laid
+  // over the picture as live text; sound effects are drawn either way (and collected only when
+  // the words are drawn).
+  void drawWords(bool draw) { wordsDrawn_ = draw; }
 
  private:
   // A warning for the characters of the balloons no installed font can draw.
@@ -60,6 +64,7 @@ class PagePainter {
   const PublishStyle& style_;
   std::vector<std::string> warnings_;
   std::vector<DrawnLine>* lettering_ = nullptr;
+  bool wordsDrawn_ = true;
 };
 
 // Rasterizes the part of an image that a panel shows at dpi (never above the image's own

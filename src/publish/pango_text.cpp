@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace gamecomic::publish {
 
 void setColor(cairo_t* cr, const Color& color) {
@@ -148,9 +151,10 @@ void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& line
   pango_layout_iter_free(it);
 }
 
-std::string svgTextLayer(const std::vector<DrawnLine>& lines) {
-  if (lines.empty()) return "";
-  std::string out = "<g id=\"lettering\" fill=\"#000\" fill-opacity=\"0\">\n";
+namespace {
+
+std::string textElements(const std::vector<DrawnLine>& lines) {
+  std::string out;
   for (const DrawnLine& line : lines) {
     const cairo_matrix_t& m = line.matrix;
     out += "<text xml:space=\"preserve\" transform=\"matrix(" + number(m.xx) + " " + number(m.yx) +
@@ -160,7 +164,27 @@ std::string svgTextLayer(const std::vector<DrawnLine>& lines) {
            (line.bold ? " font-weight=\"bold\"" : "") + " textLength=\"" + number(line.width) +
            "\" lengthAdjust=\"spacingAndGlyphs\">" + escaped(line.text) + "</text>\n";
   }
-  return out + "</g>\n";
+  return out;
+}
+
+}  // namespace
+
+std::string svgTextLayer(const std::vector<DrawnLine>& lines) {
+  if (lines.empty()) return "";
+  return "<g id=\"lettering\" fill=\"#000\" fill-opacity=\"0\">\n" + textElements(lines) + "</g>\n";
+}
+
+std::string liveLettering(const std::vector<DrawnLine>& lines, double width, double height,
+                          const Color& ink) {
+  if (lines.empty()) return "";
+  const auto channel = [](double value) {
+    return static_cast<int>(std::lround(std::clamp(value, 0.0, 1.0) * 255));
+  };
+  return fmt::format(
+             "<svg class=\"lettering\" viewBox=\"0 0 {} {}\" preserveAspectRatio=\"none\" "
+             "fill=\"#{:02x}{:02x}{:02x}\" aria-hidden=\"true\">\n",
+             number(width), number(height), channel(ink.r), channel(ink.g), channel(ink.b)) +
+         textElements(lines) + "</svg>";
 }
 
 }  // namespace gamecomic::publish

@@ -53,4 +53,9 @@ void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& line
 // transparent: the page looks the same, and its words can be found, selected and read aloud.
 std::string svgTextLayer(const std::vector<DrawnLine>& lines);
 
+// The lines as an inline SVG of the page (width x height in the lines' device units) for a
+// reader page: the words in ink, over the picture, scaling with it.
+std::string liveLettering(const std::vector<DrawnLine>& lines, double width, double height,
+                          const Color& ink);
+
 }  // namespace gamecomic::publish

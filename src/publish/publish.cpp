@@ -451,14 +451,25 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       }
     }
     if ((png || cbz || html) && page.kind != PageKind::kBlank) {
-      SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixelWidth, pixelHeight));
-      {
-        ContextPtr cr(cairo_create(raster.get()));
-        cairo_scale(cr.get(), pixelWidth / g.width, pixelHeight / g.height);
-        painter.paint(cr.get(), page, screenRaster);
-      }
-      cairo_surface_flush(raster.get());
+      // The page as a picture; for the reader, without the balloons' words, which it lays over
+      // the picture as live text (`lettering`, the lines in the picture's pixels).
+      std::vector<DrawnLine> lettering;
+      const auto paintRaster = [&](bool words) {
+        SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixelWidth, pixelHeight));
+        {
+          ContextPtr cr(cairo_create(raster.get()));
+          cairo_scale(cr.get(), pixelWidth / g.width, pixelHeight / g.height);
+          painter.drawWords(words);
+          painter.collectLettering(words ? nullptr : &lettering);
+          painter.paint(cr.get(), page, screenRaster);
+          painter.collectLettering(nullptr);
+          painter.drawWords(true);
+        }
+        cairo_surface_flush(raster.get());
+        return raster;
+      };
       if (png || cbz) {
+        const SurfacePtr raster = paintRaster(true);
         if (png) {
           const std::string name = pageName(index, "png");
           writeFileAtomically(bookDir / "png" / name, encodePng(raster.get()));
@@ -472,9 +483,11 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         }
       }
       if (html) {
+        const SurfacePtr raster = paintRaster(false);
         ReaderPage reader;
         reader.page = &page;
         reader.file = pageName(index, "html");
+        reader.lettering = liveLettering(lettering, pixelWidth, pixelHeight, style.lettering.ink);
         for (const BookRow& row : page.rows) {
           for (const BookPanel& placed : row.panels) {
             const auto found = tickOf.find(placed.panel);

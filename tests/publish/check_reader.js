@@ -3,7 +3,8 @@
 // or size, and where arrow keys lead.
 //   node check_reader.js CHROMIUM URL [KEY...]
 // Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
-// "images: N", "at: URL" and, per key, "after KEY: URL".
+// "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering),
+// "lettering-font: loaded|missing", "at: URL" and, per key, "after KEY: URL".
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
@@ -118,6 +119,16 @@ async function main() {
       try { await image.decode(); } catch (e) { out.push('broken-image: ' + src); }
     }
     out.push('images: ' + images.length);
+    // The live lettering: its words, the smallest line box in CSS pixels, its font loaded.
+    await document.fonts.ready;
+    const lines = [...document.querySelectorAll('.lettering text')];
+    out.push('lettering: ' + lines.map((line) => line.textContent).join(' | '));
+    if (lines.length) {
+      const heights = lines.map((line) => line.getBoundingClientRect().height);
+      out.push('lettering-px: ' + Math.min(...heights).toFixed(1));
+      const family = getComputedStyle(lines[0]).fontFamily;
+      out.push('lettering-font: ' + (document.fonts.check('12px ' + family) ? 'loaded' : 'missing'));
+    }
     out.push('at: ' + location.href);
     return out;
   })()`);

@@ -501,6 +501,28 @@ TEST_CASE(
     CHECK(run.output.find("image-without-") == std::string::npos);
     CHECK(run.output.find("broken-image") == std::string::npos);
     CHECK(run.output.find("images: 0\n") == std::string::npos);
+    // Every word of the page's balloons and captions is live text over the art, in the
+    // book's font, shipped with the gallery.
+    const size_t at = run.output.find("lettering: ");
+    REQUIRE(at != std::string::npos);
+    const std::string lettering = lower(run.output.substr(at, run.output.find('\n', at) - at));
+    std::map<std::string, const Panel*> byId;
+    for (const Panel& panel : p.panels.panels) byId[panel.id] = &panel;
+    int words = 0;
+    for (const BookRow& row : p.book.pages[1].rows) {
+      for (const BookPanel& placed : row.panels) {
+        for (const Balloon& balloon : byId.at(placed.panel)->balloons) {
+          if (balloon.kind == BalloonKind::kSound) continue;  // drawn as part of the art
+          std::istringstream in(lower(balloon.text));
+          for (std::string word; in >> word; ++words) {
+            INFO(word);
+            CHECK(lettering.find(word) != std::string::npos);
+          }
+        }
+      }
+    }
+    CHECK(words > 3);
+    CHECK(run.output.find("lettering-font: loaded") != std::string::npos);
     CHECK(run.output.find("after " + forward + ": file://" +
                           (p.bookDir / "reader" / "0003.html").string()) != std::string::npos);
     CHECK(run.output.find("after " + backward + ": file://" +
