@@ -184,6 +184,8 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
       item.set("widthPercent", percent(panel.widthPercent));
       item.set("heightPercent", percent(panel.heightPercent));
       item.set("alt", panel.alt);
+      item.set("id", panel.id);
+      item.set("tick", panel.tick >= 0 ? std::to_string(panel.tick) : std::string());
       panelList.push_back(item);
     }
     data.set("panels", panelList);

@@ -60,6 +60,8 @@ struct ReaderPanel {
   int height = 0;
   double left = 0, top = 0, widthPercent = 0, heightPercent = 0;
   std::string alt;
+  std::string id;  // the panel's id ("s01-f003"), "cover" for the cover
+  int tick = -1;   // the moment it shows; -1 for the cover
 };
 
 struct ReaderPage {

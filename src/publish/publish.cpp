@@ -521,6 +521,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         if (page.kind == PageKind::kTitle) {
           ReaderPanel cover = cutTile(raster.get(), Rect{0, 0, g.width, g.height}, book, scale,
                                       tilesDir, stem + "-cover", published.files, tilesPrefix);
+          cover.id = "cover";
           cover.alt = "Cover: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
                       ", " + bidiIsolated(book.povName.empty() ? book.pov : book.povName) +
                       "'s story on " + book.map + ", " + levelOfDetailWords(book.levelOfDetail);
@@ -537,6 +538,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
               ReaderPanel tile = cutTile(raster.get(), area, book, scale, tilesDir, name,
                                          published.files, tilesPrefix);
               tile.alt = altText(book, panel);
+              tile.id = panel.panel;
+              if (const auto found = tickOf.find(panel.panel); found != tickOf.end())
+                tile.tick = found->second;
               reader.panels.push_back(std::move(tile));
             }
           }

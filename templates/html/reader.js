@@ -1,31 +1,146 @@
-// The book reader: arrow keys turn pages (mirrored for right-to-left books), and a link from
-// another level of detail (?tick=T) lands on the page that shows that moment here.
+// The book reader. Page view: arrow keys turn the pages (mirrored for right-to-left books). Guided
+// view (?view=guided, the "Panel by panel" button): one panel at a time, fitted to the screen,
+// arrow keys, space, a swipe or a tap on either side move panel by panel across pages, and
+// #ID opens at that panel. A link from another level of detail (?tick=T) lands on the page, and
+// in the guided view on the panel, that shows that moment here; either view keeps the reader's
+// place when switching to the other or to another level.
 (function () {
   'use strict';
   var body = document.body;
   var rtl = body.getAttribute('data-direction') === 'rtl';
-
   var params = new URLSearchParams(window.location.search);
-  if (params.has('tick')) {
+  var guided = params.get('view') === 'guided';
+  var here = window.location.pathname.split('/').pop();
+
+  var wanted = params.has('tick') ? parseInt(params.get('tick'), 10) : NaN;
+  if (!isNaN(wanted)) {
     // The last page that begins at or before the moment asked for.
-    var wanted = parseInt(params.get('tick'), 10);
     var entries = (body.getAttribute('data-page-ticks') || '').split(' ').filter(Boolean);
     var target = entries.length ? entries[0].split(':')[1] : null;
     for (var i = 0; i < entries.length; i++) {
       var pair = entries[i].split(':');
       if (parseInt(pair[0], 10) <= wanted) target = pair[1];
     }
-    var here = window.location.pathname.split('/').pop();
     if (target && target !== here) {
-      window.location.replace(target);
+      window.location.replace(target + (guided ? '?view=guided&tick=' + wanted : ''));
       return;
     }
+  }
+
+  var figure = document.querySelector('figure.page');
+  var header = document.querySelector('.bar');
+  var panels = figure ? [].slice.call(figure.querySelectorAll('.panel')) : [];
+  var viewSwitch = document.querySelector('.view-switch');
+  var current = 0;
+
+  function go(url) { window.location.href = url; }
+
+  function tickOf(panel) {
+    var tick = parseInt(panel.getAttribute('data-tick'), 10);
+    return isNaN(tick) ? null : tick;
+  }
+
+  // The level links and the view switch follow the panel being read.
+  function keepPlace() {
+    var panel = panels[current];
+    if (!panel) return;
+    var tick = tickOf(panel);
+    [].forEach.call(document.querySelectorAll('.levels a:not([aria-current])'), function (link) {
+      var parts = link.getAttribute('href').split('?');
+      var query = new URLSearchParams(parts[1] || '');
+      if (tick !== null) query.set('tick', tick);
+      if (guided) query.set('view', 'guided');
+      else query.delete('view');
+      link.setAttribute('href', parts[0] + '?' + query.toString());
+    });
+    if (viewSwitch) {
+      viewSwitch.setAttribute('href', (guided ? here : here + '?view=guided') + '#' + panel.id);
+    }
+  }
+
+  function fit() {
+    var panel = panels[current];
+    if (!panel) return;
+    var left = parseFloat(panel.style.left), top = parseFloat(panel.style.top);
+    var width = parseFloat(panel.style.width), height = parseFloat(panel.style.height);
+    var pageWidth = figure.offsetWidth, pageHeight = figure.offsetHeight;
+    var above = header ? header.offsetHeight : 0;
+    var roomWidth = window.innerWidth, roomHeight = window.innerHeight - above;
+    var panelWidth = pageWidth * width / 100, panelHeight = pageHeight * height / 100;
+    var scale = 0.96 * Math.min(roomWidth / panelWidth, roomHeight / panelHeight);
+    var x = roomWidth / 2 - (pageWidth * left / 100 + panelWidth / 2) * scale;
+    var y = above + roomHeight / 2 - (pageHeight * top / 100 + panelHeight / 2) * scale;
+    figure.style.transform = 'translate(' + x + 'px, ' + y + 'px) scale(' + scale + ')';
+    figure.style.clipPath = 'inset(' + top + '% ' + (100 - left - width) + '% ' +
+                            (100 - top - height) + '% ' + left + '%)';
+  }
+
+  function show(index) {
+    current = index;
+    fit();
+    history.replaceState(null, '', '?view=guided#' + panels[current].id);
+    keepPlace();
+  }
+
+  function step(forward) {
+    if (forward) {
+      if (current + 1 < panels.length) show(current + 1);
+      else if (body.getAttribute('data-next')) go(body.getAttribute('data-next') + '?view=guided');
+    } else if (current > 0) {
+      show(current - 1);
+    } else if (body.getAttribute('data-prev')) {
+      go(body.getAttribute('data-prev') + '?view=guided#last');
+    }
+  }
+
+  // Where the reader starts: the panel the address names, the last panel, the moment asked for.
+  var hash = decodeURIComponent(window.location.hash.slice(1));
+  for (var k = 0; k < panels.length; k++) {
+    if (panels[k].id === hash) current = k;
+    var tick = tickOf(panels[k]);
+    if (!isNaN(wanted) && tick !== null && tick <= wanted && !hash) current = k;
+  }
+  if (hash === 'last') current = Math.max(0, panels.length - 1);
+
+  if (viewSwitch) {
+    viewSwitch.hidden = false;
+    viewSwitch.textContent = guided ? 'Whole page' : 'Panel by panel';
+  }
+  if (guided && panels.length) {
+    body.classList.add('guided');
+    show(current);
+    window.addEventListener('resize', fit);
+    var startX = null;
+    figure.addEventListener('touchstart', function (event) {
+      startX = event.changedTouches[0].clientX;
+    }, { passive: true });
+    figure.addEventListener('touchend', function (event) {
+      if (startX === null) return;
+      var moved = event.changedTouches[0].clientX - startX;
+      startX = null;
+      if (Math.abs(moved) > 40) step(rtl ? moved > 0 : moved < 0);
+    });
+    document.addEventListener('click', function (event) {
+      if (event.target.closest('a, button, .bar')) return;
+      var onRight = event.clientX > window.innerWidth / 2;
+      step(rtl ? !onRight : onRight);
+    });
+  } else {
+    keepPlace();
   }
 
   document.addEventListener('keydown', function (event) {
     if (event.altKey || event.ctrlKey || event.metaKey || event.shiftKey) return;
     var forward = rtl ? 'ArrowLeft' : 'ArrowRight';
     var backward = rtl ? 'ArrowRight' : 'ArrowLeft';
+    if (guided) {
+      if (event.key === forward || event.key === ' ' || event.key === 'PageDown') step(true);
+      else if (event.key === backward || event.key === 'PageUp') step(false);
+      else if (event.key === 'Escape') go(here + '#' + panels[current].id);
+      else return;
+      event.preventDefault();
+      return;
+    }
     var target = '';
     if (event.key === forward || event.key === 'PageDown') target = body.getAttribute('data-next');
     else if (event.key === backward || event.key === 'PageUp') target = body.getAttribute('data-prev');
@@ -33,7 +148,7 @@
     else if (event.key === 'End') target = body.getAttribute('data-last');
     if (target) {
       event.preventDefault();
-      window.location.href = target;
+      go(target);
     }
   });
 })();

@@ -1,7 +1,7 @@
 // Loads a page of the HTML gallery in headless Chromium over the DevTools pipe and reports
 // what a reader would meet: console errors, exceptions, failed loads, images without alt text
 // or size, and where arrow keys lead.
-//   node check_reader.js CHROMIUM URL [KEY...]
+//   [VIEWPORT=WxH] node check_reader.js CHROMIUM URL [KEY...]
 // Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
 // "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering),
 // "lettering-font: loaded|missing", "at: URL" and, per key, "after KEY: URL".
@@ -69,6 +69,11 @@ async function main() {
     }
   });
   for (const domain of ['Runtime', 'Log', 'Page', 'Network']) await send(domain + '.enable', {}, sessionId);
+  if (process.env.VIEWPORT) {  // "375x812": a phone's screen
+    const [width, height] = process.env.VIEWPORT.split('x').map(Number);
+    await send('Emulation.setDeviceMetricsOverride',
+               { width, height, deviceScaleFactor: 1, mobile: false }, sessionId);
+  }
   const evaluate = async (expression) =>
     (await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true }, sessionId)).result.value;
   // A load is over when the main frame's latest document has fired its load event and no
@@ -98,13 +103,18 @@ async function main() {
       const timer = setTimeout(() => { onSettled = null; resolve(false); }, timeout);
       onSettled = () => { clearTimeout(timer); onSettled = null; resolve(true); };
     });
-  const load = async (url) => {
+  const navigate = async (url) => {
     loader = null;
     loadedLoader = null;
     requested = false;
     const done = settled(10000);
     await send('Page.navigate', { url }, sessionId);
-    if (!(await done)) console.log('error: ' + url + ' did not finish loading');
+    return done;
+  };
+  // From a blank page: the same address with a #fragment would be no new load at all.
+  const load = async (url) => {
+    await navigate('about:blank');
+    if (!(await navigate(url))) console.log('error: ' + url + ' did not finish loading');
   };
 
   await load(startUrl);
@@ -138,7 +148,7 @@ async function main() {
     await load(startUrl);
     loadedLoader = null;
     const moved = settled(3000);
-    const code = { ArrowRight: 39, ArrowLeft: 37 }[key] || 0;
+    const code = { ArrowRight: 39, ArrowLeft: 37, ' ': 32 }[key] || 0;
     for (const type of ['keyDown', 'keyUp']) {
       await send('Input.dispatchKeyEvent', { type, key, code: key, windowsVirtualKeyCode: code }, sessionId);
     }

@@ -530,6 +530,41 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("the guided view on a phone shows one panel at a time and moves across pages") {
+  const Published& p = published("classic");
+  const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
+  const auto reader = p.bookDir / "reader";
+  std::vector<std::string> ids;  // the panels of page 2, in reading order
+  for (const BookRow& row : p.book.pages[1].rows)
+    for (const BookPanel& placed : row.panels) ids.push_back(placed.panel);
+  REQUIRE(ids.size() > 2);
+  const std::string page = "file://" + (reader / "0002.html").string();
+  const auto run = [&](const std::string& url, const std::string& keys) {
+    const Shell result =
+        shell("VIEWPORT=375x812 node " + script + " chromium '" + url + "' " + keys);
+    INFO(url << "\n" << result.output);
+    CHECK(result.status == 0);
+    CHECK(result.output.find("error:") == std::string::npos);
+    return result.output;
+  };
+  // It opens at the first panel, or the one named; space and the arrows go panel by panel.
+  const std::string first = run(page + "?view=guided", "ArrowRight \" \" ArrowLeft");
+  CHECK(first.find("at: " + page + "?view=guided#" + ids[0]) != std::string::npos);
+  CHECK(first.find("after ArrowRight: " + page + "?view=guided#" + ids[1]) != std::string::npos);
+  CHECK(first.find("after  : " + page + "?view=guided#" + ids[1]) != std::string::npos);
+  CHECK(first.find("after ArrowLeft: file://" + (reader / "0001.html").string() +
+                   "?view=guided#cover") != std::string::npos);
+  // Past the page's last panel, the next page's first.
+  const std::string last = run(page + "?view=guided#" + ids.back(), "ArrowRight");
+  CHECK(last.find("at: " + page + "?view=guided#" + ids.back()) != std::string::npos);
+  CHECK(last.find("after ArrowRight: file://" + (reader / "0003.html").string() +
+                  "?view=guided#") != std::string::npos);
+  // The lettering at a size a phone reads: every line box at least 16 CSS pixels.
+  const size_t at = last.find("lettering-px: ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(last.substr(at + 14)) >= 16);
+}
+
 TEST_CASE("the gallery index and the transcript load in Chromium with alt on every image") {
   const Published& p = published("web");
   const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
@@ -606,6 +641,14 @@ TEST_CASE("the level switch lands on the page of the other book at the same mome
                                 (root / "out" / "green-lod2" / "reader" / file).string()) !=
                 std::string::npos);
           CHECK(run.output.find("error:") == std::string::npos);
+          // In the guided view, the same page, at the panel that shows that moment.
+          const Shell guided =
+              shell("node " + quoted(testing::sourceDir() / "tests/publish/check_reader.js") +
+                    " chromium '" + link + "&view=guided'");
+          INFO(guided.output);
+          CHECK(guided.output.find("at: file://" +
+                                   (root / "out" / "green-lod2" / "reader" / file).string() +
+                                   "?view=guided#") != std::string::npos);
         }
       }
     }
