@@ -112,6 +112,38 @@ void setCommon(mustache::data& data, const Book& book, const PublishStyle& style
   data.set("index", "../../index.html");
 }
 
+// reader/strip.html: every panel of the book in one column at the screen's width, in reading
+// order, each with its words as live text, a wider gap where a scene begins.
+void writeStrip(const Book& book, const PublishStyle& style, const PublishOptions& options,
+                const std::vector<ReaderPage>& pages, std::vector<std::string>& files) {
+  mustache::data data;
+  setCommon(data, book, style);
+  data.set("firstPage", pages.front().file);
+  mustache::data panelList{mustache::data::type::list};
+  int scene = -1;
+  for (const ReaderPage& page : pages) {
+    for (const ReaderPanel& panel : page.panels) {
+      mustache::data item;
+      item.set("id", panel.id);
+      item.set("src", panel.src);
+      item.set("src1x", panel.src1x);
+      item.set("width", std::to_string(panel.width));
+      item.set("height", std::to_string(panel.height));
+      item.set("pixelWidth", percent(panel.pixels.width));
+      item.set("pixelHeight", percent(panel.pixels.height));
+      item.set("alt", panel.alt);
+      item.set("lettering", panel.lettering);
+      item.set("sceneStart", panel.scene != scene && scene != -1);
+      if (panel.scene >= 0) scene = panel.scene;
+      panelList.push_back(item);
+    }
+  }
+  data.set("panels", panelList);
+  const auto file = options.outDir / options.bookId / "reader" / "strip.html";
+  writeFileAtomically(file, renderTemplate(options.templatesDir, "strip.mustache", data));
+  files.push_back(options.bookId + "/reader/strip.html");
+}
+
 }  // namespace
 
 std::string speakerName(const Book& book, const std::string& speaker, const std::string& name) {
@@ -206,10 +238,13 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     }
     data.set("levels", levelList);
     data.set("lines", transcriptLines(book, *page.page));
+    data.set("strip", style.strip);
     writeFileAtomically(readerDir / page.file,
                         renderTemplate(options.templatesDir, "reader.mustache", data));
     files.push_back(prefix + page.file);
   }
+
+  if (style.strip) writeStrip(book, style, options, pages, files);
 
   mustache::data data;
   setCommon(data, book, style);

@@ -60,8 +60,11 @@ struct ReaderPanel {
   int height = 0;
   double left = 0, top = 0, widthPercent = 0, heightPercent = 0;
   std::string alt;
-  std::string id;  // the panel's id ("s01-f003"), "cover" for the cover
-  int tick = -1;   // the moment it shows; -1 for the cover
+  std::string id;         // the panel's id ("s01-f003"), "cover" for the cover
+  int tick = -1;          // the moment it shows; -1 for the cover
+  int scene = -1;         // the scene it belongs to; -1 for the cover
+  Rect pixels;            // where it is in the page's picture, pixels
+  std::string lettering;  // its words over it, an inline SVG of the panel (for the strip)
 };
 
 struct ReaderPage {

@@ -174,16 +174,22 @@ std::string svgTextLayer(const std::vector<DrawnLine>& lines) {
   return "<g id=\"lettering\" fill=\"#000\" fill-opacity=\"0\">\n" + textElements(lines) + "</g>\n";
 }
 
-std::string liveLettering(const std::vector<DrawnLine>& lines, double width, double height,
-                          const Color& ink) {
+std::string liveLettering(const std::vector<DrawnLine>& all, const Rect& area, const Color& ink) {
+  std::vector<DrawnLine> lines;
+  for (const DrawnLine& line : all) {
+    double x = line.x, y = line.y;
+    cairo_matrix_transform_point(&line.matrix, &x, &y);
+    if (x >= area.x && x < area.right() && y >= area.y && y < area.bottom()) lines.push_back(line);
+  }
   if (lines.empty()) return "";
   const auto channel = [](double value) {
     return static_cast<int>(std::lround(std::clamp(value, 0.0, 1.0) * 255));
   };
   return fmt::format(
-             "<svg class=\"lettering\" viewBox=\"0 0 {} {}\" preserveAspectRatio=\"none\" "
+             "<svg class=\"lettering\" viewBox=\"{} {} {} {}\" preserveAspectRatio=\"none\" "
              "fill=\"#{:02x}{:02x}{:02x}\" aria-hidden=\"true\">\n",
-             number(width), number(height), channel(ink.r), channel(ink.g), channel(ink.b)) +
+             number(area.x), number(area.y), number(area.width), number(area.height),
+             channel(ink.r), channel(ink.g), channel(ink.b)) +
          textElements(lines) + "</svg>";
 }
 

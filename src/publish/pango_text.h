@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "artifacts/panel_set.h"
 #include "publish/publish_style.h"
 
 namespace gamecomic::publish {
@@ -53,9 +54,9 @@ void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& line
 // transparent: the page looks the same, and its words can be found, selected and read aloud.
 std::string svgTextLayer(const std::vector<DrawnLine>& lines);
 
-// The lines as an inline SVG of the page (width x height in the lines' device units) for a
-// reader page: the words in ink, over the picture, scaling with it.
-std::string liveLettering(const std::vector<DrawnLine>& lines, double width, double height,
-                          const Color& ink);
+// The lines that begin inside `area` (in the lines' device units: a page's picture or a panel's
+// part of it) as an inline SVG of that area for a reader: the words in ink, over the picture,
+// scaling with it; "" when none does.
+std::string liveLettering(const std::vector<DrawnLine>& lines, const Rect& area, const Color& ink);
 
 }  // namespace gamecomic::publish

@@ -273,6 +273,7 @@ ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, d
   tile.top = 100.0 * y0 / pageHeight;
   tile.widthPercent = 100.0 * width / pageWidth;
   tile.heightPercent = 100.0 * height / pageHeight;
+  tile.pixels = Rect{double(x0), double(y0), double(width), double(height)};
   return tile;
 }
 
@@ -423,8 +424,12 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   std::vector<PageImage> cbzPages;
   std::vector<size_t> pdfPages;  // the book's pages in the PDF, in order
   std::vector<ReaderPage> readerPages;
-  std::map<std::string, int> tickOf;  // panel id -> the moment it shows
-  for (const Panel& panel : panels.panels) tickOf[panel.id] = panel.tick;
+  std::map<std::string, int> tickOf;   // panel id -> the moment it shows
+  std::map<std::string, int> sceneOf;  // panel id -> its scene
+  for (const Panel& panel : panels.panels) {
+    tickOf[panel.id] = panel.tick;
+    sceneOf[panel.id] = panel.scene;
+  }
   std::optional<ProgressBar> progress;
   if (options.showProgress)
     progress.emplace("publish " + options.bookId, static_cast<long>(book.pages.size()));
@@ -487,7 +492,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         ReaderPage reader;
         reader.page = &page;
         reader.file = pageName(index, "html");
-        reader.lettering = liveLettering(lettering, pixelWidth, pixelHeight, style.lettering.ink);
+        reader.lettering = liveLettering(
+            lettering, Rect{0, 0, double(pixelWidth), double(pixelHeight)}, style.lettering.ink);
         for (const BookRow& row : page.rows) {
           for (const BookPanel& placed : row.panels) {
             const auto found = tickOf.find(placed.panel);
@@ -541,6 +547,10 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
               tile.id = panel.panel;
               if (const auto found = tickOf.find(panel.panel); found != tickOf.end())
                 tile.tick = found->second;
+              if (const auto found = sceneOf.find(panel.panel); found != sceneOf.end())
+                tile.scene = found->second;
+              if (style.strip)
+                tile.lettering = liveLettering(lettering, tile.pixels, style.lettering.ink);
               reader.panels.push_back(std::move(tile));
             }
           }

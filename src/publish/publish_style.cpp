@@ -99,6 +99,7 @@ PublishStyle readPublishStyle(const StyleSheet& sheet) {
       static_cast<int>(html.integer("thumbnail-width", style.thumbnailWidth, {32, 1024}));
   style.language = html.string("language", style.language);
   style.colorScheme = html.choice("color-scheme", style.colorScheme, {"auto", "light", "dark"});
+  style.strip = html.boolean("strip", style.strip);
   html.finish();
 
   StrictTable cbz = sheet.section("cbz");

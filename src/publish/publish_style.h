@@ -53,6 +53,7 @@ struct PublishStyle {
   int thumbnailWidth = 240;          // pixels
   std::string language = "en";       // also the CBZ's LanguageISO
   std::string colorScheme = "auto";  // light, dark, auto (follow the reader's system)
+  bool strip = false;                // also reader/strip.html: every panel in one column
   // [cbz]
   std::string publisher;  // ComicInfo Publisher, empty for none
   std::string genre = "Action";

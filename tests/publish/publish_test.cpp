@@ -565,6 +565,49 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
   CHECK(std::stod(last.substr(at + 14)) >= 16);
 }
 
+TEST_CASE("web's strip shows every panel in one column, with its words, and gaps at scenes") {
+  const Published& p = published("web");
+  const std::string strip = readWholeFile(p.bookDir / "reader" / "strip.html");
+  size_t placed = 0, scenes = 0;
+  for (const BookPage& page : p.book.pages) {
+    for (const BookRow& row : page.rows) placed += row.panels.size();
+    scenes += page.scenesStarting.size();
+  }
+  size_t figures = 0;
+  for (size_t at = strip.find("<figure class=\"strip-panel"); at != std::string::npos;
+       at = strip.find("<figure class=\"strip-panel", at + 1))
+    ++figures;
+  CHECK(figures == placed + 1);  // and the cover
+  size_t gaps = 0;
+  for (size_t at = strip.find("scene-start"); at != std::string::npos;
+       at = strip.find("scene-start", at + 1))
+    ++gaps;
+  CHECK(gaps + 1 >= scenes);
+  CHECK(gaps > 0);
+  const std::string text = lower(strip);
+  for (const auto& panel : p.panels.panels) {
+    for (const auto& balloon : panel.balloons) {
+      if (balloon.kind == BalloonKind::kSound) continue;
+      std::istringstream in(lower(balloon.text));
+      for (std::string word; in >> word;) {
+        INFO(word);
+        CHECK(text.find(word) != std::string::npos);
+      }
+    }
+  }
+  // Pages link to it; a style without the strip has none.
+  CHECK(readWholeFile(p.bookDir / "reader" / "0002.html").find("href=\"strip.html\"") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(published("classic").bookDir / "reader" / "strip.html"));
+  const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
+  const Shell run = shell("VIEWPORT=375x812 node " + script + " chromium 'file://" +
+                          (p.bookDir / "reader" / "strip.html").string() + "'");
+  INFO(run.output);
+  CHECK(run.output.find("error:") == std::string::npos);
+  CHECK(run.output.find("broken-image") == std::string::npos);
+  CHECK(run.output.find("lettering-font: loaded") != std::string::npos);
+}
+
 TEST_CASE("the gallery index and the transcript load in Chromium with alt on every image") {
   const Published& p = published("web");
   const std::string script = quoted(testing::sourceDir() / "tests/publish/check_reader.js");
