@@ -93,6 +93,13 @@ void placeMonster(Game& game, const world::Thing& thing, const world::ThingKind&
 void placePlayers(Game& game) {
   const world::World& world = game.world;
   auto starts = startsOfType(game, doomednum::kPlayer1Start, doomednum::kPlayer4Start);
+  // A player starts at the last start of its number in the map, as in Doom: the ones before
+  // it are voodoo dolls, often shut in a closet to work the map's machinery (MAP20's).
+  std::vector<const world::Thing*> last;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    if (i + 1 == starts.size() || starts[i + 1]->type != starts[i]->type) last.push_back(starts[i]);
+  }
+  starts = std::move(last);
   game.deathmatchStarts =
       startsOfType(game, doomednum::kDeathmatchStart, doomednum::kDeathmatchStart);
   // A deathmatch start in a pit that a switch raises (MAP21's) leads nowhere for our bots,

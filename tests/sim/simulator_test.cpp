@@ -185,6 +185,25 @@ TEST_CASE("on MAP07 the bots raise their start pit's floor with its switch and g
   }
 }
 
+TEST_CASE("a player starts at the last start of its number, not at a voodoo doll's") {
+  const world::World& world = worldOf(world::kFreedoom2Path, "MAP20");
+  const world::Thing* last = nullptr;
+  int ones = 0;
+  for (const world::Thing& thing : world.map.things) {
+    if (thing.type != 1) continue;
+    last = &thing;
+    ++ones;
+  }
+  REQUIRE(ones > 1);  // MAP20 shuts a voodoo doll in a closet
+  const auto result =
+      sim::simulate(scenarioFor("MAP20", sim::Mode::kCoop, 20, 1), world, "freedoom2.wad");
+  const Entity& green = result.session.entities[result.session.findEntity("green")];
+  CHECK(green.initial.x == last->x);
+  CHECK(green.initial.y == last->y);
+  Tally t = tally(result.session);
+  CHECK(t.zonesOf["green"].size() >= 2);
+}
+
 TEST_CASE("deathmatch players frag each other and come back after dying") {
   const world::World& world = worldOf(world::kFreedoom2Path, "MAP07");
   int kills = 0, playerSpawns = 0, beats = 0;
