@@ -306,6 +306,10 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         if (candidate.mainPixels > 0)
           score += 100 + 40 * std::min(1.0, candidate.mainPixels / target);
         if (cut) score -= 30;
+        // A subject that fills the picture (the camera pressed against it by a wall) leaves
+        // no room for its words or its surroundings: farther is better, even from behind.
+        if (candidate.mainPixels > 4 * target)
+          score -= 40 * std::min(1.0, (candidate.mainPixels - 4 * target) / (0.5 * pixels));
         if (!secondaries.empty())
           score += 20.0 * candidate.secondariesSeen / static_cast<double>(secondaries.size()) +
                    10 * std::min(1.0, candidate.secondaryPixels / target);
