@@ -23,7 +23,7 @@ PACKAGES=(
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
   icc-profiles-free
-  libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs
+  libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs calibre
   clang libclang-rt-14-dev clang-format time
 )
 

@@ -97,9 +97,8 @@ std::string comicBookInfo(const Book& book, const PublishStyle& style, const Boo
   json += ", \"genre\": " + jsonQuoted(style.genre);
   json += ", \"language\": " + jsonQuoted(style.language);
   json += ", \"comments\": " + jsonQuoted(meta.summary);
-  json +=
-      ", \"credits\": [{\"person\": \"GameComic\", \"role\": \"Writer\", \"primary\": true}, "
-      "{\"person\": \"GameComic\", \"role\": \"Artist\"}]";
+  // One credit: readers that list the credits' people as authors (Calibre) would name it twice.
+  json += ", \"credits\": [{\"person\": \"GameComic\", \"role\": \"Writer\", \"primary\": true}]";
   json += ", \"tags\": [" + tags + "]}}";
   return json;
 }

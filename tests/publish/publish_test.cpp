@@ -415,6 +415,19 @@ TEST_CASE("the PNG pages have the page size at the style's resolution") {
         std::pair<int, int>{1600, 2400});  // 800 x 1200 px at 2x
 }
 
+TEST_CASE("Calibre reads the CBZ's title, series and number, author and tags") {
+  REQUIRE(shell("command -v ebook-meta").status == 0);
+  const Published& p = published("classic");
+  const Shell meta = shell("ebook-meta " + quoted(p.bookDir / (p.result.id + ".cbz")));
+  INFO(meta.output);
+  REQUIRE(meta.status == 0);
+  CHECK(meta.output.find("Series              : MAP01: Green #2") != std::string::npos);
+  CHECK(meta.output.find("Title               : Level 2") != std::string::npos);
+  CHECK(meta.output.find("Author(s)           : GameComic\n") != std::string::npos);
+  CHECK(meta.output.find("Tags                : GameComic, MAP01") != std::string::npos);
+  CHECK(meta.output.find("Comments            : Green") != std::string::npos);
+}
+
 TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the schema accepts") {
   for (const auto& style : kShippedStyles) {
     INFO(style);
