@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -48,6 +49,7 @@ class StoryDirector {
       for (const Event& event : tick.events)
         occurrences_.push_back({tick.t, &event, occurrences_.size()});
     frameBudget_ = config.maxFrames[static_cast<size_t>(levelIndex())];
+    firstDeath_ = firstDeathOf(occurrences_, pov_);
   }
 
   DirectingScript direct() {
@@ -563,8 +565,7 @@ class StoryDirector {
   void expandMoments(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
                      std::vector<FrameDirective>& frames) {
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
-    const bool again = trigger && trigger->event->kind == "die" &&
-                       firstDeathOf(occurrences_, trigger->event->a) != trigger->order;
+    const bool again = trigger && trigger->event->kind == "die" && trigger->order != firstDeath_;
     const int count = std::max(1, again ? std::min(2, idiom.moments) : idiom.moments);
     for (int i = 0; i < count; ++i) {
       const int tick =
@@ -688,6 +689,7 @@ class StoryDirector {
   int pov_ = -1;
   size_t framesTold_ = 0;
   size_t frameBudget_ = 0;
+  size_t firstDeath_ = SIZE_MAX;  // the point of view's first death, by order
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
   std::set<size_t> used_;  // occurrences already told in this scene

@@ -5,11 +5,14 @@
 #include <cstdlib>
 #include <optional>
 
+#include "director/key_beats.h"
 #include "director/wording.h"
-#include "world/things.h"
 
 namespace gamecomic::director {
 namespace {
+
+// What becomes of each frame of a scene when a run of kills is retold.
+enum class Fate { kOutside, kKeep, kDrop, kLine };
 
 bool shows(const FrameDirective& frame, const std::string& id) {
   return frame.main == id ||
@@ -38,10 +41,10 @@ bool isFallOf(const FrameDirective& frame, const ToldKill& kill, int reach, bool
 
 // Where the kill's fall frame is: one at or after the kill, else the victim hit before it.
 std::optional<size_t> fallOf(const std::vector<FrameDirective>& frames,
-                             const std::vector<bool>& inFight, const ToldKill& kill, int reach) {
+                             const std::vector<Fate>& fate, const ToldKill& kill, int reach) {
   for (const bool before : {false, true}) {
     for (size_t i = 0; i < frames.size(); ++i) {
-      if (inFight[i] && isFallOf(frames[i], kill, reach, before)) return i;
+      if (fate[i] != Fate::kOutside && isFallOf(frames[i], kill, reach, before)) return i;
     }
   }
   return std::nullopt;
@@ -53,15 +56,9 @@ bool keptInFights(const FrameDirective& frame, const Session& session) {
   if (frame.idiom == "exposition" || frame.idiom == "death" || frame.idiom == "killed" ||
       frame.idiom == "shield")
     return true;
-  if (frame.idiom == "pickup") {
-    if (frame.secondary.empty()) return false;
-    const int item = session.findEntity(frame.secondary.front());
-    const world::ThingKind* kind =
-        item < 0 ? nullptr
-                 : world::thingKindNamed(session.entities[static_cast<size_t>(item)].kind);
-    return kind && (kind->thingClass == world::ThingClass::kWeapon ||
-                    kind->thingClass == world::ThingClass::kPowerup);
-  }
+  if (frame.idiom == "pickup")
+    return !frame.secondary.empty() &&
+           isKeyItem(session, session.findEntity(frame.secondary.front()));
   return frame.idiom != "firing" && frame.idiom != "kill" && frame.idiom != "melee" &&
          frame.idiom != "moment" && frame.idiom != "shielded" && frame.idiom != "arrival";
 }
@@ -77,7 +74,6 @@ bool isOneLine(const std::vector<FrameDirective>& frames, size_t i) {
 void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& run,
              const Session& session, const FightRules& rules) {
   const int from = run.front().tick - rules.reach, to = run.back().tick + rules.reach;
-  enum class Fate { kOutside, kKeep, kDrop, kLine };
   std::vector<Fate> fate(frames.size(), Fate::kOutside);
   std::vector<size_t> falls;  // kept falls, in time order
   std::optional<size_t> shot;
@@ -97,10 +93,8 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     if (fate[i] != Fate::kOutside && isShotOf(frames[i], run.front(), rules.reach)) shot = i;
   }
   if (shot) fate[*shot] = Fate::kKeep;
-  std::vector<bool> inFight(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i) inFight[i] = fate[i] != Fate::kOutside;
   for (const ToldKill& kill : run) {
-    const std::optional<size_t> found = fallOf(frames, inFight, kill, rules.reach);
+    const std::optional<size_t> found = fallOf(frames, fate, kill, rules.reach);
     if (!found) continue;
     const size_t i = *found;
     if (frames[i].tick < kill.tick) {  // the victim hit: shown at its fall instead

@@ -47,14 +47,18 @@ size_t firstDeathOf(const std::vector<Occurrence>& occurrences, int entity) {
   return SIZE_MAX;
 }
 
+bool isKeyItem(const Session& session, int item) {
+  if (item < 0) return false;
+  const world::ThingKind* kind =
+      world::thingKindNamed(session.entities[static_cast<size_t>(item)].kind);
+  return kind && (kind->thingClass == world::ThingClass::kWeapon ||
+                  kind->thingClass == world::ThingClass::kPowerup);
+}
+
 bool isKeyBeat(const Session& session, int pov, const Event& event) {
   if (event.kind == "kill" || event.kind == "die") return event.a == pov;
   if (event.kind == "say") return event.a == pov || event.b == pov;
-  if (event.kind != "pickup" || event.a != pov || event.b < 0) return false;
-  const world::ThingKind* kind =
-      world::thingKindNamed(session.entities[static_cast<size_t>(event.b)].kind);
-  return kind && (kind->thingClass == world::ThingClass::kWeapon ||
-                  kind->thingClass == world::ThingClass::kPowerup);
+  return event.kind == "pickup" && event.a == pov && isKeyItem(session, event.b);
 }
 
 std::set<size_t> beatsForLevel(const Session& session, const scener::ScenedStory& story, int pov,

@@ -25,6 +25,9 @@ std::vector<const Occurrence*> occurrencesIn(const std::vector<Occurrence>& occu
                                              int end);
 
 bool isKeyBeat(const Session& session, int pov, const Event& event);
+// Whether picking up the item (an entity index; -1 for none) is a key beat: a weapon or a
+// power-up.
+bool isKeyItem(const Session& session, int item);
 
 // The order of the entity's first death in the session, or SIZE_MAX when it never dies.
 size_t firstDeathOf(const std::vector<Occurrence>& occurrences, int entity);

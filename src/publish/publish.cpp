@@ -424,12 +424,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   std::vector<PageImage> cbzPages;
   std::vector<size_t> pdfPages;  // the book's pages in the PDF, in order
   std::vector<ReaderPage> readerPages;
-  std::map<std::string, int> tickOf;   // panel id -> the moment it shows
-  std::map<std::string, int> sceneOf;  // panel id -> its scene
-  for (const Panel& panel : panels.panels) {
-    tickOf[panel.id] = panel.tick;
-    sceneOf[panel.id] = panel.scene;
-  }
+  std::map<std::string, const Panel*> panelOf;  // by id
+  for (const Panel& panel : panels.panels) panelOf[panel.id] = &panel;
   std::optional<ProgressBar> progress;
   if (options.showProgress)
     progress.emplace("publish " + options.bookId, static_cast<long>(book.pages.size()));
@@ -496,9 +492,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
             lettering, Rect{0, 0, double(pixelWidth), double(pixelHeight)}, style.lettering.ink);
         for (const BookRow& row : page.rows) {
           for (const BookPanel& placed : row.panels) {
-            const auto found = tickOf.find(placed.panel);
-            if (found != tickOf.end() && (reader.tick < 0 || found->second < reader.tick))
-              reader.tick = found->second;
+            const auto found = panelOf.find(placed.panel);
+            if (found != panelOf.end() && (reader.tick < 0 || found->second->tick < reader.tick))
+              reader.tick = found->second->tick;
           }
         }
         const auto tilesDir = bookDir / "reader" / "tiles";
@@ -545,10 +541,10 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
                                          published.files, tilesPrefix);
               tile.alt = altText(book, panel);
               tile.id = panel.panel;
-              if (const auto found = tickOf.find(panel.panel); found != tickOf.end())
-                tile.tick = found->second;
-              if (const auto found = sceneOf.find(panel.panel); found != sceneOf.end())
-                tile.scene = found->second;
+              if (const auto found = panelOf.find(panel.panel); found != panelOf.end()) {
+                tile.tick = found->second->tick;
+                tile.scene = found->second->scene;
+              }
               if (style.strip)
                 tile.lettering = liveLettering(lettering, tile.pixels, style.lettering.ink);
               reader.panels.push_back(std::move(tile));

@@ -102,8 +102,8 @@ void placePlayers(Game& game) {
   starts = std::move(last);
   game.deathmatchStarts =
       startsOfType(game, doomednum::kDeathmatchStart, doomednum::kDeathmatchStart);
-  // A deathmatch start in a pit that a switch raises (MAP21's) leads nowhere for our bots,
-  // which use no switches: such starts are left out while others lead somewhere.
+  // A deathmatch start from which the navigation graph leads nowhere (MAP21's pits) would keep
+  // a bot there: such starts are left out while others lead somewhere.
   std::vector<const world::Thing*> open;
   const int enough = std::min(200, static_cast<int>(world.nav.nodes.size() / 4));
   for (const world::Thing* start : game.deathmatchStarts) {
