@@ -34,14 +34,12 @@ Letterer::Letterer(LetteringOptions options) : options_(std::move(options)) {
   }
 }
 
+// A whisper keeps the lettering's size: its dashed balloon says it is one.
 TextStyle Letterer::styleFor(BalloonKind kind) const {
   TextStyle style = options_.text;
   switch (kind) {
     case BalloonKind::kShout:
       style.size *= options_.shoutScale;
-      break;
-    case BalloonKind::kWhisper:
-      style.size *= options_.whisperScale;
       break;
     case BalloonKind::kSound:
       style.size *= options_.soundScale;
@@ -83,11 +81,23 @@ std::vector<Token> words(const std::string& text) {
   return tokens;
 }
 
-// Sizes within limits; the best-shaped candidate that fits, else the best-shaped of all.
-Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const Utterance& u,
-                   const LetteringOptions& options, double maxBoxWidth, double maxBoxHeight) {
-  TextStyle style = baseStyle;
+// A balloon sized, with the widest its box may be for its text.
+struct Sized {
   Balloon balloon;
+  double maxWidth = 0;
+};
+
+// Sizes within limits; the best-shaped candidate that fits, else the best-shaped of all. A word
+// wider than a balloon may be widens it, up to wordBoxWidth, before its letters get smaller: the
+// lettering keeps one size through the book where it can. The width limit that applies to the
+// text comes back with the balloon.
+Sized sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const Utterance& u,
+                 const LetteringOptions& options, double maxBoxWidth, double maxBoxHeight,
+                 double wordBoxWidth = 0) {
+  TextStyle style = baseStyle;
+  Sized sized;
+  sized.maxWidth = maxBoxWidth;
+  Balloon& balloon = sized.balloon;
   balloon.kind = u.kind;
   balloon.speaker = u.speaker;
   balloon.text = u.text;
@@ -104,7 +114,7 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
     balloon.box.width *= scale;
     balloon.box.height *= scale;
     balloon.fontSize = style.size * scale;
-    return balloon;
+    return sized;
   }
 
   const double inner = u.kind == BalloonKind::kCaption ? 1.0
@@ -119,15 +129,31 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
       longest = std::max(longest, measurer.measure(word.text, at, -1).width);
     return longest;
   };
-  double longestWord = longestWordAt(style);
-  const double room =
-      maxBoxWidth * inner -
-      (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
-  if (longestWord + 1 > room && room > 0) {
-    style.size *=
-        std::max(0.5, 0.97 * room / (longestWord + 1));  // text does not scale quite linearly
-    balloon.fontSize = style.size;
+  const auto roomIn = [&](double boxWidth) {
+    return boxWidth * inner -
+           (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+  };
+  const auto shrinkTo = [&](double size) {
+    style.size = size;
+    balloon.fontSize = size;
     oneLine = measurer.measure(u.text, style, -1);
+  };
+  double longestWord = longestWordAt(style);
+  if (longestWord + 1 > roomIn(maxBoxWidth) && maxBoxWidth > 0) {
+    // A shout's letters come down to the speech size first, then the balloon widens.
+    if (style.size > options.text.size) {
+      shrinkTo(std::max(options.text.size, style.size * roomIn(maxBoxWidth) / (longestWord + 1)));
+      longestWord = longestWordAt(style);
+    }
+    const double needed =
+        (longestWord + 1) / inner +
+        (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+    sized.maxWidth = std::max(maxBoxWidth, std::min(needed + 1, wordBoxWidth));
+  }
+  const double room = roomIn(sized.maxWidth);
+  if (longestWord + 1 > room && room > 0) {
+    // text does not scale quite linearly
+    shrinkTo(style.size * std::max(0.5, 0.97 * room / (longestWord + 1)));
     longestWord = longestWordAt(style);
   }
   const double pad = u.kind == BalloonKind::kCaption ? options.captionPadding * style.size : 0;
@@ -169,14 +195,14 @@ Balloon sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, con
       bestAnyCost = cost;
       bestAny = box;
     }
-    if (box.width <= maxBoxWidth && box.height <= maxBoxHeight && cost < bestFittingCost) {
+    if (box.width <= sized.maxWidth && box.height <= maxBoxHeight && cost < bestFittingCost) {
       bestFittingCost = cost;
       bestFitting = box;
     }
     if (oneLine.width <= narrowest) break;
   }
   balloon.box = bestFitting ? *bestFitting : *bestAny;
-  return balloon;
+  return sized;
 }
 
 std::vector<Token> characters(const Token& word) {
@@ -322,13 +348,25 @@ Point mouthOf(const PanelEntity& entity) {
 }  // namespace
 
 Balloon Letterer::sizeBalloon(const Utterance& utterance) const {
-  return sizeWithin(measurer_, styleFor(utterance.kind), utterance, options_, kInfinity, kInfinity);
+  return sizeWithin(measurer_, styleFor(utterance.kind), utterance, options_, kInfinity, kInfinity)
+      .balloon;
 }
 
-bool Letterer::fits(const Balloon& sized, int width, int height) const {
-  const double margin = options_.margin * width;
-  return sized.box.width <= std::min(options_.maxWidth * width, width - 2 * margin) &&
-         sized.box.height <= std::min(options_.maxHeight * height, height - 2 * margin);
+// Within the panel's limits; a long word may widen the balloon to the panel's width inside
+// the margins.
+static Sized sizeInPanel(const TextMeasurer& measurer, const TextStyle& style, const Utterance& u,
+                         const LetteringOptions& options, int width, int height) {
+  const double inside = width * (1 - 2 * options.margin);
+  return sizeWithin(measurer, style, u, options, std::min(options.maxWidth * width, inside),
+                    std::min(options.maxHeight * height, height - 2 * options.margin * width),
+                    inside);
+}
+
+static bool fits(const Sized& sized, const LetteringOptions& options, int width, int height) {
+  const double margin = options.margin * width;
+  return sized.balloon.box.width <= std::min(sized.maxWidth, width - 2 * margin) + 1e-9 &&
+         sized.balloon.box.height <=
+             std::min(options.maxHeight * height, height - 2 * margin) + 1e-9;
 }
 
 std::vector<std::string> Letterer::splitSpeech(const Utterance& utterance, int width,
@@ -343,13 +381,11 @@ std::vector<std::string> Letterer::splitSpeech(const Utterance& utterance, int w
 std::vector<std::pair<size_t, size_t>> Letterer::splitPieces(const Utterance& utterance, int width,
                                                              int height) const {
   const TextStyle style = styleFor(utterance.kind);
-  const double maxW = std::min(options_.maxWidth * width, width * (1 - 2 * options_.margin));
-  const double maxH = std::min(options_.maxHeight * height, height - 2 * options_.margin * width);
   auto fitsText = [&](const std::string& text) {
     Utterance piece = utterance;
     piece.text = text;
-    const Balloon sized = sizeWithin(measurer_, style, piece, options_, maxW, maxH);
-    return sized.box.width <= maxW && sized.box.height <= maxH;
+    return fits(sizeInPanel(measurer_, style, piece, options_, width, height), options_, width,
+                height);
   };
 
   tokens_.clear();
@@ -413,9 +449,9 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
     first.text = pieces.empty() ? "" : joined(tokens_, pieces.front().first, pieces.front().second);
     const std::string rest =
         pieces.size() > 1 ? joined(tokens_, pieces[1].first, tokens_.size()) : "";
-    Balloon balloon = sizeWithin(measurer_, styleFor(first.kind), first, options_,
-                                 options_.maxWidth * width, options_.maxHeight * height);
-    if (!fits(balloon, width, height)) {
+    Sized sized = sizeInPanel(measurer_, styleFor(first.kind), first, options_, width, height);
+    Balloon& balloon = sized.balloon;
+    if (!fits(sized, options_, width, height)) {
       if (!result.balloons.empty()) {
         result.carriedOver.assign(utterances.begin() + index, utterances.end());
         return result;
@@ -424,10 +460,9 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
       // placed, so that lettering frame after frame ends: smaller letters, and at worst a box
       // clamped to the image (the publisher shrinks the text into it).
       TextStyle smaller = styleFor(first.kind);
-      for (int step = 0; step < 6 && !fits(balloon, width, height); ++step) {
+      for (int step = 0; step < 6 && !fits(sized, options_, width, height); ++step) {
         smaller.size *= 0.85;
-        balloon = sizeWithin(measurer_, smaller, first, options_, options_.maxWidth * width,
-                             options_.maxHeight * height);
+        sized = sizeInPanel(measurer_, smaller, first, options_, width, height);
       }
       balloon.box.width = std::min(balloon.box.width, width - 2 * options_.margin * width);
       balloon.box.height = std::min(balloon.box.height, height - 2 * options_.margin * width);

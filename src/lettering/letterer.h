@@ -30,7 +30,6 @@ struct LetteringOptions {
   TextStyle text;            // balloons, captions and thoughts
   double soundScale = 2.2;   // sound effects are lettered this much larger
   double shoutScale = 1.15;  // and shouts a little larger
-  double whisperScale = 0.9;
   // The publisher fits the text into this share of the balloon's box (its ellipse); the
   // letterer sizes boxes so that it does.
   double speechInner = 0.74;
@@ -114,7 +113,6 @@ class Letterer {
   std::vector<std::pair<size_t, size_t>> splitPieces(const Utterance& utterance, int width,
                                                      int height) const;
   TextStyle styleFor(BalloonKind kind) const;
-  bool fits(const Balloon& sized, int width, int height) const;
 
   LetteringOptions options_;
   TextMeasurer measurer_;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -15,6 +16,7 @@
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/text.h"
+#include "layout/layout_style.h"
 #include "lettering/panel_entities.h"
 #include "log/replay.h"
 
@@ -194,6 +196,12 @@ PanelsConfig readPanelsConfig(const StyleSheet& sheet) {
   config.lettering.text.families = font + ", " + fallback;
   config.lettering.text.upperCase = letteringTable.string("case", "upper") == "upper";
   config.lettering.text.bold = letteringTable.string("weight", "bold") == "bold";
+  // A caption's padding is a share of its font size, as the publisher draws it; the publisher
+  // reports a bad length.
+  double size = 8, padding = 4;
+  if (layout::parseLength(letteringTable.string("size", "8pt"), size) &&
+      layout::parseLength(letteringTable.string("padding", "4pt"), padding) && size > 0)
+    config.lettering.captionPadding = std::clamp(padding / size, 0.0, 2.0);
   StrictTable page = sheet.section("page");
   if (page.string("direction", "ltr") == "rtl")
     config.lettering.direction = lettering::ReadingDirection::kRightToLeft;

@@ -203,6 +203,10 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
     data.set("pageWidth", percent(book.geometry.width));
     data.set("pageHeight", percent(book.geometry.height));
     data.set("aspect", percent(book.geometry.width / book.geometry.height));
+    // The page is at least as wide as makes the lettering's letters 11.5 CSS px (a balloon's
+    // line 13 px high), and at least 36rem; taller than the window, it scrolls.
+    data.set("minWidth", percent(std::max(36.0, book.geometry.width * 11.5 /
+                                                    std::max(style.lettering.size, 1.0) / 16)));
     data.set("paper", cssColor(style.paper));
     mustache::data panelList{mustache::data::type::list};
     for (const auto& panel : page.panels) {

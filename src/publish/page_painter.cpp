@@ -338,9 +338,11 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
   // only the font size, shrunk until the text fits.
   const bool boxed = balloon.kind == BalloonKind::kCaption;
   const double inner = boxed ? 1.0 : balloon.kind == BalloonKind::kShout ? 0.62 : 0.74;
-  const double textWidth = std::max(4.0, box.width * inner - (boxed ? 2 * lettering.padding : 0));
-  const double textHeight = std::max(4.0, box.height * inner - (boxed ? 2 * lettering.padding : 0));
   double size = balloon.fontSize > 0 ? balloon.fontSize : lettering.size;
+  // A caption's padding grows and shrinks with its letters, as the letterer sized its box.
+  const double padding = boxed ? lettering.padding * size / std::max(lettering.size, 1e-9) : 0;
+  const double textWidth = std::max(4.0, box.width * inner - 2 * padding);
+  const double textHeight = std::max(4.0, box.height * inner - 2 * padding);
   LayoutPtr layout;
   for (;;) {
     layout = makeLayout(cr, balloon.text, familyList(lettering, lettering.font), size,
@@ -428,7 +430,7 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
   if (boxed) {
     const Extent extent = extentOf(layout.get());
     setColor(cr, lettering.ink);
-    cairo_move_to(cr, box.x + lettering.padding, cy - extent.height / 2);
+    cairo_move_to(cr, box.x + padding, cy - extent.height / 2);
     if (lettering_) collectLines(cr, layout.get(), *lettering_);
     if (wordsDrawn_) pango_cairo_show_layout(cr, layout.get());
   } else {

@@ -1,7 +1,8 @@
 // The book reader. Page view: arrow keys turn the pages (mirrored for right-to-left books). Guided
 // view (?view=guided, the "Panel by panel" button): one panel at a time, fitted to the screen,
 // arrow keys, space, a swipe or a tap on either side move panel by panel across pages, and
-// #ID opens at that panel. A link from another level of detail (?tick=T) lands on the page, and
+// #ID opens at that panel. A panel whose lettering would be too small on the screen is shown
+// larger, a screenful at a time. A link from another level of detail (?tick=T) lands on the page, and
 // in the guided view on the panel, that shows that moment here; either view keeps the reader's
 // place when switching to the other or to another level.
 (function () {
@@ -58,6 +59,31 @@
     }
   }
 
+  // The guided view shows a line of lettering at least this high, in CSS px: a panel whose
+  // smallest line would be smaller fitted to the screen is shown larger, and the screen moves
+  // over it in steps, in reading order.
+  var readable = 16.5;
+  var scale = 1, sub = 0, steps = 1;
+
+  // The smallest line of lettering in each panel, as a share of the page's width (a share,
+  // so the page's transform does not change it).
+  function measureLines() {
+    var page = figure.getBoundingClientRect();
+    panels.forEach(function (panel) { panel.smallestLine = Infinity; });
+    [].forEach.call(figure.querySelectorAll('.lettering text'), function (line) {
+      var box = line.getBoundingClientRect();
+      var x = (box.left + box.width / 2 - page.left) / page.width * 100;
+      var y = (box.top + box.height / 2 - page.top) / page.height * 100;
+      panels.forEach(function (panel) {
+        var left = parseFloat(panel.style.left), top = parseFloat(panel.style.top);
+        if (x >= left && x <= left + parseFloat(panel.style.width) && y >= top &&
+            y <= top + parseFloat(panel.style.height)) {
+          panel.smallestLine = Math.min(panel.smallestLine, box.height / page.width);
+        }
+      });
+    });
+  }
+
   function fit() {
     var panel = panels[current];
     if (!panel) return;
@@ -65,29 +91,52 @@
     var width = parseFloat(panel.style.width), height = parseFloat(panel.style.height);
     var pageWidth = figure.offsetWidth, pageHeight = figure.offsetHeight;
     var above = header ? header.offsetHeight : 0;
-    var roomWidth = window.innerWidth, roomHeight = window.innerHeight - above;
+    var roomWidth = window.innerWidth * 0.96, roomHeight = (window.innerHeight - above) * 0.96;
     var panelWidth = pageWidth * width / 100, panelHeight = pageHeight * height / 100;
-    var scale = 0.96 * Math.min(roomWidth / panelWidth, roomHeight / panelHeight);
-    var x = roomWidth / 2 - (pageWidth * left / 100 + panelWidth / 2) * scale;
-    var y = above + roomHeight / 2 - (pageHeight * top / 100 + panelHeight / 2) * scale;
+    var fitted = Math.min(roomWidth / panelWidth, roomHeight / panelHeight);
+    var line = panel.smallestLine * pageWidth;
+    scale = isFinite(line) && line * fitted < readable ? Math.min(readable / line, 3 * fitted)
+                                                       : fitted;
+    // Screens across and down the panel at this size; the steps go along the rows of them.
+    var across = Math.max(1, Math.ceil(panelWidth * scale / roomWidth - 0.02));
+    var down = Math.max(1, Math.ceil(panelHeight * scale / roomHeight - 0.02));
+    steps = across * down;
+    if (sub < 0 || sub >= steps) sub = sub < 0 ? steps - 1 : 0;
+    var column = sub % across, row = Math.floor(sub / across);
+    if (rtl) column = across - 1 - column;
+    var spanX = Math.max(0, panelWidth - roomWidth / scale);
+    var spanY = Math.max(0, panelHeight - roomHeight / scale);
+    var centreX = pageWidth * left / 100 + panelWidth / 2 +
+                  (across > 1 ? spanX * (column / (across - 1) - 0.5) : 0);
+    var centreY = pageHeight * top / 100 + panelHeight / 2 +
+                  (down > 1 ? spanY * (row / (down - 1) - 0.5) : 0);
+    var x = window.innerWidth / 2 - centreX * scale;
+    var y = above + (window.innerHeight - above) / 2 - centreY * scale;
     figure.style.transform = 'translate(' + x + 'px, ' + y + 'px) scale(' + scale + ')';
     figure.style.clipPath = 'inset(' + top + '% ' + (100 - left - width) + '% ' +
                             (100 - top - height) + '% ' + left + '%)';
   }
 
-  function show(index) {
+  function show(index, last) {
     current = index;
+    sub = last ? -1 : 0;
     fit();
     history.replaceState(null, '', '?view=guided#' + panels[current].id);
     keepPlace();
   }
 
   function step(forward) {
-    if (forward) {
-      if (current + 1 < panels.length) show(current + 1);
+    if (forward && sub + 1 < steps) {
+      sub++;
+      fit();
+    } else if (!forward && sub > 0) {
+      sub--;
+      fit();
+    } else if (forward) {
+      if (current + 1 < panels.length) show(current + 1, false);
       else if (body.getAttribute('data-next')) go(body.getAttribute('data-next') + '?view=guided');
     } else if (current > 0) {
-      show(current - 1);
+      show(current - 1, true);
     } else if (body.getAttribute('data-prev')) {
       go(body.getAttribute('data-prev') + '?view=guided#last');
     }
@@ -108,8 +157,16 @@
   }
   if (guided && panels.length) {
     body.classList.add('guided');
-    show(current);
+    measureLines();
+    show(current, hash === 'last');
     window.addEventListener('resize', fit);
+    // The lines' heights are the lettering font's: measured again once it is loaded.
+    if (document.fonts) {
+      document.fonts.ready.then(function () {
+        measureLines();
+        fit();
+      });
+    }
     var startX = null;
     figure.addEventListener('touchstart', function (event) {
       startX = event.changedTouches[0].clientX;

@@ -8,8 +8,10 @@
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "artifacts/books_record.h"
 #include "core/atomic_file.h"
@@ -107,7 +109,7 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
   }
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
   // The reader names speakers by name, never by id, and has no link to nowhere.
-  int readerPages = 0;
+  int readerPages = 0, lettered = 0;
   for (const auto& entry : fs::directory_iterator(dir / "first/green-lod3/reader")) {
     if (entry.path().extension() != ".html") continue;
     const std::string html = readWholeFile(entry.path());
@@ -116,8 +118,27 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
     CHECK(html.find(". green: ") == std::string::npos);
     CHECK(html.find(". blue: ") == std::string::npos);
     ++readerPages;
+    // The lettering at a size a screen reads, in Chromium: every line of the page view at
+    // least 13 CSS px high on a 1280x900 desktop, and every line the guided view shows on a
+    // phone, panel by panel through the page, 16 px.
+    const std::string script =
+        "'" + (testing::sourceDir() / "tests/publish/check_reader.js").string() + "'";
+    const std::string url = "'file://" + entry.path().string();
+    for (const auto& [viewport, view, figure, least] :
+         {std::tuple{"1280x900", "'", "lettering-px: ", 13.0},
+          std::tuple{"375x812 WALK=1", "?view=guided'", "walk-lettering-px: ", 16.0}}) {
+      const auto [status, output] = testing::runCommand(
+          std::string("VIEWPORT=") + viewport + " node " + script + " chromium " + url + view);
+      INFO(viewport << "\n" << output);
+      CHECK(status == 0);
+      CHECK(output.find("error:") == std::string::npos);
+      const size_t at = output.find(figure);
+      if (at != std::string::npos) CHECK(std::stod(output.substr(at + strlen(figure))) >= least);
+      lettered += at != std::string::npos;
+    }
   }
   CHECK(readerPages > 2);
+  CHECK(lettered > 2);
   // Every picture of the PDF is at 300 ppi where it is placed, the cover art included: the
   // pictures placed larger than they were rendered were rendered again larger.
   CHECK(first.printsRendered > 0);

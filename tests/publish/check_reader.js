@@ -1,9 +1,10 @@
 // Loads a page of the HTML gallery in headless Chromium over the DevTools pipe and reports
 // what a reader would meet: console errors, exceptions, failed loads, images without alt text
 // or size, and where arrow keys lead.
-//   [VIEWPORT=WxH] node check_reader.js CHROMIUM URL [KEY...]
+//   [VIEWPORT=WxH] [WALK=1] node check_reader.js CHROMIUM URL [KEY...]
 // Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
-// "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering),
+// "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering
+// the reader sees),
 // "lettering-font: loaded|missing", "at: URL" and, per key, "after KEY: URL".
 'use strict';
 const { spawn } = require('child_process');
@@ -117,6 +118,22 @@ async function main() {
     if (!(await navigate(url))) console.log('error: ' + url + ' did not finish loading');
   };
 
+  // The heights of the lines of lettering a reader sees: every line in the page view; in the
+  // guided view those of the panel shown, on the screen.
+  const seenLines = `() => {
+    const shown = document.body.classList.contains('guided')
+      ? document.getElementById(decodeURIComponent(location.hash.slice(1))) : null;
+    const area = shown ? shown.getBoundingClientRect() : null;
+    const heights = [];
+    for (const line of document.querySelectorAll('.lettering text')) {
+      const box = line.getBoundingClientRect();
+      const x = box.left + box.width / 2, y = box.top + box.height / 2;
+      if (area && (x < Math.max(0, area.left) || x > Math.min(innerWidth, area.right) ||
+                   y < Math.max(0, area.top) || y > Math.min(innerHeight, area.bottom))) continue;
+      heights.push(box.height);
+    }
+    return heights;
+  }`;
   await load(startUrl);
   const report = await evaluate(`(async () => {
     const images = [...document.images];
@@ -134,8 +151,8 @@ async function main() {
     const lines = [...document.querySelectorAll('.lettering text')];
     out.push('lettering: ' + lines.map((line) => line.textContent).join(' | '));
     if (lines.length) {
-      const heights = lines.map((line) => line.getBoundingClientRect().height);
-      out.push('lettering-px: ' + Math.min(...heights).toFixed(1));
+      const seen = (${seenLines})();
+      if (seen.length) out.push('lettering-px: ' + Math.min(...seen).toFixed(1));
       const family = getComputedStyle(lines[0]).fontFamily;
       out.push('lettering-font: ' + (document.fonts.check('12px ' + family) ? 'loaded' : 'missing'));
     }
@@ -143,6 +160,30 @@ async function main() {
     return out;
   })()`);
   for (const line of report) console.log(line);
+
+  // WALK=1: space, again and again, through every panel (and every screenful of one) of the
+  // page, until the next page loads: "walk: N steps through ID ID…" (the panels in the order
+  // shown) and "walk-lettering-px: N", the smallest line seen on the way.
+  if (process.env.WALK) {
+    const where = `location.href + ' ' + (document.querySelector('figure.page') || {}).style?.transform`;
+    let steps = 0, smallest = Infinity;
+    const visited = [];
+    for (; steps < 400; ++steps) {
+      await evaluate('document.fonts.ready.then(() => true)');
+      smallest = Math.min(smallest, ...(await evaluate('(' + seenLines + ')()')));
+      const panel = await evaluate('location.hash.slice(1)');
+      if (visited[visited.length - 1] !== panel) visited.push(panel);
+      const before = await evaluate(where);
+      loadedLoader = null;
+      const moved = settled(300);
+      for (const type of ['keyDown', 'keyUp']) {
+        await send('Input.dispatchKeyEvent', { type, key: ' ', code: 'Space', windowsVirtualKeyCode: 32 }, sessionId);
+      }
+      if (await moved || (await evaluate(where)) === before) break;  // the next page, or the end
+    }
+    console.log('walk: ' + (steps + 1) + ' steps through ' + visited.join(' '));
+    if (isFinite(smallest)) console.log('walk-lettering-px: ' + smallest.toFixed(1));
+  }
 
   for (const key of keys) {
     await load(startUrl);

@@ -25,23 +25,9 @@ const std::filesystem::path kStyles = testing::sourceDir() / "styles";
 const std::filesystem::path kTemplates = testing::sourceDir() / "templates" / "html";
 constexpr int64_t kEpoch = 1767225600;  // 2026-01-01
 
-struct Shell {
-  int status = 0;
-  std::string output;
-};
+using Shell = testing::CommandResult;
 
-Shell shell(const std::string& command) {
-  Shell result;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> chunk;
-  size_t read;
-  while ((read = std::fread(chunk.data(), 1, chunk.size(), pipe)) > 0)
-    result.output.append(chunk.data(), read);
-  const int status = ::pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return result;
-}
+Shell shell(const std::string& command) { return testing::runCommand(command); }
 
 std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
@@ -552,30 +538,41 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
     for (const BookPanel& placed : row.panels) ids.push_back(placed.panel);
   REQUIRE(ids.size() > 2);
   const std::string page = "file://" + (reader / "0002.html").string();
-  const auto run = [&](const std::string& url, const std::string& keys) {
+  const auto run = [&](const std::string& url, const std::string& keys,
+                       const std::string& env = "") {
     const Shell result =
-        shell("VIEWPORT=375x812 node " + script + " chromium '" + url + "' " + keys);
+        shell("VIEWPORT=375x812 " + env + " node " + script + " chromium '" + url + "' " + keys);
     INFO(url << "\n" << result.output);
     CHECK(result.status == 0);
     CHECK(result.output.find("error:") == std::string::npos);
     return result.output;
   };
-  // It opens at the first panel, or the one named; space and the arrows go panel by panel.
+  // It opens at the first panel, or the one named; space and the arrows go panel by panel, or
+  // a screenful at a time through a panel whose lettering would be too small fitted whole.
   const std::string first = run(page + "?view=guided", "ArrowRight \" \" ArrowLeft");
   CHECK(first.find("at: " + page + "?view=guided#" + ids[0]) != std::string::npos);
-  CHECK(first.find("after ArrowRight: " + page + "?view=guided#" + ids[1]) != std::string::npos);
-  CHECK(first.find("after  : " + page + "?view=guided#" + ids[1]) != std::string::npos);
+  for (const std::string key : {"ArrowRight", " "}) {
+    const size_t at = first.find("after " + key + ": " + page + "?view=guided#");
+    REQUIRE(at != std::string::npos);
+    const std::string shown = first.substr(first.find('#', at) + 1);
+    CHECK((shown.rfind(ids[0] + "\n", 0) == 0 || shown.rfind(ids[1] + "\n", 0) == 0));
+  }
   CHECK(first.find("after ArrowLeft: file://" + (reader / "0001.html").string() +
                    "?view=guided#cover") != std::string::npos);
-  // Past the page's last panel, the next page's first.
-  const std::string last = run(page + "?view=guided#" + ids.back(), "ArrowRight");
+  // Past the page's last panel (#last: its last screenful), the next page's first.
+  const std::string last = run(page + "?view=guided#last", "ArrowRight");
   CHECK(last.find("at: " + page + "?view=guided#" + ids.back()) != std::string::npos);
   CHECK(last.find("after ArrowRight: file://" + (reader / "0003.html").string() +
                   "?view=guided#") != std::string::npos);
-  // The lettering at a size a phone reads: every line box at least 16 CSS pixels.
-  const size_t at = last.find("lettering-px: ");
+  // Space through the whole page: every panel in reading order, and every line of lettering
+  // shown at least 16 CSS px high.
+  const std::string walk = run(page + "?view=guided", "", "WALK=1");
+  std::string order;
+  for (const std::string& id : ids) order += " " + id;
+  CHECK(walk.find("steps through" + order + "\n") != std::string::npos);
+  const size_t at = walk.find("walk-lettering-px: ");
   REQUIRE(at != std::string::npos);
-  CHECK(std::stod(last.substr(at + 14)) >= 16);
+  CHECK(std::stod(walk.substr(at + 19)) >= 16);
 }
 
 TEST_CASE("web's strip shows every panel in one column, with its words, and gaps at scenes") {

@@ -1,6 +1,5 @@
 // The renderer on Freedoom's maps: views from player starts, things as sprites, player
 // colours, and the snapshot command.
-#include <sys/wait.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -221,16 +220,10 @@ TEST_CASE("snapshot with no OpenGL driver names the packages to install") {
   const std::string command = "env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json '" +
                               gamecomic::testing::program().string() + "' snapshot --wad " +
                               kFreedoom1.string() + " --map E1M1 --start 1 -o '" +
-                              (dir / "none.png").string() + "' 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe);
-  std::string output;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = ::pclose(pipe);
+                              (dir / "none.png").string() + "'";
+  const auto [status, output] = gamecomic::testing::runCommand(command);
   INFO(output);
-  CHECK(WEXITSTATUS(status) == 4);  // the machine cannot render: not bad input, not our bug
+  CHECK(status == 4);  // the machine cannot render: not bad input, not our bug
   CHECK_THAT(output, Catch::Contains("libegl-mesa0") && Catch::Contains("libgl1-mesa-dri"));
   CHECK_FALSE(fs::exists(dir / "none.png"));
 }

@@ -17,10 +17,9 @@ std::filesystem::path scratchDir(const std::string& name) {
   return dir;
 }
 
-CommandResult runProgram(const std::string& arguments) {
-  const std::string command = "'" + program().string() + "' " + arguments + " 2>&1";
+CommandResult runCommand(const std::string& command) {
   CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return {127, "cannot start " + command};
   std::array<char, 4096> buffer;
   size_t n;
@@ -29,6 +28,10 @@ CommandResult runProgram(const std::string& arguments) {
   const int status = ::pclose(pipe);
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+CommandResult runProgram(const std::string& arguments) {
+  return runCommand("'" + program().string() + "' " + arguments);
 }
 
 }  // namespace gamecomic::testing

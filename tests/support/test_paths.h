@@ -15,6 +15,8 @@ struct CommandResult {
   int status = 0;
   std::string output;  // stdout and stderr together
 };
+// Runs a shell command line and captures what it prints.
+CommandResult runCommand(const std::string& command);
 // Runs the program with arguments (a shell-quoted string) and captures what it prints.
 CommandResult runProgram(const std::string& arguments);
 
