@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace gamecomic {
 
@@ -17,6 +18,25 @@ std::optional<double> parseFiniteNumber(std::string_view text) {
   const auto [ptr, error] = std::from_chars(begin, end, value);
   if (error != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
   return value;
+}
+
+bool parseLength(const std::string& text, double& points) {
+  static const std::vector<std::pair<std::string, double>> units = {
+      {"in", 72.0}, {"mm", 72.0 / 25.4}, {"cm", 720.0 / 25.4},
+      {"pt", 1.0},  {"pc", 12.0},        {"px", 72.0 / 96.0}};
+  for (const auto& [unit, scale] : units) {
+    if (text.size() > unit.size() &&
+        text.compare(text.size() - unit.size(), unit.size(), unit) == 0) {
+      const auto number = parseFiniteNumber(text.substr(0, text.size() - unit.size()));
+      if (!number) return false;
+      points = *number * scale;
+      return true;
+    }
+  }
+  const auto number = parseFiniteNumber(text);
+  if (!number || *number != 0) return false;  // only 0 may go without a unit, as in CSS
+  points = 0;
+  return true;
 }
 
 std::optional<long long> parseInteger(std::string_view text) {

@@ -12,6 +12,9 @@ namespace gamecomic {
 // Parses the whole text as a finite number; nullopt for anything else (empty, trailing
 // characters, NaN, infinity, out of range).
 std::optional<double> parseFiniteNumber(std::string_view text);
+// A CSS-like length, "6.625in", "210mm", "12pt", "800px", "1.5cm" or "0", in points; false for
+// anything else.
+bool parseLength(const std::string& text, double& points);
 // Parses the whole text as a decimal integer that fits in int64, optionally with a zero
 // fraction ("100.0"); nullopt otherwise (a sign twice, "+-1", included).
 std::optional<long long> parseInteger(std::string_view text);

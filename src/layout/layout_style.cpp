@@ -97,25 +97,6 @@ void readSize(StrictTable& page, PageGeometry& geometry) {
 
 }  // namespace
 
-bool parseLength(const std::string& text, double& points) {
-  static const std::vector<std::pair<std::string, double>> units = {
-      {"in", kPointsPerInch}, {"mm", kPointsPerMm},         {"cm", 10 * kPointsPerMm}, {"pt", 1.0},
-      {"pc", 12.0},           {"px", kPointsPerInch / 96.0}};
-  for (const auto& [unit, scale] : units) {
-    if (text.size() > unit.size() &&
-        text.compare(text.size() - unit.size(), unit.size(), unit) == 0) {
-      const auto number = parseFiniteNumber(text.substr(0, text.size() - unit.size()));
-      if (!number) return false;
-      points = *number * scale;
-      return true;
-    }
-  }
-  const auto number = parseFiniteNumber(text);
-  if (!number || *number != 0) return false;  // only 0 may go without a unit, as in CSS
-  points = 0;
-  return true;
-}
-
 LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   LayoutStyle style;
   PageGeometry& geometry = style.geometry;

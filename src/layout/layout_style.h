@@ -34,8 +34,4 @@ struct LayoutStyle {
 // Reads [page] and [layout]; InputError for a bad or unknown key.
 LayoutStyle readLayoutStyle(const StyleSheet& sheet);
 
-// "6.625in", "210mm", "12pt", "800px", "1.5cm", "0" in points.
-// Returns false for anything else.
-bool parseLength(const std::string& text, double& points);
-
 }  // namespace gamecomic::layout

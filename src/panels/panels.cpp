@@ -16,7 +16,6 @@
 #include "core/atomic_file.h"
 #include "core/hash.h"
 #include "core/text.h"
-#include "layout/layout_style.h"
 #include "lettering/panel_entities.h"
 #include "log/replay.h"
 
@@ -199,8 +198,8 @@ PanelsConfig readPanelsConfig(const StyleSheet& sheet) {
   // A caption's padding is a share of its font size, as the publisher draws it; the publisher
   // reports a bad length.
   double size = 8, padding = 4;
-  if (layout::parseLength(letteringTable.string("size", "8pt"), size) &&
-      layout::parseLength(letteringTable.string("padding", "4pt"), padding) && size > 0)
+  if (parseLength(letteringTable.string("size", "8pt"), size) &&
+      parseLength(letteringTable.string("padding", "4pt"), padding) && size > 0)
     config.lettering.captionPadding = std::clamp(padding / size, 0.0, 2.0);
   StrictTable page = sheet.section("page");
   if (page.string("direction", "ltr") == "rtl")

@@ -1,7 +1,7 @@
 // Reading the publishing sections of a style sheet.
 #include "publish/publish_style.h"
 
-#include "layout/layout_style.h"
+#include "core/text.h"
 
 namespace gamecomic::publish {
 namespace {
@@ -37,7 +37,7 @@ double readLength(StrictTable& table, const std::string& key, double fallback, d
   }
   const std::string text = table.string(key, "");
   double points = 0;
-  if (!layout::parseLength(text, points) || points < 0 || points > max) {
+  if (!parseLength(text, points) || points < 0 || points > max) {
     table.fail(key, "'" + text + "' is not a length such as 8pt or 0.5mm (at most " +
                         std::to_string(static_cast<int>(max)) + "pt)");
   }
