@@ -127,6 +127,7 @@ void writeStrip(const Book& book, const PublishStyle& style, const PublishOption
       item.set("id", panel.id);
       item.set("src", panel.src);
       item.set("src1x", panel.src1x);
+      item.set("src3x", panel.src3x);
       item.set("width", std::to_string(panel.width));
       item.set("height", std::to_string(panel.height));
       item.set("pixelWidth", percent(panel.pixels.width));
@@ -213,6 +214,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
       mustache::data item;
       item.set("src", panel.src);
       item.set("src1x", panel.src1x);
+      item.set("src3x", panel.src3x);
       item.set("width", std::to_string(panel.width));
       item.set("height", std::to_string(panel.height));
       item.set("left", percent(panel.left));

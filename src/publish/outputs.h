@@ -56,7 +56,8 @@ std::string comicInfoXml(const Book& book, const PublishStyle& style,
 struct ReaderPanel {
   std::string src;  // 2x, relative to the reader page
   std::string src1x;
-  int width = 0;  // 1x pixels
+  std::string src3x;  // for phones' screens, and for the guided view, which enlarges a panel
+  int width = 0;      // 1x pixels
   int height = 0;
   double left = 0, top = 0, widthPercent = 0, heightPercent = 0;
   std::string alt;

@@ -240,33 +240,39 @@ ReaderPanel cutTile(cairo_surface_t* page, const Rect& area, const Book& book, d
   const int width = x1 - x0;
   const int height = y1 - y0;
 
-  SurfacePtr full(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  // The page's picture is at 3x: the tile is cut from it, then made smaller, 2x from 3x and 1x
+  // from 2x (bilinear: fast, and at these ratios it averages the pixels it drops).
+  SurfacePtr larger(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   {
-    ContextPtr cr(cairo_create(full.get()));
+    ContextPtr cr(cairo_create(larger.get()));
     cairo_set_source_surface(cr.get(), page, -x0, -y0);
     cairo_paint(cr.get());
   }
-  const int halfWidth = std::max(1, (width + 1) / 2);
-  const int halfHeight = std::max(1, (height + 1) / 2);
-  SurfacePtr half(cairo_image_surface_create(CAIRO_FORMAT_RGB24, halfWidth, halfHeight));
-  {
-    ContextPtr cr(cairo_create(half.get()));
-    cairo_scale(cr.get(), double(halfWidth) / width, double(halfHeight) / height);
-    cairo_set_source_surface(cr.get(), full.get(), 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_BILINEAR);
-    cairo_paint(cr.get());
-  }
-  // JPEG: panels are pictures, and a reader's browser fetches a quarter of PNG's bytes.
-  writeFileAtomically(tilesDir / (baseName + ".jpg"), encodeJpeg(full.get(), 88, false));
-  writeFileAtomically(tilesDir / (baseName + "-1x.jpg"), encodeJpeg(half.get(), 88, false));
-  files.push_back(filesPrefix + baseName + ".jpg");
-  files.push_back(filesPrefix + baseName + "-1x.jpg");
-
   ReaderPanel tile;
-  tile.src = "tiles/" + baseName + ".jpg";
-  tile.src1x = "tiles/" + baseName + "-1x.jpg";
-  tile.width = halfWidth;
-  tile.height = halfHeight;
+  for (const int times : {3, 2, 1}) {
+    const int tileWidth = std::max(1, (width * times + 2) / 3);
+    const int tileHeight = std::max(1, (height * times + 2) / 3);
+    if (times < 3) {
+      SurfacePtr smaller(cairo_image_surface_create(CAIRO_FORMAT_RGB24, tileWidth, tileHeight));
+      {
+        ContextPtr cr(cairo_create(smaller.get()));
+        cairo_scale(cr.get(), double(tileWidth) / cairo_image_surface_get_width(larger.get()),
+                    double(tileHeight) / cairo_image_surface_get_height(larger.get()));
+        cairo_set_source_surface(cr.get(), larger.get(), 0, 0);
+        cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_BILINEAR);
+        cairo_paint(cr.get());
+      }
+      larger = std::move(smaller);
+    }
+    // JPEG: panels are pictures, and a reader's browser fetches a quarter of PNG's bytes.
+    const std::string name =
+        baseName + (times == 2 ? "" : "-" + std::to_string(times) + "x") + ".jpg";
+    writeFileAtomically(tilesDir / name, encodeJpeg(larger.get(), 88, false));
+    files.push_back(filesPrefix + name);
+    (times == 3 ? tile.src3x : times == 2 ? tile.src : tile.src1x) = "tiles/" + name;
+    tile.width = tileWidth;
+    tile.height = tileHeight;
+  }
   const double pageWidth = book.geometry.width * scale;
   const double pageHeight = book.geometry.height * scale;
   tile.left = 100.0 * x0 / pageWidth;
@@ -416,10 +422,17 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   RasterCache printRasters(images, style.printDpi, style, book, bookFile, style.jpegQuality);
   RasterCache screenRasters(images, scale * 72.0, style, book, bookFile,
                             svg ? style.jpegQuality : 0);
+  // The reader's page pictures are its 3x tiles: half as fine again as the screen pages.
+  const double readerScale =
+      std::min(scale * 1.5, kMaxPagePixels / std::max({g.width, g.height, 1.0}));
+  RasterCache readerRasters(images, html ? readerScale * 72.0 : 0, style, book, bookFile, 0);
   const PanelRaster printRaster = [&](const BookPanel& panel) { return printRasters(panel); };
   const PanelRaster screenRaster = [&](const BookPanel& panel) { return screenRasters(panel); };
+  const PanelRaster readerRaster = [&](const BookPanel& panel) { return readerRasters(panel); };
   const int pixelWidth = static_cast<int>(std::lround(g.width * scale));
   const int pixelHeight = static_cast<int>(std::lround(g.height * scale));
+  const int readerWidth = static_cast<int>(std::lround(g.width * readerScale));
+  const int readerHeight = static_cast<int>(std::lround(g.height * readerScale));
 
   std::vector<PageImage> cbzPages;
   std::vector<size_t> pdfPages;  // the book's pages in the PDF, in order
@@ -455,14 +468,14 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       // The page as a picture; for the reader, without the balloons' words, which it lays over
       // the picture as live text (`lettering`, the lines in the picture's pixels).
       std::vector<DrawnLine> lettering;
-      const auto paintRaster = [&](bool words) {
-        SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, pixelWidth, pixelHeight));
+      const auto paintRaster = [&](bool words, int width, int height, const PanelRaster& art) {
+        SurfacePtr raster(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
         {
           ContextPtr cr(cairo_create(raster.get()));
-          cairo_scale(cr.get(), pixelWidth / g.width, pixelHeight / g.height);
+          cairo_scale(cr.get(), width / g.width, height / g.height);
           painter.drawWords(words);
           painter.collectLettering(words ? nullptr : &lettering);
-          painter.paint(cr.get(), page, screenRaster);
+          painter.paint(cr.get(), page, art);
           painter.collectLettering(nullptr);
           painter.drawWords(true);
         }
@@ -470,7 +483,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         return raster;
       };
       if (png || cbz) {
-        const SurfacePtr raster = paintRaster(true);
+        const SurfacePtr raster = paintRaster(true, pixelWidth, pixelHeight, screenRaster);
         if (png) {
           const std::string name = pageName(index, "png");
           writeFileAtomically(bookDir / "png" / name, encodePng(raster.get()));
@@ -484,12 +497,12 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         }
       }
       if (html) {
-        const SurfacePtr raster = paintRaster(false);
+        const SurfacePtr raster = paintRaster(false, readerWidth, readerHeight, readerRaster);
         ReaderPage reader;
         reader.page = &page;
         reader.file = pageName(index, "html");
         reader.lettering = liveLettering(
-            lettering, Rect{0, 0, double(pixelWidth), double(pixelHeight)}, style.lettering.ink);
+            lettering, Rect{0, 0, double(readerWidth), double(readerHeight)}, style.lettering.ink);
         for (const BookRow& row : page.rows) {
           for (const BookPanel& placed : row.panels) {
             const auto found = panelOf.find(placed.panel);
@@ -508,8 +521,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
           SurfacePtr thumb(cairo_image_surface_create(CAIRO_FORMAT_RGB24, thumbWidth, thumbHeight));
           {
             ContextPtr cr(cairo_create(thumb.get()));
-            cairo_scale(cr.get(), double(thumbWidth) / pixelWidth,
-                        double(thumbHeight) / pixelHeight);
+            cairo_scale(cr.get(), double(thumbWidth) / readerWidth,
+                        double(thumbHeight) / readerHeight);
             cairo_set_source_surface(cr.get(), raster.get(), 0, 0);
             cairo_pattern_set_filter(cairo_get_source(cr.get()), CAIRO_FILTER_GOOD);
             cairo_paint(cr.get());
@@ -521,8 +534,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
           published.files.push_back(published.thumbnail);
         }
         if (page.kind == PageKind::kTitle) {
-          ReaderPanel cover = cutTile(raster.get(), Rect{0, 0, g.width, g.height}, book, scale,
-                                      tilesDir, stem + "-cover", published.files, tilesPrefix);
+          ReaderPanel cover =
+              cutTile(raster.get(), Rect{0, 0, g.width, g.height}, book, readerScale, tilesDir,
+                      stem + "-cover", published.files, tilesPrefix);
           cover.id = "cover";
           cover.alt = "Cover: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
                       ", " + bidiIsolated(book.povName.empty() ? book.pov : book.povName) +
@@ -537,7 +551,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
                               panel.rect.height + 2 * edge};
               char name[32];
               std::snprintf(name, sizeof name, "%s-%02d", stem.c_str(), ++number);
-              ReaderPanel tile = cutTile(raster.get(), area, book, scale, tilesDir, name,
+              ReaderPanel tile = cutTile(raster.get(), area, book, readerScale, tilesDir, name,
                                          published.files, tilesPrefix);
               tile.alt = altText(book, panel);
               tile.id = panel.panel;

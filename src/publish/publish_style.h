@@ -48,7 +48,7 @@ struct PublishStyle {
   std::string subject = "A comic book of a recorded game session";
   std::string keywords = "comic, game, session";
   // [png]
-  double pngDpi = 192;  // PNG and CBZ pages; HTML panels at half of it are 1x
+  double pngDpi = 192;  // PNG and CBZ pages; the HTML panels are 1x at half of it, 3x at 1.5 times
   // [html]
   int thumbnailWidth = 240;          // pixels
   std::string language = "en";       // also the CBZ's LanguageISO

@@ -157,6 +157,13 @@
   }
   if (guided && panels.length) {
     body.classList.add('guided');
+    // The panel is enlarged: its finest picture, whatever the screen's pixel ratio.
+    panels.forEach(function (panel) {
+      var finest = (panel.getAttribute('srcset') || '').split(',').pop().trim().split(' ')[0];
+      if (!finest) return;
+      panel.removeAttribute('srcset');
+      panel.src = finest;
+    });
     measureLines();
     show(current, hash === 'last');
     window.addEventListener('resize', fit);

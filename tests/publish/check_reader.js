@@ -5,7 +5,8 @@
 // Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
 // "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering
 // the reader sees),
-// "lettering-font: loaded|missing", "at: URL" and, per key, "after KEY: URL".
+// "lettering-font: loaded|missing", in the guided view "shown-picture: FILE" (the panel's picture
+// shown), "at: URL" and, per key, "after KEY: URL".
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
@@ -156,6 +157,9 @@ async function main() {
       const family = getComputedStyle(lines[0]).fontFamily;
       out.push('lettering-font: ' + (document.fonts.check('12px ' + family) ? 'loaded' : 'missing'));
     }
+    const shown = document.body.classList.contains('guided')
+      ? document.getElementById(decodeURIComponent(location.hash.slice(1))) : null;
+    if (shown) out.push('shown-picture: ' + shown.currentSrc.split('/').pop());
     out.push('at: ' + location.href);
     return out;
   })()`);

@@ -551,6 +551,7 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
   // a screenful at a time through a panel whose lettering would be too small fitted whole.
   const std::string first = run(page + "?view=guided", "ArrowRight \" \" ArrowLeft");
   CHECK(first.find("at: " + page + "?view=guided#" + ids[0]) != std::string::npos);
+  CHECK(first.find("shown-picture: 0002-01-3x.jpg") != std::string::npos);  // enlarged: the finest
   for (const std::string key : {"ArrowRight", " "}) {
     const size_t at = first.find("after " + key + ": " + page + "?view=guided#");
     REQUIRE(at != std::string::npos);
@@ -633,11 +634,17 @@ TEST_CASE("the gallery index and the transcript load in Chromium with alt on eve
   CHECK(index.find("loading=\"lazy\"") != std::string::npos);
 }
 
-TEST_CASE("a reader page prefetches the next page and offers two resolutions") {
+TEST_CASE("a reader page prefetches the next page and offers three resolutions") {
   const Published& p = published("classic");
   const std::string html = readWholeFile(p.bookDir / "reader" / "0002.html");
   CHECK(html.find("<link rel=\"next prefetch\" href=\"0003.html\">") != std::string::npos);
-  CHECK(html.find("srcset=\"tiles/0002-01-1x.jpg 1x, tiles/0002-01.jpg 2x\"") != std::string::npos);
+  CHECK(html.find("srcset=\"tiles/0002-01-1x.jpg 1x, tiles/0002-01.jpg 2x, "
+                  "tiles/0002-01-3x.jpg 3x\"") != std::string::npos);
+  const auto tiles = p.bookDir / "reader" / "tiles";
+  CHECK(std::filesystem::file_size(tiles / "0002-01-3x.jpg") >
+        std::filesystem::file_size(tiles / "0002-01.jpg"));
+  CHECK(std::filesystem::file_size(tiles / "0002-01.jpg") >
+        std::filesystem::file_size(tiles / "0002-01-1x.jpg"));
   CHECK(html.find("loading=\"lazy\"") != std::string::npos);
   CHECK(html.find("class=\"transcript\"") != std::string::npos);
   CHECK(html.find("prefers-color-scheme") == std::string::npos);  // dark mode lives in the CSS
