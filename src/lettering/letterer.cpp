@@ -129,10 +129,10 @@ Sized sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const
       longest = std::max(longest, measurer.measure(word.text, at, -1).width);
     return longest;
   };
-  const auto roomIn = [&](double boxWidth) {
-    return boxWidth * inner -
-           (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+  const auto padding = [&] {
+    return u.kind == BalloonKind::kCaption ? options.captionPadding * style.size : 0;
   };
+  const auto roomIn = [&](double boxWidth) { return boxWidth * inner - 2 * padding(); };
   const auto shrinkTo = [&](double size) {
     style.size = size;
     balloon.fontSize = size;
@@ -145,9 +145,7 @@ Sized sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const
       shrinkTo(std::max(options.text.size, style.size * roomIn(maxBoxWidth) / (longestWord + 1)));
       longestWord = longestWordAt(style);
     }
-    const double needed =
-        (longestWord + 1) / inner +
-        (u.kind == BalloonKind::kCaption ? 2 * options.captionPadding * style.size : 0);
+    const double needed = (longestWord + 1) / inner + 2 * padding();
     sized.maxWidth = std::max(maxBoxWidth, std::min(needed + 1, wordBoxWidth));
   }
   const double room = roomIn(sized.maxWidth);
@@ -156,7 +154,7 @@ Sized sizeWithin(const TextMeasurer& measurer, const TextStyle& baseStyle, const
     shrinkTo(style.size * std::max(0.5, 0.97 * room / (longestWord + 1)));
     longestWord = longestWordAt(style);
   }
-  const double pad = u.kind == BalloonKind::kCaption ? options.captionPadding * style.size : 0;
+  const double pad = padding();
   std::optional<Rect> bestFitting, bestAny;
   double bestFittingCost = kInfinity, bestAnyCost = kInfinity;
   const double narrowest = std::min(oneLine.width, std::max(style.size * 4, longestWord + 1.0));
@@ -345,28 +343,28 @@ Point mouthOf(const PanelEntity& entity) {
                std::min(entity.box.bottom(), entity.head.y + 0.07 * entity.box.height)};
 }
 
-}  // namespace
-
-Balloon Letterer::sizeBalloon(const Utterance& utterance) const {
-  return sizeWithin(measurer_, styleFor(utterance.kind), utterance, options_, kInfinity, kInfinity)
-      .balloon;
-}
-
 // Within the panel's limits; a long word may widen the balloon to the panel's width inside
 // the margins.
-static Sized sizeInPanel(const TextMeasurer& measurer, const TextStyle& style, const Utterance& u,
-                         const LetteringOptions& options, int width, int height) {
+Sized sizeInPanel(const TextMeasurer& measurer, const TextStyle& style, const Utterance& u,
+                  const LetteringOptions& options, int width, int height) {
   const double inside = width * (1 - 2 * options.margin);
   return sizeWithin(measurer, style, u, options, std::min(options.maxWidth * width, inside),
                     std::min(options.maxHeight * height, height - 2 * options.margin * width),
                     inside);
 }
 
-static bool fits(const Sized& sized, const LetteringOptions& options, int width, int height) {
+bool fits(const Sized& sized, const LetteringOptions& options, int width, int height) {
   const double margin = options.margin * width;
   return sized.balloon.box.width <= std::min(sized.maxWidth, width - 2 * margin) + 1e-9 &&
          sized.balloon.box.height <=
              std::min(options.maxHeight * height, height - 2 * margin) + 1e-9;
+}
+
+}  // namespace
+
+Balloon Letterer::sizeBalloon(const Utterance& utterance) const {
+  return sizeWithin(measurer_, styleFor(utterance.kind), utterance, options_, kInfinity, kInfinity)
+      .balloon;
 }
 
 std::vector<std::string> Letterer::splitSpeech(const Utterance& utterance, int width,

@@ -284,6 +284,29 @@ TEST_CASE("in a small panel a long word gets smaller letters rather than being c
   }
 }
 
+TEST_CASE("a long word widens its balloon instead of shrinking the letters, a whisper's too") {
+  // The classic style's panel: 537 pixels wide, letters of 33. "EXTRAORDINARY!" is wider than a
+  // balloon of half the panel leaves for words.
+  LetteringOptions options;
+  options.text.size = 33;
+  Letterer letterer(options);
+  PanelView view;
+  view.width = 537;
+  view.height = 656;
+  for (const BalloonKind kind :
+       {BalloonKind::kSpeech, BalloonKind::kShout, BalloonKind::kWhisper}) {
+    const LetteredPanel lettered =
+        letterer.letterPanel(view, {{kind, "green", "That was extraordinary!"}});
+    REQUIRE(lettered.balloons.size() == 1);
+    const Balloon& balloon = lettered.balloons[0];
+    INFO(static_cast<int>(kind));
+    CHECK(balloon.text == "That was extraordinary!");
+    CHECK(balloon.fontSize >= 33);  // a shout's letters come down to the speech size at most
+    CHECK(balloon.box.width > options.maxWidth * view.width);
+    CHECK(inside(balloon.box, view.width, view.height));
+  }
+}
+
 TEST_CASE("a long speech is split across frames with every word kept in order") {
   Letterer letterer(defaults());
   const std::string speech =
