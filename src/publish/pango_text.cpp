@@ -2,6 +2,7 @@
 #include "publish/pango_text.h"
 
 #include <fmt/format.h>
+#include <glib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -87,27 +88,11 @@ bool upperCased(PangoLayout* layout) {
 
 std::string number(double value) { return fmt::format("{:.2f}", value); }
 
-// XML's five characters written as references where they would be read as markup.
+// Text as XML character data and attribute values (GLib's escaping, for markup).
 std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
+  gchar* markup = g_markup_escape_text(text.c_str(), static_cast<gssize>(text.size()));
+  std::string out(markup);
+  g_free(markup);
   return out;
 }
 
