@@ -169,7 +169,8 @@ class StoryDirector {
       const Occurrence& occurrence = occurrences_[order];
       if (occurrence.event->kind == "kill" && occurrence.event->a == pov_ &&
           occurrence.event->b >= 0)
-        kills.push_back({occurrence.tick, idOf(pov_), idOf(occurrence.event->b)});
+        kills.push_back(
+            {occurrence.tick, idOf(pov_), idOf(occurrence.event->b), occurrence.event->weapon});
     }
     return kills;
   }

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <optional>
 
+#include "director/idioms.h"
 #include "director/key_beats.h"
 #include "director/wording.h"
 
@@ -27,6 +28,16 @@ bool withFront(const FrameDirective& frame, const std::string& main, const std::
 bool isShotOf(const FrameDirective& frame, const ToldKill& kill, int reach) {
   return frame.idiom == "firing" && withFront(frame, kill.killer, kill.victim) &&
          frame.tick >= kill.tick - reach && frame.tick <= kill.tick;
+}
+
+// Where the kill's shot frame is: the one nearest the kill.
+std::optional<size_t> shotOf(const std::vector<FrameDirective>& frames,
+                             const std::vector<Fate>& fate, const ToldKill& kill, int reach) {
+  std::optional<size_t> found;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (fate[i] != Fate::kOutside && isShotOf(frames[i], kill, reach)) found = i;
+  }
+  return found;
 }
 
 // The frame that shows the victim going down, or the killer over it; or, before the kill, the
@@ -71,12 +82,40 @@ bool isOneLine(const std::vector<FrameDirective>& frames, size_t i) {
          (i + 1 == frames.size() || !frames[i + 1].continued);
 }
 
+// "Green fires the shotgun at two imps"
+std::string firesAt(const Session& session, const std::string& killer, const std::string& weapon,
+                    const std::vector<std::string>& victims) {
+  std::vector<int> targets;
+  for (const std::string& victim : victims) targets.push_back(session.findEntity(victim));
+  return capitalized(entityName(session, session.findEntity(killer))) + " fires " +
+         (weapon.empty() ? "" : "the " + weapon + " ") + "at " + entityNames(session, targets);
+}
+
+// A frame the scene's idioms did not make: the killer firing at the victim the tick before it
+// falls, or the victim going down.
+FrameDirective fightFrame(const Session& session, const ToldKill& kill, bool shot, int tick) {
+  FrameDirective frame;
+  frame.tick = tick;
+  frame.idiom = "firing";
+  frame.main = shot ? kill.killer : kill.victim;
+  frame.secondary = {shot ? kill.victim : kill.killer};
+  frame.shot = Shot::kMedium;
+  frame.transition = shot ? Transition::kSubject : Transition::kAction;
+  frame.hint = LayoutHint::kSmall;
+  if (shot) {
+    frame.soundEffect = soundEffectFor(kill.weapon);
+    frame.description = firesAt(session, kill.killer, kill.weapon, {kill.victim});
+  } else {
+    frame.description =
+        capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
+  }
+  return frame;
+}
+
 void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& run,
              const Session& session, const FightRules& rules) {
   const int from = run.front().tick - rules.reach, to = run.back().tick + rules.reach;
   std::vector<Fate> fate(frames.size(), Fate::kOutside);
-  std::vector<size_t> falls;  // kept falls, in time order
-  std::optional<size_t> shot;
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameDirective& frame = frames[i];
     if (frame.tick < from || frame.tick > to) continue;
@@ -88,37 +127,72 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
       fate[i] = Fate::kDrop;
     }
   }
-  // The first kill's shot, then each kill's fall.
-  for (size_t i = 0; i < frames.size() && !shot; ++i) {
-    if (fate[i] != Fate::kOutside && isShotOf(frames[i], run.front(), rules.reach)) shot = i;
-  }
-  if (shot) fate[*shot] = Fate::kKeep;
+  // Each kill is its shot and its fall: the killer firing at the victim still standing, then the
+  // victim going down. Shots close together are one frame with every target in it, and so are
+  // falls; a shot or a fall the idioms did not frame is framed here.
+  std::vector<FrameDirective> added;
+  std::optional<size_t> lastShot, lastFall;  // into frames, or into added past frames.size()
+  auto at = [&](size_t index) -> FrameDirective& {
+    return index < frames.size() ? frames[index] : added[index - frames.size()];
+  };
+  auto keep = [&](std::optional<size_t> found, FrameDirective made) {
+    if (found) {
+      fate[*found] = Fate::kKeep;
+      return *found;
+    }
+    added.push_back(std::move(made));
+    return frames.size() + added.size() - 1;
+  };
   for (const ToldKill& kill : run) {
-    const std::optional<size_t> found = fallOf(frames, fate, kill, rules.reach);
-    if (!found) continue;
-    const size_t i = *found;
-    if (frames[i].tick < kill.tick) {  // the victim hit: shown at its fall instead
-      frames[i].tick = kill.tick;
-      frames[i].description =
+    // The shot, the tick before the victim falls at the latest.
+    const std::optional<size_t> shot = shotOf(frames, fate, kill, rules.reach);
+    const int shotTick =
+        shot ? std::min(frames[*shot].tick, kill.tick - 1) : std::max(0, kill.tick - 1);
+    if (lastShot && at(*lastShot).main == kill.killer &&
+        shotTick - at(*lastShot).tick <= rules.mergeGap &&
+        at(*lastShot).secondary.size() < rules.victimsPerFrame) {
+      FrameDirective& before = at(*lastShot);
+      if (!shows(before, kill.victim)) before.secondary.push_back(kill.victim);
+      before.description = firesAt(session, kill.killer, kill.weapon, before.secondary);
+      if (shot && fate[*shot] != Fate::kKeep) fate[*shot] = Fate::kDrop;
+    } else {
+      lastShot = keep(shot, fightFrame(session, kill, true, shotTick));
+      at(*lastShot).tick = shotTick;
+    }
+
+    // The fall: a frame at or after the kill, or the victim hit before it, shown at its fall.
+    // It shows the victim falling, with its killer: the killer over a body would be the kill's
+    // aftermath, not the kill.
+    std::optional<size_t> fall = fallOf(frames, fate, kill, rules.reach);
+    if (fall) {
+      FrameDirective& frame = frames[*fall];
+      frame.tick = std::max(frame.tick, kill.tick);
+      if (frame.main != kill.victim) {
+        frame.idiom = "firing";
+        frame.main = kill.victim;
+        frame.secondary = {kill.killer};
+      }
+      frame.description =
           capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
     }
+    const int fallTick = fall ? frames[*fall].tick : kill.tick + rules.fallDelay;
     // Falls close together are one frame: the later victim joins the frame before.
-    if (!falls.empty()) {
-      FrameDirective& before = frames[falls.back()];
-      const size_t victims = before.secondary.size();  // the killer and the victims after it
-      if (frames[i].tick - before.tick <= rules.mergeGap && victims < rules.victimsPerFrame &&
-          before.idiom == "firing") {
-        if (!shows(before, kill.victim)) before.secondary.push_back(kill.victim);
-        std::vector<int> down = {session.findEntity(before.main)};
-        for (size_t k = 1; k < before.secondary.size(); ++k)
-          down.push_back(session.findEntity(before.secondary[k]));
-        before.description = capitalized(entityNames(session, down)) + " go down";
-        if (fate[i] != Fate::kKeep) fate[i] = Fate::kDrop;
-        continue;
-      }
+    if (lastFall && fallTick - at(*lastFall).tick <= rules.mergeGap &&
+        at(*lastFall).secondary.size() < rules.victimsPerFrame && at(*lastFall).idiom == "firing") {
+      FrameDirective& before = at(*lastFall);
+      if (!shows(before, kill.victim)) before.secondary.push_back(kill.victim);
+      std::vector<int> down = {session.findEntity(before.main)};
+      for (size_t k = 1; k < before.secondary.size(); ++k)
+        down.push_back(session.findEntity(before.secondary[k]));
+      before.description = capitalized(entityNames(session, down)) + " go down";
+      if (fall && fate[*fall] != Fate::kKeep) fate[*fall] = Fate::kDrop;
+      continue;
     }
-    fate[i] = Fate::kKeep;
-    falls.push_back(i);
+    lastFall = keep(fall, fightFrame(session, kill, false, fallTick));
+  }
+  for (FrameDirective& frame : added) {
+    frames.push_back(std::move(frame));
+    fate.push_back(Fate::kKeep);
   }
   // Talk over action: each line said in the fight goes on its nearest frame without words.
   for (size_t i = 0; i < frames.size(); ++i) {

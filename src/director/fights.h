@@ -1,9 +1,10 @@
 // Fights told action to action (paper §3 and §6): once a scene's idioms have told it, each run of
-// the point of view's kills is retold in as few frames as tell it. The first kill keeps its shot
-// and its fall; every later kill of the run only its fall, and falls that come close together are
-// one frame with every victim in it. The other action of the fight (hits that kill nobody, wide
-// shots, arrivals, small pickups) is left out, and a line said in the fight becomes a balloon on
-// one of its frames (talk over action).
+// the point of view's kills is retold in as few frames as tell it. Every kill is its shot (the
+// killer firing at the victim still standing, the tick before it falls at the latest) and its
+// fall; shots that come close together are one frame with every target in it, and so are falls.
+// The other action of the fight (hits that kill nobody, wide shots, arrivals, small pickups) is
+// left out, and a line said in the fight becomes a balloon on one of its frames (talk over
+// action).
 #pragma once
 
 #include <string>
@@ -19,12 +20,14 @@ struct ToldKill {
   int tick = 0;
   std::string killer;
   std::string victim;
+  std::string weapon;  // the killer's, for the shot's sound; may be empty
 };
 
 struct FightRules {
   int runGap = 70;             // ticks between kills of one run
   int reach = 35;              // ticks around a run's kills that are its fight
-  int mergeGap = 17;           // ticks between falls told by one frame
+  int mergeGap = 17;           // ticks between shots, or falls, told by one frame
+  int fallDelay = 4;           // ticks from a kill to the frame of its fall, when one is made
   size_t victimsPerFrame = 3;  // most victims one fall frame shows
 };
 

@@ -76,7 +76,9 @@ std::vector<Idiom> makeIdioms() {
     firing.kind = "shoot";
     firing.pov = role;
     firing.outcomeKinds = {"hit", "kill"};
-    firing.frames = {frame(kEvent, 1, kActor, kTarget, Shot::kMedium, Transition::kSubject,
+    // The shot a tick before it lands (a bullet hits in the tick it is fired): the target
+    // still standing, the gun flashing.
+    firing.frames = {frame(kEvent, -1, kActor, kTarget, Shot::kMedium, Transition::kSubject,
                            LayoutHint::kSmall, "{actor} fires the {weapon} at {target}", true),
                      frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kAction,
                            LayoutHint::kSmall, "{target} is hit")};

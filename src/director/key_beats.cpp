@@ -120,7 +120,8 @@ void dropShotsBeforeKills(const Session& session, const std::vector<Occurrence>&
       if (frame.idiom != "firing" || frame.secondary.empty()) return false;
       const bool pair = (frame.main == shooter && frame.secondary.front() == target) ||
                         (frame.main == target && frame.secondary.front() == shooter);
-      return pair && frame.tick >= kill.tick - session.tickrate && frame.tick <= killingShot;
+      // The killing shot's own frame is the tick before it lands.
+      return pair && frame.tick >= kill.tick - session.tickrate && frame.tick < killingShot - 1;
     });
   }
 }

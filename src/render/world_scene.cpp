@@ -63,25 +63,38 @@ std::string_view projectileSprite(std::string_view kind) {
   return {};
 }
 
-// Doom's attack, muzzle-flash and pain frames of the player and monster sprites (info.c);
-// flash 0 where the attack has no lit frame.
+// Doom's attack, muzzle-flash, pain and first death frames of the player and monster sprites
+// (info.c); flash 0 where the attack has no lit frame.
 struct Poses {
   std::string_view sprite;
   char attack;
   char flash;
   char pain;
+  char death;
 };
 constexpr Poses kPoses[] = {
-    {"PLAY", 'E', 'F', 'G'}, {"POSS", 'E', 'F', 'G'}, {"SPOS", 'E', 'F', 'G'},
-    {"CPOS", 'E', 'F', 'G'}, {"SSWV", 'F', 'G', 'H'}, {"TROO", 'G', 0, 'H'},
-    {"SARG", 'F', 0, 'H'},   {"HEAD", 'C', 'D', 'E'}, {"SKUL", 'C', 0, 'E'},
-    {"BOSS", 'F', 0, 'H'},   {"BOS2", 'F', 0, 'H'},   {"SKEL", 'K', 0, 'L'},
-    {"FATT", 'H', 'H', 'J'}, {"BSPI", 'G', 'G', 'I'}, {"SPID", 'G', 'G', 'I'},
-    {"CYBR", 'F', 0, 'G'},   {"PAIN", 'E', 0, 'G'},   {"VILE", 'H', 0, 'Q'},
+    {"PLAY", 'E', 'F', 'G', 'H'}, {"POSS", 'E', 'F', 'G', 'H'}, {"SPOS", 'E', 'F', 'G', 'H'},
+    {"CPOS", 'E', 'F', 'G', 'H'}, {"SSWV", 'F', 'G', 'H', 'I'}, {"TROO", 'G', 0, 'H', 'I'},
+    {"SARG", 'F', 0, 'H', 'I'},   {"HEAD", 'C', 'D', 'E', 'G'}, {"SKUL", 'C', 0, 'E', 'F'},
+    {"BOSS", 'F', 0, 'H', 'I'},   {"BOS2", 'F', 0, 'H', 'I'},   {"SKEL", 'K', 0, 'L', 'M'},
+    {"FATT", 'H', 'H', 'J', 'K'}, {"BSPI", 'G', 'G', 'I', 'J'}, {"SPID", 'G', 'G', 'I', 'J'},
+    {"CYBR", 'F', 0, 'G', 'H'},   {"PAIN", 'E', 0, 'G', 'H'},   {"VILE", 'H', 0, 'Q', 'R'},
 };
 constexpr int kAttackTicks = 6;  // an attack pose lasts this long after the shot
 constexpr int kFlashTicks = 2;   // the muzzle flash this long
+// The gun is drawn flashing this long before its shot lands too: a bullet hits in the tick it
+// is fired, so the moment of firing, with the target still standing, is the tick before.
+constexpr int kFlashLeadTicks = 1;
 constexpr int kPainTicks = 4;
+constexpr int kDyingTicksPerFrame = 4;  // a falling body's frames, before it lies still
+constexpr int kDyingFrames = 3;
+
+const Poses* posesOf(std::string_view sprite) {
+  for (const Poses& poses : kPoses) {
+    if (poses.sprite == sprite) return &poses;
+  }
+  return nullptr;
+}
 
 // The last tick in (tick - within, tick] at which entity did (or suffered) an event of kind,
 // or nullopt.
@@ -249,7 +262,18 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     std::string sprite;
     char frame = 'A';
     bool marker = false;
-    if (dead) {
+    const std::optional<DrawnKind> living = drawnKind(entity);
+    const Poses* poses = living ? posesOf(living->sprite) : nullptr;
+    // A body that fell a moment ago is still falling: its death frames, one after another.
+    std::optional<int> fell;
+    if (dead && poses && tick >= 0)
+      fell = lastEvent(session, tick, kDyingFrames * kDyingTicksPerFrame, "die",
+                       static_cast<int>(i), true);
+    if (fell && hasFrame(world, living->sprite,
+                         static_cast<char>(poses->death + (tick - *fell) / kDyingTicksPerFrame))) {
+      sprite = living->sprite;
+      frame = static_cast<char>(poses->death + (tick - *fell) / kDyingTicksPerFrame);
+    } else if (dead) {
       if (const world::ThingKind* corpse =
               world::thingKindNamed("dead " + (player ? std::string("player") : entity.kind))) {
         sprite = std::string(corpse->sprite);
@@ -262,9 +286,9 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
       } else {
         continue;  // gone when dead (a lost soul, a pain elemental)
       }
-    } else if (const auto drawn = drawnKind(entity)) {
-      sprite = drawn->sprite;
-      frame = drawn->frame;
+    } else if (living) {
+      sprite = living->sprite;
+      frame = living->frame;
     } else {
       // A kind this program does not know still shows where it is: a plain figure for a
       // monster, a shimmer for anything else.
@@ -275,23 +299,21 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     }
     if (!hasFrame(world, sprite, frame)) continue;
     bool lit = false;
-    if (tick >= 0 && !dead) {
-      for (const Poses& poses : kPoses) {
-        if (poses.sprite != sprite) continue;
-        const int entityIndex = static_cast<int>(i);
-        char pose = 0;
-        if (const auto shot = lastEvent(session, tick, kAttackTicks, "shoot", entityIndex, true)) {
-          const bool flash = poses.flash && tick - *shot < kFlashTicks;
-          pose = flash ? poses.flash : poses.attack;
-          lit = flash;
-        } else if (lastEvent(session, tick, kPainTicks, "hit", entityIndex, false)) {
-          pose = poses.pain;
-        }
-        if (pose && hasFrame(world, sprite, pose)) {
-          frame = pose;
-        } else {
-          lit = false;
-        }
+    if (tick >= 0 && !dead && poses && living->sprite == sprite) {
+      const int entityIndex = static_cast<int>(i);
+      char pose = 0;
+      if (const auto shot = lastEvent(session, tick + kFlashLeadTicks,
+                                      kAttackTicks + kFlashLeadTicks, "shoot", entityIndex, true)) {
+        const bool flash = poses->flash && tick - *shot < kFlashTicks;
+        pose = flash ? poses->flash : poses->attack;
+        lit = flash;
+      } else if (lastEvent(session, tick, kPainTicks, "hit", entityIndex, false)) {
+        pose = poses->pain;
+      }
+      if (pose && hasFrame(world, sprite, pose)) {
+        frame = pose;
+      } else {
+        lit = false;
       }
     }
     SpriteInstance instance;

@@ -61,8 +61,7 @@ TEST_CASE("a firing event is told action to action: the shot, then the one hit")
   REQUIRE(firing.size() == 2);
   CHECK(firing[0]->main == "green");
   CHECK(firing[0]->secondary == std::vector<std::string>{"m1"});
-  CHECK(firing[0]->tick >= 100);  // the shot itself
-  CHECK(firing[0]->tick < 103);
+  CHECK(firing[0]->tick == 99);  // the tick before the shot lands: the flash, the target standing
   CHECK(firing[0]->soundEffect == "KRAK!");
   CHECK(firing[0]->description == "Green fires the shotgun at the imp");
   CHECK(firing[0]->transition == Transition::kSubject);
@@ -528,7 +527,7 @@ double framesPerKill(const DirectingScript& script, const std::vector<int>& kill
   return static_cast<double>(frames) / static_cast<double>(kills.size());
 }
 
-TEST_CASE("a run of kills is told by the first shot and each fall, without the rest of the fight") {
+TEST_CASE("a run of kills is told by each kill's shot and fall, without the rest of the fight") {
   StoryFixture fixture(1000);
   fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 450, 45);
   std::vector<int> kills;
@@ -547,22 +546,44 @@ TEST_CASE("a run of kills is told by the first shot and each fall, without the r
     const DirectingScript script = direct(fixture, level);
     INFO("level " << level);
     const auto fight = framesNear(script, 280, 150);
-    size_t shots = 0;
     for (const FrameDirective* frame : fight) {
       CHECK(frame->idiom == "firing");
       CHECK(frame->main != "m1");  // the hits that kill nobody are left out
-      shots += frame->main == "green";
     }
-    CHECK(shots <= 1);
     CHECK(framesPerKill(script, kills) <= 3.0);
   }
   const DirectingScript detailed = direct(fixture, 4);
   for (int i = 0; i < 5; ++i) {
     const std::string victim = "k" + std::to_string(i);
-    const auto near = framesNear(detailed, kills[static_cast<size_t>(i)], 34);
-    CHECK(std::any_of(near.begin(), near.end(), [&](const auto* f) { return shows(*f, victim); }));
+    const int kill = kills[static_cast<size_t>(i)];
+    // Its shot: the killer and the victim in one frame before the kill; then its fall.
+    const auto shot = framesNear(detailed, kill - 18, 17);
+    CHECK(std::any_of(shot.begin(), shot.end(), [&](const auto* f) {
+      return f->tick < kill && f->main == "green" && shows(*f, victim) && !f->soundEffect.empty();
+    }));
+    const auto fall = framesNear(detailed, kill + 17, 17);
+    CHECK(std::any_of(fall.begin(), fall.end(), [&](const auto* f) {
+      return f->tick >= kill && f->main == victim && f->description == "The zombieman goes down";
+    }));
   }
-  CHECK(framesOf(detailed, "firing").size() == 6);  // the first shot and five falls
+  CHECK(framesOf(detailed, "firing").size() == 10);  // five shots and five falls
+}
+
+TEST_CASE("no kill is told by a body alone: a kill with no shot in the log is framed with one") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
+  fixture.event(300, "kill", "green", "m1").weapon = "chaingun";
+  const DirectingScript detailed = direct(fixture, 4);
+  const auto fight = framesNear(detailed, 300, 35);
+  REQUIRE(fight.size() == 2);
+  CHECK(fight[0]->tick == 299);
+  CHECK(fight[0]->main == "green");
+  CHECK(fight[0]->secondary == std::vector<std::string>{"m1"});
+  CHECK(fight[0]->soundEffect == soundEffectFor("chaingun"));
+  CHECK(fight[0]->description == "Green fires the chaingun at the imp");
+  CHECK(fight[1]->tick > 300);
+  CHECK(fight[1]->main == "m1");
+  CHECK(fight[1]->description == "The imp goes down");
 }
 
 TEST_CASE(

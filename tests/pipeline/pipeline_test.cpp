@@ -387,7 +387,8 @@ TEST_CASE("books of sessions on maps of both WADs tell their points of view's st
         CHECK(figure(report, "speaker_in_picture_share") >= 0.97);
         // MAP07's players start in a narrow pit, where a camera cannot stand back from them.
         CHECK(figure(report, "balloon_over_foreground_share") <= 0.04);
-        CHECK(figure(report, "frames_per_shown_kill") <= 3.0);
+        // Each kill is its shot and its fall; at most two frames more of the fight around it.
+        CHECK(figure(report, "frames_per_shown_kill") <= 4.0);
         if (level < 4) CHECK(figure(report, "shown_at_next_level_share") >= 0.95);
       }
       // The detailed level shows the key beats; level 1 spans the story in two pages or fewer.
