@@ -73,6 +73,13 @@ std::optional<PixelPoint> projectToPixel(const Camera& camera, int width, int he
   return pixel;
 }
 
+glm::dvec3 directionThroughPixel(const Camera& camera, int width, int height, double x, double y) {
+  const glm::dvec2 focal = focalLengths(camera, width, height);
+  const double ndcX = 2.0 * x / width - 1.0, ndcY = 1.0 - 2.0 * y / height;
+  return glm::normalize(camera.forward() + camera.right() * (ndcX / focal.x) +
+                        camera.up() * (ndcY / focal.y));
+}
+
 glm::mat4 viewProjection(const Camera& camera, int width, int height, bool flipY) {
   const glm::dvec3 r = camera.right(), u = camera.up(), f = camera.forward();
   // Rows of the view rotation are right, up and -forward; columns are written here.

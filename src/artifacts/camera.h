@@ -49,6 +49,10 @@ struct PixelPoint {
 std::optional<PixelPoint> projectToPixel(const Camera& camera, int width, int height,
                                          const glm::dvec3& point);
 
+// The direction (unit, in the map) in which the camera sees the point (x, y) of a picture of
+// width x height pixels: the inverse of projectToPixel.
+glm::dvec3 directionThroughPixel(const Camera& camera, int width, int height, double x, double y);
+
 inline constexpr double kNearPlane = 2.0;
 inline constexpr double kFarPlane = 65536.0;
 

@@ -47,6 +47,59 @@ double targetShare(Shot shot) {
   return 0.035;
 }
 
+// The share of the picture the main entity's box should cover once framed (CRAFT.md: a close-up
+// head and shoulders, about a third of the panel or more; a medium shot the figure from the
+// knees up, a sixth or more; a long shot the whole figure in its place, a twentieth or more). A
+// little above those, since the layout crops the fringes.
+double boxShare(Shot shot) {
+  switch (shot) {
+    case Shot::kCloseUp:
+      return 0.40;
+    case Shot::kMedium:
+      return 0.20;
+    case Shot::kLong:
+      return 0.07;
+    case Shot::kWide:
+    case Shot::kFirstPerson:
+      return 0;
+  }
+  return 0;
+}
+constexpr double kMostZoom = 5;        // the narrowest field of view: Doom's divided by this
+constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
+
+// A box in the picture, as shares of its width and height.
+struct ShareBox {
+  double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  void add(double x, double y, double w, double h) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x + w);
+    y1 = std::max(y1, y + h);
+  }
+  void add(const ShareBox& other) {
+    if (!other.empty()) add(other.x0, other.y0, other.x1 - other.x0, other.y1 - other.y0);
+  }
+};
+
+// The box of an entity's pixels in an id render.
+ShareBox boxOf(const FrameBuffers& buffers, int entity) {
+  ShareBox box;
+  const uint32_t id = static_cast<uint32_t>(entity) + 1;
+  const double w = buffers.width, h = buffers.height;
+  for (int y = 0; y < buffers.height; ++y) {
+    for (int x = 0; x < buffers.width; ++x) {
+      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] == id)
+        box.add(x / w, y / h, 1 / w, 1 / h);
+    }
+  }
+  return box;
+}
+
+// Where a point of the picture lands once the camera turns to aim and zooms k times.
+double zoomed(double v, double aim, double k) { return 0.5 + (v - aim) * k; }
+
 // Rounded to 1 / perUnit, so that the file shows short numbers.
 double rounded(double value, double perUnit) { return std::round(value * perUnit) / perUnit + 0.0; }
 
@@ -269,12 +322,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     FrameBuffers buffers;
     std::vector<int> counts(session_.entities.size() + 1, 0);
 
-    const int count = std::max(1, config_.candidates);
-    for (int i = 0; i < count; ++i) {
-      CandidateCamera candidate;
-      candidate.angle = std::fmod(facing + 360.0 * i / count, 360.0);
-      candidate.usable = placeCamera(spatial, centre, candidate.angle, distanceFor(shot),
-                                     elevationFor(shot), candidate);
+    auto judge = [&](CandidateCamera& candidate, double bonus) {
       if (!lineKey.empty() && remembered != memory.sides.end()) {
         const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
         candidate.offSide = side != 0 && side != remembered->second;
@@ -320,9 +368,50 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         }
         if (candidate.advanced) score -= 5;
         if (candidate.blind) score -= 10;
-        candidate.score = score;
+        candidate.score = score + bonus;
       }
+    };
+    const int count = std::max(1, config_.candidates);
+    for (int i = 0; i < count; ++i) {
+      CandidateCamera candidate;
+      candidate.angle = std::fmod(facing + 360.0 * i / count, 360.0);
+      candidate.usable = placeCamera(spatial, centre, candidate.angle, distanceFor(shot),
+                                     elevationFor(shot), candidate);
+      judge(candidate, 0);
       solution.candidates.push_back(candidate);
+    }
+    // A shot is best seen over the shooter's shoulder: from behind and a little above it, the
+    // target across the picture.
+    const bool firing = frame.idiom == "firing" && !frame.soundEffect.empty();
+    if (firing && main >= 0 && !secondaries.empty() && shot != Shot::kCloseUp &&
+        state[static_cast<size_t>(secondaries.front())].present) {
+      const glm::dvec3 shooter = feetOf(state[static_cast<size_t>(main)]);
+      const glm::dvec3 target = feetOf(state[static_cast<size_t>(secondaries.front())]);
+      const glm::dvec2 away = glm::dvec2(shooter - target);
+      if (glm::length(away) > 32) {
+        const glm::dvec2 back = glm::normalize(away), across{-back.y, back.x};
+        const glm::dvec3 seen = target + glm::dvec3(0, 0, centreHeight(shot));
+        for (const double side : {1.0, -1.0}) {
+          CandidateCamera candidate;
+          const glm::dvec2 xy = glm::dvec2(shooter) + back * config_.shoulderBack +
+                                across * side * config_.shoulderSide;
+          const int sector = spatial.sectorAt(xy);
+          if (sector < 0) continue;
+          const world::SectorHeights& heights = spatial.heights(sector);
+          const double low = heights.floor + config_.headroom,
+                       high = heights.ceiling - config_.headroom;
+          if (high <= low) continue;
+          const glm::dvec3 eye{xy.x, xy.y,
+                               std::clamp(shooter.z + config_.shoulderHeight, low, high)};
+          if (!spatial.lineOfSight(eye, seen)) continue;
+          candidate.camera = lookAt(eye, glm::mix(shooter + glm::dvec3(0, 0, 32), seen, 0.6));
+          candidate.angle =
+              std::fmod(std::atan2(xy.y - centre.y, xy.x - centre.x) / kDegrees + 360.0, 360.0);
+          candidate.usable = true;
+          judge(candidate, config_.shoulderBonus);
+          solution.candidates.push_back(candidate);
+        }
+      }
     }
     // The best usable candidate on the kept side; on no such one, the best usable at all.
     for (bool keepSide : {true, false}) {
@@ -343,7 +432,17 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     }
   }
 
-  const CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
+  CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
+  if (chosen.usable && main >= 0 && boxShare(shot) > 0) {
+    // What must stay in the picture with the subject: the one it acts on (the target of a
+    // shot, the item picked up), not the one it speaks to (that is the reverse shot's) nor
+    // the killer of a victim shown falling.
+    const bool fall = frame.idiom == "firing" && frame.soundEffect.empty();
+    const int with = !secondaries.empty() && shot != Shot::kCloseUp && !frame.frontView && !fall
+                         ? secondaries.front()
+                         : -1;
+    frameTheShot(frame.tick, shot, main, with, chosen);
+  }
   solution.camera = chosen.camera;
   CameraPose& pose = solution.pose;
   pose.x = rounded(chosen.camera.position.x, 100);
@@ -355,6 +454,65 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   pose.mainPixels = chosen.mainPixels;
   pose.mainCut = chosen.mainCut;
   return solution;
+}
+
+void CameraSolver::frameTheShot(int tick, Shot shot, int main, int with, CandidateCamera& chosen) {
+  FrameRequest request;
+  request.width = config_.scoreWidth;
+  request.height = config_.scoreHeight;
+  request.buffers = kIdBuffer;
+  request.antialiasing = Antialiasing::kNone;
+  FrameBuffers buffers;
+  views_.renderInto(chosen.camera, tick, -1, request, buffers);
+  const ShareBox subject = boxOf(buffers, main);
+  if (subject.empty()) return;
+  ShareBox kept = subject;
+  if (with >= 0) kept.add(boxOf(buffers, with));
+  const bool close = shot == Shot::kCloseUp;
+  // The narrowest view that keeps what must be seen inside the picture, up to the one whose
+  // subject covers its share: a close-up keeps the head near the top, the others are centred.
+  double best = 1, bestX = 0.5, bestY = 0.5;
+  for (double k = 1; k <= kMostZoom; k *= 1.04) {
+    const double aimX = (kept.x0 + kept.x1) / 2;
+    const double aimY =
+        close ? std::min((subject.y0 + subject.y1) / 2, subject.y0 + (0.5 - 2 * kFrameMargin) / k)
+              : (kept.y0 + kept.y1) / 2;
+    const double low = kFrameMargin, high = 1 - kFrameMargin;
+    const bool fits = zoomed(kept.x0, aimX, k) >= low && zoomed(kept.x1, aimX, k) <= high &&
+                      zoomed(kept.y0, aimY, k) >= low &&
+                      (close || zoomed(kept.y1, aimY, k) <= high);
+    if (!fits && k > 1) break;
+    best = k;
+    bestX = aimX;
+    bestY = aimY;
+    const double width = std::clamp(zoomed(subject.x1, aimX, k), 0.0, 1.0) -
+                         std::clamp(zoomed(subject.x0, aimX, k), 0.0, 1.0);
+    const double height = std::clamp(zoomed(subject.y1, aimY, k), 0.0, 1.0) -
+                          std::clamp(zoomed(subject.y0, aimY, k), 0.0, 1.0);
+    if (width * height >= boxShare(shot)) break;
+  }
+  if (best <= 1.0001) return;
+  Camera camera = chosen.camera;
+  const glm::dvec3 aim = directionThroughPixel(camera, request.width, request.height,
+                                               bestX * request.width, bestY * request.height);
+  const double half = camera.verticalFov / 2 * kDegrees;
+  camera = lookAt(camera.position, camera.position + aim,
+                  2 * std::atan(std::tan(half) / best) / kDegrees);
+  views_.renderInto(camera, tick, -1, request, buffers);
+  const uint32_t id = static_cast<uint32_t>(main) + 1;
+  int pixels = 0;
+  bool cut = false;
+  for (int y = 0; y < buffers.height; ++y) {
+    for (int x = 0; x < buffers.width; ++x) {
+      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] != id) continue;
+      ++pixels;
+      cut = cut || x == 0 || y == 0 || x == buffers.width - 1 || y == buffers.height - 1;
+    }
+  }
+  if (pixels == 0) return;  // turned away from it: keep the wider view
+  chosen.camera = camera;
+  chosen.mainPixels = pixels;
+  chosen.mainCut = cut;
 }
 
 void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* progress) {

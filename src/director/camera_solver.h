@@ -7,7 +7,8 @@
 // the scene's line of action (a ray with no place in sight of the centre keeps its nearest
 // place inside the map, penalized); the rest are scored on low-resolution id renders by the pixels
 // of the main entity (cut by the frame edge: penalized), then of the secondaries; the best wins,
-// the first on a tie. First-person shots are taken at the main entity's eyes.
+// the first on a tie. The one chosen is then framed to the shot's size (frameTheShot).
+// First-person shots are taken at the main entity's eyes.
 #pragma once
 
 #include <map>
@@ -29,13 +30,19 @@ struct SolverConfig {
   int candidates = 18;   // positions on the circle
   int scoreWidth = 160;  // the id renders that score them: best of the panels' own shape
   int scoreHeight = 120;
-  double closeUpDistance = 72;  // map units from the centre, per shot
-  double mediumDistance = 150;
-  double longDistance = 280;
+  double closeUpDistance = 64;  // map units from the centre, per shot
+  double mediumDistance = 120;
+  double longDistance = 240;
   double wideDistance = 480;
   double advanceStep = 16;  // how far a blocked camera moves toward the centre at a time
   double nearest = 24;      // no camera nearer the centre than this
   double headroom = 6;      // kept between a camera and its floor or ceiling
+  // Over the shoulder of a shooter: how far behind it, to its side and above its feet, and the
+  // score that puts such a camera before the circle's.
+  double shoulderBack = 56;
+  double shoulderSide = 22;
+  double shoulderHeight = 52;
+  double shoulderBonus = 30;
 };
 
 // Scores at scoreHeight rows and as many columns as the panels' own shape gives, so that what a
@@ -95,6 +102,10 @@ class CameraSolver {
   struct MapState;
   const world::Spatial& spatialAt(int tick);
   double distanceFor(Shot shot) const;
+  // Frames the chosen camera to the shot's size: from the same eye (so nothing new stands in
+  // the way), it turns to the subject and narrows its field of view until the main entity's
+  // box covers the shot's share of the picture, keeping with (-1: nobody) in the picture.
+  void frameTheShot(int tick, Shot shot, int main, int with, CandidateCamera& chosen);
   bool placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle, double distance,
                    double elevation, CandidateCamera& candidate) const;
 
