@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <tuple>
 
 #include "support/synthetic_log.h"
 #include "support/synthetic_views.h"
@@ -63,6 +64,53 @@ TEST_CASE("a medium shot is taken from inside the room and shows its main entity
   CHECK(solution.pose.mainPixels > 0);
   CHECK_FALSE(solution.pose.mainCut);
   CHECK(solution.candidates.size() == 18);
+}
+
+// The share of a picture of the classic style's panel shape (537x656) that an entity's box
+// covers, seen from a camera.
+double boxShareOf(testing::SyntheticViews& views, const Camera& camera, int entity) {
+  FrameRequest request;
+  request.width = 537;
+  request.height = 656;
+  request.buffers = kIdBuffer;
+  FrameBuffers buffers;
+  views.renderInto(camera, 0, -1, request, buffers);
+  int x0 = buffers.width, y0 = buffers.height, x1 = -1, y1 = -1;
+  for (int y = 0; y < buffers.height; ++y) {
+    for (int x = 0; x < buffers.width; ++x) {
+      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] !=
+          static_cast<uint32_t>(entity) + 1)
+        continue;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < 0) return 0;
+  return static_cast<double>(x1 - x0 + 1) * (y1 - y0 + 1) / (buffers.width * buffers.height);
+}
+
+TEST_CASE("shots are framed to their size on a panel of the style's shape") {
+  const Session session = roomSession();
+  world::World world = roomWorld();
+  testing::SyntheticViews views{session};
+  CameraSolver solver{world, session, views, solverConfigFor(537, 656)};
+  for (const auto& [shot, least, most] :
+       {std::tuple{Shot::kCloseUp, 0.35, 1.0}, std::tuple{Shot::kMedium, 0.15, 0.5},
+        std::tuple{Shot::kLong, 0.05, 0.2}}) {
+    INFO("shot " << shotName(shot));
+    SceneMemory memory{"green", {}};
+    const CameraSolution solution = solver.solve(frameOf("green", shot), memory, {});
+    const double share = boxShareOf(views, solution.camera, 0);
+    CHECK(share >= least);
+    CHECK(share <= most);
+  }
+  // The shooter is framed with its target: both stay in the picture.
+  SceneMemory memory{"green", {}};
+  FrameDirective shot = frameOf("green", Shot::kMedium, {"imp"});
+  shot.idiom = "firing";
+  shot.soundEffect = "BLAM!";
+  const CameraSolution solution = solver.solve(shot, memory, {});
+  CHECK(boxShareOf(views, solution.camera, 0) > 0.02);
+  CHECK(boxShareOf(views, solution.camera, 1) > 0);
 }
 
 TEST_CASE("candidates are scored on low-resolution id renders at the frame's tick") {
