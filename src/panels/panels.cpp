@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -90,6 +91,22 @@ FrameView frameView(const director::FrameDirective& frame, const Session& sessio
   replay.stateAt(frame.tick, state);
   const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
   return {cameraFor(frame, session, state), firstPerson ? session.findEntity(frame.main) : -1};
+}
+
+// How many times Doom's sprites are magnified (Scale2x, on palette indices) in a picture height
+// pixels tall: by the pixels a texel of the frame's subject covers there, so that a close shot
+// is drawn rather than blocked out.
+int spriteMagnifyFor(const Camera& camera, const director::FrameDirective& frame,
+                     const Session& session, const std::vector<EntityState>& state, double height) {
+  const int main = session.findEntity(frame.main);
+  double distance = 256;  // a point between entities: as far as a wide shot
+  if (main >= 0 && frame.shot != director::Shot::kFirstPerson) {
+    const EntityState& s = state[static_cast<size_t>(main)];
+    distance = std::max(16.0, glm::distance(glm::dvec3(s.x, s.y, s.z + 32), camera.position));
+  }
+  const double texel =
+      height / 2 / (distance * std::tan(camera.verticalFov * std::acos(-1.0) / 360));
+  return texel >= 3 ? 4 : texel >= 1.5 ? 2 : 1;
 }
 
 std::string pictureBase(size_t scene, size_t frame) {
@@ -335,7 +352,10 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         ++cache->data_->hits;
         foreground = cached->foreground;
       } else {
-        buffers = std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, request));
+        FrameRequest magnified = request;
+        magnified.spriteMagnify = spriteMagnifyFor(camera, frame, session, state, request.height);
+        buffers =
+            std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, magnified));
         foreground = lettering::findPanelForeground(*buffers, entityIds);
       }
 
@@ -473,7 +493,8 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
       request.width = print.width;
       request.height = print.height;
       // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
-      request.spriteMagnify = scale >= 3 ? 4 : scale >= 1.5 ? 2 : 1;
+      request.spriteMagnify =
+          spriteMagnifyFor(camera, frames[f], session, state, static_cast<double>(print.height));
       auto buffers =
           std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
       // The colours are clustered and the strokes found at the working size of the panel's own
