@@ -8,7 +8,7 @@
     <zone id="z2" name="the long hall"/>
     <zone id="z3" name="the courtyard" outdoor="1"/>
     <entity id="green" class="player" name="Green" color="green" x="-192" y="-160" z="0" angle="0" health="100" armor="0" weapon="pistol" zone="z1"/>
-    <entity id="blue" class="player" name="Blue" color="indigo" x="-192" y="-208" z="0" angle="0" health="100" armor="0" weapon="pistol" zone="z1"/>
+    <entity id="blue" class="player" name="Blue" color="blue" x="-192" y="-208" z="0" angle="0" health="100" armor="0" weapon="pistol" zone="z1"/>
     <entity id="m1" class="monster" kind="zombieman" x="352" y="224" z="0" angle="90" health="20" armor="0" zone="z3"/>
     <entity id="i1" class="item" kind="shotgun" x="448" y="-224" z="0" angle="0" health="0" armor="0" zone="z2"/>
     <entity id="i2" class="item" kind="invulnerability" x="208" y="-128" z="0" angle="0" health="0" armor="0" zone="z2"/>

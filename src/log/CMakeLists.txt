@@ -1,5 +1,6 @@
 # log: the session log (docs/log-format.md): typed model, strict reader, canonical writer, replay.
 add_library(gc_log
+  player_colors.cpp
   reader.cpp
   replay.cpp
   session.cpp

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/text.h"
 #include "core/xml_fields.h"
+#include "log/player_colors.h"
 
 namespace gamecomic {
 namespace {
@@ -388,6 +389,12 @@ class SessionParser {
     entity.kind = attributes.text("kind");
     entity.name = attributes.text("name", entity.id);
     entity.color = attributes.text("color");
+    if (!entity.color.empty() && !playerColorNamed(entity.color)) {
+      const std::vector<std::string> colors = playerColorNames();
+      attributes.fail(
+          attributes.badValue("color", entity.color.c_str(), "one of " + join(colors, ", ")) +
+          didYouMean(entity.color, colors));
+    }
     entity.spawnTick = tick;
     EntityState& state = entity.initial;
     state.x = attributes.coordinate("x").value_or(0);

@@ -62,7 +62,7 @@ struct Entity {
   std::string entityClass;  // player, monster, item, projectile, or another word
   std::string kind;         // imp, shotgun, medikit …; empty for players
   std::string name;         // display name; defaults to the id
-  std::string color;        // players: green, indigo, brown, red
+  std::string color;        // players: a name of playerColors() (log/player_colors.h), or empty
   int spawnTick = 0;        // the tick it appears; 0 for the initial entities
   EntityState initial;
   LogLine loc;

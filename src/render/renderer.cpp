@@ -17,6 +17,7 @@
 #include "render/edge_antialias.h"
 #include "render/gl_objects.h"
 #include "render/shaders.h"
+#include "world/player_translation.h"
 
 namespace gamecomic::render {
 
@@ -41,10 +42,7 @@ constexpr AttachmentFormat kAttachments[5] = {
 }  // namespace
 
 PlayerTranslation translationForColor(const std::string& color) {
-  if (color == "indigo" || color == "blue" || color == "gray") return PlayerTranslation::kIndigo;
-  if (color == "brown") return PlayerTranslation::kBrown;
-  if (color == "red") return PlayerTranslation::kRed;
-  return PlayerTranslation::kNone;
+  return playerColorNamed(color).value_or(PlayerColor::kGreen);
 }
 
 int spriteRotation(const glm::dvec3& viewer, const glm::dvec3& thing, double angle) {
@@ -75,6 +73,7 @@ struct Renderer::Impl {
   GLuint spriteArray = 0, spriteBuffer = 0;
   GLuint emptyArray = 0;
   GLuint worldAtlas = 0, spriteAtlas = 0, colormapTexture = 0;
+  GLuint translationTexture = 0;  // kGreenRampSize x kPlayerColorCount: each colour's green ramp
   GLint resolveSamples = -1;
 
   // Where each sprite picture lies in the sprite atlas, uploaded on first use.
@@ -122,6 +121,7 @@ void Renderer::Impl::upload() {
     glUniform1i(glGetUniformLocation(program.program, "uWorldAtlas"), 0);
     glUniform1i(glGetUniformLocation(program.program, "uSpriteAtlas"), 1);
     glUniform1i(glGetUniformLocation(program.program, "uColormap"), 2);
+    glUniform1i(glGetUniformLocation(program.program, "uTranslations"), 3);
   }
   resolveProgram = linkProgram({shaders::kFullScreenVertex}, {shaders::kResolveFragment});
   glUseProgram(resolveProgram);
@@ -157,6 +157,20 @@ void Renderer::Impl::upload() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 256, 34, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                colormapColors.data());
+
+  // Every player colour's translation of the green ramp, one row a colour.
+  std::vector<uint8_t> translations;
+  for (int color = 0; color < kPlayerColorCount; ++color) {
+    const auto table = world::playerTranslation(scene.palette, static_cast<PlayerColor>(color));
+    translations.insert(translations.end(), table.begin() + world::kGreenRampFirst,
+                        table.begin() + world::kGreenRampFirst + world::kGreenRampSize);
+  }
+  glGenTextures(1, &translationTexture);
+  glBindTexture(GL_TEXTURE_2D, translationTexture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, world::kGreenRampSize, kPlayerColorCount, 0,
+               GL_RED_INTEGER, GL_UNSIGNED_BYTE, translations.data());
 
   // The world atlas: every picture, tallest first, in shelves 4096 texels wide (or narrower
   // where the GL allows less).
@@ -493,8 +507,8 @@ Renderer::~Renderer() {
   glDeleteVertexArrays(1, &s.meshArray);
   glDeleteVertexArrays(1, &s.spriteArray);
   glDeleteVertexArrays(1, &s.emptyArray);
-  const GLuint textures[3] = {s.worldAtlas, s.spriteAtlas, s.colormapTexture};
-  glDeleteTextures(3, textures);
+  const GLuint textures[4] = {s.worldAtlas, s.spriteAtlas, s.colormapTexture, s.translationTexture};
+  glDeleteTextures(4, textures);
 }
 
 bool Renderer::hasSpriteFrame(const std::string& sprite, char frame) const {
@@ -565,6 +579,8 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   glBindTexture(GL_TEXTURE_2D, s.spriteAtlas);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, s.colormapTexture);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(GL_TEXTURE_2D, s.translationTexture);
 
   // The cells in view, nearest first, so that depth tests spare the shading of hidden walls.
   const std::array<glm::vec4, 6> planes = frustumPlanes(viewProjection);

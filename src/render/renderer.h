@@ -17,14 +17,16 @@
 #include "artifacts/camera.h"
 #include "artifacts/frame_buffers.h"
 #include "artifacts/view_renderer.h"
+#include "log/player_colors.h"
 #include "render/gl_context.h"
 #include "render/scene.h"
 
 namespace gamecomic::render {
 
-// Doom's player translations: the green ramp of the palette recoloured.
-enum class PlayerTranslation : uint8_t { kNone = 0, kIndigo = 1, kBrown = 2, kRed = 3 };
-// "green" and "" give kNone; "indigo" or "blue", "brown", "red" theirs. Others: kNone.
+// A sprite's player translation: the green ramp of the palette recoloured into the player's
+// colour (world/player_translation.h); green draws the sprite as it is.
+using PlayerTranslation = PlayerColor;
+// The translation of a colour of the log ("blue"); green for "" and any word not a colour.
 PlayerTranslation translationForColor(const std::string& color);
 
 struct SpriteInstance {
@@ -33,7 +35,7 @@ struct SpriteInstance {
   double angle = 0;          // where it faces, degrees counter-clockwise from east
   std::string sprite;        // four-letter prefix: "PLAY", "TROO"
   char frame = 'A';
-  PlayerTranslation translation = PlayerTranslation::kNone;
+  PlayerTranslation translation = PlayerTranslation::kGreen;
   int light = 160;          // light level of the sector it stands in, 0..255
   bool fullBright = false;  // drawn unlit (muzzle flashes, fireballs)
 };

@@ -41,6 +41,7 @@ uniform usampler2D uWorldAtlas;   // r: palette index, g: 255 where opaque
 uniform usampler2D uSpriteAtlas;
 uniform int uSpriteMagnify;  // sprite pictures are in the atlas this many times their size
 uniform sampler2D uColormap;      // 256 x 34: the palette colour of COLORMAP[level][index]
+uniform usampler2D uTranslations;  // 16 x colours: the palette index of each green ramp entry
 uniform vec3 uEye;
 uniform vec3 uForward;
 layout(location = 0) out vec4 oColor;
@@ -99,9 +100,8 @@ void main() {
 #endif
   uint index = picture.r;
   if (vInfo.w != 0u && index >= 112u && index < 128u) {
-    // Doom's player translations of the green ramp: indigo (gray), brown, red.
-    uint base = vInfo.w == 1u ? 96u : (vInfo.w == 2u ? 64u : 32u);
-    index = base + (index - 112u);
+    // A player's colour: the green ramp translated, row vInfo.w of the translations.
+    index = texelFetch(uTranslations, ivec2(int(index) - 112, int(vInfo.w)), 0).r;
   }
   int level = (flags & (kFlagSky | kFlagFullBright)) != 0u ? 0
                                                            : colormapLevel(vInfo.x, vInfo.y, depth);

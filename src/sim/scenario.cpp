@@ -6,17 +6,18 @@
 
 #include "core/strict_toml.h"
 #include "core/text.h"
+#include "log/player_colors.h"
 #include "sim/arsenal.h"
 
 namespace gamecomic::sim {
 namespace {
 
-const std::vector<std::string> kColors = {"green", "indigo", "brown", "red"};
+// The colours of players whose id names none, in turn.
+const std::vector<std::string> kDefaultColors = {"green", "blue", "brown", "red"};
 
 std::string colorFor(const std::string& id, size_t index) {
-  if (id == "blue") return "indigo";
-  if (std::find(kColors.begin(), kColors.end(), id) != kColors.end()) return id;
-  return kColors[index % kColors.size()];
+  if (playerColorNamed(id)) return id;
+  return kDefaultColors[index % kDefaultColors.size()];
 }
 
 std::string nameFor(const std::string& id) {
@@ -76,7 +77,7 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
     if (!ids.insert(player.id).second)
       table.fail("id", "a second player with id '" + player.id + "'");
     player.name = table.string("name", nameFor(player.id));
-    player.color = table.choice("color", colorFor(player.id, i), kColors);
+    player.color = table.choice("color", colorFor(player.id, i), playerColorNames());
     player.skill = table.number("skill", player.skill, {0, 1});
     player.personality =
         personalityFrom(table.choice("personality", "steady", {"cautious", "steady", "reckless"}));

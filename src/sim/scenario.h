@@ -18,7 +18,7 @@ enum class Personality { kCautious, kSteady, kReckless };
 struct PlayerSpec {
   std::string id;      // "green"
   std::string name;    // "Green"
-  std::string color;   // green, indigo, brown, red
+  std::string color;   // a name of playerColors() (log/player_colors.h): green, blue …
   double skill = 0.6;  // 0 (poor aim, slow to react) .. 1 (sharp)
   Personality personality = Personality::kSteady;
 };
@@ -55,7 +55,8 @@ struct Scenario {
   FileLoc mapLoc;
 };
 
-// The default players for ids: green, blue (indigo), brown, red, with names from the ids.
+// The default players for ids, with names from the ids: an id that names a colour ("blue") is
+// drawn in it, the others green, blue, brown and red in turn.
 std::vector<PlayerSpec> defaultPlayers(const std::vector<std::string>& ids);
 
 // Reads a scenario file; unknown keys, bad values and players or lines that do not fit are

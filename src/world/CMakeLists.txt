@@ -6,6 +6,7 @@ add_library(gc_world
   map_at_tick.cpp
   mesh.cpp
   nav.cpp
+  player_translation.cpp
   spatial.cpp
   textures.cpp
   things.cpp

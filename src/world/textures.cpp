@@ -10,8 +10,6 @@ namespace gamecomic::world {
 
 namespace {
 
-constexpr std::string_view kColorSuffix[] = {"", "@indigo", "@brown", "@red"};
-
 Texture blankTexture(std::string name, TextureKind kind, int width, int height) {
   Texture t;
   t.name = std::move(name);
@@ -168,17 +166,6 @@ void addSpriteLump(TextureSet& set, const std::string& prefix, char frameLetter,
 
 }  // namespace
 
-std::array<uint8_t, 256> playerTranslation(PlayerColor color) {
-  std::array<uint8_t, 256> table;
-  for (int i = 0; i < 256; ++i) table[i] = static_cast<uint8_t>(i);
-  const int base = color == PlayerColor::kIndigo  ? 0x60
-                   : color == PlayerColor::kBrown ? 0x40
-                   : color == PlayerColor::kRed   ? 0x20
-                                                  : 0x70;
-  for (int i = 0x70; i <= 0x7f; ++i) table[i] = static_cast<uint8_t>(base + (i & 0xf));
-  return table;
-}
-
 int TextureSet::wall(std::string_view name) const {
   const auto found = wallIds.find(name);
   return found == wallIds.end() ? kNoTexture : found->second;
@@ -189,10 +176,8 @@ int TextureSet::flat(std::string_view name) const {
   return found == flatIds.end() ? kNoTexture : found->second;
 }
 
-const Sprite* TextureSet::sprite(std::string_view prefix, PlayerColor color) const {
-  std::string key(prefix);
-  if (prefix == "PLAY") key += kColorSuffix[static_cast<int>(color)];
-  const auto found = sprites.find(key);
+const Sprite* TextureSet::sprite(std::string_view prefix) const {
+  const auto found = sprites.find(prefix);
   return found == sprites.end() ? nullptr : &found->second;
 }
 
@@ -256,7 +241,7 @@ TextureSet loadTextures(const Wad& wad, const Map& map) {
     }
   }
 
-  // Every sprite; player sprites also in the other three colours.
+  // Every sprite.
   std::map<std::string, size_t> spriteLumps;
   for (const auto& [start, end] : {std::pair{"S_START", "S_END"}, std::pair{"SS_START", "SS_END"}})
     for (size_t lump : wad.lumpsBetween(start, end))
@@ -264,22 +249,11 @@ TextureSet loadTextures(const Wad& wad, const Map& map) {
         spriteLumps[wad.lump(lump).name] = lump;
   for (const auto& [name, lump] : spriteLumps) {
     const std::string prefix = name.substr(0, 4);
-    const bool isPlayer = prefix == "PLAY";
-    for (int color = 0; color < (isPlayer ? 4 : 1); ++color) {
-      Texture t = decodePatch(wad, lump, TextureKind::kSprite);
-      if (color > 0) {
-        const auto table = playerTranslation(static_cast<PlayerColor>(color));
-        for (uint8_t& index : t.indices) index = table[index];
-        t.name += kColorSuffix[color];
-      }
-      set.textures.push_back(std::move(t));
-      const int id = static_cast<int>(set.textures.size()) - 1;
-      const std::string key = prefix + std::string(kColorSuffix[color]);
-      addSpriteLump(set, key, name[4], name[5], false, id);
-      if (name.size() >= 8) addSpriteLump(set, key, name[6], name[7], true, id);
-    }
+    set.textures.push_back(decodePatch(wad, lump, TextureKind::kSprite));
+    const int id = static_cast<int>(set.textures.size()) - 1;
+    addSpriteLump(set, prefix, name[4], name[5], false, id);
+    if (name.size() >= 8) addSpriteLump(set, prefix, name[6], name[7], true, id);
   }
-  for (auto& [key, sprite] : set.sprites) sprite.prefix = key.substr(0, 4);
 
   for (Texture& t : set.textures) {
     t.rgba.resize(t.indices.size() * 4);

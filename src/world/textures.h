@@ -4,7 +4,8 @@
 //
 // Texture ids are indexes into TextureSet::textures. Every wall texture and flat the map
 // names is loaded (a name the WAD lacks is an InputError naming the sidedef or sector), and
-// every sprite of the WAD; player sprites also in the four player colours.
+// every sprite of the WAD. Sprites keep the WAD's colours: a player of another colour is
+// drawn through a translation of the palette (world/player_translation.h).
 #pragma once
 
 #include <array>
@@ -24,7 +25,7 @@ inline constexpr int kNoTexture = -1;
 enum class TextureKind : uint8_t { kWall, kFlat, kSprite, kSky };
 
 struct Texture {
-  std::string name;  // lump or texture name; player colour variants get "PLAYA1@indigo"
+  std::string name;  // lump or texture name
   TextureKind kind = TextureKind::kWall;
   int width = 0;
   int height = 0;
@@ -37,12 +38,6 @@ struct Texture {
   std::vector<uint8_t> opaque;   // 1 where a texel is drawn, 0 where it is transparent
   std::vector<uint8_t> rgba;     // RGBA8 with PLAYPAL 0, alpha 0 where transparent
 };
-
-// Doom's player colours; green is the sprite as drawn, the others translate the palette
-// range 0x70..0x7f to 0x60.. (indigo, Doom's "blue"), 0x40.. (brown), 0x20.. (red).
-enum class PlayerColor : uint8_t { kGreen = 0, kIndigo = 1, kBrown = 2, kRed = 3 };
-// The palette translation Doom applies for a player colour (identity for green).
-std::array<uint8_t, 256> playerTranslation(PlayerColor color);
 
 // One animation frame of a sprite, seen from 8 directions. Rotation r (0..7) is Doom's sprite
 // rotation r + 1: 0 = the thing faces the viewer, 4 = the viewer sees its back (the renderer picks
@@ -68,12 +63,12 @@ struct TextureSet {
   // Lookups by name; kNoTexture for "-" or an unknown name.
   int wall(std::string_view name) const;
   int flat(std::string_view name) const;
-  // A sprite by prefix; for "PLAY" the colour picks the translated copy. nullptr if absent.
-  const Sprite* sprite(std::string_view prefix, PlayerColor color = PlayerColor::kGreen) const;
+  // A sprite by prefix; nullptr if absent.
+  const Sprite* sprite(std::string_view prefix) const;
 
   std::map<std::string, int, std::less<>> wallIds;
   std::map<std::string, int, std::less<>> flatIds;
-  std::map<std::string, Sprite, std::less<>> sprites;  // "TROO", "PLAY", "PLAY@indigo", ...
+  std::map<std::string, Sprite, std::less<>> sprites;  // "TROO", "PLAY", ...
 };
 
 // Loads what the map needs. The sky is SKY1 for episode 1 / MAP01-11, SKY2 for episode 2 /

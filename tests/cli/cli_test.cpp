@@ -166,14 +166,16 @@ TEST_CASE("player ids that look like paths make folders inside -o, each its own"
   const auto dir = gamecomic::testing::scratchDir("cli-hostile-ids");
   std::string log =
       gamecomic::readWholeFile(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
-  // green becomes "../../g.x", blue "a_b" beside it: ids that once escaped -o or collided.
+  // green becomes "../../g.x", blue "a_b" beside it: ids that once escaped -o or collided (their
+  // colours stay green and blue).
   for (const auto& [from, to] :
        {std::pair{"=\"green\"", "=\"../../g.x\""}, std::pair{"=\"blue\"", "=\"a_b\""}}) {
     for (size_t at = log.find(from); at != std::string::npos; at = log.find(from, at + 1))
       log.replace(at, std::string(from).size(), to);
   }
-  log.replace(log.find("color=\"../../g.x\""), std::string("color=\"../../g.x\"").size(),
-              "color=\"green\"");
+  for (const auto& [from, to] : {std::pair{"color=\"../../g.x\"", "color=\"green\""},
+                                 std::pair{"color=\"a_b\"", "color=\"blue\""}})
+    log.replace(log.find(from), std::string(from).size(), to);
   std::ofstream(dir / "hostile.xml") << log;
   std::filesystem::create_directories(dir / "deep/er");
   const auto made =

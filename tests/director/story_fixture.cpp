@@ -12,7 +12,7 @@ StoryFixture::StoryFixture(int lastTick) {
   entity("blue", "player", "", 64, 0);
   entity("m1", "monster", "imp", 300, 0);
   session_.entities[0].color = "green";
-  session_.entities[1].color = "indigo";
+  session_.entities[1].color = "blue";
   tickAt(lastTick);  // the session lasts as long as the story
   story_.source = "fixture-scened.xml";
   story_.logPath = "fixture.xml";

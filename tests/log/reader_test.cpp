@@ -175,6 +175,16 @@ TEST_CASE("flags other than 0 and 1 and unknown passage kinds are refused") {
         "not 'dor' (did you mean 'door'?)");
 }
 
+TEST_CASE("a player colour the format does not list is refused at its line") {
+  CHECK(errorOf(withBody("  <entity id=\"blue\" class=\"player\" color=\"bleu\"/>\n")) ==
+        "s.xml:7: attribute 'color' of <entity> must be one of green, indigo, brown, red, blue, "
+        "gray, yellow, orange, white, not 'bleu' (did you mean 'blue'?)");
+  for (const char* color : {"blue", "indigo", "white", ""}) {
+    CHECK(errorOf(withBody(std::string("  <entity id=\"blue\" class=\"player\" color=\"") + color +
+                           "\"/>\n")) == "accepted");
+  }
+}
+
 TEST_CASE("a tick or entity count beyond the limit is refused before memory runs out") {
   LogLimits limits;
   limits.maxTicks = 2;

@@ -2,6 +2,7 @@
 // light diminishes, sprites turn and mirror as Doom's do, and rows come out top first.
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
@@ -35,6 +36,45 @@ SpriteInstance spriteAhead() {
 
 size_t at(const FrameBuffers& frame, int x, int y) {
   return static_cast<size_t>(y) * frame.width + x;
+}
+
+// The room with a sprite "SUIT" drawn in the green ramp, as Doom's player suit is: column x of
+// its 16 is palette index 0x70 + x (the test palette's green, shades 16 to 31).
+RenderScene roomWithSuit() {
+  RenderScene scene = roomScene();
+  IndexedPicture suit;
+  suit.width = 16;
+  suit.height = 48;
+  suit.leftOffset = 8;
+  suit.topOffset = 48;
+  for (int y = 0; y < suit.height; ++y)
+    for (int x = 0; x < suit.width; ++x) suit.index.push_back(static_cast<uint8_t>(0x70 + x));
+  suit.opaque.assign(suit.index.size(), 1);
+  scene.spritePictures.push_back(suit);
+  SpriteFrame frame;
+  frame.fill({static_cast<int>(scene.spritePictures.size()) - 1, false});
+  scene.spriteFrames["SUITA"] = frame;
+  return scene;
+}
+
+// The share of an entity's pixels whose colour lies within 35 degrees of a hue and has a
+// saturation of 0.15 or more.
+double shareOfHue(const FrameBuffers& frame, uint32_t id, double hue) {
+  size_t pixels = 0, inHue = 0;
+  for (size_t i = 0; i < frame.pixelCount(); ++i) {
+    if (frame.ids[i] != id) continue;
+    ++pixels;
+    const int r = frame.color[4 * i], g = frame.color[4 * i + 1], b = frame.color[4 * i + 2];
+    const int high = std::max({r, g, b}), low = std::min({r, g, b});
+    if (high == 0 || high - low < 0.15 * high) continue;
+    const double range = high - low;
+    const double h = high == r   ? 60 * std::fmod((g - b) / range + 6, 6.0)
+                     : high == g ? 60 * ((b - r) / range + 2)
+                                 : 60 * ((r - g) / range + 4);
+    const double distance = std::fabs(h - hue);
+    inHue += std::min(distance, 360 - distance) <= 35;
+  }
+  return pixels ? static_cast<double>(inHue) / pixels : 0;
 }
 
 TEST_CASE("a view of the room is neither blank nor one colour") {
@@ -344,6 +384,27 @@ TEST_CASE("multisampled colour keeps one surface's id, depth and material per pi
   }
   CHECK(sameId > plain.pixelCount() * 98 / 100);
   CHECK(blended > 0);
+}
+
+TEST_CASE("a player whose log says blue or red is drawn in that hue, not in green") {
+  const RenderScene scene = roomWithSuit();
+  Renderer renderer(testContext(), scene);
+  SpriteInstance player = spriteAhead();
+  player.sprite = "SUIT";
+  player.fullBright = true;  // the palette's own colours, unlit
+  const FrameRequest request{160, 120, kAllBuffers, Antialiasing::kNone};
+  const uint32_t id = static_cast<uint32_t>(player.entity + 1);
+  for (const auto& [color, hue] : {std::pair{"blue", 240.0}, std::pair{"red", 0.0}}) {
+    INFO(color);
+    player.translation = translationForColor(color);
+    const FrameBuffers frame = renderer.render(roomCamera(), std::span(&player, 1), request);
+    CHECK(shareOfHue(frame, id, hue) > 0.95);
+    CHECK(shareOfHue(frame, id, 120) == 0);
+  }
+  player.translation = translationForColor("green");
+  const FrameBuffers green = renderer.render(roomCamera(), std::span(&player, 1), request);
+  CHECK(shareOfHue(green, id, 120) > 0.95);
+  CHECK(shareOfHue(green, id, 240) == 0);
 }
 
 TEST_CASE("the same frame rendered twice has the same bytes") {

@@ -91,7 +91,7 @@ TEST_CASE("every sprite of the map's things is in the scene, and a thing shows w
   CHECK(frame.ids[static_cast<size_t>(chest->y) * 160 + static_cast<size_t>(chest->x)] == 42u);
 }
 
-TEST_CASE("players are recoloured from green to indigo, brown and red") {
+TEST_CASE("players are drawn in every colour of the log format, each its own") {
   if (!fs::exists(kFreedoom2))
     FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
   const world::World world = world::loadWorld(kFreedoom2, "MAP01");
@@ -99,7 +99,7 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
   Renderer renderer(testing::testContext(), scene);
   const Camera camera = playerStart(world, 1);
   std::set<std::vector<uint8_t>> looks;
-  for (const char* color : {"green", "indigo", "brown", "red"}) {
+  for (const std::string& color : playerColorNames()) {
     SpriteInstance player;
     player.entity = 0;
     player.sprite = "PLAY";
@@ -117,7 +117,7 @@ TEST_CASE("players are recoloured from green to indigo, brown and red") {
     REQUIRE(!look.empty());
     looks.insert(look);
   }
-  CHECK(looks.size() == 4);
+  CHECK(looks.size() == static_cast<size_t>(kPlayerColorCount));
 }
 
 TEST_CASE("an entity of a kind without a sprite is drawn as a plain marker, not left out") {
@@ -140,7 +140,7 @@ TEST_CASE("an entity of a kind without a sprite is drawn as a plain marker, not 
   const auto sprites = entitySprites(world, session, state);
   REQUIRE(sprites.size() == 4);
   CHECK(sprites[1].sprite == "PLAY");
-  CHECK(sprites[1].translation != PlayerTranslation::kNone);
+  CHECK(sprites[1].translation != PlayerTranslation::kGreen);
   CHECK(sprites[2].sprite == "TFOG");
   CHECK(sprites[3].sprite == "TFOG");
 }
@@ -245,7 +245,7 @@ TEST_CASE("entities of a log become sprites: players in their colour, the follow
     if (sprite.entity == blue) {
       sawBlue = true;
       CHECK(sprite.sprite == "PLAY");
-      CHECK(sprite.translation == PlayerTranslation::kIndigo);
+      CHECK(sprite.translation == PlayerTranslation::kBlue);
       CHECK(sprite.position.x == -104);
     }
     if (sprite.entity == zombie) {

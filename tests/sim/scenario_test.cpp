@@ -36,9 +36,23 @@ TEST_CASE("the shipped scenarios read") {
   const auto demo = sim::readScenario(testing::sourceDir() / "samples/scenarios/demo.toml");
   CHECK(demo.map == "MAP01");
   CHECK(demo.seconds == 160);
-  CHECK(demo.players.at(1).color == "indigo");
+  CHECK(demo.players.at(1).color == "blue");
   CHECK(demo.lines.size() == 3);
   CHECK(*demo.lines.at(0).atSeconds == 1.5);
+}
+
+TEST_CASE("a player named after a colour is drawn in it, the others in the default colours") {
+  std::vector<std::string> colors;
+  for (const auto& player : sim::defaultPlayers({"green", "blue", "alice", "bob", "red"}))
+    colors.push_back(player.color);
+  CHECK(colors == std::vector<std::string>{"green", "blue", "brown", "red", "red"});
+  const auto path = writeScenario("colors", "[[player]]\nid = \"blue\"\n[[player]]\nid = \"x\"\n");
+  const auto read = sim::readScenario(path);
+  CHECK(read.players.at(0).color == "blue");
+  CHECK(read.players.at(1).color == "blue");  // the second player's default
+  CHECK(errorOf(writeScenario("purple", "[[player]]\nid = \"a\"\ncolor = \"purple\"\n"))
+            .find(":3: 'player.color': 'purple' is not one of green, indigo, brown, red, blue, "
+                  "gray, yellow, orange, white") != std::string::npos);
 }
 
 TEST_CASE("an unknown scenario key is refused with its line and a suggestion") {

@@ -34,7 +34,7 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
     entity.initial.zone = static_cast<int>(rng.uniformInt(0, options.zones - 1));
     session.entities.push_back(std::move(entity));
   };
-  const char* colors[] = {"green", "indigo"};
+  const char* colors[] = {"green", "blue"};
   for (int p = 0; p < players; ++p) {
     addEntity(p == 0 ? "green" : "blue", "player", "");
     session.entities.back().color = colors[p];

@@ -2,6 +2,7 @@
 #include <cairo.h>
 #include <fontconfig/fontconfig.h>
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <set>
 
 #include "support/test_paths.h"
+#include "world/player_translation.h"
 #include "world/world.h"
 
 namespace gamecomic::world {
@@ -185,38 +187,52 @@ TEST_CASE("an imp's sprite has eight rotations, some of them mirrored") {
   CHECK(front.topOffset > 0);
 }
 
-TEST_CASE("player sprites are recoloured by Doom's translation of the green range") {
-  const auto indigo = playerTranslation(PlayerColor::kIndigo);
-  CHECK(indigo[0x70] == 0x60);
-  CHECK(indigo[0x7f] == 0x6f);
-  CHECK(indigo[0x50] == 0x50);
-  CHECK(playerTranslation(PlayerColor::kBrown)[0x75] == 0x45);
-  CHECK(playerTranslation(PlayerColor::kRed)[0x7a] == 0x2a);
-  CHECK(playerTranslation(PlayerColor::kGreen)[0x73] == 0x73);
-
+TEST_CASE("player colours turn the green ramp into the palette's ramp of their hue") {
   const Wad wad = Wad::open(kFreedoom2Path);
   const TextureSet textures = loadTextures(wad, readMap(wad, "MAP01"));
-  const Sprite* green = textures.sprite("PLAY", PlayerColor::kGreen);
-  const Sprite* red = textures.sprite("PLAY", PlayerColor::kRed);
-  REQUIRE(green != nullptr);
-  REQUIRE(red != nullptr);
-  const Texture& g = textures.textures[green->frames[0].texture[0]];
-  const Texture& r = textures.textures[red->frames[0].texture[0]];
-  REQUIRE(g.indices.size() == r.indices.size());
-  size_t greenTexels = 0, changed = 0;
-  for (size_t i = 0; i < g.indices.size(); ++i) {
-    if (!g.opaque[i]) continue;
-    if (g.indices[i] >= 0x70 && g.indices[i] <= 0x7f) {
-      ++greenTexels;
-      CHECK(r.indices[i] == 0x20 + (g.indices[i] & 0xf));
-    } else {
-      CHECK(r.indices[i] == g.indices[i]);
+  std::array<uint8_t, 768> palette{};
+  for (size_t i = 0; i < 256; ++i)
+    for (size_t c = 0; c < 3; ++c) palette[i * 3 + c] = textures.palette[i][c];
+  auto table = [&](PlayerColor color) { return playerTranslation(palette, color); };
+  // Doom's own: green as drawn, indigo its grey ramp at 0x60.
+  CHECK(table(PlayerColor::kGreen)[0x73] == 0x73);
+  CHECK(table(PlayerColor::kIndigo)[0x70] == 0x60);
+  CHECK(table(PlayerColor::kIndigo)[0x7f] == 0x6f);
+  // The others from a ramp of their hue, darker green to darker shade.
+  const std::map<PlayerColor, std::pair<int, int>> ramps = {
+      {PlayerColor::kBlue, {0xc0, 0xcf}},   {PlayerColor::kRed, {0x10, 0x2f}},
+      {PlayerColor::kBrown, {0x30, 0x4f}},  {PlayerColor::kGray, {0x50, 0x6f}},
+      {PlayerColor::kWhite, {0x50, 0x6f}},  {PlayerColor::kYellow, {0xa0, 0xa7}},
+      {PlayerColor::kOrange, {0xd0, 0xdf}},
+  };
+  std::set<std::array<uint8_t, 256>> tables;
+  for (const auto& [color, ramp] : ramps) {
+    INFO(playerColorInfo(color).name);
+    const auto translated = table(color);
+    tables.insert(translated);
+    for (int i = 0; i < 256; ++i) {
+      if (i < 0x70 || i > 0x7f) {
+        CHECK(translated[i] == i);
+        continue;
+      }
+      CHECK(translated[i] >= ramp.first);
+      CHECK(translated[i] <= ramp.second);
+      if (i > 0x70) CHECK(translated[i] >= translated[i - 1]);  // Doom's ramps darken upwards
     }
-    if (r.rgba[i * 4] != g.rgba[i * 4] || r.rgba[i * 4 + 1] != g.rgba[i * 4 + 1]) ++changed;
   }
+  CHECK(tables.size() == ramps.size());
+  CHECK(table(PlayerColor::kBlue)[0x7a] == 0xc8);  // a mid green becomes Doom's pure blue
+  for (int i = 0x70; i <= 0x7f; ++i)
+    CHECK(table(PlayerColor::kWhite)[i] <= table(PlayerColor::kGray)[i]);  // lighter
+
+  // The player sprite's suit is the green ramp, so the translations recolour it.
+  const Sprite* player = textures.sprite("PLAY");
+  REQUIRE(player != nullptr);
+  const Texture& standing = textures.textures[player->frames[0].texture[0]];
+  size_t greenTexels = 0;
+  for (size_t i = 0; i < standing.indices.size(); ++i)
+    greenTexels += standing.opaque[i] && standing.indices[i] >= 0x70 && standing.indices[i] <= 0x7f;
   CHECK(greenTexels > 50);
-  CHECK(changed == greenTexels);
-  CHECK(r.name.find("@red") != std::string::npos);
 }
 
 TEST_CASE("the thing table knows monsters, items and starts by doomednum") {
