@@ -129,6 +129,7 @@ class StoryDirector {
       varyShots(directive.frames);
       script.scenes.push_back(std::move(directive));
     }
+    if (!script.scenes.empty()) closeTheStory(script.scenes.back());
     return script;
   }
 
@@ -211,6 +212,56 @@ class StoryDirector {
     frame.description = nameOf(pov_) + (zone.empty() ? "" : " in " + zone);
     if (!with.empty()) frame.description += ", with " + namesOf(with);
     return frame;
+  }
+
+  // ---- the ending ----
+
+  // "11 kills", "1 death"
+  static std::string counted(int count, const std::string& what) {
+    return std::to_string(count) + " " + what + (count == 1 ? "" : "s");
+  }
+
+  // The last page closes the story: the point of view where it stands when the session ends
+  // (or where it fell), a big panel, and a caption with the tally of the session.
+  void closeTheStory(SceneDirective& last) const {
+    std::map<int, int> kills;
+    int deaths = 0, items = 0, lastDeath = -1;
+    for (const Occurrence& occurrence : occurrences_) {
+      const Event& event = *occurrence.event;
+      if (event.kind == "kill" && event.a >= 0 && event.b >= 0 && event.a != event.b &&
+          session_.entities[static_cast<size_t>(event.a)].entityClass == "player")
+        ++kills[event.a];
+      if (event.a != pov_) continue;
+      if (event.kind == "die") {
+        ++deaths;
+        lastDeath = occurrence.tick;
+      }
+      items += event.kind == "pickup";
+    }
+    FrameDirective frame;
+    const int end = std::max(story_.lastTick, last.frames.empty() ? 0 : last.frames.back().tick);
+    const bool fell = lastDeath >= 0 && replay_.stateAt(end)[static_cast<size_t>(pov_)].health <= 0;
+    frame.tick = fell ? std::max(lastDeath + session_.tickrate, last.frames.back().tick) : end;
+    frame.tick = std::min(frame.tick, end);
+    frame.idiom = "ending";
+    frame.main = story_.pov;
+    frame.shot = Shot::kLong;
+    frame.transition = Transition::kScene;
+    frame.hint = LayoutHint::kBig;
+    std::string tally = nameOf(pov_) + ": " + counted(kills[pov_], "kill") + ", " +
+                        counted(deaths, "death") + ", " + counted(items, "item") + ".";
+    int best = pov_;  // who made the most kills, said when not the point of view
+    for (const auto& [player, count] : kills) {
+      if (player == pov_) continue;
+      tally += " " + nameOf(player) + ": " + counted(count, "kill") + ".";
+      if (count > kills[best]) best = player;
+    }
+    if (best != pov_) tally += " Most kills: " + nameOf(best) + ".";
+    frame.caption = tally + " THE END";
+    frame.description =
+        nameOf(pov_) + (fell ? " lies where it fell" : " at the end of the session");
+    last.end = std::max(last.end, frame.tick);
+    last.frames.push_back(std::move(frame));
   }
 
   // Inside a long scene, a frame that comes a while after the one before, with the point of

@@ -569,6 +569,27 @@ TEST_CASE("a run of kills is told by each kill's shot and fall, without the rest
   CHECK(framesOf(detailed, "firing").size() == 10);  // five shots and five falls
 }
 
+TEST_CASE("the story ends with the point of view's last moment and the tally of the session") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
+  fixture.event(300, "kill", "green", "m1").weapon = "chaingun";
+  fixture.event(320, "pickup", "green", "m1");
+  fixture.event(400, "kill", "blue", "m1");
+  fixture.event(410, "kill", "blue", "m1");
+  for (const int level : {1, 4}) {
+    const DirectingScript script = direct(fixture, level);
+    REQUIRE(!script.scenes.empty());
+    const FrameDirective& last = script.scenes.back().frames.back();
+    CHECK(last.idiom == "ending");
+    CHECK(last.main == "green");
+    CHECK(last.hint == LayoutHint::kBig);
+    CHECK(last.tick == 1000);
+    CHECK(last.caption ==
+          "Green: 1 kill, 0 deaths, 1 item. Blue: 2 kills. Most kills: Blue. THE END");
+    CHECK(script.scenes.back().end >= last.tick);
+  }
+}
+
 TEST_CASE("no kill is told by a body alone: a kill with no shot in the log is framed with one") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
