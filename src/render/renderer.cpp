@@ -103,7 +103,9 @@ struct Renderer::Impl {
   void makeTargets(int width, int height, int samples);
   void releaseTargets();
   ShelfPacker::Place spritePlace(int picture);
-  void buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites);
+  // False when the sprites of the frame, magnified spriteMagnify times, do not fit in the
+  // sprite atlas together.
+  bool buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites);
 };
 
 void Renderer::Impl::upload() {
@@ -408,7 +410,7 @@ ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
   return *place;
 }
 
-void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites) {
+bool Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites) {
   // Resolve every picture first: a full atlas restarts packing, so places are taken after.
   std::vector<const SpriteRotation*> rotations;
   rotations.reserve(sprites.size());
@@ -432,10 +434,7 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     // The atlas restarted part-way; place again so every sprite of the frame is in it.
     const int restarted = spriteAtlasGeneration;
     for (const SpriteRotation* rotation : rotations) spritePlace(rotation->picture);
-    if (spriteAtlasGeneration != restarted) {
-      throw std::invalid_argument(
-          "renderer: the sprites of one frame do not fit in the sprite atlas");
-    }
+    if (spriteAtlasGeneration != restarted) return false;
   }
 
   const glm::dvec3 right = camera.right();
@@ -487,6 +486,7 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     corner(rightEdge, bottom, uRight, h);
     corner(rightEdge, top, uRight, 0);
   }
+  return true;
 }
 
 Renderer::Renderer(GlContext& context, const RenderScene& scene)
@@ -539,8 +539,13 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
                                 std::to_string(request.spriteMagnify));
   }
   s.makeTargets(request.width, request.height, samples);
-  s.spriteMagnify = request.spriteMagnify;
-  s.buildSprites(camera, sprites);
+  // Sprites that do not fit magnified together are drawn less magnified.
+  for (s.spriteMagnify = request.spriteMagnify; !s.buildSprites(camera, sprites);
+       s.spriteMagnify /= 2) {
+    if (s.spriteMagnify == 1)
+      throw std::invalid_argument(
+          "renderer: the sprites of one frame do not fit in the sprite atlas");
+  }
 
   // Edge anti-aliasing finds edges in the depth, id and material buffers.
   unsigned drawn = request.buffers;
