@@ -21,11 +21,23 @@ const FrameBuffers& panelBuffers() {
   return buffers;
 }
 
-void stylizeWith(benchmark::State& state, stylize::Style style, const char* paper) {
+// The same room as a dark map shows it, every colour an eighth as bright: the stylizer lifts it.
+const FrameBuffers& darkPanelBuffers() {
+  static const FrameBuffers buffers = [] {
+    FrameBuffers dark = panelBuffers();
+    for (size_t i = 0; i < dark.color.size(); ++i)
+      if (i % 4 != 3) dark.color[i] = static_cast<uint8_t>(dark.color[i] / 8);
+    return dark;
+  }();
+  return buffers;
+}
+
+void stylizeWith(benchmark::State& state, stylize::Style style, const char* paper,
+                 const FrameBuffers& buffers = panelBuffers()) {
   stylize::StylizeOptions options;
   options.style = style;
   for (auto _ : state) {
-    cv::Mat panel = stylize::stylizePanel(panelBuffers(), options);
+    cv::Mat panel = stylize::stylizePanel(buffers, options);
     benchmark::DoNotOptimize(panel.data);
   }
   state.SetLabel(paper);
@@ -33,6 +45,10 @@ void stylizeWith(benchmark::State& state, stylize::Style style, const char* pape
 
 void BM_StylizeCartoon(benchmark::State& state) {
   stylizeWith(state, stylize::Style::kCartoon, "target 0.2 s; paper 150 s");
+}
+void BM_StylizeCartoonDark(benchmark::State& state) {
+  stylizeWith(state, stylize::Style::kCartoon, "a dark room, lifted; target 0.2 s",
+              darkPanelBuffers());
 }
 void BM_StylizeFocus(benchmark::State& state) {
   stylizeWith(state, stylize::Style::kFocus, "target 0.1 s; paper 90 s");
@@ -83,6 +99,7 @@ void BM_LetterPanel(benchmark::State& state) {
 
 BENCHMARK(BM_LetterPanel)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StylizeCartoon)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_StylizeCartoonDark)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_StylizeFocus)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 BENCHMARK(BM_OpenCvStylization)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_OpenCvMeanShiftFullResolution)->Unit(benchmark::kMillisecond)->Iterations(3);

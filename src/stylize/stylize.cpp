@@ -10,6 +10,7 @@
 #include <string>
 
 #include "stylize/ink.h"
+#include "stylize/lift.h"
 
 namespace gamecomic::stylize {
 
@@ -326,7 +327,8 @@ cv::Mat stylizePanel(const FrameBuffers& buffers, const StylizeOptions& options)
   const double scale = (options.panelWidth > 0 ? options.panelWidth : buffers.width) / 1024.0;
 
   const Breaks breaks = findBreaks(buffers, options);
-  const cv::Mat small = backgroundOnly(color, foregroundMask(buffers), options);
+  const cv::Mat foreground = foregroundMask(buffers);
+  const cv::Mat small = backgroundOnly(color, foreground, options);
   cv::Mat smallBackground = options.style == Style::kCartoon
                                 ? cartoonBackground(small, breaks, tone, options)
                                 : focusBackground(small, breaks, tone, options);
@@ -357,8 +359,9 @@ cv::Mat stylizePanel(const FrameBuffers& buffers, const StylizeOptions& options)
     cv::max(ink, strokes, ink);
   }
 
-  // Ink is a warm near-black, laid over the colours.
+  // Ink is a warm near-black, laid over the colours once a dark picture is lifted.
   const cv::Vec3f inkColor(24, 20, 22);
+  liftDarks(panel, ink, inkColor, foreground, options.liftDarks);
   for (int y = 0; y < size.height; ++y) {
     cv::Vec3b* row = panel.ptr<cv::Vec3b>(y);
     const uint8_t* amount = ink.ptr<uint8_t>(y);
@@ -393,6 +396,7 @@ StylizeOptions readStylizeOptions(StrictTable& table) {
   o.brightness = table.number("brightness", o.brightness, {0.1, 4});
   o.gamma = table.number("gamma", o.gamma, {0.1, 4});
   o.saturation = table.number("saturation", o.saturation, {0, 4});
+  o.liftDarks = table.number("lift-darks", o.liftDarks, {0, 0.6});
   o.strokeSigma = table.number("stroke-sigma", o.strokeSigma, {0.3, 10});
   o.strokeThreshold = table.number("stroke-threshold", o.strokeThreshold, {0.1, 255});
   o.strokeWeight = table.number("stroke-weight", o.strokeWeight, {0, 4});

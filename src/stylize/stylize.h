@@ -46,6 +46,10 @@ struct StylizeOptions {
   double brightness = 1.35;  // multiplies colours before the tone curve: Doom is dark
   double gamma = 0.8;        // tone curve exponent (< 1 lifts the shadows)
   double saturation = 1.35;  // colour saturation of the result, 1 keeps it
+  // A picture darker than this mean luminance (0..1, Rec. 601 luma), or with subjects darker,
+  // is lifted to it, its subjects to half as much again (stylize/lift.h); 0 leaves every
+  // picture as it is. Default: 0.24.
+  double liftDarks = 0.24;
 
   // Ink.
   double strokeSigma = 1.5;      // scale of the anisotropic Laplacian, working pixels
@@ -77,5 +81,9 @@ cv::Mat colorImage(const FrameBuffers& buffers);
 cv::Mat entityIds(const FrameBuffers& buffers);
 // 255 where an entity is, 0 elsewhere: the foreground mask.
 cv::Mat foregroundMask(const FrameBuffers& buffers);
+
+// Mean luminance of an 8-bit BGR picture, 0..1: the Rec. 601 luma of its sRGB values (OpenCV's
+// grey), what lift-darks aims at and the book's report measures.
+double meanLuminance(const cv::Mat& bgr8);
 
 }  // namespace gamecomic::stylize

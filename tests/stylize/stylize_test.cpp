@@ -39,6 +39,38 @@ bool samePixels(const cv::Mat& a, const cv::Mat& b) {
   return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
 }
 
+// The synthetic frame as a dark room shows it: every colour a quarter as bright.
+const FrameBuffers& darkFrame() {
+  static const FrameBuffers buffers = [] {
+    FrameBuffers dark = testing::syntheticFrame(320, 240);
+    for (size_t i = 0; i < dark.color.size(); ++i)
+      if (i % 4 != 3) dark.color[i] = static_cast<uint8_t>(dark.color[i] / 8);
+    return dark;
+  }();
+  return buffers;
+}
+
+// Mean luminance of the pixels of the entities (subjects) or of the rest.
+double meanLuminanceOf(const cv::Mat& bgr, const FrameBuffers& buffers, bool subjects) {
+  const cv::Mat mask = foregroundMask(buffers);
+  cv::Mat where;
+  if (subjects)
+    where = mask;
+  else
+    cv::bitwise_not(mask, where);
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  return cv::mean(grey, where)[0] / 255;
+}
+
+double luminanceSpread(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(grey, mean, deviation);
+  return deviation[0] / 255;
+}
+
 }  // namespace
 
 TEST_CASE("the cartoon style gives the same pixels on every run") {
@@ -138,6 +170,38 @@ TEST_CASE("entities are outlined in dark ink") {
   CHECK(dark > border * 8 / 10);
 }
 
+TEST_CASE("a dark picture is lifted to lift-darks, its subjects more than its background") {
+  StylizeOptions off;
+  off.liftDarks = 0;
+  const StylizeOptions on;
+  const cv::Mat dark = stylizePanel(darkFrame(), off);
+  const cv::Mat lifted = stylizePanel(darkFrame(), on);
+  INFO("dark " << meanLuminance(dark) << ", lifted " << meanLuminance(lifted));
+  REQUIRE(meanLuminance(dark) < 0.18);
+  CHECK(meanLuminance(lifted) >= on.liftDarks - 0.005);
+  CHECK(meanLuminance(lifted) < on.liftDarks + 0.03);  // night stays night
+  const double subjectGain =
+      meanLuminanceOf(lifted, darkFrame(), true) - meanLuminanceOf(dark, darkFrame(), true);
+  const double backgroundGain =
+      meanLuminanceOf(lifted, darkFrame(), false) - meanLuminanceOf(dark, darkFrame(), false);
+  INFO("gains: subjects " << subjectGain << ", background " << backgroundGain);
+  CHECK(backgroundGain > 0);
+  CHECK(subjectGain > backgroundGain);
+  // The figures, darker than the room before, stand out of it lighter.
+  REQUIRE(meanLuminanceOf(dark, darkFrame(), true) < meanLuminanceOf(dark, darkFrame(), false));
+  CHECK(meanLuminanceOf(lifted, darkFrame(), true) > meanLuminanceOf(lifted, darkFrame(), false));
+  CHECK(luminanceSpread(lifted) > luminanceSpread(dark));  // contrast kept, not flattened
+}
+
+TEST_CASE("a bright picture is left as it was, bit for bit") {
+  StylizeOptions off;
+  off.liftDarks = 0;
+  const cv::Mat plain = stylizePanel(frame(), off);
+  REQUIRE(meanLuminance(plain) > StylizeOptions{}.liftDarks);
+  REQUIRE(meanLuminanceOf(plain, frame(), true) > StylizeOptions{}.liftDarks);
+  CHECK(samePixels(stylizePanel(frame(), StylizeOptions{}), plain));
+}
+
 TEST_CASE("a wall edge with no colour change still gets a line from the normals") {
   // Two walls meeting at a right angle, both the same flat grey: only the normals tell.
   FrameBuffers buffers;
@@ -169,13 +233,15 @@ TEST_CASE("frame buffers of mismatched sizes are refused") {
 
 TEST_CASE("the stylize section of a style sheet sets the options") {
   TomlDocument doc = TomlDocument::parse(
-      "style = \"focus\"\nforeground-clusters = 6\nsilhouette-width = 5.5\n", "style.toml");
+      "style = \"focus\"\nforeground-clusters = 6\nsilhouette-width = 5.5\nlift-darks = 0\n",
+      "style.toml");
   StrictTable table = doc.root();
   const StylizeOptions options = readStylizeOptions(table);
   table.finish();
   CHECK(options.style == Style::kFocus);
   CHECK(options.foregroundClusters == 6);
   CHECK(options.silhouetteWidth == 5.5);
+  CHECK(options.liftDarks == 0);
   CHECK(options.colorRadius == StylizeOptions{}.colorRadius);
 }
 
