@@ -282,9 +282,15 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   std::vector<BookFigures> figures;
   std::vector<std::optional<BeatCoverage>> coverage(made.size());
   if (request.report) {
+    std::vector<ReportPlayer> players;
+    for (size_t i = 0; i < session.entities.size(); ++i) {
+      const Entity& entity = session.entities[i];
+      if (entity.entityClass == "player")
+        players.push_back({entity.id, static_cast<int>(i) + 1, entity.color});
+    }
     for (size_t i = 0; i < made.size(); ++i) {
       figures.push_back(
-          measureBook(made[i].book, made[i].panels, made[i].panelsDir, made[i].frames));
+          measureBook(made[i].book, made[i].panels, made[i].panelsDir, made[i].frames, players));
       if (truth)
         coverage[i] = measureBeats(truth->players[made[i].book.pov], made[i].book, made[i].panels,
                                    session.tickrate);

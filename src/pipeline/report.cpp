@@ -6,8 +6,11 @@
 #include <cmath>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <unordered_map>
 
 #include "core/text.h"
+#include "log/player_colors.h"
+#include "stylize/stylize.h"
 
 namespace gamecomic::pipeline {
 namespace {
@@ -46,6 +49,45 @@ std::vector<std::pair<const BookPanel*, const Panel*>> placedPanels(const Book& 
   return placed;
 }
 
+bool hasEntity(const Panel& panel, const std::string& id) {
+  return std::any_of(panel.entities.begin(), panel.entities.end(),
+                     [&](const PanelEntity& e) { return e.id == id; });
+}
+
+// The whole pixels of a picture width x height that a crop shows.
+cv::Rect pixelsShown(const Rect& crop, int width, int height) {
+  const int x0 = std::clamp(static_cast<int>(std::lround(crop.x)), 0, width);
+  const int y0 = std::clamp(static_cast<int>(std::lround(crop.y)), 0, height);
+  const int x1 = std::clamp(static_cast<int>(std::lround(crop.right())), 0, width);
+  const int y1 = std::clamp(static_cast<int>(std::lround(crop.bottom())), 0, height);
+  return cv::Rect(x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0));
+}
+
+// Whether a colour's HSV hue lies within 35 degrees of hue, with a saturation of 0.15 or more.
+bool inHue(const cv::Vec3b& bgr, double hue) {
+  const int b = bgr[0], g = bgr[1], r = bgr[2];
+  const int high = std::max({r, g, b}), low = std::min({r, g, b});
+  if (high == 0 || high - low < 0.15 * high) return false;
+  const double range = high - low;
+  const double h = high == r   ? 60 * std::fmod((g - b) / range + 6, 6.0)
+                   : high == g ? 60 * ((b - r) / range + 2)
+                               : 60 * ((r - g) / range + 4);
+  const double distance = std::fabs(h - hue);
+  return std::min(distance, 360 - distance) <= 35;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const size_t middle = values.size() / 2;
+  return values.size() % 2 ? values[middle] : (values[middle - 1] + values[middle]) / 2;
+}
+
+// A panel whose description says its main entity fires, as the director words a shot.
+bool showsShot(const BookPanel& placed) {
+  return placed.description.find(" fires the ") != std::string::npos;
+}
+
 bool tells(const Panel& panel, const KeyBeat& beat, int tickrate) {
   if (beat.kind == "conversation") {
     return std::any_of(panel.balloons.begin(), panel.balloons.end(), [&](const Balloon& balloon) {
@@ -56,8 +98,13 @@ bool tells(const Panel& panel, const KeyBeat& beat, int tickrate) {
   if (std::abs(panel.tick - beat.tick) > tickrate) return false;
   const std::string& other =
       beat.with.empty() || beat.with == beat.player ? beat.player : beat.with;
-  return std::any_of(panel.entities.begin(), panel.entities.end(),
-                     [&](const PanelEntity& e) { return e.id == other; });
+  return hasEntity(panel, other);
+}
+
+// A panel of a kill's shot: in the 1.5 s before it, with the killer and the victim.
+bool showsShotOf(const Panel& panel, const KeyBeat& kill, int tickrate) {
+  return panel.tick < kill.tick && panel.tick >= kill.tick - 1.5 * tickrate &&
+         hasEntity(panel, kill.player) && hasEntity(panel, kill.with);
 }
 
 }  // namespace
@@ -67,7 +114,7 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
   const auto placed = placedPanels(book, panels);
   BeatCoverage coverage;
   for (const std::string& kind : keyBeatKinds()) coverage.byKind[kind];
-  int killPanels = 0, killsShown = 0;
+  int killPanels = 0, killsShown = 0, killsWithShot = 0;
   for (const KeyBeat& beat : beats) {
     const bool shown = std::any_of(placed.begin(), placed.end(), [&](const auto& entry) {
       return entry.second && tells(*entry.second, beat, tickrate);
@@ -80,10 +127,15 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
     coverage.shown.push_back(shown);
     if (beat.kind != "kill" || !shown) continue;
     ++killsShown;
-    for (const auto& [place, panel] : placed)
+    bool withShot = false;
+    for (const auto& [place, panel] : placed) {
       killPanels += panel && std::abs(panel->tick - beat.tick) < tickrate;
+      withShot = withShot || (panel && showsShotOf(*panel, beat, tickrate));
+    }
+    killsWithShot += withShot;
   }
   coverage.framesPerShownKill = killsShown ? static_cast<double>(killPanels) / killsShown : 0;
+  coverage.killsWithShot = killsShown ? static_cast<double>(killsWithShot) / killsShown : 1;
   int firstPanel = -1, lastPanel = -1;
   for (const auto& [place, panel] : placed) {
     if (!panel) continue;
@@ -100,7 +152,8 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
 }
 
 BookFigures measureBook(const Book& book, const PanelSet& panels,
-                        const std::filesystem::path& panelsDir, int frames) {
+                        const std::filesystem::path& panelsDir, int frames,
+                        const std::vector<ReportPlayer>& players) {
   BookFigures figures;
   figures.frames = frames;
   figures.pages = static_cast<int>(book.pages.size());
@@ -122,11 +175,67 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
       balloonCovered += coveredPixels(mask, balloon.box);
     }
   }
+  // The players whose colour has a hue, by their value in the masks.
+  struct HueCount {
+    const ReportPlayer* player = nullptr;
+    double hue = 0;
+    long long pixels = 0, inHue = 0;
+  };
+  std::vector<HueCount> hues;
+  std::unordered_map<int, size_t> hueOfMaskId;
+  for (const ReportPlayer& player : players) {
+    const std::optional<PlayerColor> color = playerColorNamed(player.color);
+    if (!color || !playerColorInfo(*color).hue || player.maskId <= 0) continue;
+    hueOfMaskId[player.maskId] = hues.size();
+    hues.push_back({&player, *playerColorInfo(*color).hue});
+  }
+
   int spoken = 0, speakerSeen = 0;
   double foreground = 0, kept = 0;
+  std::vector<double> mainShares;
+  int pictures = 0, darkPictures = 0, shots = 0, shotsWithSound = 0;
   for (const auto& [placed, panel] : placedPanels(book, panels)) {
     ++figures.panels;
+    if (showsShot(*placed)) {
+      ++shots;
+      shotsWithSound += std::any_of(placed->balloons.begin(), placed->balloons.end(),
+                                    [](const Balloon& b) { return b.kind == BalloonKind::kSound; });
+    }
     if (!panel) continue;
+    const Rect& crop = placed->crop;
+    if (!panel->mainEntity.empty() && panel->mainEntity == book.pov && !crop.empty()) {
+      double share = 0;
+      for (const PanelEntity& entity : panel->entities)
+        if (entity.id == panel->mainEntity)
+          share = overlapArea(entity.box, crop) / (crop.width * crop.height);
+      mainShares.push_back(share);
+    }
+    const cv::Mat image = panel->image.empty()
+                              ? cv::Mat()
+                              : cv::imread((panelsDir / panel->image).string(), cv::IMREAD_COLOR);
+    const cv::Rect shown = pixelsShown(crop, image.cols, image.rows);
+    if (!image.empty() && !shown.empty()) {
+      ++pictures;
+      darkPictures += stylize::meanLuminance(image(shown)) < 0.18;
+      const cv::Mat mask =
+          hues.empty() || panel->mask.empty()
+              ? cv::Mat()
+              : cv::imread((panelsDir / panel->mask).string(), cv::IMREAD_UNCHANGED);
+      if (mask.size() == image.size() && mask.type() == CV_16U) {
+        for (int y = shown.y; y < shown.y + shown.height; ++y) {
+          const uint16_t* ids = mask.ptr<uint16_t>(y);
+          const cv::Vec3b* colors = image.ptr<cv::Vec3b>(y);
+          for (int x = shown.x; x < shown.x + shown.width; ++x) {
+            if (ids[x] == 0) continue;
+            const auto found = hueOfMaskId.find(ids[x]);
+            if (found == hueOfMaskId.end()) continue;
+            HueCount& count = hues[found->second];
+            ++count.pixels;
+            count.inHue += inHue(colors[x], count.hue);
+          }
+        }
+      }
+    }
     figures.panelsWithNoEntity += panel->entities.empty();
     for (const Balloon& balloon : panel->balloons) {
       if (balloon.speaker.empty() || balloon.kind == BalloonKind::kCaption ||
@@ -145,6 +254,20 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
   figures.balloonOverForeground = balloonArea > 0 ? balloonCovered / balloonArea : 0;
   figures.foregroundLostToPruning = foreground > 0 ? 1 - kept / foreground : 0;
   figures.speakerInPictureShare = spoken ? static_cast<double>(speakerSeen) / spoken : 1;
+  figures.mainShareMedian = median(mainShares);
+  figures.mainUnder4Share =
+      mainShares.empty()
+          ? 0
+          : static_cast<double>(std::count_if(mainShares.begin(), mainShares.end(),
+                                              [](double share) { return share < 0.04; })) /
+                mainShares.size();
+  figures.darkPanelShare = pictures ? static_cast<double>(darkPictures) / pictures : 0;
+  figures.soundOnShotShare = shots ? static_cast<double>(shotsWithSound) / shots : 1;
+  for (const HueCount& count : hues) {
+    if (count.pixels > 0)
+      figures.playerHueShare[count.player->id] =
+          static_cast<double>(count.inHue) / static_cast<double>(count.pixels);
+  }
   return figures;
 }
 
@@ -156,10 +279,20 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       "  \"pages\": {},\n  \"main_visible_share\": {:.4f},\n  \"balloon_over_foreground_share\": "
       "{:.4f},\n"
       "  \"foreground_lost_to_pruning_share\": {:.4f},\n  \"panels_with_no_entity\": {},\n"
-      "  \"speaker_in_picture_share\": {:.4f}",
+      "  \"speaker_in_picture_share\": {:.4f},\n  \"main_share_median\": {:.4f},\n"
+      "  \"main_under_4_share\": {:.4f},\n  \"dark_panel_share\": {:.4f},\n"
+      "  \"sound_on_shot_share\": {:.4f},\n  \"player_hue_share\": {{",
       jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels,
       figures.pages, figures.mainVisibleShare, figures.balloonOverForeground,
-      figures.foregroundLostToPruning, figures.panelsWithNoEntity, figures.speakerInPictureShare);
+      figures.foregroundLostToPruning, figures.panelsWithNoEntity, figures.speakerInPictureShare,
+      figures.mainShareMedian, figures.mainUnder4Share, figures.darkPanelShare,
+      figures.soundOnShotShare);
+  const char* separator = "";
+  for (const auto& [player, share] : figures.playerHueShare) {
+    out += fmt::format("{}{}: {:.4f}", separator, jsonQuoted(player), share);
+    separator = ", ";
+  }
+  out += "}";
   if (coverage) {
     out += fmt::format(
         ",\n  \"truth\": {{\n    \"beats\": {},\n    \"shown\": {},\n    \"share\": {:.4f}",
@@ -168,9 +301,10 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       out += fmt::format(",\n    {}: {{\"beats\": {}, \"shown\": {}}}", jsonQuoted(kind),
                          count.beats, count.shown);
     }
-    out +=
-        fmt::format(",\n    \"frames_per_shown_kill\": {:.2f},\n    \"span_covered_share\": {:.4f}",
-                    coverage->framesPerShownKill, coverage->spanCovered);
+    out += fmt::format(
+        ",\n    \"frames_per_shown_kill\": {:.2f},\n    \"span_covered_share\": {:.4f},\n"
+        "    \"kills_with_shot_share\": {:.4f}",
+        coverage->framesPerShownKill, coverage->spanCovered, coverage->killsWithShot);
     if (coverage->shownAtNextLevel)
       out +=
           fmt::format(",\n    \"shown_at_next_level_share\": {:.4f}", *coverage->shownAtNextLevel);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <tuple>
 
@@ -343,6 +344,106 @@ TEST_CASE("a book's figures count the panels that show nobody and the speakers n
   CHECK(figures.panels == 3);
   CHECK(figures.panelsWithNoEntity == 1);
   CHECK(figures.speakerInPictureShare == Approx(0.5));
+}
+
+TEST_CASE("a kill counts as shown with its shot when a panel before it holds both") {
+  Panel shot;  // 30 ticks before the first kill: its shot, and close enough to show it
+  shot.id = "p1";
+  shot.tick = 100;
+  shot.entities = {{"green", {}, {}}, {"m3", {}, {}}};
+  Panel early;  // the killer alone, before the second kill
+  early.id = "p2";
+  early.tick = 330;
+  early.entities = {{"green", {}, {}}};
+  Panel fall;  // the second kill's fall: at the kill, not before it
+  fall.id = "p3";
+  fall.tick = 400;
+  fall.entities = {{"green", {}, {}}, {"m4", {}, {}}};
+  PanelSet panels;
+  panels.panels = {shot, early, fall};
+  const std::vector<KeyBeat> beats{
+      {130, "green", "kill", "m3", "imp"},
+      {400, "green", "kill", "m4", "imp"},
+      {700, "green", "kill", "m5", "imp"},  // not shown: left out of the share
+  };
+  const pipeline::BeatCoverage coverage =
+      pipeline::measureBeats(beats, bookOf({"p1", "p2", "p3"}), panels, 35);
+  CHECK(coverage.byKind.at("kill").shown == 2);
+  CHECK(coverage.killsWithShot == Approx(0.5));
+  const std::string json = pipeline::reportJson("green-lod4", Book{}, {}, coverage);
+  CHECK_THAT(json, Catch::Contains("\"kills_with_shot_share\": 0.5000"));
+}
+
+TEST_CASE(
+    "a book's figures measure the point of view's size, dark pictures, shots' sounds and "
+    "players' colours within the crops") {
+  const fs::path dir = testing::scratchDir("report-pictures");
+  const cv::Vec3b dark(20, 20, 20), bright(200, 200, 200), blue(255, 0, 0), green(0, 200, 0),
+      red(0, 0, 255), grey(128, 128, 128);
+  // Four 100 x 100 pictures with their entity masks (green 1, blue 2, gray 3).
+  struct Picture {
+    cv::Mat image = cv::Mat(100, 100, CV_8UC3);
+    cv::Mat mask = cv::Mat(100, 100, CV_16U, cv::Scalar(0));
+  };
+  std::vector<Picture> pictures(4);
+  pictures[0].image.setTo(dark);
+  pictures[1].image.setTo(bright);
+  // Blue: 30 pixels of blue and 10 of grey; green: 20 of green; the gray player has no hue.
+  pictures[1].mask(cv::Rect(0, 0, 10, 4)).setTo(2);
+  pictures[1].image(cv::Rect(0, 0, 10, 3)).setTo(blue);
+  pictures[1].image(cv::Rect(0, 3, 10, 1)).setTo(grey);
+  pictures[1].mask(cv::Rect(0, 10, 20, 1)).setTo(1);
+  pictures[1].image(cv::Rect(0, 10, 20, 1)).setTo(green);
+  pictures[1].mask(cv::Rect(0, 20, 5, 5)).setTo(3);
+  // Dark within its crop (the top left 60 x 60), bright beyond, where green's red pixels lie.
+  pictures[2].image.setTo(bright);
+  pictures[2].image(cv::Rect(0, 0, 60, 60)).setTo(dark);
+  pictures[2].mask(cv::Rect(0, 80, 10, 1)).setTo(1);
+  pictures[2].image(cv::Rect(0, 80, 10, 1)).setTo(red);
+  pictures[3].image.setTo(bright);
+
+  PanelSet panels;
+  Book book = bookOf({"p1", "p2", "p3", "p4"});
+  book.pov = "green";
+  const Rect crops[4] = {{0, 0, 100, 100}, {0, 0, 50, 50}, {0, 0, 60, 60}, {0, 0, 100, 100}};
+  // Green's boxes fill 0.2, 0.02 and 0.111 of the crops; p4's main entity is blue.
+  const Rect boxes[4] = {{10, 10, 40, 50}, {0, 0, 10, 5}, {40, 40, 20, 20}, {0, 0, 50, 50}};
+  const char* descriptions[4] = {"Green fires the shotgun at the imp",
+                                 "Green fires the pistol at the imp", "Green in the hall",
+                                 "Blue in the hall"};
+  for (size_t i = 0; i < 4; ++i) {
+    const std::string id = "p" + std::to_string(i + 1);
+    cv::imwrite((dir / (id + ".png")).string(), pictures[i].image);
+    cv::imwrite((dir / (id + ".ids.png")).string(), pictures[i].mask);
+    Panel panel;
+    panel.id = id;
+    panel.image = id + ".png";
+    panel.mask = id + ".ids.png";
+    panel.width = panel.height = 100;
+    panel.mainEntity = i == 3 ? "blue" : "green";
+    panel.entities = {{panel.mainEntity, {}, boxes[i]}};
+    panels.panels.push_back(panel);
+    BookPanel& placed = book.pages[0].rows[0].panels[i];
+    placed.crop = crops[i];
+    placed.description = descriptions[i];
+  }
+  book.pages[0].rows[0].panels[0].balloons.push_back(
+      {BalloonKind::kSound, "", "BLAM", {}, std::nullopt, 0});
+  const std::vector<pipeline::ReportPlayer> players = {
+      {"green", 1, "green"}, {"blue", 2, "blue"}, {"gray", 3, "gray"}};
+  const pipeline::BookFigures figures = pipeline::measureBook(book, panels, dir, 4, players);
+  CHECK(figures.mainShareMedian == Approx(400.0 / 3600));
+  CHECK(figures.mainUnder4Share == Approx(1.0 / 3));
+  CHECK(figures.darkPanelShare == Approx(0.5));
+  CHECK(figures.soundOnShotShare == Approx(0.5));
+  CHECK(figures.playerHueShare == std::map<std::string, double>{{"blue", 0.75}, {"green", 1.0}});
+  const std::string json = pipeline::reportJson("green-lod1", book, figures);
+  CHECK_THAT(json,
+             Catch::Contains("\"main_share_median\": 0.1111,\n") &&
+                 Catch::Contains("\"main_under_4_share\": 0.3333,\n") &&
+                 Catch::Contains("\"dark_panel_share\": 0.5000,\n") &&
+                 Catch::Contains("\"sound_on_shot_share\": 0.5000,\n") &&
+                 Catch::Contains("\"player_hue_share\": {\"blue\": 0.7500, \"green\": 1.0000}"));
 }
 
 TEST_CASE("books of sessions on maps of both WADs tell their points of view's stories") {
