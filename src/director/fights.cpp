@@ -166,7 +166,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     std::optional<size_t> fall = fallOf(frames, fate, kill, rules.reach);
     if (fall) {
       FrameDirective& frame = frames[*fall];
-      frame.tick = std::max(frame.tick, kill.tick);
+      frame.tick = kill.tick + rules.fallDelay;
       if (frame.main != kill.victim) {
         frame.idiom = "firing";
         frame.main = kill.victim;

@@ -80,7 +80,7 @@ std::vector<Idiom> makeIdioms() {
     // still standing, the gun flashing.
     firing.frames = {frame(kEvent, -1, kActor, kTarget, Shot::kMedium, Transition::kSubject,
                            LayoutHint::kSmall, "{actor} fires the {weapon} at {target}", true),
-                     frame(kOutcome, 4, kTarget, kActor, Shot::kMedium, Transition::kAction,
+                     frame(kOutcome, 2, kTarget, kActor, Shot::kMedium, Transition::kAction,
                            LayoutHint::kSmall, "{target} is hit")};
     firing.frames[1].deadDescription = "{target} goes down";
     idioms.push_back(firing);

@@ -41,7 +41,7 @@ void SessionViews::renderInto(const Camera& camera, int tick, int hiddenEntity,
   }
   if (tick != spritesTick_ || hiddenEntity != spritesHidden_) {
     replay_.stateAt(tick, state_);
-    sprites_ = entitySprites(world_, session_, state_, hiddenEntity);
+    sprites_ = entitySprites(world_, session_, state_, hiddenEntity, tick);
     spritesTick_ = tick;
     spritesHidden_ = hiddenEntity;
   }

@@ -1,6 +1,7 @@
 // The renderer on Freedoom's maps: views from player starts, things as sprites, player
 // colours, and the snapshot command.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "log/replay.h"
 #include "render/png_output.h"
 #include "render/renderer.h"
+#include "render/session_views.h"
 #include "render/test_scene.h"
 #include "render/world_scene.h"
 #include "support/test_paths.h"
@@ -366,14 +368,69 @@ TEST_CASE("a shooter shows Doom's attack pose and muzzle flash, then stands agai
     FAIL("the shooter has no sprite at tick " << t);
     return SpriteInstance{};
   };
-  // Zombiemen and players alike: E aims, F is the lit muzzle flash.
+  // Zombiemen and players alike: E aims, F is the lit muzzle flash, from the tick before the
+  // shot lands (the moment of firing, its target still standing).
   const SpriteInstance flash = shooterAt(shotTick->t);
   CHECK(flash.frame == 'F');
   CHECK(flash.fullBright);
+  CHECK(shooterAt(shotTick->t - 1).frame == 'F');
   const SpriteInstance aim = shooterAt(shotTick->t + 3);
   CHECK(aim.frame == 'E');
   CHECK_FALSE(aim.fullBright);
   CHECK(shooterAt(shotTick->t + 30).frame == 'A');
+}
+
+TEST_CASE("a victim falls through its death frames, then lies still, in the views panels use") {
+  if (!fs::exists(kFreedoom2))
+    FAIL(kFreedoom2.string() << " is not installed (Debian package freedoom)");
+  Session session = readSession(gamecomic::testing::sourceDir() / "samples/logs/courtyard.xml");
+  const world::World world = world::loadWorld(kFreedoom2, session.world.map);
+  int victim = -1;
+  for (size_t i = 0; i < session.entities.size() && victim < 0; ++i)
+    if (session.entities[i].kind == "zombieman") victim = static_cast<int>(i);
+  REQUIRE(victim >= 0);
+  // The zombieman dies at tick 40 of the courtyard.
+  Change dies;
+  dies.entity = victim;
+  dies.mark(Attribute::kHealth);
+  dies.values.health = 0;
+  Event die;
+  die.kind = "die";
+  die.a = victim;
+  Tick at;
+  at.t = 40;
+  at.changes.push_back(dies);
+  at.events.push_back(die);
+  std::erase_if(session.ticks, [](const Tick& tick) { return tick.t >= 40; });
+  session.ticks.push_back(at);
+  const Replay replay(session);
+  auto victimAt = [&](int t) {
+    for (const SpriteInstance& sprite : entitySprites(world, session, replay.stateAt(t), -1, t))
+      if (sprite.entity == victim) return sprite;
+    FAIL("the victim has no sprite at tick " << t);
+    return SpriteInstance{};
+  };
+  CHECK(victimAt(40).sprite == "POSS");
+  CHECK(victimAt(40).frame == 'H');
+  CHECK(victimAt(46).frame == 'I');
+  const SpriteInstance still = victimAt(200);
+  CHECK((still.sprite != "POSS" || still.frame > 'I'));
+
+  // The views the panels are rendered with draw the pose of the frame's tick: the falling body
+  // differs from the one lying still.
+  const EntityState& body = replay.stateAt(40)[static_cast<size_t>(victim)];
+  const Camera camera = lookAt({body.x - 120, body.y, body.z + 40}, {body.x, body.y, body.z + 20});
+  SessionViews views(world, session, testing::testContext());
+  FrameRequest request;
+  request.width = 64;
+  request.height = 48;
+  request.buffers = kIdBuffer;
+  auto pixelsOf = [&](int t) {
+    FrameBuffers buffers;
+    views.renderInto(camera, t, -1, request, buffers);
+    return std::count(buffers.ids.begin(), buffers.ids.end(), static_cast<uint32_t>(victim) + 1);
+  };
+  CHECK(pixelsOf(40) != pixelsOf(200));
 }
 
 }  // namespace
