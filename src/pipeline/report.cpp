@@ -88,6 +88,66 @@ bool showsShot(const BookPanel& placed) {
   return placed.description.find(" fires the ") != std::string::npos;
 }
 
+// What the report counts in the laid-out pictures, each within its crop: the dark ones, and the
+// players' pixels in the hue of their colours.
+class PictureMeasures {
+ public:
+  explicit PictureMeasures(const std::vector<ReportPlayer>& players) {
+    for (const ReportPlayer& player : players) {
+      const std::optional<PlayerColor> color = playerColorNamed(player.color);
+      if (!color || !playerColorInfo(*color).hue || player.maskId <= 0) continue;
+      playerOfMaskId_[player.maskId] = players_.size();
+      players_.push_back({player.id, *playerColorInfo(*color).hue});
+    }
+  }
+
+  void add(const Panel& panel, const Rect& crop, const std::filesystem::path& panelsDir) {
+    if (panel.image.empty()) return;
+    const cv::Mat image = cv::imread((panelsDir / panel.image).string(), cv::IMREAD_COLOR);
+    const cv::Rect shown = pixelsShown(crop, image.cols, image.rows);
+    if (image.empty() || shown.empty()) return;
+    ++pictures_;
+    darkPictures_ += stylize::meanLuminance(image(shown)) < 0.18;
+    if (players_.empty() || panel.mask.empty()) return;
+    const cv::Mat mask = cv::imread((panelsDir / panel.mask).string(), cv::IMREAD_UNCHANGED);
+    if (mask.size() != image.size() || mask.type() != CV_16U) return;
+    for (int y = shown.y; y < shown.y + shown.height; ++y) {
+      const uint16_t* ids = mask.ptr<uint16_t>(y);
+      const cv::Vec3b* colors = image.ptr<cv::Vec3b>(y);
+      for (int x = shown.x; x < shown.x + shown.width; ++x) {
+        if (ids[x] == 0) continue;
+        const auto found = playerOfMaskId_.find(ids[x]);
+        if (found == playerOfMaskId_.end()) continue;
+        Player& player = players_[found->second];
+        ++player.pixels;
+        player.inHue += inHue(colors[x], player.hue);
+      }
+    }
+  }
+
+  double darkShare() const {
+    return pictures_ ? static_cast<double>(darkPictures_) / pictures_ : 0;
+  }
+  std::map<std::string, double> hueShares() const {
+    std::map<std::string, double> shares;
+    for (const Player& player : players_) {
+      if (player.pixels > 0)
+        shares[player.id] = static_cast<double>(player.inHue) / static_cast<double>(player.pixels);
+    }
+    return shares;
+  }
+
+ private:
+  struct Player {
+    std::string id;
+    double hue = 0;
+    long long pixels = 0, inHue = 0;
+  };
+  std::vector<Player> players_;  // those whose colour has a hue
+  std::unordered_map<int, size_t> playerOfMaskId_;
+  int pictures_ = 0, darkPictures_ = 0;
+};
+
 bool tells(const Panel& panel, const KeyBeat& beat, int tickrate) {
   if (beat.kind == "conversation") {
     return std::any_of(panel.balloons.begin(), panel.balloons.end(), [&](const Balloon& balloon) {
@@ -175,25 +235,11 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
       balloonCovered += coveredPixels(mask, balloon.box);
     }
   }
-  // The players whose colour has a hue, by their value in the masks.
-  struct HueCount {
-    const ReportPlayer* player = nullptr;
-    double hue = 0;
-    long long pixels = 0, inHue = 0;
-  };
-  std::vector<HueCount> hues;
-  std::unordered_map<int, size_t> hueOfMaskId;
-  for (const ReportPlayer& player : players) {
-    const std::optional<PlayerColor> color = playerColorNamed(player.color);
-    if (!color || !playerColorInfo(*color).hue || player.maskId <= 0) continue;
-    hueOfMaskId[player.maskId] = hues.size();
-    hues.push_back({&player, *playerColorInfo(*color).hue});
-  }
-
   int spoken = 0, speakerSeen = 0;
   double foreground = 0, kept = 0;
   std::vector<double> mainShares;
-  int pictures = 0, darkPictures = 0, shots = 0, shotsWithSound = 0;
+  PictureMeasures pictures(players);
+  int shots = 0, shotsWithSound = 0;
   for (const auto& [placed, panel] : placedPanels(book, panels)) {
     ++figures.panels;
     if (showsShot(*placed)) {
@@ -210,32 +256,7 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
           share = overlapArea(entity.box, crop) / (crop.width * crop.height);
       mainShares.push_back(share);
     }
-    const cv::Mat image = panel->image.empty()
-                              ? cv::Mat()
-                              : cv::imread((panelsDir / panel->image).string(), cv::IMREAD_COLOR);
-    const cv::Rect shown = pixelsShown(crop, image.cols, image.rows);
-    if (!image.empty() && !shown.empty()) {
-      ++pictures;
-      darkPictures += stylize::meanLuminance(image(shown)) < 0.18;
-      const cv::Mat mask =
-          hues.empty() || panel->mask.empty()
-              ? cv::Mat()
-              : cv::imread((panelsDir / panel->mask).string(), cv::IMREAD_UNCHANGED);
-      if (mask.size() == image.size() && mask.type() == CV_16U) {
-        for (int y = shown.y; y < shown.y + shown.height; ++y) {
-          const uint16_t* ids = mask.ptr<uint16_t>(y);
-          const cv::Vec3b* colors = image.ptr<cv::Vec3b>(y);
-          for (int x = shown.x; x < shown.x + shown.width; ++x) {
-            if (ids[x] == 0) continue;
-            const auto found = hueOfMaskId.find(ids[x]);
-            if (found == hueOfMaskId.end()) continue;
-            HueCount& count = hues[found->second];
-            ++count.pixels;
-            count.inHue += inHue(colors[x], count.hue);
-          }
-        }
-      }
-    }
+    pictures.add(*panel, crop, panelsDir);
     figures.panelsWithNoEntity += panel->entities.empty();
     for (const Balloon& balloon : panel->balloons) {
       if (balloon.speaker.empty() || balloon.kind == BalloonKind::kCaption ||
@@ -261,13 +282,9 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
           : static_cast<double>(std::count_if(mainShares.begin(), mainShares.end(),
                                               [](double share) { return share < 0.04; })) /
                 mainShares.size();
-  figures.darkPanelShare = pictures ? static_cast<double>(darkPictures) / pictures : 0;
+  figures.darkPanelShare = pictures.darkShare();
   figures.soundOnShotShare = shots ? static_cast<double>(shotsWithSound) / shots : 1;
-  for (const HueCount& count : hues) {
-    if (count.pixels > 0)
-      figures.playerHueShare[count.player->id] =
-          static_cast<double>(count.inHue) / static_cast<double>(count.pixels);
-  }
+  figures.playerHueShare = pictures.hueShares();
   return figures;
 }
 
