@@ -9,8 +9,8 @@
 namespace gamecomic::stylize {
 namespace {
 
-// The steepest curves allowed: lightness L (0..1) becomes L^0.5 on the background (a tenth of
-// white a third), L^0.35 on the subjects, which a reader must find even in a black room.
+// The steepest curves allowed: luminance Y (0..1) becomes Y^0.5 on the background (a tenth of
+// white a third), Y^0.35 on the subjects, which a reader must find even in a black room.
 constexpr double kSteepestGamma = 0.5;
 constexpr double kSteepestSubjectGamma = 0.35;
 // The subjects' target, relative to the picture's: they stand out of it.
@@ -18,25 +18,39 @@ constexpr double kSubjectGain = 1.5;
 // About this many pixels, on a grid, are enough to find the curves.
 constexpr double kSampleCount = 65536;
 
-using Curve = std::array<uint8_t, 256>;
+double luma(const cv::Vec3b& bgr) { return 0.114 * bgr[0] + 0.587 * bgr[1] + 0.299 * bgr[2]; }
 
-Curve gammaCurve(double gamma) {
-  Curve curve;
-  for (int i = 0; i < 256; ++i)
-    curve[i] = cv::saturate_cast<uint8_t>(std::round(255.0 * std::pow(i / 255.0, gamma)));
-  return curve;
+// A tone curve as the gain it gives a pixel of each luminance (0..255): Y^gamma / Y.
+using Gains = std::array<float, 256>;
+
+Gains gammaGains(double gamma) {
+  Gains gains;
+  gains.fill(1.0f);
+  if (gamma == 1) return gains;
+  for (int y = 1; y < 256; ++y)
+    gains[y] = static_cast<float>(std::pow(y / 255.0, gamma) * 255.0 / y);
+  return gains;
 }
 
-// The lightness of a pixel that takes weight/255 of the subjects' curve.
-uint8_t lifted(const Curve& background, const Curve& subjects, uint8_t lightness, int weight) {
-  return static_cast<uint8_t>(
-      (background[lightness] * (255 - weight) + subjects[lightness] * weight + 127) / 255);
+// A pixel lifted: its colour times the gain of the curves at its luminance, weight/255 of the
+// subjects'. Scaling the colour keeps its hue and saturation, as more light on the surface
+// would; a channel reaching white stops there.
+cv::Vec3b lifted(const Gains& background, const Gains& subjects, const cv::Vec3b& bgr, int weight) {
+  const int y = std::clamp(static_cast<int>(std::lround(luma(bgr))), 0, 255);
+  const float gain = weight == 0     ? background[y]
+                     : weight == 255 ? subjects[y]
+                                     : (background[y] * static_cast<float>(255 - weight) +
+                                        subjects[y] * static_cast<float>(weight)) /
+                                           255.0f;
+  if (gain == 1.0f) return bgr;
+  return cv::Vec3b(cv::saturate_cast<uint8_t>(bgr[0] * gain),
+                   cv::saturate_cast<uint8_t>(bgr[1] * gain),
+                   cv::saturate_cast<uint8_t>(bgr[2] * gain));
 }
 
-double luma(const cv::Vec3f& bgr) { return 0.114 * bgr[0] + 0.587 * bgr[1] + 0.299 * bgr[2]; }
-
-// How much of the subjects' curve each pixel takes: the subjects whole, and a soft halo around
-// them a fortieth of the picture wide, so the darks around a subject are lifted with it.
+// How much of the subjects' curve each pixel takes: the subjects whole, and half of it in a soft
+// halo around them a fortieth of the picture wide, so the darks around a subject are lifted with
+// it without a glow.
 cv::Mat subjectWeights(const cv::Mat& subjects) {
   constexpr double kScale = 0.25;  // the halo is smooth: a quarter of the resolution is enough
   cv::Mat small, weights;
@@ -48,61 +62,53 @@ cv::Mat subjectWeights(const cv::Mat& subjects) {
       cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1)));
   cv::GaussianBlur(small, small, cv::Size(0, 0), radius);
   cv::resize(small, weights, subjects.size(), 0, 0, cv::INTER_LINEAR);
+  weights.convertTo(weights, CV_8U, 0.5);
   cv::max(weights, subjects, weights);
   return weights;
 }
 
-// The pixels of a grid over the panel, on which the curves are found: their Lab colour, the
-// weight of the subjects' curve, the ink over them.
+// The pixels of a grid over the panel, on which the curves are found: their colour, the weight
+// of the subjects' curve, the ink over them.
 class Samples {
  public:
   Samples(const cv::Mat& panel, const cv::Mat& ink, const cv::Vec3f& inkColor,
           const cv::Mat& subjects, const cv::Mat& weights)
-      : inkLuma_(luma(inkColor)) {
+      : inkLuma_(0.114 * inkColor[0] + 0.587 * inkColor[1] + 0.299 * inkColor[2]) {
     const double pixels = static_cast<double>(panel.rows) * panel.cols;
     const int step = std::max(1, static_cast<int>(std::ceil(std::sqrt(pixels / kSampleCount))));
-    std::vector<cv::Vec3b> colors;
     for (int y = step / 2; y < panel.rows; y += step) {
       for (int x = step / 2; x < panel.cols; x += step) {
-        colors.push_back(panel.at<cv::Vec3b>(y, x));
-        weight_.push_back(weights.at<uint8_t>(y, x));
-        ink_.push_back(ink.at<uint8_t>(y, x) / 255.0f);
-        subject_.push_back(subjects.at<uint8_t>(y, x) != 0);
-        subjectCount_ += subject_.back();
+        samples_.push_back({panel.at<cv::Vec3b>(y, x), weights.at<uint8_t>(y, x),
+                            ink.at<uint8_t>(y, x) / 255.0f, subjects.at<uint8_t>(y, x) != 0});
+        subjectCount_ += samples_.back().subject;
       }
     }
-    cv::cvtColor(cv::Mat(1, static_cast<int>(colors.size()), CV_8UC3, colors.data()), lab_,
-                 cv::COLOR_BGR2Lab);
   }
 
   int subjectCount() const { return subjectCount_; }
 
   // The mean luminance, ink included, of all the samples or of the subjects' alone, after the
   // curves.
-  double mean(const Curve& background, const Curve& subjects, bool subjectsOnly) const {
-    cv::Mat lab = lab_.clone(), bgr;
-    cv::Vec3b* pixel = lab.ptr<cv::Vec3b>(0);
-    for (int i = 0; i < lab.cols; ++i)
-      pixel[i][0] = lifted(background, subjects, pixel[i][0], weight_[static_cast<size_t>(i)]);
-    cv::cvtColor(lab, bgr, cv::COLOR_Lab2BGR);
-    const cv::Vec3b* color = bgr.ptr<cv::Vec3b>(0);
+  double mean(const Gains& background, const Gains& subjects, bool subjectsOnly) const {
     double sum = 0;
     int count = 0;
-    for (int i = 0; i < bgr.cols; ++i) {
-      const size_t k = static_cast<size_t>(i);
-      if (subjectsOnly && !subject_[k]) continue;
-      sum += (1 - ink_[k]) * luma(cv::Vec3f(color[i][0], color[i][1], color[i][2])) +
-             ink_[k] * inkLuma_;
+    for (const Sample& sample : samples_) {
+      if (subjectsOnly && !sample.subject) continue;
+      sum += (1 - sample.ink) * luma(lifted(background, subjects, sample.color, sample.weight)) +
+             sample.ink * inkLuma_;
       ++count;
     }
     return count ? sum / count / 255 : 1;
   }
 
  private:
-  cv::Mat lab_;  // 1 x n
-  std::vector<uint8_t> weight_;
-  std::vector<float> ink_;
-  std::vector<bool> subject_;
+  struct Sample {
+    cv::Vec3b color;
+    uint8_t weight = 0;
+    float ink = 0;
+    bool subject = false;
+  };
+  std::vector<Sample> samples_;
   int subjectCount_ = 0;
   double inkLuma_;
 };
@@ -125,9 +131,7 @@ double gammaFor(const MeanOf& meanOf, double target, double steepest) {
 double meanLuminance(const cv::Mat& bgr8) {
   if (bgr8.empty()) return 0;
   const cv::Scalar mean = cv::mean(bgr8);
-  return luma(cv::Vec3f(static_cast<float>(mean[0]), static_cast<float>(mean[1]),
-                        static_cast<float>(mean[2]))) /
-         255;
+  return (0.114 * mean[0] + 0.587 * mean[1] + 0.299 * mean[2]) / 255;
 }
 
 void liftDarks(cv::Mat& panel, const cv::Mat& ink, const cv::Vec3f& inkColor,
@@ -137,7 +141,7 @@ void liftDarks(cv::Mat& panel, const cv::Mat& ink, const cv::Vec3f& inkColor,
   const cv::Mat weights =
       anySubject ? subjectWeights(subjects) : cv::Mat::zeros(panel.size(), CV_8U);
   const Samples samples(panel, ink, inkColor, subjects, weights);
-  const Curve same = gammaCurve(1);
+  const Gains same = gammaGains(1);
   const bool measureSubjects = samples.subjectCount() > 0;
   if (samples.mean(same, same, false) >= target &&
       (!measureSubjects || samples.mean(same, same, true) >= target))
@@ -147,34 +151,23 @@ void liftDarks(cv::Mat& panel, const cv::Mat& ink, const cv::Vec3f& inkColor,
   if (measureSubjects) {
     subjectGamma = gammaFor(
         [&](double gamma) {
-          const Curve curve = gammaCurve(gamma);
-          return samples.mean(curve, curve, true);
+          const Gains gains = gammaGains(gamma);
+          return samples.mean(gains, gains, true);
         },
         target * kSubjectGain, kSteepestSubjectGamma);
   }
-  const Curve subjectCurve = gammaCurve(subjectGamma);
+  const Gains subjectGains = gammaGains(subjectGamma);
   const double backgroundGamma =
-      gammaFor([&](double gamma) { return samples.mean(gammaCurve(gamma), subjectCurve, false); },
+      gammaFor([&](double gamma) { return samples.mean(gammaGains(gamma), subjectGains, false); },
                target, kSteepestGamma);
-  const Curve background = gammaCurve(backgroundGamma);
-  const Curve subject = gammaCurve(std::min(subjectGamma, backgroundGamma));
-
-  // Only the pixels whose lightness changes go through Lab and back, which is not exact.
-  cv::Mat lab, changed(panel.size(), CV_8U);
-  cv::cvtColor(panel, lab, cv::COLOR_BGR2Lab);
-  for (int y = 0; y < lab.rows; ++y) {
-    cv::Vec3b* pixel = lab.ptr<cv::Vec3b>(y);
+  const Gains background = gammaGains(backgroundGamma);
+  const Gains subject = gammaGains(std::min(subjectGamma, backgroundGamma));
+  for (int y = 0; y < panel.rows; ++y) {
+    cv::Vec3b* pixel = panel.ptr<cv::Vec3b>(y);
     const uint8_t* weight = weights.ptr<uint8_t>(y);
-    uint8_t* mark = changed.ptr<uint8_t>(y);
-    for (int x = 0; x < lab.cols; ++x) {
-      const uint8_t lightness = lifted(background, subject, pixel[x][0], weight[x]);
-      mark[x] = lightness != pixel[x][0] ? 255 : 0;
-      pixel[x][0] = lightness;
-    }
+    for (int x = 0; x < panel.cols; ++x)
+      pixel[x] = lifted(background, subject, pixel[x], weight[x]);
   }
-  cv::Mat bgr;
-  cv::cvtColor(lab, bgr, cv::COLOR_Lab2BGR);
-  bgr.copyTo(panel, changed);
 }
 
 }  // namespace gamecomic::stylize

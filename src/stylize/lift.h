@@ -1,9 +1,10 @@
 // A colourist's lift of a dark picture: Doom's dark rooms come out of the renderer too dark to
-// read on paper. The shadows are raised with a tone curve on the lightness of Lab (hues and
-// chroma kept), more on the subjects and around them than on the background, so the picture
-// reaches a mean luminance a reader can see and the subjects stand out of it; black stays
-// black, white stays white, and the curve is never steep enough to turn night into day. A
-// picture bright enough, subjects included, is left as it is.
+// read on paper. The shadows are raised with a tone curve on the luminance, given to each pixel
+// as a gain on its colour (its hue and saturation kept, as under more light), more on the
+// subjects and around them than on the background, so the picture reaches a mean luminance a
+// reader can see and the subjects stand out of it; black stays black, white stays white, and
+// the curve is never steep enough to turn night into day. A picture bright enough, subjects
+// included, is left as it is.
 #pragma once
 
 #include <opencv2/core.hpp>
