@@ -322,6 +322,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     FrameBuffers buffers;
     std::vector<int> counts(session_.entities.size() + 1, 0);
 
+    // A shot is told by the shooter and its target in one picture.
+    const bool firing = frame.idiom == "firing" && !frame.soundEffect.empty();
     auto judge = [&](CandidateCamera& candidate, double bonus) {
       if (!lineKey.empty() && remembered != memory.sides.end()) {
         const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
@@ -368,6 +370,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         }
         if (candidate.advanced) score -= 5;
         if (candidate.blind) score -= 10;
+        if (firing && !secondaries.empty() && candidate.secondariesSeen == 0) score -= 60;
         candidate.score = score + bonus;
       }
     };
@@ -382,7 +385,6 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     }
     // A shot is best seen over the shooter's shoulder: from behind and a little above it, the
     // target across the picture.
-    const bool firing = frame.idiom == "firing" && !frame.soundEffect.empty();
     if (firing && main >= 0 && !secondaries.empty() && shot != Shot::kCloseUp &&
         state[static_cast<size_t>(secondaries.front())].present) {
       const glm::dvec3 shooter = feetOf(state[static_cast<size_t>(main)]);

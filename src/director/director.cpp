@@ -127,6 +127,8 @@ class StoryDirector {
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
       captionLongGaps(directive.frames);
       varyShots(directive.frames);
+      // A fall framed after the last kill of the scene is still its scene.
+      directive.end = std::max(directive.end, directive.frames.back().tick);
       script.scenes.push_back(std::move(directive));
     }
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
@@ -619,9 +621,9 @@ class StoryDirector {
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
     const bool again = trigger && trigger->event->kind == "die" && trigger->order != firstDeath_;
     const int count = std::max(1, again ? std::min(2, idiom.moments) : idiom.moments);
+    // The fall itself, from the blow on: each moment a frame further down.
     for (int i = 0; i < count; ++i) {
-      const int tick =
-          count == 1 ? cast.tick : cast.tick - idiom.span + idiom.span * i / (count - 1);
+      const int tick = count == 1 ? cast.tick : cast.tick + idiom.span * i / (count - 1);
       FrameDirective frame = fromTemplate(idiom, look, cast, tick);
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
       frames.push_back(std::move(frame));

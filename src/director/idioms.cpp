@@ -35,7 +35,7 @@ std::vector<Idiom> makeIdioms() {
   death.pov = PovRole::kActor;
   death.form = IdiomForm::kMomentToMoment;
   death.moments = 4;
-  death.span = 42;
+  death.span = 15;  // the fall: the blow, two frames going down, the body still
   death.frames = {frame(kEvent, 0, kPov, kTarget, Shot::kMedium, Transition::kMoment,
                         LayoutHint::kSmall, "{actor} falls")};
   idioms.push_back(death);
@@ -99,8 +99,9 @@ std::vector<Idiom> makeIdioms() {
   killed.name = "killed";
   killed.kind = "kill";
   killed.pov = PovRole::kTarget;
-  killed.frames = {frame(kEvent, 0, kActor, kTarget, Shot::kLong, Transition::kSubject,
-                         LayoutHint::kNeutral, "{actor} kills {target}")};
+  // The killer striking, the tick before the blow lands: then the fall (the death idiom).
+  killed.frames = {frame(kEvent, -1, kActor, kTarget, Shot::kLong, Transition::kSubject,
+                         LayoutHint::kNeutral, "{actor} strikes {target} down", true)};
   idioms.push_back(killed);
 
   Idiom powerUp;

@@ -46,7 +46,7 @@ struct FrameTemplate {
 enum class IdiomForm {
   kFrames,          // the templates, once
   kConversation,    // every say of the stretch: a front view of the speaker with its balloon
-  kMomentToMoment,  // Idiom::moments frames equally spaced over Idiom::span ticks up to the event
+  kMomentToMoment,  // Idiom::moments frames equally spaced over Idiom::span ticks from the event
   kWide,            // one wide frame of the point between every participant, at the peak
 };
 
@@ -70,7 +70,7 @@ struct Idiom {
   int outcomeWindow = 35;                 // ticks
   int missDelay = 6;                      // ticks
   int moments = 4;                        // kMomentToMoment: how many frames
-  int span = 42;                          // kMomentToMoment: ticks from the first to the event
+  int span = 42;                          // kMomentToMoment: ticks from the event to the last
   std::vector<FrameTemplate> frames;      // kFrames; for other forms the first gives the look
 };
 

@@ -306,7 +306,7 @@ TEST_CASE("the point of view's death is told moment to moment") {
     CHECK(death[i]->tick - death[i - 1]->tick == Approx(step).margin(1));
     CHECK(death[i]->transition == Transition::kMoment);
   }
-  CHECK(death.back()->tick == 2200);
+  CHECK(death.front()->tick == 2200);  // the blow, then the fall
 }
 
 TEST_CASE("a shielded point of view is shown in first person") {
