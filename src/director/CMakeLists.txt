@@ -10,6 +10,7 @@ add_library(gc_director
   director.cpp
   idioms.cpp
   key_beats.cpp
+  naming.cpp
   pictures.cpp
   wording.cpp)
 target_link_libraries(gc_director

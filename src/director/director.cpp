@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "director/frame_rules.h"
 #include "director/key_beats.h"
+#include "director/naming.h"
 #include "director/wording.h"
 #include "log/replay.h"
 
@@ -131,6 +132,7 @@ class StoryDirector {
       directive.end = std::max(directive.end, directive.frames.back().tick);
       script.scenes.push_back(std::move(directive));
     }
+    nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
     return script;
   }

@@ -226,7 +226,7 @@ TEST_CASE("each scene opens a moment before its first event, captioned with wher
     CHECK(first.tick <= scene.frames[1].tick);
     CHECK(scene.frames[1].tick - first.tick <= 10);
   }
-  CHECK(script.scenes[0].frames[0].caption == "In the courtyard…");
+  CHECK(script.scenes[0].frames[0].caption == "Green, in the courtyard…");  // who, first
   CHECK(script.scenes[1].frames[0].caption == "Later, in the armoury…");
   CHECK(script.scenes[1].zone == "z2");
 }
@@ -567,6 +567,23 @@ TEST_CASE("a run of kills is told by each kill's shot and fall, without the rest
     }));
   }
   CHECK(framesOf(detailed, "firing").size() == 10);  // five shots and five falls
+}
+
+TEST_CASE("a monster kind is named at the first shot at it, an item in the panel it is taken") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 700, 45);
+  fixture.entity("k1", "monster", "imp", 300, 0).entity("k2", "monster", "imp", 0, 300);
+  fixture.entity("w", "item", "super shotgun", 100, 100);
+  fixture.event(300, "kill", "green", "k1").weapon = "pistol";
+  fixture.event(500, "pickup", "green", "w");
+  fixture.event(700, "kill", "green", "k2").weapon = "super shotgun";
+  const DirectingScript script = direct(fixture, 4);
+  std::vector<std::string> captions;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (!frame.caption.empty() && frame.idiom != "ending") captions.push_back(frame.caption);
+  CHECK(captions == std::vector<std::string>{"Green, in the courtyard…",
+                                             "Green opens fire on an imp.", "Super shotgun!"});
 }
 
 TEST_CASE("the story ends with the point of view's last moment and the tally of the session") {
