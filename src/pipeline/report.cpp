@@ -174,7 +174,7 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
   const auto placed = placedPanels(book, panels);
   BeatCoverage coverage;
   for (const std::string& kind : keyBeatKinds()) coverage.byKind[kind];
-  int killPanels = 0, killsShown = 0, killsWithShot = 0;
+  int killPanels = 0, killsShown = 0, killsTold = 0, killsWithShot = 0;
   for (const KeyBeat& beat : beats) {
     const bool shown = std::any_of(placed.begin(), placed.end(), [&](const auto& entry) {
       return entry.second && tells(*entry.second, beat, tickrate);
@@ -187,15 +187,21 @@ BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
     coverage.shown.push_back(shown);
     if (beat.kind != "kill" || !shown) continue;
     ++killsShown;
-    bool withShot = false;
+    bool withShot = false, falls = false;
     for (const auto& [place, panel] : placed) {
       killPanels += panel && std::abs(panel->tick - beat.tick) < tickrate;
       withShot = withShot || (panel && showsShotOf(*panel, beat, tickrate));
+      // Its fall: a panel in the second after it about the victim.
+      falls = falls || (panel && panel->tick >= beat.tick && panel->tick <= beat.tick + tickrate &&
+                        panel->mainEntity == beat.with);
     }
+    // A kill told, by its shot or its fall (not a body seen in another kill's panel).
+    if (!withShot && !falls) continue;
+    ++killsTold;
     killsWithShot += withShot;
   }
   coverage.framesPerShownKill = killsShown ? static_cast<double>(killPanels) / killsShown : 0;
-  coverage.killsWithShot = killsShown ? static_cast<double>(killsWithShot) / killsShown : 1;
+  coverage.killsWithShot = killsTold ? static_cast<double>(killsWithShot) / killsTold : 1;
   int firstPanel = -1, lastPanel = -1;
   for (const auto& [place, panel] : placed) {
     if (!panel) continue;

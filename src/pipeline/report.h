@@ -53,8 +53,10 @@ struct BeatCoverage {
   double framesPerShownKill = 0;  // panels less than a second from a shown kill, on average
   double spanCovered = 0;         // share of the span from the first beat to the last that lies
                                   // between the book's first and last panel
-  double killsWithShot = 1;       // of the kills shown, those with a panel of the shot: less than
-                                  // 1.5 s before the kill, the killer and the victim in it
+  double killsWithShot = 1;       // of the kills told (shown by their shot, or by their fall: a
+                                  // panel about the victim in the second after), those with a
+                                  // panel of the shot: less than 1.5 s before the kill, the
+                                  // killer and the victim in it
   std::optional<double> shownAtNextLevel;  // of the beats shown here, the share the next
                                            // level's book shows too; unset without such a book
   double share() const { return all.beats ? static_cast<double>(all.shown) / all.beats : 1; }

@@ -358,17 +358,24 @@ TEST_CASE("a kill counts as shown with its shot when a panel before it holds bot
   Panel fall;  // the second kill's fall: at the kill, not before it
   fall.id = "p3";
   fall.tick = 400;
+  fall.mainEntity = "m4";
   fall.entities = {{"green", {}, {}}, {"m4", {}, {}}};
+  Panel body;  // a third kill's body, seen in a panel about something else: shown, not told
+  body.id = "p4";
+  body.tick = 910;
+  body.mainEntity = "green";
+  body.entities = {{"green", {}, {}}, {"m6", {}, {}}};
   PanelSet panels;
-  panels.panels = {shot, early, fall};
+  panels.panels = {shot, early, fall, body};
   const std::vector<KeyBeat> beats{
       {130, "green", "kill", "m3", "imp"},
       {400, "green", "kill", "m4", "imp"},
       {700, "green", "kill", "m5", "imp"},  // not shown: left out of the share
+      {900, "green", "kill", "m6", "imp"},  // told by neither its shot nor its fall: left out
   };
   const pipeline::BeatCoverage coverage =
-      pipeline::measureBeats(beats, bookOf({"p1", "p2", "p3"}), panels, 35);
-  CHECK(coverage.byKind.at("kill").shown == 2);
+      pipeline::measureBeats(beats, bookOf({"p1", "p2", "p3", "p4"}), panels, 35);
+  CHECK(coverage.byKind.at("kill").shown == 3);
   CHECK(coverage.killsWithShot == Approx(0.5));
   const std::string json = pipeline::reportJson("green-lod4", Book{}, {}, coverage);
   CHECK_THAT(json, Catch::Contains("\"kills_with_shot_share\": 0.5000"));
