@@ -50,7 +50,8 @@ double targetShare(Shot shot) {
 // The share of the picture the main entity's box should cover once framed (CRAFT.md: a close-up
 // head and shoulders, about a third of the panel or more; a medium shot the figure from the
 // knees up, a sixth or more; a long shot the whole figure in its place, a twentieth or more). A
-// little above those, since the layout crops the fringes.
+// little above those, since the layout crops the fringes. A wide shot shows the place, with
+// the subject still found at a glance (a twentieth).
 double boxShare(Shot shot) {
   switch (shot) {
     case Shot::kCloseUp:
@@ -58,8 +59,9 @@ double boxShare(Shot shot) {
     case Shot::kMedium:
       return 0.20;
     case Shot::kLong:
-      return 0.07;
+      return 0.08;
     case Shot::kWide:
+      return 0.05;
     case Shot::kFirstPerson:
       return 0;
   }
@@ -438,8 +440,9 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   if (chosen.usable && main >= 0 && boxShare(shot) > 0) {
     // What must stay in the picture with the subject: the one it acts on (the target of a
     // shot, the item picked up), not the one it speaks to (that is the reverse shot's) nor
-    // the killer of a victim shown falling.
-    const bool fall = frame.idiom == "firing" && frame.soundEffect.empty();
+    // the killer of a victim shown falling (the frame before showed it striking).
+    const bool fall =
+        (frame.idiom == "firing" && frame.soundEffect.empty()) || frame.idiom == "death";
     const int with = !secondaries.empty() && shot != Shot::kCloseUp && !frame.frontView && !fall
                          ? secondaries.front()
                          : -1;

@@ -226,10 +226,11 @@ class StoryDirector {
   }
 
   // The last page closes the story: the point of view where it stands when the session ends
-  // (or where it fell), a big panel, and a caption with the tally of the session.
+  // (or where it fell), a big panel, and a caption with the tally of the session: its kills and
+  // deaths, the other players' kills, and who made the most.
   void closeTheStory(SceneDirective& last) const {
     std::map<int, int> kills;
-    int deaths = 0, items = 0, lastDeath = -1;
+    int deaths = 0, lastDeath = -1;
     for (const Occurrence& occurrence : occurrences_) {
       const Event& event = *occurrence.event;
       if (event.kind == "kill" && event.a >= 0 && event.b >= 0 && event.a != event.b &&
@@ -240,7 +241,6 @@ class StoryDirector {
         ++deaths;
         lastDeath = occurrence.tick;
       }
-      items += event.kind == "pickup";
     }
     FrameDirective frame;
     const int end = std::max(story_.lastTick, last.frames.empty() ? 0 : last.frames.back().tick);
@@ -252,8 +252,8 @@ class StoryDirector {
     frame.shot = Shot::kLong;
     frame.transition = Transition::kScene;
     frame.hint = LayoutHint::kBig;
-    std::string tally = nameOf(pov_) + ": " + counted(kills[pov_], "kill") + ", " +
-                        counted(deaths, "death") + ", " + counted(items, "item") + ".";
+    std::string tally =
+        nameOf(pov_) + ": " + counted(kills[pov_], "kill") + ", " + counted(deaths, "death") + ".";
     int best = pov_;  // who made the most kills, said when not the point of view
     for (const auto& [player, count] : kills) {
       if (player == pov_) continue;

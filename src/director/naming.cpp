@@ -44,7 +44,8 @@ void nameOnFirstAppearance(DirectingScript& script, const Session& session) {
         frame.caption = entityNames(session, players) + ", " + caption;
         continue;
       }
-      if (!frame.caption.empty() || !main || !other) continue;
+      // Words of its own already fill the panel: more would push them into a second one.
+      if (!frame.caption.empty() || !frame.balloons.empty() || !main || !other) continue;
       const bool shot = frame.idiom == "firing" && !frame.soundEffect.empty();
       if (shot && other->entityClass == "monster" && !other->kind.empty() &&
           named.insert(other->kind).second) {

@@ -438,8 +438,20 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
   const bool leftToRight = options_.direction == ReadingDirection::kLeftToRight;
   std::vector<Segment> tails;
 
-  for (size_t index = 0; index < utterances.size(); ++index) {
-    const Utterance& utterance = utterances[index];
+  // What is left to letter here. Words that find no room go on in the next, equivalent frame;
+  // the sound effects among them stay, to be drawn in this picture (the moment they belong to)
+  // or not at all.
+  std::vector<Utterance> queue = utterances;
+  const auto carryFrom = [&](size_t from) {
+    std::vector<Utterance> stay;
+    for (size_t k = from; k < queue.size(); ++k)
+      (queue[k].kind == BalloonKind::kSound ? stay : result.carriedOver).push_back(queue[k]);
+    queue.resize(from);
+    queue.insert(queue.end(), stay.begin(), stay.end());
+    return !stay.empty();
+  };
+  for (size_t index = 0; index < queue.size(); ++index) {
+    const Utterance utterance = queue[index];
     // Nothing to letter: an empty balloon would only be clutter.
     if (utterance.text.find_first_not_of(" \t\n") == std::string::npos) continue;
     const std::vector<std::pair<size_t, size_t>> pieces = splitPieces(utterance, width, height);
@@ -449,10 +461,13 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
         pieces.size() > 1 ? joined(tokens_, pieces[1].first, tokens_.size()) : "";
     Sized sized = sizeInPanel(measurer_, styleFor(first.kind), first, options_, width, height);
     Balloon& balloon = sized.balloon;
+    const bool sound = utterance.kind == BalloonKind::kSound;
     if (!fits(sized, options_, width, height)) {
+      if (sound && !result.balloons.empty()) continue;  // no room for it in this picture
       if (!result.balloons.empty()) {
-        result.carriedOver.assign(utterances.begin() + index, utterances.end());
-        return result;
+        if (!carryFrom(index)) return result;
+        --index;  // the sound effects that stay, from here
+        continue;
       }
       // Even one word is too big for this (tiny) panel. The first balloon of a panel is always
       // placed, so that lettering frame after frame ends: smaller letters, and at worst a box
@@ -465,8 +480,10 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
       balloon.box.width = std::min(balloon.box.width, width - 2 * options_.margin * width);
       balloon.box.height = std::min(balloon.box.height, height - 2 * options_.margin * width);
       if (balloon.box.width <= 0 || balloon.box.height <= 0) {
-        result.carriedOver.assign(utterances.begin() + index, utterances.end());
-        return result;
+        if (sound) continue;  // no room for it in this picture
+        if (!carryFrom(index)) return result;
+        --index;  // the sound effects that stay, from here
+        continue;
       }
     }
 
@@ -567,13 +584,17 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
         }
       }
     }
+    // A sound effect is part of the drawing of its moment: drawn over the action when it must
+    // be, left out where there is no room at all, never carried into a second picture.
+    if (sound && bestCost == kInfinity) continue;
     const bool crowded =
-        !result.balloons.empty() && (bestOutOfOrder || bestCovered > options_.maxCover);
+        !sound && !result.balloons.empty() && (bestOutOfOrder || bestCovered > options_.maxCover);
     if (bestCost == kInfinity || crowded) {
       // No room left beside the balloons already placed, or only over the entities or out of
       // reading order: the rest goes on in the next, equivalent frame.
-      result.carriedOver.assign(utterances.begin() + index, utterances.end());
-      return result;
+      if (!carryFrom(index)) return result;
+      --index;
+      continue;
     }
     balloon.box = bestBox;
     if (bestTail) {
@@ -588,9 +609,7 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
       Utterance carried = utterance;
       carried.text = rest;
       result.carriedOver.push_back(carried);
-      result.carriedOver.insert(result.carriedOver.end(), utterances.begin() + index + 1,
-                                utterances.end());
-      return result;
+      if (!carryFrom(index + 1)) return result;
     }
   }
   return result;

@@ -359,6 +359,27 @@ TEST_CASE("text that does not fit goes on in the next, equivalent frame") {
   CHECK(speakers.back() == "blue");
 }
 
+TEST_CASE("a sound effect is never carried into a second picture") {
+  Letterer letterer(defaults());
+  const PanelView view = twoSpeakers();
+  // Words that fill the panel, then the shot's sound: it is drawn in this picture or not at all.
+  const std::vector<Utterance> said = {
+      {BalloonKind::kCaption, "",
+       "Green opens fire on a zombieman across the whole courtyard, past the barrels."},
+      {BalloonKind::kSpeech, "green",
+       "Listen carefully. The exit is behind the blue door at the far end of the courtyard."},
+      {BalloonKind::kSpeech, "blue", "Got it. I will go left and draw their fire."},
+      {BalloonKind::kSound, "green", "BLAM!"}};
+  std::vector<Utterance> rest = said;
+  for (int frame = 0; frame < 10 && !rest.empty(); ++frame) {
+    const LetteredPanel lettered = letterer.letterPanel(view, rest);
+    for (const Utterance& carried : lettered.carriedOver)
+      CHECK(carried.kind != BalloonKind::kSound);
+    rest = lettered.carriedOver;
+  }
+  CHECK(rest.empty());
+}
+
 TEST_CASE("accented Latin, CJK and right-to-left text lay out with no missing glyph") {
   TextMeasurer measurer;
   const TextStyle style;

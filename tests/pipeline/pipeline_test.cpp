@@ -498,6 +498,14 @@ TEST_CASE("books of sessions on maps of both WADs tell their points of view's st
         // Each kill is its shot and its fall; at most two frames more of the fight around it.
         CHECK(figure(report, "frames_per_shown_kill") <= 4.0);
         if (level < 4) CHECK(figure(report, "shown_at_next_level_share") >= 0.95);
+        // Pictures a reader can read: the point of view big enough, no murky panel, every
+        // kill seen with its shot, every shot heard, each player in its colour.
+        CHECK(figure(report, "main_share_median") >= 0.15);
+        CHECK(figure(report, "main_under_4_share") <= 0.10);
+        CHECK(figure(report, "dark_panel_share") <= 0.02);
+        CHECK(figure(report, "sound_on_shot_share") >= 0.9);
+        CHECK(figure(report, "kills_with_shot_share") >= 0.9);
+        CHECK(figure(report, pov) >= 0.15);  // of its pixels in its colour's hue
       }
       // The detailed level shows the key beats; level 1 spans the story in two pages or fewer.
       const std::string& detailed = reports[3];
