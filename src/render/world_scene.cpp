@@ -163,7 +163,6 @@ RenderScene sceneFromWorld(const world::World& world, const world::Mesh& mesh) {
 
   std::map<int, int> spritePictureOfTexture;
   for (const auto& [name, sprite] : textures.sprites) {
-    if (name.find('@') != std::string::npos) continue;  // colour copies: the renderer translates
     for (size_t f = 0; f < sprite.frames.size(); ++f) {
       const world::SpriteFrame& frame = sprite.frames[f];
       if (frame.texture[0] == world::kNoTexture) continue;
