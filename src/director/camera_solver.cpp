@@ -325,7 +325,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     std::vector<int> counts(session_.entities.size() + 1, 0);
 
     // A shot is told by the shooter and its target in one picture.
-    const bool firing = frame.idiom == "firing" && !frame.soundEffect.empty();
+    const bool firing = isShot(frame);
     auto judge = [&](CandidateCamera& candidate, double bonus) {
       if (!lineKey.empty() && remembered != memory.sides.end()) {
         const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
@@ -441,8 +441,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     // What must stay in the picture with the subject: the one it acts on (the target of a
     // shot, the item picked up), not the one it speaks to (that is the reverse shot's) nor
     // the killer of a victim shown falling (the frame before showed it striking).
-    const bool fall =
-        (frame.idiom == "firing" && frame.soundEffect.empty()) || frame.idiom == "death";
+    const bool fall = (frame.idiom == "firing" && !isShot(frame)) || frame.idiom == "death";
     const int with = !secondaries.empty() && shot != Shot::kCloseUp && !frame.frontView && !fall
                          ? secondaries.front()
                          : -1;

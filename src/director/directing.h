@@ -73,6 +73,12 @@ struct FrameDirective {
   bool operator==(const FrameDirective&) const = default;
 };
 
+// Whether the frame is the shot of the firing idiom (the shooter firing at the one aimed at),
+// not its outcome on the one hit: the shot opens the exchange, subject to subject.
+inline bool isShot(const FrameDirective& frame) {
+  return frame.idiom == "firing" && frame.transition == Transition::kSubject;
+}
+
 struct SceneDirective {
   int number = 0;                      // the scene's number in the scened log
   int start = 0;                       // first tick

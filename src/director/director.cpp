@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "director/frame_rules.h"
+#include "director/idioms.h"
 #include "director/key_beats.h"
 #include "director/naming.h"
 #include "director/wording.h"
@@ -628,6 +629,11 @@ class StoryDirector {
       const int tick = count == 1 ? cast.tick : cast.tick + idiom.span * i / (count - 1);
       FrameDirective frame = fromTemplate(idiom, look, cast, tick);
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
+      if (i == 0 && cast.actor >= 0)  // the blow: its cry
+        frame.soundEffect =
+            deathCryFor(session_.entities[static_cast<size_t>(cast.actor)].entityClass == "player"
+                            ? "player"
+                            : session_.entities[static_cast<size_t>(cast.actor)].kind);
       frames.push_back(std::move(frame));
     }
   }

@@ -82,6 +82,14 @@ bool isOneLine(const std::vector<FrameDirective>& frames, size_t i) {
          (i + 1 == frames.size() || !frames[i + 1].continued);
 }
 
+// The cry of an entity going down.
+std::string deathCryOf(const Session& session, const std::string& id) {
+  const int entity = session.findEntity(id);
+  if (entity < 0) return deathCryFor("");
+  const Entity& e = session.entities[static_cast<size_t>(entity)];
+  return deathCryFor(e.entityClass == "player" ? "player" : e.kind);
+}
+
 // "Green fires the shotgun at two imps"
 std::string firesAt(const Session& session, const std::string& killer, const std::string& weapon,
                     const std::vector<std::string>& victims) {
@@ -167,6 +175,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     if (fall) {
       FrameDirective& frame = frames[*fall];
       frame.tick = kill.tick + rules.fallDelay;
+      frame.transition = Transition::kAction;  // the outcome, not a shot
       if (frame.main != kill.victim) {
         frame.idiom = "firing";
         frame.main = kill.victim;
@@ -176,6 +185,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
           capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
     }
     const int fallTick = fall ? frames[*fall].tick : kill.tick + rules.fallDelay;
+    const std::string cry = deathCryOf(session, kill.victim);
     // Falls close together are one frame: the later victim joins the frame before.
     if (lastFall && fallTick - at(*lastFall).tick <= rules.mergeGap &&
         at(*lastFall).secondary.size() < rules.victimsPerFrame && at(*lastFall).idiom == "firing") {
@@ -189,6 +199,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
       continue;
     }
     lastFall = keep(fall, fightFrame(session, kill, false, fallTick));
+    at(*lastFall).soundEffect = cry;
   }
   for (FrameDirective& frame : added) {
     frames.push_back(std::move(frame));

@@ -170,4 +170,30 @@ std::string soundEffectFor(const std::string& weapon) {
   return found != effects.end() ? found->second : "BANG!";
 }
 
+std::string deathCryFor(const std::string& kind) {
+  static const std::map<std::string, std::string> cries = {
+      {"player", "AAAGH!"},
+      {"zombieman", "URK!"},
+      {"shotgun guy", "AAARGH!"},
+      {"heavy weapon dude", "AAARGH!"},
+      {"wolfenstein ss", "MEIN LEBEN!"},
+      {"imp", "SKREEE!"},
+      {"demon", "GROOAR!"},
+      {"spectre", "GROOAR!"},
+      {"lost soul", "FWOOMP!"},
+      {"cacodemon", "BLORRGH!"},
+      {"hell knight", "RAAARGH!"},
+      {"baron of hell", "RAAARGH!"},
+      {"revenant", "KRRRAK!"},
+      {"mancubus", "HUUURGH!"},
+      {"arachnotron", "SKRRRK!"},
+      {"pain elemental", "SKREEE!"},
+      {"arch-vile", "GHAAAH!"},
+      {"spider mastermind", "SKRRRAAK!"},
+      {"cyberdemon", "RRROOOAAR!"},
+  };
+  const auto found = cries.find(kind);
+  return found != cries.end() ? found->second : "AAARGH!";
+}
+
 }  // namespace gamecomic::director

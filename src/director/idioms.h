@@ -81,4 +81,8 @@ const std::vector<Idiom>& defaultIdioms();
 // A sound effect for a weapon's shot ("BLAM!" for the pistol, "KRAK!" for the shotgun …).
 std::string soundEffectFor(const std::string& weapon);
 
+// The cry of a body going down, by its kind ("imp"; "player" for a player): lettered at the
+// victim in the frame of its fall, so that a kill reads as one.
+std::string deathCryFor(const std::string& kind);
+
 }  // namespace gamecomic::director

@@ -46,7 +46,7 @@ void nameOnFirstAppearance(DirectingScript& script, const Session& session) {
       }
       // Words of its own already fill the panel: more would push them into a second one.
       if (!frame.caption.empty() || !frame.balloons.empty() || !main || !other) continue;
-      const bool shot = frame.idiom == "firing" && !frame.soundEffect.empty();
+      const bool shot = isShot(frame);
       if (shot && other->entityClass == "monster" && !other->kind.empty() &&
           named.insert(other->kind).second) {
         frame.caption = entityName(session, session.findEntity(frame.main)) + " opens fire on " +

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "director/directing_io.h"
+#include "director/idioms.h"
 #include "director/story_fixture.h"
 #include "director/wording.h"
 
@@ -621,6 +622,9 @@ TEST_CASE("no kill is told by a body alone: a kill with no shot in the log is fr
   CHECK(fight[1]->tick > 300);
   CHECK(fight[1]->main == "m1");
   CHECK(fight[1]->description == "The imp goes down");
+  CHECK(fight[1]->soundEffect == deathCryFor("imp"));  // its cry, lettered at it
+  CHECK(isShot(*fight[0]));
+  CHECK_FALSE(isShot(*fight[1]));
 }
 
 TEST_CASE(
