@@ -1,6 +1,7 @@
 # world: Doom WAD maps as data: lumps, textures, 3D mesh, zones, spatial queries, nav graph, and
 # the map as it stands at a tick of a session.
 add_library(gc_world
+  level_names.cpp
   line_specials.cpp
   map.cpp
   map_at_tick.cpp

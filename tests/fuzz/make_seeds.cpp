@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "world/wad_builder.h"
 
@@ -35,6 +36,11 @@ int main(int argc, char** argv) {
   auto lumps = drawableLumps();
   for (const auto& map : {doom1.lumps("E1M1"), room.lumps("E1M2")})
     lumps.insert(lumps.end(), map.begin(), map.end());
+  // The levels' names, in a DEHACKED lump's BEX strings.
+  const std::string dehacked =
+      "Patch File for DeHackEd v3.0\n[STRINGS]\n# names\nHUSTR_E1M1 = C1M1: Outer \\\n"
+      "  Prison\nHUSTR_E1M2 = E1M2\nThing 1\nHUSTR_1 = MAP01: Hydroelectric Plant\n";
+  lumps.push_back({"DEHACKED", {dehacked.begin(), dehacked.end()}});
   write(dir / "two-maps.wad", makeWad(lumps, "IWAD"));
   return 0;
 }
