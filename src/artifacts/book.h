@@ -87,6 +87,7 @@ struct Book {
   std::string title;
   std::string session;
   std::string map;
+  std::string levelName;  // the map's name in its WAD, from panels.xml; empty: none
   std::string pov;
   std::string povName;
   int levelOfDetail = 0;

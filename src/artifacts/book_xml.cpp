@@ -126,6 +126,7 @@ void writeBook(const Book& book, const std::filesystem::path& path) {
   out.PushAttribute("title", book.title.c_str());
   out.PushAttribute("session", book.session.c_str());
   out.PushAttribute("map", book.map.c_str());
+  if (!book.levelName.empty()) out.PushAttribute("level-name", book.levelName.c_str());
   out.PushAttribute("pov", book.pov.c_str());
   out.PushAttribute("pov-name", book.povName.c_str());
   out.PushAttribute("lod", book.levelOfDetail);
@@ -209,6 +210,7 @@ Book readBook(const std::filesystem::path& path) {
   book.title = fields.text("title");
   book.session = fields.text("session");
   book.map = fields.text("map");
+  book.levelName = fields.text("level-name");
   book.pov = fields.text("pov");
   book.povName = fields.text("pov-name");
   book.levelOfDetail = static_cast<int>(fields.integer("lod", 0, 0, 4));

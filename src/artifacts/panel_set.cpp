@@ -179,6 +179,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
   set.title = fields.text("title");
   set.session = fields.text("session");
   set.map = fields.text("map");
+  set.levelName = fields.text("level-name");
   set.pov = fields.text("pov");
   set.povName = fields.text("pov-name");
   set.levelOfDetail = static_cast<int>(fields.integer("lod", 0, 0, 4));
@@ -232,6 +233,7 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
   out.PushAttribute("title", set.title.c_str());
   out.PushAttribute("session", set.session.c_str());
   out.PushAttribute("map", set.map.c_str());
+  if (!set.levelName.empty()) out.PushAttribute("level-name", set.levelName.c_str());
   out.PushAttribute("pov", set.pov.c_str());
   out.PushAttribute("pov-name", set.povName.c_str());
   out.PushAttribute("lod", set.levelOfDetail);

@@ -99,10 +99,11 @@ struct PanelScene {
 };
 
 struct PanelSet {
-  std::string title;    // the book's title
-  std::string session;  // the session log it came from
-  std::string map;      // MAP01
-  std::string pov;      // point of view entity id
+  std::string title;      // the book's title
+  std::string session;    // the session log it came from
+  std::string map;        // MAP01
+  std::string levelName;  // the map's name in its WAD: "Hydroelectric Plant"; empty: none
+  std::string pov;        // point of view entity id
   std::string povName;
   int levelOfDetail = 0;  // 1..4, 0 for a threshold given directly
   std::string style;      // cartoon, focus

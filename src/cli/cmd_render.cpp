@@ -13,6 +13,7 @@
 #include "publish/publish.h"
 #include "render/gl_context.h"
 #include "render/session_views.h"
+#include "world/level_names.h"
 #include "world/wad_digest.h"
 
 namespace gamecomic::cli {
@@ -54,6 +55,7 @@ void runRender(const RenderOptions& options) {
   }
   const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
+  config.levelName = world::levelName(wad, session.world.map).value_or("");
   render::GlContext context;
   render::SessionViews views(world, session, context);
   ProgressBar bar("render", static_cast<long>(script.frameCount()));

@@ -258,6 +258,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
   book.title = panels.title;
   book.session = panels.session;
   book.map = panels.map;
+  book.levelName = panels.levelName;
   book.pov = panels.pov;
   book.povName = panels.povName;
   book.levelOfDetail = panels.levelOfDetail;

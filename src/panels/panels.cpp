@@ -302,6 +302,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   PanelSet set;
   set.session = std::filesystem::path(script.logPath).filename().string();
   set.map = session.world.map;
+  set.levelName = config.levelName;
   set.pov = script.pov;
   const int pov = session.findEntity(script.pov);
   set.povName = pov >= 0 ? session.entities[static_cast<size_t>(pov)].name : script.pov;

@@ -26,7 +26,8 @@ struct PanelsConfig {
   stylize::StylizeOptions stylize;        // [stylize]
   lettering::LetteringOptions lettering;  // [placement], text from [lettering]
   int jobs = 2;                           // threads for stylization and image writing
-  std::string title;  // the book's title; empty: made from the point of view and level
+  std::string title;      // the book's title; empty: made from the point of view and level
+  std::string levelName;  // the map's name in its WAD (world/level_names.h); empty: none
 };
 
 // Reads [render], [stylize] and [placement] (and the font of [lettering]) of a style sheet.

@@ -31,6 +31,7 @@
 #include "scener/scened_io.h"
 #include "scener/scener.h"
 #include "scener/script_cache.h"
+#include "world/level_names.h"
 #include "world/wad_digest.h"
 #include "world/world.h"
 
@@ -167,6 +168,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   const publish::PublishStyle publishStyle = publish::readPublishStyle(sheet);
   const world::Wad wad = world::wadOfSession(session, request.log, request.wad, request.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
+  panelsConfig.levelName = world::levelName(wad, session.world.map).value_or("");
 
   // One run at a time in a folder: a second one would mix its books with this one's.
   std::error_code error;

@@ -425,6 +425,25 @@ TEST_CASE("panels.xml reads back as it was written") {
   CHECK(readWholeFile(dir / "panels.xml") == readWholeFile(dir / "again.xml"));
 }
 
+TEST_CASE("the level's name goes from panels.xml to book.xml, and an absent one is none") {
+  const auto dir = testing::scratchDir("layout-level-name");
+  testing::makeSyntheticPanels(dir / "named",
+                               {.panels = 4, .levelName = "Hydroelectric Plant & \"Dam\""});
+  const PanelSet named = readPanelSet(dir / "named" / "panels.xml");
+  CHECK(named.levelName == "Hydroelectric Plant & \"Dam\"");
+  writeBook(layout::layoutBook(named, styleNamed("classic"), 1), dir / "named.xml");
+  CHECK(readBook(dir / "named.xml").levelName == named.levelName);
+
+  testing::makeSyntheticPanels(dir / "unnamed", {.panels = 4});
+  const std::string xml = readWholeFile(dir / "unnamed" / "panels.xml");
+  CHECK(xml.find("level-name") == std::string::npos);
+  const PanelSet unnamed = readPanelSet(dir / "unnamed" / "panels.xml");
+  CHECK(unnamed.levelName.empty());
+  writeBook(layout::layoutBook(unnamed, styleNamed("classic"), 1), dir / "unnamed.xml");
+  CHECK(readWholeFile(dir / "unnamed.xml").find("level-name") == std::string::npos);
+  CHECK(readBook(dir / "unnamed.xml").levelName.empty());
+}
+
 TEST_CASE("an unknown attribute in book.xml is an error at its line with a suggestion") {
   const auto dir = testing::scratchDir("layout-bad");
   writeFileAtomically(

@@ -129,6 +129,7 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir,
   set.title = "Green in MAP01" + hostile;
   set.session = "session.xml";
   set.map = "MAP01";
+  set.levelName = options.levelName;
   set.pov = "green";
   set.povName = "Green" + hostile;
   set.levelOfDetail = 2;

@@ -19,6 +19,7 @@ struct SyntheticPanelsOptions {
   uint64_t seed = 1;
   // Names and words with markup and PDF string syntax in them, to check they stay text.
   bool hostileText = false;
+  std::string levelName;  // the map's name in its WAD; empty: none
 };
 
 // Writes the images and panels.xml into dir (created) and returns the set.
