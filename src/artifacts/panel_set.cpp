@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -149,6 +150,18 @@ void writeRect(tinyxml2::XMLPrinter& out, const Rect& rect) {
 }
 
 }  // namespace
+
+std::string placeWords(std::string_view levelName, std::string_view map) {
+  if (levelName.empty()) return std::string(map);
+  // A name that has its article, or is a name with a number ("Area 51"), takes none.
+  std::string start;
+  for (const char c : levelName.substr(0, 4))
+    start += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool takesNone = start.starts_with("the ") || start.starts_with("a ") ||
+                         start.starts_with("an ") ||
+                         (levelName.back() >= '0' && levelName.back() <= '9');
+  return (takesNone ? "" : "the ") + bidiIsolated(levelName);
+}
 
 const char* panelTypeLetter(PanelType type) {
   return kTypeLetters[static_cast<size_t>(type)].c_str();

@@ -308,10 +308,12 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   set.povName = pov >= 0 ? session.entities[static_cast<size_t>(pov)].name : script.pov;
   set.levelOfDetail = script.level;
   set.style = stylize::styleName(config.stylize.style);
+  // The title a reader is told: who, and where as the WAD names it ("Green in the Hydroelectric
+  // Plant"); the level of detail is the cover's to say.
+  const std::string place = placeWords(set.levelName, set.map);
   set.title = !config.title.empty() ? config.title
-              : script.level > 0
-                  ? fmt::format("{}'s story, level {}", bidiIsolated(set.povName), script.level)
-                  : fmt::format("{}'s story", bidiIsolated(set.povName));
+              : place.empty()       ? fmt::format("{}'s story", bidiIsolated(set.povName))
+                                    : fmt::format("{} in {}", bidiIsolated(set.povName), place);
 
   std::vector<std::string> entityIds;
   for (const Entity& entity : session.entities) entityIds.push_back(entity.id);

@@ -318,6 +318,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   const fs::path incoming = request.output / ".incoming";
   fs::remove_all(incoming);
   std::vector<std::string> keywords = {session.world.map, session.world.wad};
+  if (!panelsConfig.levelName.empty()) keywords.push_back(panelsConfig.levelName);
   for (const auto& player : record.players)
     keywords.push_back(player.name.empty() ? player.id : player.name);
   std::string profileWarning;

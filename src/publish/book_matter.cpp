@@ -35,6 +35,17 @@ void showText(cairo_t* cr, PangoLayout* layout, const Rect& box, const Color& in
   pango_cairo_show_layout(cr, layout);
 }
 
+// "Played on 14 March 2026" for the session's date; "" when it is unknown.
+std::string playedWords(const std::string& date) {
+  static const char* const kMonths[] = {"January",   "February", "March",    "April",
+                                        "May",       "June",     "July",     "August",
+                                        "September", "October",  "November", "December"};
+  if (!isIsoDate(date)) return "";
+  const int month = std::stoi(date.substr(5, 2));
+  const int day = std::stoi(date.substr(8, 2));
+  return "Played on " + std::to_string(day) + " " + kMonths[month - 1] + " " + date.substr(0, 4);
+}
+
 // The largest size up to `size` at which the layout fits the box's height.
 double fitSize(PangoLayout* layout, const std::string& families, double size, bool bold,
                const Rect& box) {
@@ -53,34 +64,27 @@ double fitSize(PangoLayout* layout, const std::string& families, double size, bo
 }  // namespace
 
 std::string PagePainter::creditsMarkup() const {
-  std::string credits;
-  const std::string accent = hexOf(style_.titleAccent);
-  auto line = [&](const std::string& label, const std::string& value) {
-    if (value.empty()) return;
-    credits += std::string(credits.empty() ? "" : "\n") + "<span foreground=\"#" + accent +
-               "\" weight=\"bold\">" + label + "</span>  " + escaped(value);
-  };
-  line("POINT OF VIEW", book_.povName.empty() ? book_.pov : book_.povName);
-  line("MAP", book_.map);
-  line("SESSION", book_.session);
-  line("DETAIL", levelOfDetailWords(book_.levelOfDetail));
-  if (!book_.scenes.empty()) line("SCENES", std::to_string(book_.scenes.size()));
+  std::string credits = "<span foreground=\"#" + hexOf(style_.titleAccent) + "\" weight=\"bold\">" +
+                        escaped(levelOfDetailTitle(book_.levelOfDetail)) + "</span>";
+  const std::string played = playedWords(book_.date);
+  if (!played.empty())
+    credits += "\n<span size=\"smaller\" weight=\"normal\">" + escaped(played) + "</span>";
   return credits;
 }
 
 std::string PagePainter::summary() const {
-  const std::string who = bidiIsolated(book_.povName.empty() ? book_.pov : book_.povName);
-  std::string text = who + "'s story of " +
-                     (book_.session.empty() ? std::string("a game session") : book_.session) +
-                     (book_.map.empty() ? "" : " on " + book_.map) + ", " +
-                     levelOfDetailWords(book_.levelOfDetail) + ".";
+  std::string text = storyWords(book_);
+  // Where its scenes are: "In the courtyard, in the hangar and in the armory."
   std::vector<std::string> scenes;
   for (const PanelScene& scene : book_.scenes) {
-    if (!scene.title.empty()) scenes.push_back(scene.title);
+    if (scene.title.empty()) continue;
+    scenes.push_back(scene.title);
+    if (scenes.size() > 1 && scenes.back().starts_with("In ")) scenes.back()[0] = 'i';
   }
   if (!scenes.empty()) {
-    text += " " + std::to_string(scenes.size()) + (scenes.size() == 1 ? " scene: " : " scenes: ") +
-            join(scenes, "; ") + ".";
+    const std::string last = scenes.back();
+    scenes.pop_back();
+    text += " " + (scenes.empty() ? last : join(scenes, ", ") + " and " + last) + ".";
   }
   return text;
 }
@@ -103,7 +107,6 @@ void PagePainter::paintEndPage(cairo_t* cr) const {
   LayoutPtr details =
       makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font), 10, false, false);
   pango_layout_set_markup(details.get(), credits.c_str(), -1);
-  pango_layout_set_attributes(details.get(), nullptr);
   pango_layout_set_alignment(details.get(), PANGO_ALIGN_CENTER);
   showText(cr, details.get(),
            Rect{live.x + live.width * 0.1, heading.bottom() + 12, live.width * 0.8, 0}, ink);
@@ -151,7 +154,6 @@ void PagePainter::paintCoverSpread(cairo_t* cr, const BookPage& title, double sp
   LayoutPtr details =
       makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font), 10, true, false);
   pango_layout_set_markup(details.get(), creditsMarkup().c_str(), -1);
-  pango_layout_set_attributes(details.get(), nullptr);
   pango_layout_set_width(details.get(), static_cast<int>(back.width * PANGO_SCALE));
   const double detailsHeight = extentOf(details.get()).height;
   showText(cr, details.get(), Rect{back.x, back.bottom() - detailsHeight, back.width, 0},

@@ -42,8 +42,8 @@ std::string joinUnique(const std::vector<std::string>& values) {
 // What both the ComicInfo.xml and the ComicBookInfo of the ZIP comment say.
 struct ComicMetadata {
   std::string who;     // the point of view's name
-  std::string title;   // the level's name
-  std::string series;  // one per session and point of view: "MAP01: Green"
+  std::string title;   // the book's, as its cover and its PDF say it
+  std::string series;  // one per session and point of view: "Hydroelectric Plant: Green"
   std::string summary;
   std::vector<std::string> characters;  // names, the point of view first
   std::vector<std::string> locations;   // zone names, as the scenes go
@@ -52,17 +52,13 @@ struct ComicMetadata {
 ComicMetadata comicMetadata(const Book& book) {
   ComicMetadata meta;
   meta.who = bidiIsolated(book.povName.empty() ? book.pov : book.povName);
-  meta.title = book.levelOfDetail > 0 ? levelOfDetailWords(book.levelOfDetail)
-               : book.title.empty()   ? std::string("A GameComic")
-                                      : book.title;
-  if (!meta.title.empty() && meta.title[0] >= 'a' && meta.title[0] <= 'z')
-    meta.title[0] = static_cast<char>(meta.title[0] - 'a' + 'A');  // "Level 2 of 4: …"
-
-  meta.series = (book.map.empty() ? std::string("GameComic") : book.map) + ": " + meta.who;
-  meta.summary = meta.who + "'s story of " +
-                 (book.session.empty() ? std::string("a game session") : book.session) +
-                 (book.map.empty() ? "" : " on " + book.map) + ", " +
-                 levelOfDetailWords(book.levelOfDetail) + ".";
+  meta.title = book.title.empty() ? std::string("A GameComic") : book.title;
+  // The level's name where the WAD gives one, else the map's id ("MAP01: Green").
+  const std::string place = !book.levelName.empty() ? bidiIsolated(book.levelName)
+                            : !book.map.empty()     ? book.map
+                                                    : std::string("GameComic");
+  meta.series = place + ": " + meta.who;
+  meta.summary = storyWords(book);
   meta.characters.push_back(meta.who);
   for (const auto& page : book.pages) {
     for (const auto& row : page.rows) {
@@ -83,7 +79,7 @@ ComicMetadata comicMetadata(const Book& book) {
 std::string comicBookInfo(const Book& book, const PublishStyle& style, const BookDate& date) {
   const ComicMetadata meta = comicMetadata(book);
   std::string tags;
-  for (const std::string& tag : {std::string("GameComic"), book.map, style.genre}) {
+  for (const std::string& tag : {std::string("GameComic"), book.map, book.levelName, style.genre}) {
     if (!tag.empty()) tags += (tags.empty() ? "" : ", ") + jsonQuoted(tag);
   }
   std::string json = "{\"appID\": \"GameComic\", \"lastModified\": " + jsonQuoted(date.iso()) +

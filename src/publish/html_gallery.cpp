@@ -87,9 +87,7 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
     mustache::data line;
     line.set("seen",
              "The title page: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
-                 ". " + speakerName(book, book.pov) + "'s story" +
-                 (book.map.empty() ? "" : " on " + book.map) + ", " +
-                 levelOfDetailWords(book.levelOfDetail) + ".");
+                 ". " + storyWords(book));
     line.set("said", mustache::data{mustache::data::type::list});
     lines.push_back(line);
   }
@@ -256,9 +254,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
   setCommon(data, book, style);
   data.set("firstPage", pages.front().file);
   data.set("about", "Everything the book shows and says, page by page, in reading order. " +
-                        speakerName(book, book.pov) + "'s story" +
-                        (book.map.empty() ? "" : " on " + book.map) + ", " +
-                        levelOfDetailWords(book.levelOfDetail) + ".");
+                        storyWords(book));
   mustache::data pageList{mustache::data::type::list};
   for (const auto& page : pages) {
     mustache::data item;
@@ -300,7 +296,11 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
     for (const PublishedBook* book : list) {
       mustache::data item;
       item.set("title", book->title.empty() ? "A GameComic" : book->title);
-      item.set("level", levelOfDetailWords(book->levelOfDetail));
+      // Every level of a point of view has the same title: its words tell them apart.
+      item.set("level", levelOfDetailTitle(book->levelOfDetail) +
+                            (book->levelOfDetail > 0
+                                 ? " (level " + std::to_string(book->levelOfDetail) + " of 4)"
+                                 : ""));
       item.set("pages", std::to_string(book->pageCount));
       item.set("reader", book->reader);
       item.set("transcript", book->transcript);
@@ -309,7 +309,7 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
       item.set("thumbnailHeight", std::to_string(book->thumbnailHeight));
       item.set("alt", "Cover of " +
                           (book->title.empty() ? std::string("A GameComic") : book->title) + ", " +
-                          levelOfDetailWords(book->levelOfDetail));
+                          levelOfDetailPhrase(book->levelOfDetail));
       if (!book->pdf.empty()) item.set("pdf", book->pdf);
       if (!book->cbz.empty()) item.set("cbz", book->cbz);
       items.push_back(item);

@@ -5,12 +5,14 @@
 #include <pango/pangocairo.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <memory>
 #include <set>
 
 #include "core/hash.h"
 #include "core/random.h"
+#include "core/text.h"
 #include "publish/pango_text.h"
 
 namespace gamecomic::publish {
@@ -107,19 +109,32 @@ void paintLines(cairo_t* cr, PangoLayout* layout, double cx, double cy, const Co
 
 }  // namespace
 
-std::string levelOfDetailWords(int level) {
+std::string levelOfDetailTitle(int level) {
   switch (level) {
     case 1:
-      return "level 1 of 4: the highlights";
+      return "The highlights";
     case 2:
-      return "level 2 of 4: a short telling";
+      return "The short telling";
     case 3:
-      return "level 3 of 4: the full story";
+      return "The full story";
     case 4:
-      return "level 4 of 4: in every detail";
+      return "Every moment";
     default:
-      return "a threshold of its own";
+      return "A telling of its own";
   }
+}
+
+std::string levelOfDetailPhrase(int level) {
+  std::string phrase = levelOfDetailTitle(level);
+  phrase[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(phrase[0])));
+  return phrase;
+}
+
+std::string storyWords(const Book& book) {
+  const std::string place = placeWords(book.levelName, book.map);
+  return bidiIsolated(book.povName.empty() ? book.pov : book.povName) + "'s story" +
+         (place.empty() ? "" : " in " + place) + ", " + levelOfDetailPhrase(book.levelOfDetail) +
+         ".";
 }
 
 PagePainter::PagePainter(const Book& book, const PublishStyle& style) : book_(book), style_(style) {
@@ -526,16 +541,17 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
     cairo_restore(cr);
   }
 
-  // The credits: what this book is, in a caption box under the art.
+  // What this book is for a reader (the level of detail, when it was played), in a caption box
+  // under the art.
   const double artBottom = page.art.empty() ? live.y + titleBand : page.art.front().rect.bottom();
   const double boxTop = artBottom + live.height * 0.04;
   const double boxHeight = live.bottom() - boxTop;
   if (boxHeight > 24) {
     const std::string credits = creditsMarkup();
     LayoutPtr layout = makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font),
-                                  std::min(11.0, boxHeight / 7), true, false);
+                                  std::min(18.0, boxHeight / 3), true, false);
     pango_layout_set_markup(layout.get(), credits.c_str(), -1);
-    pango_layout_set_attributes(layout.get(), nullptr);
+    pango_layout_set_alignment(layout.get(), PANGO_ALIGN_CENTER);
     pango_layout_set_width(layout.get(), static_cast<int>((live.width - 24) * PANGO_SCALE));
     const Extent extent = extentOf(layout.get());
     const double height = std::min(boxHeight, extent.height + 16);

@@ -54,10 +54,11 @@ class PagePainter {
   void paintFolio(cairo_t* cr, const BookPage& page) const;
   // The end page that pads a printed book: "The end" and the book's details.
   void paintEndPage(cairo_t* cr) const;
-  // The book's details as Pango markup, each label in the accent colour: point of view, map,
-  // session, level of detail, scenes.
+  // What the cover says under its art, as Pango markup: the level of detail for a reader, in
+  // the accent colour ("The short telling"), and when the session was played, when known.
   std::string creditsMarkup() const;
-  // "Green's story of session.xml on MAP01, level 2 of 4: a short telling. 3 scenes: …"
+  // "Green's story in the Hydroelectric Plant, the short telling. In the courtyard, in the
+  // hangar and in the armory."
   std::string summary() const;
 
   const Book& book_;
@@ -73,7 +74,13 @@ class PagePainter {
 cairo_surface_t* rasterizeCrop(cairo_surface_t* image, const BookPanel& panel, double dpi,
                                const Color& paper, bool grayscale);
 
-// "Level 2 of 4: a short telling".
-std::string levelOfDetailWords(int level);
+// The level of detail as the cover tells a reader: "The highlights", "The short telling", "The
+// full story", "Every moment"; "A telling of its own" for a threshold given directly.
+std::string levelOfDetailTitle(int level);
+// The same inside a sentence: "the short telling".
+std::string levelOfDetailPhrase(int level);
+// The book in a sentence, for a reader: "Green's story in the Hydroelectric Plant, the short
+// telling." (the map's id only where the WAD names no level: "in MAP11").
+std::string storyWords(const Book& book);
 
 }  // namespace gamecomic::publish

@@ -539,8 +539,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
                       stem + "-cover", published.files, tilesPrefix);
           cover.id = "cover";
           cover.alt = "Cover: " + (book.title.empty() ? std::string("A GameComic") : book.title) +
-                      ", " + bidiIsolated(book.povName.empty() ? book.pov : book.povName) +
-                      "'s story on " + book.map + ", " + levelOfDetailWords(book.levelOfDetail);
+                      ". " + storyWords(book);
           reader.panels.push_back(std::move(cover));
         } else {
           int number = 0;

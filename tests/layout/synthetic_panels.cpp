@@ -126,7 +126,8 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir,
   PanelSet set;
   const std::string hostile =
       options.hostileText ? " <script>alert('x')</script> (a \\ b) & \"q\"" : "";
-  set.title = "Green in MAP01" + hostile;
+  set.title = (options.levelName.empty() ? "Green in MAP01" : "Green in the " + options.levelName) +
+              hostile;
   set.session = "session.xml";
   set.map = "MAP01";
   set.levelName = options.levelName;

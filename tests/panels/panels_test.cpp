@@ -68,7 +68,7 @@ TEST_CASE("every frame becomes a picture, its entity mask and a panel of panels.
   const PanelSet set = makePanels(script, session, views, smallPanels(), dir);
 
   REQUIRE(set.panels.size() == 2);
-  CHECK(set.title == "Green's story, level 2");
+  CHECK(set.title == "Green in MAP01");  // the WAD names no level
   CHECK(set.pov == "green");
   for (const Panel& panel : set.panels) {
     CHECK(fs::file_size(dir / panel.image) > 0);
@@ -88,6 +88,25 @@ TEST_CASE("every frame becomes a picture, its entity mask and a panel of panels.
   const PanelSet read = readPanelSet(dir / "panels.xml");
   CHECK(read.panels.size() == 2);
   CHECK(read.panels[0].image == set.panels[0].image);
+}
+
+TEST_CASE("the book's title names the point of view and the level as its WAD names it") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  const fs::path dir = testing::scratchDir("panels-title");
+  PanelsConfig config = smallPanels();
+  config.levelName = "Hydroelectric Plant";
+  const PanelSet set = makePanels(scriptOf({frameAt(0, "green")}), session, views, config, dir);
+  CHECK(set.title == "Green in the Hydroelectric Plant");
+  CHECK(set.levelName == "Hydroelectric Plant");
+  CHECK(readPanelSet(dir / "panels.xml").levelName == "Hydroelectric Plant");
+  // A name with its article, or a number at its end, takes no other.
+  config.levelName = "The Citadel";
+  CHECK(makePanels(scriptOf({frameAt(0, "green")}), session, views, config, dir).title ==
+        "Green in The Citadel");
+  config.levelName = "Fortress 31";
+  CHECK(makePanels(scriptOf({frameAt(0, "green")}), session, views, config, dir).title ==
+        "Green in Fortress 31");
 }
 
 TEST_CASE("a first-person frame leaves out whoever it looks out of") {

@@ -109,6 +109,18 @@ TEST_CASE("a simulated session becomes books in every format, the same bytes wit
     CHECK(fs::exists(dir / "first" / file));
   }
   CHECK(run("qpdf --check '" + (dir / "first/green-lod3/green-lod3.pdf").string() + "'") == 0);
+  // The cover names the level as Freedoom names MAP01, and no file or map id.
+  const auto [coverStatus, coverText] = testing::runCommand(
+      "pdftotext -f 1 -l 1 '" + (dir / "first/green-lod1/green-lod1.pdf").string() + "' -");
+  std::string cover;  // its words, whatever lines the title was set in
+  std::istringstream coverWords(coverText);
+  for (std::string word; coverWords >> word;) cover += (cover.empty() ? "" : " ") + word;
+  INFO(coverText);
+  CHECK(coverStatus == 0);
+  CHECK(cover.find("Green in the Hydroelectric Plant") != std::string::npos);
+  CHECK(cover.find("The highlights") != std::string::npos);
+  CHECK(cover.find(".xml") == std::string::npos);
+  CHECK(cover.find("MAP01") == std::string::npos);
   // The reader names speakers by name, never by id, and has no link to nowhere.
   int readerPages = 0, lettered = 0;
   for (const auto& entry : fs::directory_iterator(dir / "first/green-lod3/reader")) {

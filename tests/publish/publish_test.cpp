@@ -57,11 +57,13 @@ struct Published {
 
 Published publishWith(const std::string& styleName, const std::string& scratch,
                       bool hostile = false, int lod = 2,
-                      const std::vector<publish::LevelLink>& levels = {}) {
+                      const std::vector<publish::LevelLink>& levels = {},
+                      const std::string& levelName = "") {
   Published out;
   out.root = testing::scratchDir(scratch);
-  out.panels = testing::makeSyntheticPanels(out.root / "panels",
-                                            {.panels = 26, .scenes = 3, .hostileText = hostile});
+  out.panels = testing::makeSyntheticPanels(
+      out.root / "panels",
+      {.panels = 26, .scenes = 3, .hostileText = hostile, .levelName = levelName});
   out.panels.levelOfDetail = lod;
   const StyleSheet sheet = StyleSheet::load(styleName, {kStyles});
   out.book = layout::layoutBook(out.panels, layout::readLayoutStyle(sheet), 1);
@@ -221,7 +223,8 @@ TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
   CHECK(box[2] == Approx(2 * 477 + spine + 2 * 9).margin(0.01));
   CHECK(box[3] == Approx(738 + 2 * 9).margin(0.01));
   const Shell back = shell("pdftotext " + quoted(cover) + " -");
-  CHECK(back.output.find("story of") != std::string::npos);  // the summary on the back
+  CHECK(back.output.find("Green's story in MAP01, the short telling.") !=
+        std::string::npos);  // the summary on the back
 }
 
 TEST_CASE("every font in the PDF is embedded") {
@@ -408,7 +411,7 @@ TEST_CASE("Calibre reads the CBZ's title, series and number, author and tags") {
   INFO(meta.output);
   REQUIRE(meta.status == 0);
   CHECK(meta.output.find("Series              : MAP01: Green #2") != std::string::npos);
-  CHECK(meta.output.find("Title               : Level 2") != std::string::npos);
+  CHECK(meta.output.find("Title               : Green in MAP01\n") != std::string::npos);
   CHECK(meta.output.find("Author(s)           : GameComic\n") != std::string::npos);
   CHECK(meta.output.find("Tags                : GameComic, MAP01") != std::string::npos);
   CHECK(meta.output.find("Comments            : Green") != std::string::npos);
@@ -468,6 +471,42 @@ TEST_CASE("the CBZ lists its pages in order, stored, with a ComicInfo.xml the sc
     CHECK(xml.find(style == "manga" ? "<Manga>YesAndRightToLeft</Manga>" : "<Manga>No</Manga>") !=
           std::string::npos);
   }
+}
+
+TEST_CASE("the cover names the point of view and the level, and the telling for a reader") {
+  const Published p =
+      publishWith("classic", "publish-level-name", false, 2, {}, "Hydroelectric Plant");
+  const Shell cover = shell("pdftotext -f 1 -l 1 " + quoted(pdfOf(p)) + " -");
+  INFO(cover.output);
+  REQUIRE(cover.status == 0);
+  // The title as it is set, two lines or one; the words under the art.
+  std::string words;
+  std::istringstream in(cover.output);
+  for (std::string word; in >> word;) words += (words.empty() ? "" : " ") + word;
+  CHECK(lower(words) ==
+        "green in the hydroelectric plant the short telling played on 14 march 2026");
+  for (const char* absent : {".xml", "MAP01", "map01", "SCENES", "SESSION", "level 2"})
+    CHECK(cover.output.find(absent) == std::string::npos);
+  // Its title is the book's everywhere: the PDF, the comic library's metadata, the gallery.
+  const Shell info = shell("pdfinfo " + quoted(pdfOf(p)));
+  CHECK(field(info.output, "Title") == "Green in the Hydroelectric Plant");
+  const std::string xml = zipEntry(p.bookDir / (p.result.id + ".cbz"), "ComicInfo.xml");
+  CHECK(xml.find("<Title>Green in the Hydroelectric Plant</Title>") != std::string::npos);
+  CHECK(xml.find("<Series>Hydroelectric Plant: Green</Series>") != std::string::npos);
+  CHECK(
+      xml.find("<Summary>Green's story in the Hydroelectric Plant, the short telling.</Summary>") !=
+      std::string::npos);
+  const std::string gallery = readWholeFile(p.root / "out" / "index.html");
+  CHECK(gallery.find(">Green in the Hydroelectric Plant</a></h3>") != std::string::npos);
+  CHECK(gallery.find("The short telling (level 2 of 4)") != std::string::npos);
+}
+
+TEST_CASE("a cover whose WAD names no level names the map") {
+  const Shell cover = shell("pdftotext -f 1 -l 1 " + quoted(pdfOf(published("classic"))) + " -");
+  INFO(cover.output);
+  CHECK(cover.output.find("Green in MAP01") != std::string::npos);
+  CHECK(cover.output.find("The short telling") != std::string::npos);
+  CHECK(cover.output.find(".xml") == std::string::npos);
 }
 
 TEST_CASE("the test schema refuses ComicInfo elements out of order") {
