@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <cctype>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -150,6 +151,18 @@ void writeRect(tinyxml2::XMLPrinter& out, const Rect& rect) {
 
 }  // namespace
 
+std::string placeWords(std::string_view levelName, std::string_view map) {
+  if (levelName.empty()) return std::string(map);
+  // A name that has its article, or is a name with a number ("Area 51"), takes none.
+  std::string start;
+  for (const char c : levelName.substr(0, 4))
+    start += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool takesNone = start.starts_with("the ") || start.starts_with("a ") ||
+                         start.starts_with("an ") ||
+                         (levelName.back() >= '0' && levelName.back() <= '9');
+  return (takesNone ? "" : "the ") + bidiIsolated(levelName);
+}
+
 const char* panelTypeLetter(PanelType type) {
   return kTypeLetters[static_cast<size_t>(type)].c_str();
 }
@@ -179,6 +192,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
   set.title = fields.text("title");
   set.session = fields.text("session");
   set.map = fields.text("map");
+  set.levelName = fields.text("level-name");
   set.pov = fields.text("pov");
   set.povName = fields.text("pov-name");
   set.levelOfDetail = static_cast<int>(fields.integer("lod", 0, 0, 4));
@@ -232,6 +246,7 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
   out.PushAttribute("title", set.title.c_str());
   out.PushAttribute("session", set.session.c_str());
   out.PushAttribute("map", set.map.c_str());
+  if (!set.levelName.empty()) out.PushAttribute("level-name", set.levelName.c_str());
   out.PushAttribute("pov", set.pov.c_str());
   out.PushAttribute("pov-name", set.povName.c_str());
   out.PushAttribute("lod", set.levelOfDetail);

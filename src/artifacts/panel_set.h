@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -99,10 +100,11 @@ struct PanelScene {
 };
 
 struct PanelSet {
-  std::string title;    // the book's title
-  std::string session;  // the session log it came from
-  std::string map;      // MAP01
-  std::string pov;      // point of view entity id
+  std::string title;      // the book's title
+  std::string session;    // the session log it came from
+  std::string map;        // MAP01
+  std::string levelName;  // the map's name in its WAD: "Hydroelectric Plant"; empty: none
+  std::string pov;        // point of view entity id
   std::string povName;
   int levelOfDetail = 0;  // 1..4, 0 for a threshold given directly
   std::string style;      // cartoon, focus
@@ -115,6 +117,11 @@ struct PanelSet {
 PanelSet readPanelSet(const std::filesystem::path& path);
 // Writes panels.xml atomically, canonical.
 void writePanelSet(const PanelSet& set, const std::filesystem::path& path);
+
+// Where a story happens, for a reader: the level's name with the article it takes ("the
+// Hydroelectric Plant", "Fortress 31", "The Citadel"), the map's id where the WAD names no level
+// ("MAP11"), or "" with neither. A name in a right-to-left script is bidi-isolated.
+std::string placeWords(std::string_view levelName, std::string_view map);
 
 // The words panels.xml and book.xml use: "B", "S", "F", "N"; "speech", "shout", "whisper",
 // "thought", "caption", "sound".
