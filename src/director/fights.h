@@ -27,7 +27,7 @@ struct FightRules {
   int runGap = 70;             // ticks between kills of one run
   int reach = 35;              // ticks around a run's kills that are its fight
   int mergeGap = 17;           // ticks between shots, or falls, told by one frame
-  int fallDelay = 4;           // ticks from a kill to the frame of its fall: the body thrown back
+  int fallDelay = 11;          // ticks from a kill to the frame of its fall: the body toppling
   size_t victimsPerFrame = 3;  // most victims one fall frame shows
 };
 
