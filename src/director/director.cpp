@@ -116,6 +116,7 @@ class StoryDirector {
       dropRepeatedFalls(frames, config_.eventLead);
       dropShotsBeforeKills(session_, occurrences_, plan.used, config_.eventLead, frames);
       tellFightsActionToAction(frames, killsTold(plan), session_, config_.fights);
+      markPeaks(frames, session_);
       SceneDirective directive;
       directive.number = plan.scene.number;
       directive.start = plan.scene.start;

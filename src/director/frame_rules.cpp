@@ -47,4 +47,33 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach) {
   frames = std::move(kept);
 }
 
+void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
+  FrameDirective* strongest = nullptr;
+  int strongestHealth = 0;
+  std::string weakestKind;
+  int weakestHealth = 0;
+  for (FrameDirective& frame : frames) {
+    if ((frame.idiom == "death" && frame.transition == Transition::kSubject) ||
+        frame.idiom == "shield") {
+      frame.hint = LayoutHint::kBig;
+      continue;
+    }
+    if (frame.idiom != "firing" || isShot(frame)) continue;
+    const int victim = session.findEntity(frame.main);
+    if (victim < 0) continue;
+    const Entity& entity = session.entities[static_cast<size_t>(victim)];
+    if (entity.entityClass != "monster") continue;
+    const int health = entity.initial.health;
+    if (!strongest || health > strongestHealth) {
+      strongest = &frame;
+      strongestHealth = health;
+    }
+    if (weakestKind.empty() || health < weakestHealth) {
+      weakestKind = entity.kind;
+      weakestHealth = health;
+    }
+  }
+  if (strongest && strongestHealth > weakestHealth) strongest->hint = LayoutHint::kBig;
+}
+
 }  // namespace gamecomic::director

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "director/directing.h"
+#include "log/session.h"
 
 namespace gamecomic::director {
 
@@ -14,5 +15,10 @@ void varyShots(std::vector<FrameDirective>& frames);
 // A victim shown going down by a firing frame is not shown again, within reach ticks, by the
 // kill's own frame.
 void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach);
+
+// Panel size follows the story (§8, CRAFT.md): the frames where a scene peaks are big (B): the
+// blow that kills the point of view, a power-up, and the fall of the strongest monster the scene
+// kills (by the health it had, when the scene kills more than one kind).
+void markPeaks(std::vector<FrameDirective>& frames, const Session& session);
 
 }  // namespace gamecomic::director

@@ -607,6 +607,28 @@ TEST_CASE("the story ends with the point of view's last moment and the tally of 
   }
 }
 
+TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a power-up") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 700, 45);
+  fixture.entity("baron", "monster", "baron of hell", 300, 0);
+  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
+  fixture.event(500, "kill", "green", "baron").weapon = "rocket launcher";
+  fixture.event(700, "shield", "green").on = true;
+  Session session = fixture.session();
+  session.entities[static_cast<size_t>(session.findEntity("baron"))].initial.health = 1000;
+  DirectorConfig config;
+  config.level = 4;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  for (const SceneDirective& scene : script.scenes) {
+    for (const FrameDirective& frame : scene.frames) {
+      INFO(frame.tick << " " << frame.description);
+      const bool peak = (frame.main == "baron" && !isShot(frame)) || frame.idiom == "shield" ||
+                        frame.idiom == "exposition" || frame.idiom == "ending";
+      CHECK((frame.hint == LayoutHint::kBig) == peak);
+    }
+  }
+}
+
 TEST_CASE("no kill is told by a body alone: a kill with no shot in the log is framed with one") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
