@@ -256,13 +256,14 @@ class StoryDirector {
     frame.hint = LayoutHint::kBig;
     std::string tally =
         nameOf(pov_) + ": " + counted(kills[pov_], "kill") + ", " + counted(deaths, "death") + ".";
-    int best = pov_;  // who made the most kills, said when not the point of view
+    int best = pov_;  // who made the most kills
     for (const auto& [player, count] : kills) {
       if (player == pov_) continue;
       tally += " " + nameOf(player) + ": " + counted(count, "kill") + ".";
       if (count > kills[best]) best = player;
     }
-    if (best != pov_) tally += " Most kills: " + nameOf(best) + ".";
+    // With two players the numbers say who did best; with more, the tally says it.
+    if (best != pov_ && kills.size() > 2) tally += " Most kills: " + nameOf(best) + ".";
     frame.caption = tally + " THE END";
     frame.description =
         nameOf(pov_) + (fell ? " lies where it fell" : " at the end of the session");

@@ -376,9 +376,23 @@ std::vector<std::string> Letterer::splitSpeech(const Utterance& utterance, int w
   return pieces;
 }
 
+TextStyle Letterer::styleIn(const Utterance& utterance, int width, int height) const {
+  TextStyle style = styleFor(utterance.kind);
+  if (utterance.kind != BalloonKind::kShout) return style;
+  const double shout = style.size, speech = options_.text.size;
+  for (int step = 0; step <= 4; ++step) {
+    style.size = shout + (speech - shout) * step / 4.0;
+    if (fits(sizeInPanel(measurer_, style, utterance, options_, width, height), options_, width,
+             height))
+      return style;
+  }
+  style.size = shout;
+  return style;
+}
+
 std::vector<std::pair<size_t, size_t>> Letterer::splitPieces(const Utterance& utterance, int width,
                                                              int height) const {
-  const TextStyle style = styleFor(utterance.kind);
+  const TextStyle style = styleIn(utterance, width, height);
   auto fitsText = [&](const std::string& text) {
     Utterance piece = utterance;
     piece.text = text;
@@ -459,7 +473,8 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
     first.text = pieces.empty() ? "" : joined(tokens_, pieces.front().first, pieces.front().second);
     const std::string rest =
         pieces.size() > 1 ? joined(tokens_, pieces[1].first, tokens_.size()) : "";
-    Sized sized = sizeInPanel(measurer_, styleFor(first.kind), first, options_, width, height);
+    const TextStyle style = styleIn(utterance, width, height);
+    Sized sized = sizeInPanel(measurer_, style, first, options_, width, height);
     Balloon& balloon = sized.balloon;
     const bool sound = utterance.kind == BalloonKind::kSound;
     if (!fits(sized, options_, width, height)) {
@@ -472,7 +487,7 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
       // Even one word is too big for this (tiny) panel. The first balloon of a panel is always
       // placed, so that lettering frame after frame ends: smaller letters, and at worst a box
       // clamped to the image (the publisher shrinks the text into it).
-      TextStyle smaller = styleFor(first.kind);
+      TextStyle smaller = style;
       for (int step = 0; step < 6 && !fits(sized, options_, width, height); ++step) {
         smaller.size *= 0.85;
         sized = sizeInPanel(measurer_, smaller, first, options_, width, height);

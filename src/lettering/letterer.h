@@ -113,6 +113,10 @@ class Letterer {
   std::vector<std::pair<size_t, size_t>> splitPieces(const Utterance& utterance, int width,
                                                      int height) const;
   TextStyle styleFor(BalloonKind kind) const;
+  // The style an utterance is lettered in within a width x height panel: its kind's, except
+  // that a shout too big to fit whole comes down toward the speech size (its spiky balloon
+  // still says it is shouted) before it is split over two pictures.
+  TextStyle styleIn(const Utterance& utterance, int width, int height) const;
 
   LetteringOptions options_;
   TextMeasurer measurer_;

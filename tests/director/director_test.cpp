@@ -602,7 +602,7 @@ TEST_CASE("the story ends with the point of view's last moment and the tally of 
     CHECK(last.main == "green");
     CHECK(last.hint == LayoutHint::kBig);
     CHECK(last.tick == 1000);
-    CHECK(last.caption == "Green: 1 kill, 0 deaths. Blue: 2 kills. Most kills: Blue. THE END");
+    CHECK(last.caption == "Green: 1 kill, 0 deaths. Blue: 2 kills. THE END");
     CHECK(script.scenes.back().end >= last.tick);
   }
 }

@@ -359,6 +359,20 @@ TEST_CASE("text that does not fit goes on in the next, equivalent frame") {
   CHECK(speakers.back() == "blue");
 }
 
+TEST_CASE("a shout too big for its panel comes down toward the speech size before it is split") {
+  LetteringOptions options = defaults();
+  options.shoutScale = 3;  // letters too big for a line of four words to fit whole
+  Letterer letterer(options);
+  const PanelView view = twoSpeakers();
+  const Utterance shout{BalloonKind::kShout, "green", "Contact! There's a spectre!"};
+  const LetteredPanel lettered = letterer.letterPanel(view, {shout});
+  CHECK(lettered.carriedOver.empty());  // said whole, in one picture
+  REQUIRE(lettered.balloons.size() == 1);
+  CHECK(lettered.balloons[0].text == shout.text);
+  CHECK(lettered.balloons[0].fontSize < options.text.size * options.shoutScale);
+  CHECK(lettered.balloons[0].fontSize >= options.text.size);
+}
+
 TEST_CASE("a sound effect is never carried into a second picture") {
   Letterer letterer(defaults());
   const PanelView view = twoSpeakers();
