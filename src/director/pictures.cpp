@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/svg_ids.h"
+#include "log/player_colors.h"
 #include "log/replay.h"
 
 namespace gamecomic::director {
@@ -36,16 +37,36 @@ void finishSurface(cairo_surface_t* surface, bool png, std::string& bytes,
   writeFileAtomically(path, png ? bytes : canonicalSvgIds(bytes));
 }
 
-// Colours of Doom's players, for the path.
+// The colours of the log's players (log/player_colors.h), for the path, dark enough to read on
+// the white of the figure: yellow golden, white a light grey. No colour, or one unknown, is green.
 void setPlayerColour(cairo_t* cr, const std::string& colour) {
-  if (colour == "indigo" || colour == "blue")
-    cairo_set_source_rgb(cr, 0.25, 0.3, 0.85);
-  else if (colour == "brown")
-    cairo_set_source_rgb(cr, 0.55, 0.35, 0.15);
-  else if (colour == "red")
-    cairo_set_source_rgb(cr, 0.85, 0.15, 0.1);
-  else
-    cairo_set_source_rgb(cr, 0.1, 0.65, 0.2);
+  struct Rgb {
+    double r, g, b;
+  };
+  const Rgb rgb = [&]() -> Rgb {
+    switch (playerColorNamed(colour).value_or(PlayerColor::kGreen)) {
+      case PlayerColor::kGreen:
+        break;
+      case PlayerColor::kIndigo:
+        return {0.3, 0.2, 0.55};
+      case PlayerColor::kBrown:
+        return {0.55, 0.35, 0.15};
+      case PlayerColor::kRed:
+        return {0.85, 0.15, 0.1};
+      case PlayerColor::kBlue:
+        return {0.15, 0.2, 0.9};
+      case PlayerColor::kGray:
+        return {0.45, 0.45, 0.45};
+      case PlayerColor::kYellow:
+        return {0.85, 0.7, 0};
+      case PlayerColor::kOrange:
+        return {0.95, 0.5, 0.05};
+      case PlayerColor::kWhite:
+        return {0.85, 0.85, 0.85};
+    }
+    return {0.1, 0.65, 0.2};
+  }();
+  cairo_set_source_rgb(cr, rgb.r, rgb.g, rgb.b);
 }
 
 }  // namespace
