@@ -70,35 +70,6 @@ double boxShare(Shot shot) {
 constexpr double kMostZoom = 5;        // the narrowest field of view: Doom's divided by this
 constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
 
-// A box in the picture, as shares of its width and height.
-struct ShareBox {
-  double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
-  bool empty() const { return x1 <= x0 || y1 <= y0; }
-  void add(double x, double y, double w, double h) {
-    x0 = std::min(x0, x);
-    y0 = std::min(y0, y);
-    x1 = std::max(x1, x + w);
-    y1 = std::max(y1, y + h);
-  }
-  void add(const ShareBox& other) {
-    if (!other.empty()) add(other.x0, other.y0, other.x1 - other.x0, other.y1 - other.y0);
-  }
-};
-
-// The box of an entity's pixels in an id render.
-ShareBox boxOf(const FrameBuffers& buffers, int entity) {
-  ShareBox box;
-  const uint32_t id = static_cast<uint32_t>(entity) + 1;
-  const double w = buffers.width, h = buffers.height;
-  for (int y = 0; y < buffers.height; ++y) {
-    for (int x = 0; x < buffers.width; ++x) {
-      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] == id)
-        box.add(x / w, y / h, 1 / w, 1 / h);
-    }
-  }
-  return box;
-}
-
 // Where a point of the picture lands once the camera turns to aim and zooms k times.
 double zoomed(double v, double aim, double k) { return 0.5 + (v - aim) * k; }
 
@@ -228,13 +199,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     candidate.angle = eyes.angle;
     candidate.usable = true;
     // The eyes are worth looking through only when they see someone of the frame.
-    FrameRequest request;
-    request.width = config_.scoreWidth;
-    request.height = config_.scoreHeight;
-    request.buffers = kIdBuffer;
-    request.antialiasing = Antialiasing::kNone;
     FrameBuffers buffers;
-    views_.renderInto(candidate.camera, frame.tick, main, request, buffers);
+    views_.renderInto(candidate.camera, frame.tick, main, idRequest(), buffers);
     for (const uint32_t id : buffers.ids) {
       for (int entity : secondaries) {
         if (entity != main && id == static_cast<uint32_t>(entity) + 1) ++candidate.secondaryPixels;
@@ -314,11 +280,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     }
     const auto remembered = lineKey.empty() ? memory.sides.end() : memory.sides.find(lineKey);
 
-    FrameRequest request;
-    request.width = config_.scoreWidth;
-    request.height = config_.scoreHeight;
-    request.buffers = kIdBuffer;
-    request.antialiasing = Antialiasing::kNone;
+    const FrameRequest request = idRequest();
     const double pixels = static_cast<double>(request.width) * request.height;
     const double target = targetShare(shot) * pixels;
     FrameBuffers buffers;
@@ -335,13 +297,20 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         views_.renderInto(candidate.camera, frame.tick, -1, request, buffers);
         std::fill(counts.begin(), counts.end(), 0);
         bool cut = false;
+        const int first = secondaries.empty() ? -1 : secondaries.front();
+        const double w = buffers.width, h = buffers.height;
         for (int y = 0; y < buffers.height; ++y) {
           for (int x = 0; x < buffers.width; ++x) {
             const uint32_t id = buffers.ids[static_cast<size_t>(y) * buffers.width + x];
             if (id == 0 || id >= counts.size()) continue;
             ++counts[id];
             const bool edge = x == 0 || y == 0 || x == buffers.width - 1 || y == buffers.height - 1;
-            if (edge && static_cast<int>(id) == main + 1) cut = true;
+            if (static_cast<int>(id) == main + 1) {
+              cut = cut || edge;
+              candidate.mainBox.add(x / w, y / h, 1 / w, 1 / h);
+            } else if (static_cast<int>(id) == first + 1) {
+              candidate.secondaryBox.add(x / w, y / h, 1 / w, 1 / h);
+            }
           }
         }
         for (int entity : secondaries) {
@@ -442,10 +411,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     // shot, the item picked up), not the one it speaks to (that is the reverse shot's) nor
     // the killer of a victim shown falling (the frame before showed it striking).
     const bool fall = (frame.idiom == "firing" && !isShot(frame)) || frame.idiom == "death";
-    const int with = !secondaries.empty() && shot != Shot::kCloseUp && !frame.frontView && !fall
-                         ? secondaries.front()
-                         : -1;
-    frameTheShot(frame.tick, shot, main, with, chosen);
+    frameTheShot(frame.tick, shot, main, shot != Shot::kCloseUp && !frame.frontView && !fall,
+                 chosen);
   }
   solution.camera = chosen.camera;
   CameraPose& pose = solution.pose;
@@ -460,18 +427,21 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   return solution;
 }
 
-void CameraSolver::frameTheShot(int tick, Shot shot, int main, int with, CandidateCamera& chosen) {
+FrameRequest CameraSolver::idRequest() const {
   FrameRequest request;
   request.width = config_.scoreWidth;
   request.height = config_.scoreHeight;
   request.buffers = kIdBuffer;
   request.antialiasing = Antialiasing::kNone;
-  FrameBuffers buffers;
-  views_.renderInto(chosen.camera, tick, -1, request, buffers);
-  const ShareBox subject = boxOf(buffers, main);
+  return request;
+}
+
+void CameraSolver::frameTheShot(int tick, Shot shot, int main, bool keepSecondary,
+                                CandidateCamera& chosen) {
+  const ShareBox subject = chosen.mainBox;  // from the render that scored it
   if (subject.empty()) return;
   ShareBox kept = subject;
-  if (with >= 0) kept.add(boxOf(buffers, with));
+  if (keepSecondary) kept.add(chosen.secondaryBox);
   const bool close = shot == Shot::kCloseUp;
   // The narrowest view that keeps what must be seen inside the picture, up to the one whose
   // subject covers its share: a close-up keeps the head near the top, the others are centred.
@@ -496,12 +466,14 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, int with, Candida
     if (width * height >= boxShare(shot)) break;
   }
   if (best <= 1.0001) return;
+  const FrameRequest request = idRequest();
   Camera camera = chosen.camera;
   const glm::dvec3 aim = directionThroughPixel(camera, request.width, request.height,
                                                bestX * request.width, bestY * request.height);
   const double half = camera.verticalFov / 2 * kDegrees;
   camera = lookAt(camera.position, camera.position + aim,
                   2 * std::atan(std::tan(half) / best) / kDegrees);
+  FrameBuffers buffers;
   views_.renderInto(camera, tick, -1, request, buffers);
   const uint32_t id = static_cast<uint32_t>(main) + 1;
   int pixels = 0;

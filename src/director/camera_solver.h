@@ -11,6 +11,7 @@
 // First-person shots are taken at the main entity's eyes.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -49,6 +50,21 @@ struct SolverConfig {
 // candidate is seen to show is what the panel shows.
 SolverConfig solverConfigFor(int panelWidth, int panelHeight);
 
+// A box in a picture, as shares of its width and height; empty until something is added.
+struct ShareBox {
+  double x0 = 1, y0 = 1, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  void add(double x, double y, double w, double h) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x + w);
+    y1 = std::max(y1, y + h);
+  }
+  void add(const ShareBox& other) {
+    if (!other.empty()) add(other.x0, other.y0, other.x1 - other.x0, other.y1 - other.y0);
+  }
+};
+
 // One sampled camera and how it fared.
 struct CandidateCamera {
   Camera camera;
@@ -62,6 +78,8 @@ struct CandidateCamera {
   bool mainCut = false;   // the main entity touches the edge of the picture
   int secondaryPixels = 0;
   int secondariesSeen = 0;
+  ShareBox mainBox;       // where the main entity is in its id render
+  ShareBox secondaryBox;  // and the first secondary
   double score = 0;
 };
 
@@ -102,10 +120,13 @@ class CameraSolver {
   struct MapState;
   const world::Spatial& spatialAt(int tick);
   double distanceFor(Shot shot) const;
+  // The request of the low-resolution id renders that score and frame the candidates.
+  FrameRequest idRequest() const;
   // Frames the chosen camera to the shot's size: from the same eye (so nothing new stands in
   // the way), it turns to the subject and narrows its field of view until the main entity's
-  // box covers the shot's share of the picture, keeping with (-1: nobody) in the picture.
-  void frameTheShot(int tick, Shot shot, int main, int with, CandidateCamera& chosen);
+  // box covers the shot's share of the picture, keeping the first secondary in the picture too
+  // when keepSecondary.
+  void frameTheShot(int tick, Shot shot, int main, bool keepSecondary, CandidateCamera& chosen);
   bool placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle, double distance,
                    double elevation, CandidateCamera& candidate) const;
 

@@ -245,10 +245,10 @@ class StoryDirector {
       }
     }
     FrameDirective frame;
-    const int end = std::max(story_.lastTick, last.frames.empty() ? 0 : last.frames.back().tick);
+    const int lastFrame = last.frames.back().tick;  // a told scene has its exposition at least
+    const int end = std::max(story_.lastTick, lastFrame);
     const bool fell = lastDeath >= 0 && replay_.stateAt(end)[static_cast<size_t>(pov_)].health <= 0;
-    frame.tick = fell ? std::max(lastDeath + session_.tickrate, last.frames.back().tick) : end;
-    frame.tick = std::min(frame.tick, end);
+    frame.tick = fell ? std::clamp(lastDeath + session_.tickrate, lastFrame, end) : end;
     frame.idiom = "ending";
     frame.main = story_.pov;
     frame.shot = Shot::kLong;
@@ -631,11 +631,7 @@ class StoryDirector {
       const int tick = count == 1 ? cast.tick : cast.tick + idiom.span * i / (count - 1);
       FrameDirective frame = fromTemplate(idiom, look, cast, tick);
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
-      if (i == 0 && cast.actor >= 0)  // the blow: its cry
-        frame.soundEffect =
-            deathCryFor(session_.entities[static_cast<size_t>(cast.actor)].entityClass == "player"
-                            ? "player"
-                            : session_.entities[static_cast<size_t>(cast.actor)].kind);
+      if (i == 0 && cast.actor >= 0) frame.soundEffect = deathCryOf(session_, cast.actor);
       frames.push_back(std::move(frame));
     }
   }

@@ -82,12 +82,9 @@ bool isOneLine(const std::vector<FrameDirective>& frames, size_t i) {
          (i + 1 == frames.size() || !frames[i + 1].continued);
 }
 
-// The cry of an entity going down.
-std::string deathCryOf(const Session& session, const std::string& id) {
-  const int entity = session.findEntity(id);
-  if (entity < 0) return deathCryFor("");
-  const Entity& e = session.entities[static_cast<size_t>(entity)];
-  return deathCryFor(e.entityClass == "player" ? "player" : e.kind);
+// "The imp goes down"
+std::string goesDown(const Session& session, const std::string& victim) {
+  return capitalized(entityName(session, session.findEntity(victim))) + " goes down";
 }
 
 // "Green fires the shotgun at two imps"
@@ -114,8 +111,7 @@ FrameDirective fightFrame(const Session& session, const ToldKill& kill, bool sho
     frame.soundEffect = soundEffectFor(kill.weapon);
     frame.description = firesAt(session, kill.killer, kill.weapon, {kill.victim});
   } else {
-    frame.description =
-        capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
+    frame.description = goesDown(session, kill.victim);
   }
   return frame;
 }
@@ -171,21 +167,19 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     // The fall: a frame at or after the kill, or the victim hit before it, shown at its fall.
     // It shows the victim falling, with its killer: the killer over a body would be the kill's
     // aftermath, not the kill.
-    std::optional<size_t> fall = fallOf(frames, fate, kill, rules.reach);
+    const std::optional<size_t> fall = fallOf(frames, fate, kill, rules.reach);
+    const int fallTick = kill.tick + rules.fallDelay;
     if (fall) {
       FrameDirective& frame = frames[*fall];
-      frame.tick = kill.tick + rules.fallDelay;
+      frame.tick = fallTick;
       frame.transition = Transition::kAction;  // the outcome, not a shot
       if (frame.main != kill.victim) {
         frame.idiom = "firing";
         frame.main = kill.victim;
         frame.secondary = {kill.killer};
       }
-      frame.description =
-          capitalized(entityName(session, session.findEntity(kill.victim))) + " goes down";
+      frame.description = goesDown(session, kill.victim);
     }
-    const int fallTick = fall ? frames[*fall].tick : kill.tick + rules.fallDelay;
-    const std::string cry = deathCryOf(session, kill.victim);
     // Falls close together are one frame: the later victim joins the frame before.
     if (lastFall && fallTick - at(*lastFall).tick <= rules.mergeGap &&
         at(*lastFall).secondary.size() < rules.victimsPerFrame && at(*lastFall).idiom == "firing") {
@@ -199,7 +193,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
       continue;
     }
     lastFall = keep(fall, fightFrame(session, kill, false, fallTick));
-    at(*lastFall).soundEffect = cry;
+    at(*lastFall).soundEffect = deathCryOf(session, session.findEntity(kill.victim));
   }
   for (FrameDirective& frame : added) {
     frames.push_back(std::move(frame));

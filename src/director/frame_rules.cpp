@@ -49,9 +49,7 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach) {
 
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
-  int strongestHealth = 0;
-  std::string weakestKind;
-  int weakestHealth = 0;
+  int strongestHealth = 0, weakestHealth = 0;
   for (FrameDirective& frame : frames) {
     if ((frame.idiom == "death" && frame.transition == Transition::kSubject) ||
         frame.idiom == "shield") {
@@ -64,13 +62,11 @@ void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
     const Entity& entity = session.entities[static_cast<size_t>(victim)];
     if (entity.entityClass != "monster") continue;
     const int health = entity.initial.health;
+    if (!strongest) weakestHealth = health;
+    weakestHealth = std::min(weakestHealth, health);
     if (!strongest || health > strongestHealth) {
       strongest = &frame;
       strongestHealth = health;
-    }
-    if (weakestKind.empty() || health < weakestHealth) {
-      weakestKind = entity.kind;
-      weakestHealth = health;
     }
   }
   if (strongest && strongestHealth > weakestHealth) strongest->hint = LayoutHint::kBig;

@@ -196,4 +196,10 @@ std::string deathCryFor(const std::string& kind) {
   return found != cries.end() ? found->second : "AAARGH!";
 }
 
+std::string deathCryOf(const Session& session, int entity) {
+  if (entity < 0) return deathCryFor("");
+  const Entity& e = session.entities[static_cast<size_t>(entity)];
+  return deathCryFor(e.entityClass == "player" ? "player" : e.kind);
+}
+
 }  // namespace gamecomic::director

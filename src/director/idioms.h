@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "director/directing.h"
+#include "log/session.h"
 
 namespace gamecomic::director {
 
@@ -84,5 +85,7 @@ std::string soundEffectFor(const std::string& weapon);
 // The cry of a body going down, by its kind ("imp"; "player" for a player): lettered at the
 // victim in the frame of its fall, so that a kill reads as one.
 std::string deathCryFor(const std::string& kind);
+// The cry of an entity of the session: a player's, or its kind's.
+std::string deathCryOf(const Session& session, int entity);
 
 }  // namespace gamecomic::director
