@@ -52,7 +52,7 @@ function send(method, params = {}, sessionId = undefined) {
   });
 }
 
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));  // retries only
+const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));  // retries and waits only
 
 async function main() {
   const { targetId } = await send('Target.createTarget', { url: 'about:blank' });
@@ -183,7 +183,14 @@ async function main() {
       for (const type of ['keyDown', 'keyUp']) {
         await send('Input.dispatchKeyEvent', { type, key: ' ', code: 'Space', windowsVirtualKeyCode: 32 }, sessionId);
       }
-      if (await moved || (await evaluate(where)) === before) break;  // the next page, or the end
+      if (await moved) break;  // the next page
+      // The end of the page, unless the view is only slow to move (a loaded machine).
+      let still = true;
+      for (let wait = 0; wait < 20 && still; ++wait) {
+        still = (await evaluate(where)) === before;
+        if (still) await sleep(100);
+      }
+      if (still) break;
     }
     console.log('walk: ' + (steps + 1) + ' steps through ' + visited.join(' '));
     if (isFinite(smallest)) console.log('walk-lettering-px: ' + smallest.toFixed(1));
