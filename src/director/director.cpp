@@ -428,7 +428,6 @@ class StoryDirector {
     }
     if (!best) return false;
     best->balloons.push_back({speaker, idOf(say.b), say.text, balloonKindOf(say)});
-    best->hint = LayoutHint::kFixed;
     return true;
   }
 
@@ -724,7 +723,7 @@ class StoryDirector {
         FrameDirective frame = fromTemplate(idiom, look, cast, line->tick);
         frame.shot = Shot::kMedium;
         frame.frontView = true;
-        frame.hint = LayoutHint::kFixed;
+        frame.hint = LayoutHint::kNeutral;  // talk gives or takes room where a row needs it
         frame.continued = i > 0;
         frame.transition =
             i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;

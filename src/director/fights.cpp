@@ -220,7 +220,6 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     }
     FrameDirective& over = frames[*best];
     over.balloons.push_back(line);
-    over.hint = LayoutHint::kFixed;
     fate[i] = Fate::kDrop;
   }
   std::vector<FrameDirective> kept;

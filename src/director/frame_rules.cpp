@@ -47,6 +47,46 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach) {
   frames = std::move(kept);
 }
 
+namespace {
+
+// The health a monster the frame shows going down had; 0 for any other frame.
+int fallenHealth(const FrameDirective& frame, const Session& session) {
+  if (frame.idiom != "firing" || isShot(frame)) return 0;
+  const int victim = session.findEntity(frame.main);
+  if (victim < 0) return 0;
+  const Entity& entity = session.entities[static_cast<size_t>(victim)];
+  return entity.entityClass == "monster" ? entity.initial.health : 0;
+}
+
+// §8 makes a row without a B panel a row of equal panels; a run of more than kMostWithoutBig
+// frames without one would make a page of them. Its strongest action is big: the fall of the
+// strongest monster in it (the first of equals), else its first shot; talk stays as it is.
+constexpr size_t kMostWithoutBig = 6;
+
+void breakLongRuns(std::vector<FrameDirective>& frames, const Session& session) {
+  auto score = [&](const FrameDirective& frame) {
+    const int health = fallenHealth(frame, session);
+    return health > 0 ? 1000 + health : isShot(frame) ? 1 : 0;
+  };
+  size_t runStart = 0;  // the first frame after the last B
+  for (size_t i = 0; i <= frames.size(); ++i) {
+    if (i < frames.size() && frames[i].hint != LayoutHint::kBig) continue;
+    // frames [runStart, i) hold no B: the best of each stretch of kMostWithoutBig + 1 is one.
+    while (i - runStart > kMostWithoutBig) {
+      const size_t end = runStart + kMostWithoutBig + 1;
+      size_t best = runStart;
+      for (size_t j = runStart; j < end; ++j) {
+        if (score(frames[j]) > score(frames[best])) best = j;
+      }
+      if (score(frames[best]) > 0) frames[best].hint = LayoutHint::kBig;
+      runStart = score(frames[best]) > 0 ? best + 1 : end;
+    }
+    runStart = i + 1;
+  }
+}
+
+}  // namespace
+
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
   int strongestHealth = 0, weakestHealth = 0;
@@ -70,6 +110,7 @@ void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
     }
   }
   if (strongest && strongestHealth > weakestHealth) strongest->hint = LayoutHint::kBig;
+  breakLongRuns(frames, session);
 }
 
 }  // namespace gamecomic::director

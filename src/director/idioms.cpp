@@ -46,7 +46,7 @@ std::vector<Idiom> makeIdioms() {
   conversation.kind = "say";
   conversation.form = IdiomForm::kConversation;
   conversation.frames = {frame(kEvent, 0, kActor, kTarget, Shot::kMedium, Transition::kAction,
-                               LayoutHint::kFixed, "{actor} speaks to {target}")};
+                               LayoutHint::kNeutral, "{actor} speaks to {target}")};
   idioms.push_back(conversation);
 
   // A shielded point of view sees the fight through its own eyes.

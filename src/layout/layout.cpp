@@ -31,12 +31,13 @@ double spread(std::vector<double*>& values, double excess, double low, double hi
 
 // The filler's ratio for the first `count` panels of a window whose other ratios are drawn;
 // with `adjust`, the other B panels and then the N panels give or take, within their ranges,
-// what the filler cannot. False when the panels cannot make a row of k.
+// what the filler cannot, and last the S panels. False when the panels cannot make a row of k.
 bool fitPrefix(const std::vector<PanelType>& window, size_t count, size_t filler,
                std::vector<double>& ratios, const LayoutStyle& style, bool adjust) {
   double fixed = 0;
   std::vector<double*> bigs;
   std::vector<double*> neutrals;
+  std::vector<double*> smalls;
   for (size_t i = 0; i < count; ++i) {
     if (i == filler) continue;
     if (window[i] == PanelType::kNeutral) {
@@ -44,6 +45,8 @@ bool fitPrefix(const std::vector<PanelType>& window, size_t count, size_t filler
       neutrals.push_back(&ratios[i]);
     } else if (window[i] == PanelType::kBig) {
       bigs.push_back(&ratios[i]);
+    } else if (window[i] == PanelType::kSmall) {
+      smalls.push_back(&ratios[i]);
     } else {
       fixed += ratios[i];
     }
@@ -54,7 +57,7 @@ bool fitPrefix(const std::vector<PanelType>& window, size_t count, size_t filler
     return total;
   };
   const double k = style.panelsPerRow;
-  const double rest = k - fixed - sum(bigs) - sum(neutrals);  // the filler's share
+  const double rest = k - fixed - sum(bigs) - sum(neutrals) - sum(smalls);  // the filler's share
   if (rest >= style.bigMin && rest <= style.bigMax) {
     ratios[filler] = rest;
     return true;
@@ -64,6 +67,8 @@ bool fitPrefix(const std::vector<PanelType>& window, size_t count, size_t filler
   double excess = rest - ratios[filler];
   excess = spread(bigs, excess, style.bigMin, style.bigMax);
   excess = spread(neutrals, excess, style.neutralMin, style.neutralMax);
+  // Last, the S panels within their range (a B, an S and a B cannot all be kept otherwise).
+  excess = spread(smalls, excess, style.smallMin, style.smallMax);
   return std::abs(excess) < 1e-9;
 }
 
@@ -87,13 +92,13 @@ RowPlan planRow(const std::vector<PanelType>& window, const LayoutStyle& style, 
 
   // A short window (a scene or the book ends before k panels): the B and N panels stretch to
   // fill the row, as an artist widens the last panel of a sequence; S panels only when there
-  // is no B or N; F panels never.
+  // is no B or N, F panels (their balloons kept whole by the pruning) only when all are F.
   auto shortRow = [&] {
     RowPlan plan = regularRow(n, RowFit::kShort);
-    for (const bool smallToo : {false, true}) {
+    for (const int tier : {0, 1, 2}) {
       auto stretches = [&](PanelType type) {
         return type == PanelType::kNeutral || type == PanelType::kBig ||
-               (smallToo && type == PanelType::kSmall);
+               (tier >= 1 && type == PanelType::kSmall) || tier == 2;
       };
       const auto stretchable =
           std::count_if(window.begin(), window.begin() + static_cast<long>(n), stretches);
@@ -229,8 +234,41 @@ BookPanel placePanel(const Panel& panel, Rect rect, double ratio, double keep) {
   return placed;
 }
 
+// Rows grow to fill a page's live area: a row with a big panel twice as fast as the others (the
+// story's peak takes the room), none past twice its height.
+void fillPage(std::vector<BookRow>& rows, const LayoutStyle& style) {
+  if (rows.empty()) return;
+  const double room = style.geometry.live.height + style.gutter;
+  std::vector<double*> heights;
+  std::vector<double> base, weight;
+  double used = 0;
+  for (BookRow& row : rows) {
+    used += row.height + style.gutter;
+    heights.push_back(&row.height);
+    base.push_back(row.height);
+    const bool big = std::any_of(row.panels.begin(), row.panels.end(),
+                                 [](const BookPanel& p) { return p.type == PanelType::kBig; });
+    weight.push_back(big ? 2.0 : 1.0);
+  }
+  double excess = room - used;
+  for (int round = 0; round < 4 && excess > 1e-9; ++round) {
+    double weights = 0;
+    for (size_t i = 0; i < rows.size(); ++i)
+      if (*heights[i] < 2 * base[i] - 1e-9) weights += weight[i];
+    if (weights <= 0) break;
+    const double share = excess / weights;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      if (*heights[i] >= 2 * base[i] - 1e-9) continue;
+      const double grown = std::min(2 * base[i], *heights[i] + share * weight[i]);
+      excess -= grown - *heights[i];
+      *heights[i] = grown;
+    }
+  }
+}
+
 // The last story page at least half full: rows from the page before it move over until both
-// are; a book of one page that is not gets taller rows.
+// are, and the page before grows its rows to stay full; a book of one page that is not gets
+// taller rows.
 void balanceLastPage(Book& book, const LayoutStyle& style) {
   if (book.pages.empty() || book.pages.back().kind != PageKind::kStory) return;
   std::vector<BookRow>& last = book.pages.back().rows;
@@ -242,6 +280,7 @@ void balanceLastPage(Book& book, const LayoutStyle& style) {
       last.insert(last.begin(), std::move(before.back()));
       before.pop_back();
     }
+    fillPage(before, style);
     if (last.size() >= half) return;
   }
   // Rows with their gutters filling half the live area at least.
@@ -360,6 +399,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       // once the pages are balanced and the rows' heights known.
       BookPanel placed;
       placed.panel = panel.id;
+      placed.type = panel.type;
       placed.ratio = plan.ratios[static_cast<size_t>(i)];
       placed.rect = Rect{x, 0, width, row.height};
       row.panels.push_back(std::move(placed));

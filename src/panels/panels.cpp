@@ -109,8 +109,45 @@ int spriteMagnifyFor(const Camera& camera, const director::FrameDirective& frame
   return texel >= 3 ? 4 : texel >= 1.5 ? 2 : 1;
 }
 
-std::string pictureBase(size_t scene, size_t frame) {
-  return fmt::format("s{:02}-f{:03}", scene + 1, frame + 1);
+// The name of a frame's picture (and panel): the copy-th that goes on with its words after the
+// first.
+std::string pictureBase(size_t scene, size_t frame, int copy = 0) {
+  return fmt::format("s{:02}-f{:03}{}", scene + 1, frame + 1,
+                     copy ? fmt::format("-{}", copy) : std::string());
+}
+
+// The most pictures after a frame's first that go on with its words.
+constexpr int kMostCopies = 8;
+
+// The picture that goes on with words the one before could not hold: from the same eye (nothing
+// new comes in the way), closer on who speaks them, or on whom they are said to where the
+// speaker is out of the first picture, or on the subject; so that no picture is shown twice in a
+// row. seen: the entities of the frame's first picture, taken with camera; copy counts the
+// pictures the words have taken after the first.
+Camera closerView(const Camera& camera, const director::FrameDirective& frame,
+                  const std::vector<PanelEntity>& seen, int width, int height, int copy) {
+  std::vector<std::string> subjects;
+  if (!frame.balloons.empty()) {
+    subjects.push_back(frame.balloons.front().speaker);
+    subjects.push_back(frame.balloons.front().addressee);
+  }
+  subjects.push_back(frame.main);
+  Camera closer = camera;
+  closer.verticalFov = std::max(3.0, camera.verticalFov / (1 + 0.6 * copy));
+  for (const std::string& id : subjects) {
+    const auto found = std::find_if(seen.begin(), seen.end(),
+                                    [&](const PanelEntity& entity) { return entity.id == id; });
+    if (id.empty() || found == seen.end()) continue;
+    // A little below the head: a closer view keeps the face in its upper half.
+    const double x = found->head.x;
+    const double y = found->head.y + 0.3 * std::max(0.0, found->box.bottom() - found->head.y);
+    const glm::dvec3 aim = directionThroughPixel(camera, width, height, x, y);
+    const Camera turned = lookAt(camera.position, camera.position + aim, closer.verticalFov);
+    closer.yaw = turned.yaw;
+    closer.pitch = turned.pitch;
+    break;
+  }
+  return closer;
 }
 
 std::string encodePng(const cv::Mat& image) {
@@ -340,36 +377,61 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
       const director::FrameDirective& frame = sceneDirective.frames[f];
       const auto [camera, hidden] = frameView(frame, session, replay, state);
-      const std::string base = pictureBase(s, f);
-      const uint64_t key = pictureKey(frame, camera, config, hidden);
-      std::shared_ptr<FrameBuffers> buffers;
-      lettering::PanelForeground foreground;
-      const PanelCache::Data::Entry* cached = nullptr;
-      if (cache) {
-        std::lock_guard lock(cache->data_->mutex);
-        const auto found = cache->data_->entries.find(key);
-        if (found != cache->data_->entries.end() && found->second.call < call)
-          cached = &found->second;
-      }
-      if (cached) {
-        ++cache->data_->hits;
-        foreground = cached->foreground;
-      } else {
+      // The picture from a view, rendered (or copied from another book's) and written; what
+      // the letterer keeps clear of.
+      auto takePicture = [&](const Camera& view, const std::string& base) {
+        const uint64_t key = pictureKey(frame, view, config, hidden);
+        const std::filesystem::path image = outputDir / (base + ".png");
+        const std::filesystem::path mask = outputDir / (base + ".ids.png");
+        std::optional<PanelCache::Data::Entry> cached;
+        if (cache) {
+          std::lock_guard lock(cache->data_->mutex);
+          const auto found = cache->data_->entries.find(key);
+          if (found != cache->data_->entries.end() && found->second.call < call)
+            cached = found->second;
+          cache->data_->keyOfImage[image.lexically_normal().string()] = key;
+        }
+        if (cached) {
+          // The same picture another book needed: a copy, written atomically like the rest.
+          ++cache->data_->hits;
+          writeFileAtomically(image, readWholeFile(cached->image));
+          writeFileAtomically(mask, readWholeFile(cached->mask));
+          return cached->foreground;
+        }
         FrameRequest magnified = request;
-        magnified.spriteMagnify = spriteMagnifyFor(camera, frame, session, state, request.height);
-        buffers =
-            std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, magnified));
-        foreground = lettering::findPanelForeground(*buffers, entityIds);
-      }
+        magnified.spriteMagnify = spriteMagnifyFor(view, frame, session, state, request.height);
+        auto buffers =
+            std::make_shared<FrameBuffers>(views.render(view, frame.tick, hidden, magnified));
+        lettering::PanelForeground foreground = lettering::findPanelForeground(*buffers, entityIds);
+        if (cache) {
+          std::lock_guard lock(cache->data_->mutex);
+          ++cache->data_->misses;
+          cache->data_->entries.try_emplace(key,
+                                            PanelCache::Data::Entry{image, mask, foreground, call});
+        }
+        workers.add([buffers, image, mask, &config] {
+          const cv::Mat picture = stylize::stylizePanel(*buffers, config.stylize);
+          writeFileAtomically(image, encodePng(picture));
+          cv::Mat ids16;
+          stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
+          writeFileAtomically(mask, encodePng(ids16));
+        });
+        return foreground;
+      };
 
       std::vector<lettering::Utterance> utterances = std::move(carried);
       carried.clear();
       for (auto& u : utterancesOf(frame)) utterances.push_back(std::move(u));
-      // The frame, then as many equivalent frames as its words need.
+      // The frame, then as many pictures as its words need, each closer than the one before.
+      std::vector<PanelEntity> firstSeen;
       for (int copy = 0;; ++copy) {
+        const std::string base = pictureBase(s, f, copy);
+        const lettering::PanelForeground foreground = takePicture(
+            copy ? closerView(camera, frame, firstSeen, config.width, config.height, copy) : camera,
+            base);
+        if (copy == 0) firstSeen = foreground.entities;
         Panel panel;
-        panel.id = fmt::format("s{:02}-f{:03}{}", s + 1, f + 1,
-                               copy ? fmt::format("-{}", copy) : std::string());
+        panel.id = base;
         panel.width = config.width;
         panel.height = config.height;
         panel.type = panelType(frame.hint);
@@ -395,34 +457,9 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         // The next frame of the scene may be the equivalent frame that goes on with the words.
         const bool nextContinues =
             f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
-        if (utterances.empty() || nextContinues || copy >= 8) break;
+        if (utterances.empty() || nextContinues || copy >= kMostCopies) break;
       }
       carried = std::move(utterances);
-      const std::filesystem::path image = outputDir / (base + ".png");
-      const std::filesystem::path mask = outputDir / (base + ".ids.png");
-      if (cache) {
-        std::lock_guard lock(cache->data_->mutex);
-        cache->data_->keyOfImage[image.lexically_normal().string()] = key;
-      }
-      if (cached) {
-        // The same picture another book needed: a copy, written atomically like the rest.
-        writeFileAtomically(image, readWholeFile(cached->image));
-        writeFileAtomically(mask, readWholeFile(cached->mask));
-      } else {
-        if (cache) {
-          std::lock_guard lock(cache->data_->mutex);
-          ++cache->data_->misses;
-          cache->data_->entries.try_emplace(key,
-                                            PanelCache::Data::Entry{image, mask, foreground, call});
-        }
-        workers.add([buffers, image, mask, &config] {
-          const cv::Mat picture = stylize::stylizePanel(*buffers, config.stylize);
-          writeFileAtomically(image, encodePng(picture));
-          cv::Mat ids16;
-          stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
-          writeFileAtomically(mask, encodePng(ids16));
-        });
-      }
       if (progress) progress(++done, total);
     }
   }
@@ -443,77 +480,90 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const auto& frames = script.scenes[s].frames;
     for (size_t f = 0; f < frames.size(); ++f) {
-      const std::string base = pictureBase(s, f);
-      uint64_t key = 0;
-      PanelCache::Data::Need need;
-      {
-        std::lock_guard lock(data.mutex);
-        const auto found =
-            data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
-        if (found == data.keyOfImage.end()) continue;
-        key = found->second;
-        const auto needed = data.needs.find(key);
-        if (needed == data.needs.end()) continue;
-        need = needed->second;
-      }
-      // In eighths, so that the file says its scale plainly.
-      const double scale = std::ceil(need.scale * 8 - 1e-9) / 8;
-      PanelPrint print;
-      print.scale = scale;
-      print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));
-      print.height = static_cast<int>(std::ceil((config.height + 2 * need.reachY) * scale));
-      if (std::max(print.width, print.height) > 8192) continue;  // the renderer's limit
-      print.x = (config.width - print.width / scale) / 2;
-      print.y = (config.height - print.height / scale) / 2;
-      print.image = need.reachX || need.reachY
-                        ? fmt::format("{}@{}x-{}x{}.png", base, formatNumber(scale), print.width,
-                                      print.height)
-                        : fmt::format("{}@{}x.png", base, formatNumber(scale));
-      const std::filesystem::path image = outputDir / print.image;
-      printOf[base + ".png"] = print;
-      std::optional<std::filesystem::path> copyFrom;
-      {
-        std::lock_guard lock(data.mutex);
-        const auto found = data.prints.find(key);
-        if (found != data.prints.end() && found->second.call < call &&
-            found->second.width == print.width && found->second.height == print.height) {
-          copyFrom = found->second.image;
-        } else if (found == data.prints.end()) {
-          data.prints.emplace(key, PanelCache::Data::Print{image, print.width, print.height, call});
+      for (int copy = 0; copy <= kMostCopies; ++copy) {
+        const std::string base = pictureBase(s, f, copy);
+        uint64_t key = 0;
+        PanelCache::Data::Need need;
+        {
+          std::lock_guard lock(data.mutex);
+          const auto found =
+              data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
+          if (found == data.keyOfImage.end()) break;  // the frame has no more pictures
+          key = found->second;
+          const auto needed = data.needs.find(key);
+          if (needed == data.needs.end()) continue;
+          need = needed->second;
         }
-      }
-      if (copyFrom) {
-        writeFileAtomically(image, readWholeFile(*copyFrom));
-        continue;
-      }
-      ++data.printsRendered;
-      auto [camera, hidden] = frameView(frames[f], session, replay, state);
-      // The same centre and focal length in pixels, the field of view as far as it reaches.
-      const double half = camera.verticalFov * std::acos(-1.0) / 360;
-      camera.verticalFov =
-          std::atan(std::tan(half) * print.height / scale / config.height) * 360 / std::acos(-1.0);
-      FrameRequest request;
-      request.width = print.width;
-      request.height = print.height;
-      // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
-      request.spriteMagnify =
-          spriteMagnifyFor(camera, frames[f], session, state, static_cast<double>(print.height));
-      auto buffers =
-          std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
-      // The colours are clustered and the strokes found at the working size of the panel's own
-      // picture: the print is the same drawing, its ink lines and edges drawn finer.
-      stylize::StylizeOptions options = config.stylize;
-      options.workScale /= scale;
-      options.panelWidth = config.width * scale;
-      workers.add([buffers, image, options] {
-        // Large pictures compress for speed: they are read once per book that prints them.
-        std::vector<uint8_t> bytes;
-        if (!cv::imencode(".png", stylize::stylizePanel(*buffers, options), bytes,
-                          {cv::IMWRITE_PNG_COMPRESSION, 1})) {
-          throw std::runtime_error("cannot encode a print picture as PNG");
+        // In eighths, so that the file says its scale plainly.
+        const double scale = std::ceil(need.scale * 8 - 1e-9) / 8;
+        PanelPrint print;
+        print.scale = scale;
+        print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));
+        print.height = static_cast<int>(std::ceil((config.height + 2 * need.reachY) * scale));
+        if (std::max(print.width, print.height) > 8192) continue;  // the renderer's limit
+        print.x = (config.width - print.width / scale) / 2;
+        print.y = (config.height - print.height / scale) / 2;
+        print.image = need.reachX || need.reachY
+                          ? fmt::format("{}@{}x-{}x{}.png", base, formatNumber(scale), print.width,
+                                        print.height)
+                          : fmt::format("{}@{}x.png", base, formatNumber(scale));
+        const std::filesystem::path image = outputDir / print.image;
+        printOf[base + ".png"] = print;
+        std::optional<std::filesystem::path> copyFrom;
+        {
+          std::lock_guard lock(data.mutex);
+          const auto found = data.prints.find(key);
+          if (found != data.prints.end() && found->second.call < call &&
+              found->second.width == print.width && found->second.height == print.height) {
+            copyFrom = found->second.image;
+          } else if (found == data.prints.end()) {
+            data.prints.emplace(key,
+                                PanelCache::Data::Print{image, print.width, print.height, call});
+          }
         }
-        writeFileAtomically(image, std::string(bytes.begin(), bytes.end()));
-      });
+        if (copyFrom) {
+          writeFileAtomically(image, readWholeFile(*copyFrom));
+          continue;
+        }
+        ++data.printsRendered;
+        auto [camera, hidden] = frameView(frames[f], session, replay, state);
+        if (copy) {
+          // Closer on whom the frame's first picture shows, as makePanels took it.
+          const auto first =
+              std::find_if(set.panels.begin(), set.panels.end(),
+                           [&](const Panel& p) { return p.id == pictureBase(s, f); });
+          camera =
+              closerView(camera, frames[f],
+                         first == set.panels.end() ? std::vector<PanelEntity>{} : first->entities,
+                         config.width, config.height, copy);
+        }
+        // The same centre and focal length in pixels, the field of view as far as it reaches.
+        const double half = camera.verticalFov * std::acos(-1.0) / 360;
+        camera.verticalFov = std::atan(std::tan(half) * print.height / scale / config.height) *
+                             360 / std::acos(-1.0);
+        FrameRequest request;
+        request.width = print.width;
+        request.height = print.height;
+        // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
+        request.spriteMagnify =
+            spriteMagnifyFor(camera, frames[f], session, state, static_cast<double>(print.height));
+        auto buffers =
+            std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
+        // The colours are clustered and the strokes found at the working size of the panel's own
+        // picture: the print is the same drawing, its ink lines and edges drawn finer.
+        stylize::StylizeOptions options = config.stylize;
+        options.workScale /= scale;
+        options.panelWidth = config.width * scale;
+        workers.add([buffers, image, options] {
+          // Large pictures compress for speed: they are read once per book that prints them.
+          std::vector<uint8_t> bytes;
+          if (!cv::imencode(".png", stylize::stylizePanel(*buffers, options), bytes,
+                            {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+            throw std::runtime_error("cannot encode a print picture as PNG");
+          }
+          writeFileAtomically(image, std::string(bytes.begin(), bytes.end()));
+        });
+      }
     }
   }
   workers.finish();

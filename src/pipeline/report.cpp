@@ -167,6 +167,53 @@ bool showsShotOf(const Panel& panel, const KeyBeat& kill, int tickrate) {
          hasEntity(panel, kill.player) && hasEntity(panel, kill.with);
 }
 
+// The share of the live area a story page's panels and the gutters between them cover.
+double pageFill(const BookPage& page, const Book& book) {
+  const Rect& live = book.geometry.live;
+  const double half = book.gutter / 2;
+  double covered = 0;
+  for (const BookRow& row : page.rows) {
+    for (const BookPanel& panel : row.panels) {
+      const Rect& r = panel.rect;
+      const double x0 = std::max(live.x, r.x - half), x1 = std::min(live.right(), r.right() + half);
+      const double y0 = std::max(live.y, r.y - half),
+                   y1 = std::min(live.bottom(), r.bottom() + half);
+      covered += std::max(0.0, x1 - x0) * std::max(0.0, y1 - y0);
+    }
+  }
+  return live.width * live.height > 0 ? covered / (live.width * live.height) : 0;
+}
+
+bool twoSizes(const BookPage& page) {
+  std::vector<const Rect*> rects;
+  for (const BookRow& row : page.rows)
+    for (const BookPanel& panel : row.panels) rects.push_back(&panel.rect);
+  auto near = [](double a, double b) { return std::abs(a - b) <= 0.1 * std::max(a, b); };
+  return std::any_of(rects.begin(), rects.end(), [&](const Rect* r) {
+    return !near(r->width, rects.front()->width) || !near(r->height, rects.front()->height);
+  });
+}
+
+void measurePages(const Book& book, const PanelSet& panels, BookFigures& figures) {
+  std::vector<const BookPage*> story;
+  for (const BookPage& page : book.pages)
+    if (page.kind == PageKind::kStory) story.push_back(&page);
+  if (story.empty()) return;
+  for (size_t i = 0; i + 1 < story.size(); ++i)
+    figures.storyPageFillLeast = std::min(figures.storyPageFillLeast, pageFill(*story[i], book));
+  figures.lastPageFill = pageFill(*story.back(), book);
+  figures.pagesWithTwoSizesShare =
+      static_cast<double>(std::count_if(story.begin(), story.end(),
+                                        [](const BookPage* page) { return twoSizes(*page); })) /
+      static_cast<double>(story.size());
+  const std::string* previous = nullptr;
+  for (const auto& [placed, panel] : placedPanels(book, panels)) {
+    if (!panel) continue;
+    figures.repeatedPictures += previous && *previous == panel->image;
+    previous = &panel->image;
+  }
+}
+
 }  // namespace
 
 BeatCoverage measureBeats(const std::vector<KeyBeat>& beats, const Book& book,
@@ -291,6 +338,7 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
   figures.darkPanelShare = pictures.darkShare();
   figures.soundOnShotShare = shots ? static_cast<double>(shotsWithSound) / shots : 1;
   figures.playerHueShare = pictures.hueShares();
+  measurePages(book, panels, figures);
   return figures;
 }
 
@@ -304,12 +352,15 @@ std::string reportJson(const std::string& bookId, const Book& book, const BookFi
       "  \"foreground_lost_to_pruning_share\": {:.4f},\n  \"panels_with_no_entity\": {},\n"
       "  \"speaker_in_picture_share\": {:.4f},\n  \"main_share_median\": {:.4f},\n"
       "  \"main_under_4_share\": {:.4f},\n  \"dark_panel_share\": {:.4f},\n"
-      "  \"sound_on_shot_share\": {:.4f},\n  \"player_hue_share\": {{",
+      "  \"sound_on_shot_share\": {:.4f},\n  \"story_page_fill_least\": {:.4f},\n"
+      "  \"last_page_fill\": {:.4f},\n  \"pages_with_two_sizes_share\": {:.4f},\n"
+      "  \"repeated_pictures\": {},\n  \"player_hue_share\": {{",
       jsonQuoted(bookId), jsonQuoted(book.pov), book.levelOfDetail, figures.frames, figures.panels,
       figures.pages, figures.mainVisibleShare, figures.balloonOverForeground,
       figures.foregroundLostToPruning, figures.panelsWithNoEntity, figures.speakerInPictureShare,
       figures.mainShareMedian, figures.mainUnder4Share, figures.darkPanelShare,
-      figures.soundOnShotShare);
+      figures.soundOnShotShare, figures.storyPageFillLeast, figures.lastPageFill,
+      figures.pagesWithTwoSizesShare, figures.repeatedPictures);
   const char* separator = "";
   for (const auto& [player, share] : figures.playerHueShare) {
     out += fmt::format("{}{}: {:.4f}", separator, jsonQuoted(player), share);

@@ -32,6 +32,15 @@ struct BookFigures {
   // Per player seen (its id, in its colour's hue), the share of its pixels in the laid-out
   // pictures whose colour lies in its colour's hue; players of a colour without one are left out.
   std::map<std::string, double> playerHueShare;
+  // The pages: the share of the live area that a story page's panels cover with the gutters
+  // between them (each panel grown by half a gutter, within the live area), least of the story
+  // pages before the last (1 with none), and of the last; the share of story pages with panels
+  // of two sizes or more (differing by more than a tenth in width or height); and the panels
+  // laid out right after a panel with the same picture.
+  double storyPageFillLeast = 1;
+  double lastPageFill = 0;
+  double pagesWithTwoSizesShare = 0;
+  int repeatedPictures = 0;
 };
 
 // A player of the session as the report knows it.

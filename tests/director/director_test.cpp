@@ -144,7 +144,7 @@ TEST_CASE("a conversation of n lines alternates the speakers and keeps every wor
     CHECK(balloon.speaker == frame->main);
     CHECK(balloon.text.size() <= 90);
     CHECK(frame->frontView);
-    CHECK(frame->hint == LayoutHint::kFixed);
+    CHECK(frame->hint == LayoutHint::kNeutral);  // talk is S or N: it gives or takes room
     if (!frame->continued) speakers.push_back(balloon.speaker);
     for (const std::string& word : wordsOf(balloon.text)) said.push_back(word);
   }

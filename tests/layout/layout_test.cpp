@@ -138,7 +138,7 @@ TEST_CASE("a row that cannot be fitted falls back to regular sizes after the tri
   CHECK(plan.ratios == std::vector<double>{1, 1, 1, 1});
 }
 
-TEST_CASE("the last panels of a scene stretch to fill the row, F panels never") {
+TEST_CASE("the last panels of a scene stretch to fill the row, F panels only when all are F") {
   LayoutStyle style = styleNamed("a4");
   Rng rng(3);
   const auto plan = layout::planRow({PanelType::kSmall, PanelType::kNeutral}, style, rng);
@@ -146,8 +146,8 @@ TEST_CASE("the last panels of a scene stretch to fill the row, F panels never") 
   CHECK(plan.ratios == std::vector<double>{1, 3});
   const auto smallOnly = layout::planRow({PanelType::kSmall, PanelType::kFixed}, style, rng);
   CHECK(smallOnly.ratios == std::vector<double>{3, 1});
-  const auto fixedOnly = layout::planRow({PanelType::kFixed}, style, rng);
-  CHECK(fixedOnly.ratios == std::vector<double>{1});
+  const auto fixedOnly = layout::planRow({PanelType::kFixed, PanelType::kFixed}, style, rng);
+  CHECK(fixedOnly.ratios == std::vector<double>{2, 2});
 }
 
 TEST_CASE("the same seed gives the same book and another seed another") {

@@ -3,6 +3,7 @@
 // that renders a frame several books need once.
 #include "panels/panels.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -148,7 +149,7 @@ TEST_CASE("a frame with words said keeps the director's type, its balloon inside
   CHECK(balloon.box.y + balloon.box.height <= panel.height);
 }
 
-TEST_CASE("words that do not fit one frame go on in equivalent frames after it") {
+TEST_CASE("words that do not fit one frame go on in closer pictures after it, never the same") {
   const Session session = twoOfThem();
   testing::SyntheticViews views(session);
   director::FrameDirective frame = frameAt(0, "green");
@@ -159,8 +160,20 @@ TEST_CASE("words that do not fit one frame go on in equivalent frames after it")
                                   testing::scratchDir("panels-carried"));
   REQUIRE(set.panels.size() > 1);
   CHECK(set.panels[1].id == set.panels[0].id + "-1");
-  CHECK(set.panels[1].image == set.panels[0].image);  // the same picture
-  CHECK(views.calls().size() == 1);                   // rendered once
+  CHECK(set.panels[1].image == set.panels[0].id + "-1.png");  // a picture of its own
+  REQUIRE(views.calls().size() == set.panels.size());
+  // Each from the same eye, closer than the one before, on the speaker.
+  for (size_t i = 1; i < views.calls().size(); ++i) {
+    const Camera& before = views.calls()[i - 1].camera;
+    const Camera& camera = views.calls()[i].camera;
+    CHECK(camera.position == before.position);
+    CHECK(camera.verticalFov < before.verticalFov);
+  }
+  const auto green = std::find_if(set.panels[1].entities.begin(), set.panels[1].entities.end(),
+                                  [](const PanelEntity& e) { return e.id == "green"; });
+  REQUIRE(green != set.panels[1].entities.end());
+  CHECK(std::abs(green->box.x + green->box.width / 2 - set.panels[1].width / 2.0) <
+        set.panels[1].width / 4.0);
 }
 
 TEST_CASE("a frame two books need is rendered once and both get the same picture") {

@@ -26,7 +26,7 @@ SyntheticViews::SyntheticViews(const Session& session) : session_(session), repl
 
 void SyntheticViews::renderInto(const Camera& camera, int tick, int hiddenEntity,
                                 const FrameRequest& request, FrameBuffers& out) {
-  calls_.push_back({tick, hiddenEntity, request.width, request.height, request.buffers});
+  calls_.push_back({tick, hiddenEntity, request.width, request.height, request.buffers, camera});
   const int width = request.width, height = request.height;
   out.width = width;
   out.height = height;

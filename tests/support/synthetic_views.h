@@ -26,6 +26,7 @@ class SyntheticViews final : public ViewRenderer {
     int width = 0;
     int height = 0;
     unsigned buffers = 0;
+    Camera camera;
   };
   const std::vector<Call>& calls() const { return calls_; }
 
