@@ -11,6 +11,7 @@ add_library(gc_director
   idioms.cpp
   key_beats.cpp
   naming.cpp
+  narration.cpp
   pictures.cpp
   wording.cpp)
 target_link_libraries(gc_director

@@ -12,6 +12,7 @@
 #include "director/idioms.h"
 #include "director/key_beats.h"
 #include "director/naming.h"
+#include "director/narration.h"
 #include "director/wording.h"
 #include "log/replay.h"
 
@@ -125,8 +126,7 @@ class StoryDirector {
       const int opening = std::clamp(frames.front().tick - config_.expositionLead, plan.scene.start,
                                      frames.front().tick);
       directive.zone = zoneIdAt(pov_, opening);
-      directive.frames.push_back(expositionFrame(
-          plan.scene, opening, script.scenes.empty() ? nullptr : &script.scenes.back()));
+      directive.frames.push_back(expositionFrame(plan.scene, opening, script.scenes));
       for (FrameDirective& frame : frames) directive.frames.push_back(std::move(frame));
       captionLongGaps(directive.frames);
       varyShots(directive.frames);
@@ -136,6 +136,7 @@ class StoryDirector {
     }
     nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
+    narrateKillsOffThePage(script, session_, occurrences_, pov_);
     return script;
   }
 
@@ -185,7 +186,7 @@ class StoryDirector {
   // ---- exposition ----
 
   FrameDirective expositionFrame(const scener::Scene& scene, int tick,
-                                 const SceneDirective* previous) const {
+                                 const std::vector<SceneDirective>& before) const {
     FrameDirective frame;
     frame.tick = tick;
     frame.idiom = "exposition";
@@ -202,22 +203,46 @@ class StoryDirector {
       with.push_back(entity);
       if (frame.secondary.size() == 3) break;
     }
-    // One point of view's story never cuts back in time: a scene comes later than the one
-    // before, in the same place or another.
     const std::string zoneId = zoneIdAt(pov_, tick);
     const std::string zone = zoneName(zoneId);
-    if (!previous) {
-      frame.caption = zone.empty() ? "It begins…" : capitalized("in " + zone + "…");
-    } else if (zone.empty()) {
-      frame.caption = "Later…";
-    } else if (zoneId == previous->zone && tick - previous->end < config_.stillGap) {
-      frame.caption = "Still in " + zone + "…";
-    } else {
-      frame.caption = "Later, in " + zone + "…";
-    }
+    frame.caption = openingCaption(before, zoneId, tick);
     frame.description = nameOf(pov_) + (zone.empty() ? "" : " in " + zone);
     if (!with.empty()) frame.description += ", with " + namesOf(with);
     return frame;
+  }
+
+  // How long after: "Moments later" (under ten seconds), "Soon after" (half a minute), "Later",
+  // "A minute later", "Two minutes later"…
+  std::string laterWords(int ticks) const {
+    const double seconds = static_cast<double>(ticks) / session_.tickrate;
+    if (seconds < 10) return "Moments later";
+    if (seconds < 30) return "Soon after";
+    if (seconds < 50) return "Later";
+    const long minutes = std::max(1L, std::lround(seconds / 60));
+    static const char* const kMinutes[] = {
+        "", "A minute", "Two minutes", "Three minutes", "Four minutes", "Five minutes"};
+    return (minutes <= 5 ? std::string(kMinutes[minutes]) : std::to_string(minutes) + " minutes") +
+           " later";
+  }
+
+  // A scene's opening words: where, and when against the scenes before it (one point of view's
+  // story never cuts back in time): "In the west room…"; "Still in …" (the same place, soon);
+  // "Back in …" (where an earlier scene was); "Moments later, in …" and the other laterWords.
+  std::string openingCaption(const std::vector<SceneDirective>& before, const std::string& zoneId,
+                             int tick) const {
+    const std::string zone = zoneName(zoneId);
+    if (before.empty()) return zone.empty() ? "It begins…" : capitalized("in " + zone + "…");
+    const SceneDirective& previous = before.back();
+    const std::string when = laterWords(tick - previous.end);
+    if (zone.empty()) return when + "…";
+    if (zoneId == previous.zone) {
+      return tick - previous.end < config_.stillGap ? "Still in " + zone + "…"
+                                                    : when + ", still in " + zone + "…";
+    }
+    const bool again = std::any_of(before.begin(), before.end(), [&](const SceneDirective& scene) {
+      return scene.zone == zoneId;
+    });
+    return again ? when + ", back in " + zone + "…" : when + ", in " + zone + "…";
   }
 
   // ---- the ending ----
@@ -281,7 +306,7 @@ class StoryDirector {
         continue;
       const std::string zone = zoneIdAt(pov_, frame.tick);
       if (zone.empty() || zone == zoneIdAt(pov_, before.tick)) continue;
-      frame.caption = "Later, in " + zoneName(zone) + "…";
+      frame.caption = laterWords(frame.tick - before.tick) + ", in " + zoneName(zone) + "…";
     }
   }
 

@@ -10,12 +10,6 @@
 namespace gamecomic::director {
 namespace {
 
-// "a zombieman", "an imp": a kind met for the first time.
-std::string indefinite(const std::string& kind) {
-  const bool vowel = !kind.empty() && std::string("aeiou").find(kind.front()) != std::string::npos;
-  return (vowel ? "an " : "a ") + kind;
-}
-
 const Entity* entityOf(const Session& session, const std::string& id) {
   const int index = session.findEntity(id);
   return index < 0 ? nullptr : &session.entities[static_cast<size_t>(index)];
@@ -50,7 +44,7 @@ void nameOnFirstAppearance(DirectingScript& script, const Session& session) {
       if (shot && other->entityClass == "monster" && !other->kind.empty() &&
           named.insert(other->kind).second) {
         frame.caption = entityName(session, session.findEntity(frame.main)) + " opens fire on " +
-                        indefinite(other->kind) + ".";
+                        withIndefiniteArticle(other->kind) + ".";
       } else if (frame.idiom == "pickup" && other->entityClass == "item" && !other->kind.empty() &&
                  named.insert(other->kind).second) {
         frame.caption = capitalized(other->kind) + "!";

@@ -39,7 +39,12 @@ std::string plural(const std::string& name) {
 
 }  // namespace
 
-std::string entityNames(const Session& session, const std::vector<int>& entities) {
+std::string withIndefiniteArticle(const std::string& name) {
+  const bool vowel = !name.empty() && std::string("aeiou").find(name.front()) != std::string::npos;
+  return (vowel ? "an " : "a ") + name;
+}
+
+std::string entityNames(const Session& session, const std::vector<int>& entities, bool indefinite) {
   std::vector<std::pair<std::string, int>> counted;
   for (int entity : entities) {
     const std::string name = entityName(session, entity);
@@ -57,6 +62,8 @@ std::string entityNames(const Session& session, const std::vector<int>& entities
     if (count > 1 && name.rfind("the ", 0) == 0) {
       name = plural(name.substr(4));
       name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
+    } else if (indefinite && name.rfind("the ", 0) == 0) {
+      name = withIndefiniteArticle(name.substr(4));
     }
     text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
   }

@@ -12,8 +12,12 @@ namespace gamecomic::director {
 
 // "Green", "the imp" (a monster or item by kind), the id when there is nothing better; "" for -1.
 std::string entityName(const Session& session, int entity);
-// "Blue, two zombiemen and the imp": names in order, the same kind counted once.
-std::string entityNames(const Session& session, const std::vector<int>& entities);
+// "Blue, two zombiemen and the imp": names in order, the same kind counted once; with
+// indefinite, a single monster or item is "an imp", "a zombieman".
+std::string entityNames(const Session& session, const std::vector<int>& entities,
+                        bool indefinite = false);
+// "a zombieman", "an imp".
+std::string withIndefiniteArticle(const std::string& name);
 // The zone's readable name, "" when the log has no such zone.
 std::string zoneName(const Session& session, const std::string& zoneId);
 

@@ -228,8 +228,84 @@ TEST_CASE("each scene opens a moment before its first event, captioned with wher
     CHECK(scene.frames[1].tick - first.tick <= 10);
   }
   CHECK(script.scenes[0].frames[0].caption == "Green, in the courtyard…");  // who, first
-  CHECK(script.scenes[1].frames[0].caption == "Later, in the armoury…");
+  // The second scene opens six seconds after the first ends.
+  CHECK(script.scenes[1].frames[0].caption == "Moments later, in the armoury…");
   CHECK(script.scenes[1].zone == "z2");
+}
+
+TEST_CASE("a scene's opening says how long after and whether the place was seen before") {
+  // Three scenes: the courtyard, the armoury two minutes after, the courtyard again.
+  StoryFixture fixture(9000);
+  fixture.scene(0, 400, "z1", {"m1"}).scene(4800, 5600, "z2", {"blue"});
+  fixture.scene(6800, 9000, "z1", {"blue"});
+  fixture.bump(100, 120, 150, 45).bump(5000, 5020, 5060, 45).bump(7900, 7920, 7960, 45);
+  fixture.event(110, "shoot", "green", "m1").weapon = "pistol";
+  fixture.event(5010, "pickup", "green", "m1");
+  fixture.event(7910, "pickup", "green", "m1");
+  Session session = fixture.session();
+  // Green walks into the armoury before the second scene and back before the third.
+  for (const auto& [t, zone] : {std::pair{4500, 1}, std::pair{6500, 0}}) {
+    Change moves;
+    moves.entity = 0;
+    moves.mark(Attribute::kZone);
+    moves.values.zone = zone;
+    Tick tick;
+    tick.t = t;
+    tick.changes.push_back(moves);
+    session.ticks.insert(std::find_if(session.ticks.begin(), session.ticks.end(),
+                                      [&](const Tick& other) { return other.t > t; }),
+                         tick);
+  }
+  DirectorConfig config;
+  config.level = 2;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  REQUIRE(script.scenes.size() == 3);
+  CHECK(script.scenes[1].frames[0].caption == "Two minutes later, in the armoury…");
+  CHECK_THAT(script.scenes[2].frames[0].caption, Catch::EndsWith(", back in the courtyard…"));
+}
+
+TEST_CASE("a kill no picture shows is said in a caption after it, and before the tally") {
+  StoryFixture fixture(6000);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
+  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
+  // Twelve kills of four kinds long after the scene: the highlights have no room for them all.
+  const char* const kinds[] = {"zombieman", "demon", "shotgun guy", "cacodemon"};
+  std::vector<std::pair<std::string, std::string>> kills;
+  for (int i = 0; i < 12; ++i) kills.emplace_back("m" + std::to_string(i + 2), kinds[i % 4]);
+  for (size_t i = 0; i < kills.size(); ++i) {
+    fixture.entity(kills[i].first, "monster", kills[i].second, 100.0 * i, 300);
+    fixture.event(2000 + 300 * static_cast<int>(i), "kill", "green", kills[i].first).weapon =
+        "shotgun";
+  }
+  const DirectingScript script = direct(fixture, 1);
+  REQUIRE(!script.scenes.empty());
+  std::vector<const FrameDirective*> frames;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames) frames.push_back(&frame);
+  int narrated = 0;
+  for (size_t i = 0; i < kills.size(); ++i) {
+    const int tick = 2000 + 300 * static_cast<int>(i);
+    INFO(kills[i].second);
+    const bool shown = std::any_of(frames.begin(), frames.end(), [&](const FrameDirective* f) {
+      return std::abs(f->tick - tick) <= 35 &&
+             (f->main == kills[i].first ||
+              std::count(f->secondary.begin(), f->secondary.end(), kills[i].first));
+    });
+    // Said in the first caption after it, before the words of its own.
+    const auto after = std::find_if(frames.begin(), frames.end(),
+                                    [&](const FrameDirective* f) { return f->tick > tick; });
+    const std::string said = after == frames.end() ? frames.back()->caption : (*after)->caption;
+    // "a zombieman" or "two zombiemen"
+    const std::string stem = kills[i].second.substr(0, kills[i].second.size() - 2);
+    const bool told =
+        said.find(" downs ") != std::string::npos && said.find(stem) != std::string::npos;
+    CHECK(shown != told);
+    narrated += told;
+  }
+  CHECK(narrated > 0);
+  const FrameDirective& last = *frames.back();
+  REQUIRE(last.idiom == "ending");
+  CHECK_THAT(last.caption, Catch::EndsWith("Green: 13 kills, 0 deaths. THE END"));
 }
 
 // A busy story: fights, talk, pickups and a death, overlapping.

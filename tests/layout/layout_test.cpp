@@ -352,6 +352,27 @@ TEST_CASE("the last page is at least half full") {
   for (const BookPanel& panel : row.panels) CHECK(panel.rect.height == Approx(row.height));
 }
 
+TEST_CASE("a page before the last is full: the rows it gave the last page, it grows back") {
+  const LayoutStyle style = styleNamed("classic");  // four rows a page, three panels a row
+  using T = PanelType;
+  // Five rows: three panels, a big one and one more, three, three and two.
+  std::vector<T> types(13, T::kNeutral);
+  types[3] = T::kBig;
+  const Book book = layout::layoutBook(scenesOf({types}), style, 1);
+  REQUIRE(book.pages.size() == 3);
+  const BookPage& full = book.pages[1];
+  REQUIRE(rowSizes(book) == std::vector<size_t>{3, 2, 3, 3, 2});
+  REQUIRE(full.rows.size() == 3);
+  const BookRow& lastRow = full.rows.back();
+  CHECK(lastRow.y + lastRow.height == Approx(book.geometry.live.bottom()));
+  // The big panel's row took the most of the room.
+  CHECK(full.rows[1].height > full.rows[0].height + 1);
+  CHECK(full.rows[0].height > book.rowHeight);
+  CHECK(full.rows[1].height <= 2 * book.rowHeight + 1e-6);
+  for (const BookRow& row : full.rows)
+    for (const BookPanel& panel : row.panels) CHECK(panel.rect.height == Approx(row.height));
+}
+
 TEST_CASE("a panel far wider than its picture keeps three quarters of it, reaching past it") {
   Panel panel = makePanel("p", PanelType::kBig, 537, 656);
   const Rect pruned = layout::pruneToAspect(panel, 2.5);

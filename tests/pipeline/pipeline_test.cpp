@@ -465,6 +465,48 @@ TEST_CASE(
                  Catch::Contains("\"player_hue_share\": {\"blue\": 0.7500, \"green\": 1.0000}"));
 }
 
+TEST_CASE("the report measures how full the pages are, their sizes and pictures repeated") {
+  // A live area of 100 x 100 with gutters of 10: two story pages.
+  Book book;
+  book.gutter = 10;
+  book.geometry.live = {0, 0, 100, 100};
+  auto panelAt = [](const std::string& id, Rect rect) {
+    BookPanel placed;
+    placed.panel = id;
+    placed.rect = rect;
+    return placed;
+  };
+  BookPage full;  // two rows: a big panel and a small one, then two equal ones
+  full.kind = PageKind::kStory;
+  full.rows.resize(2);
+  full.rows[0].panels = {panelAt("p1", {0, 0, 60, 45}), panelAt("p2", {70, 0, 30, 45})};
+  full.rows[1].panels = {panelAt("p3", {0, 55, 45, 45}), panelAt("p4", {55, 55, 45, 45})};
+  BookPage last;  // one row of two equal panels, the top 45
+  last.kind = PageKind::kStory;
+  last.rows.resize(1);
+  last.rows[0].panels = {panelAt("p5", {0, 0, 45, 45}), panelAt("p6", {55, 0, 45, 45})};
+  book.pages = {full, last};
+  PanelSet panels;
+  for (const char* id : {"p1", "p2", "p3", "p4", "p5", "p6"}) {
+    Panel panel;
+    panel.id = id;
+    panel.image = std::string(id) + ".png";
+    panels.panels.push_back(panel);
+  }
+  panels.panels[4].image = "p4.png";  // the picture of the panel before it
+  const pipeline::BookFigures figures =
+      pipeline::measureBook(book, panels, testing::scratchDir("report-pages"), 6, {});
+  CHECK(figures.storyPageFillLeast == Approx(1.0));
+  CHECK(figures.lastPageFill == Approx(0.5));
+  CHECK(figures.pagesWithTwoSizesShare == Approx(0.5));
+  CHECK(figures.repeatedPictures == 1);
+  const std::string json = pipeline::reportJson("green-lod1", book, figures);
+  CHECK_THAT(json, Catch::Contains("\"story_page_fill_least\": 1.0000,\n") &&
+                       Catch::Contains("\"last_page_fill\": 0.5000,\n") &&
+                       Catch::Contains("\"pages_with_two_sizes_share\": 0.5000,\n") &&
+                       Catch::Contains("\"repeated_pictures\": 1,\n"));
+}
+
 TEST_CASE("books of sessions on maps of both WADs tell their points of view's stories") {
   struct Case {
     const char* wad;
@@ -518,6 +560,11 @@ TEST_CASE("books of sessions on maps of both WADs tell their points of view's st
         CHECK(figure(report, "sound_on_shot_share") >= 0.9);
         CHECK(figure(report, "kills_with_shot_share") >= 0.9);
         CHECK(figure(report, pov) >= 0.15);  // of its pixels in its colour's hue
+        // Pages a reader enjoys: full, the last at least half, never the same picture twice.
+        CHECK(figure(report, "story_page_fill_least") >= 0.95);
+        CHECK(figure(report, "last_page_fill") >= 0.5 - 1e-3);
+        CHECK(figure(report, "repeated_pictures") == 0);
+        if (level >= 3) CHECK(figure(report, "pages_with_two_sizes_share") >= 0.75);
       }
       // The detailed level shows the key beats; level 1 spans the story in two pages or fewer.
       const std::string& detailed = reports[3];
