@@ -66,6 +66,7 @@ struct FrameDirective {
   bool continued = false;  // the same picture as the frame before, for text that goes on
   std::vector<BalloonDirective> balloons;  // in speech order
   std::string caption;
+  std::string narration;  // a caption box of its own after the caption: what no picture shows
   std::string soundEffect;
   std::string description;  // plain words for alt text: "Green fires the shotgun at the imp"
   std::optional<CameraPose> camera;  // filled by the camera solver

@@ -52,6 +52,7 @@ class Writer {
     flagIfSet("front", frame.frontView);
     flagIfSet("continued", frame.continued);
     textIfAny("caption", frame.caption);
+    textIfAny("narration", frame.narration);
     textIfAny("sound", frame.soundEffect);
     text("description", frame.description);
     if (frame.point) {
@@ -203,6 +204,7 @@ class Reader {
     frame.frontView = fields.flag("front", false);
     frame.continued = fields.flag("continued", false);
     frame.caption = fields.text("caption");
+    frame.narration = fields.text("narration");
     frame.soundEffect = fields.text("sound");
     frame.description = fields.required("description");
     fields.finish();

@@ -21,6 +21,9 @@ bool shownNear(const std::vector<FrameDirective*>& frames, const std::string& vi
   });
 }
 
+// The fewest frames between two narrations inside a scene.
+constexpr size_t kNarrationGap = 6;
+
 }  // namespace
 
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
@@ -29,36 +32,45 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
   for (SceneDirective& scene : script.scenes)
     for (FrameDirective& frame : scene.frames) frames.push_back(&frame);
   if (frames.empty() || pov < 0) return;
-  std::map<size_t, std::vector<int>> untold;  // frame -> the victims it tells of
+  std::map<size_t, std::vector<int>> killedBefore;  // frame -> the untold kills just before it
   for (const Occurrence& occurrence : occurrences) {
     const Event& event = *occurrence.event;
     if (event.kind != "kill" || event.a != pov || event.b < 0 || event.b == pov) continue;
     const std::string& victim = session.entities[static_cast<size_t>(event.b)].id;
     if (shownNear(frames, victim, occurrence.tick, session.tickrate)) continue;
-    // The first frame after the kill, or the first after it without words of its own.
     const auto after = std::find_if(frames.begin(), frames.end(), [&](const FrameDirective* frame) {
       return frame->tick > occurrence.tick;
     });
-    size_t at =
-        after == frames.end() ? frames.size() - 1 : static_cast<size_t>(after - frames.begin());
-    size_t quiet = at;
-    while (quiet < frames.size() && !frames[quiet]->balloons.empty()) ++quiet;
-    if (quiet < frames.size()) at = quiet;
-    untold[at].push_back(event.b);
+    killedBefore[after == frames.end() ? frames.size() - 1
+                                       : static_cast<size_t>(after - frames.begin())]
+        .push_back(event.b);
   }
+  // The kills wait for a frame that can say them: one without words of its own that is not
+  // another victim's fall (the caption would name the wrong body), and not within
+  // kNarrationGap frames of the last narration inside a scene; a scene's opening and the
+  // ending always can.
   const std::string who = entityName(session, pov);
-  for (const auto& [at, victims] : untold) {
-    FrameDirective& frame = *frames[at];
-    const std::string names = entityNames(session, victims, true);
-    if (frame.idiom == "ending") {
-      frame.caption = "Before the end, " + who + " downs " + names + ". " + frame.caption;
-    } else {
-      const std::string sentence = at == 0 ? who + " has already downed " + names + "."
-                                   : frame.idiom == "exposition"
-                                       ? "On the way, " + who + " downs " + names + "."
-                                       : who + " also downs " + names + ".";
-      frame.caption = frame.caption.empty() ? sentence : frame.caption + " " + sentence;
-    }
+  std::vector<int> pending;
+  size_t lastSaid = 0;
+  bool said = false;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    FrameDirective& frame = *frames[i];
+    const auto found = killedBefore.find(i);
+    if (found != killedBefore.end())
+      pending.insert(pending.end(), found->second.begin(), found->second.end());
+    const bool opens = frame.idiom == "exposition" || frame.idiom == "ending";
+    const bool fall = frame.idiom == "firing" && !isShot(frame);
+    const bool can =
+        opens || (frame.balloons.empty() && !fall && (!said || i - lastSaid >= kNarrationGap));
+    if (pending.empty() || (!can && i + 1 < frames.size())) continue;
+    const std::string names = entityNames(session, pending, true);
+    frame.narration = i == 0                        ? who + " has already downed " + names + "."
+                      : frame.idiom == "exposition" ? "On the way, " + who + " downs " + names + "."
+                      : frame.idiom == "ending" ? "Before the end, " + who + " downs " + names + "."
+                                                : who + " also downs " + names + ".";
+    pending.clear();
+    lastSaid = i;
+    said = true;
   }
 }
 

@@ -343,12 +343,18 @@ Point mouthOf(const PanelEntity& entity) {
                std::min(entity.box.bottom(), entity.head.y + 0.07 * entity.box.height)};
 }
 
+// A caption box may run across the picture, as a narrator's strip along its top does.
+constexpr double kCaptionMaxWidth = 0.9;
+
 // Within the panel's limits; a long word may widen the balloon to the panel's width inside
 // the margins.
 Sized sizeInPanel(const TextMeasurer& measurer, const TextStyle& style, const Utterance& u,
                   const LetteringOptions& options, int width, int height) {
   const double inside = width * (1 - 2 * options.margin);
-  return sizeWithin(measurer, style, u, options, std::min(options.maxWidth * width, inside),
+  const double share = u.kind == BalloonKind::kCaption
+                           ? std::max(options.maxWidth, kCaptionMaxWidth)
+                           : options.maxWidth;
+  return sizeWithin(measurer, style, u, options, std::min(share * width, inside),
                     std::min(options.maxHeight * height, height - 2 * options.margin * width),
                     inside);
 }

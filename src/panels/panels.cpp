@@ -52,6 +52,8 @@ BalloonKind balloonKind(director::BalloonKind kind) {
 std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& frame) {
   std::vector<lettering::Utterance> utterances;
   if (!frame.caption.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.caption});
+  if (!frame.narration.empty())
+    utterances.push_back({BalloonKind::kCaption, "", frame.narration});
   for (const auto& balloon : frame.balloons) {
     utterances.push_back({balloonKind(balloon.kind), balloon.speaker, balloon.text});
   }

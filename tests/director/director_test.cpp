@@ -264,18 +264,17 @@ TEST_CASE("a scene's opening says how long after and whether the place was seen 
   CHECK_THAT(script.scenes[2].frames[0].caption, Catch::EndsWith(", back in the courtyard…"));
 }
 
-TEST_CASE("a kill no picture shows is said in a caption after it, and before the tally") {
+TEST_CASE("a kill no picture shows is said in a narration after it, and before the tally") {
   StoryFixture fixture(6000);
   fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 350, 45);
   fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
-  // Twelve kills of four kinds long after the scene: the highlights have no room for them all.
-  const char* const kinds[] = {"zombieman", "demon", "shotgun guy", "cacodemon"};
-  std::vector<std::pair<std::string, std::string>> kills;
-  for (int i = 0; i < 12; ++i) kills.emplace_back("m" + std::to_string(i + 2), kinds[i % 4]);
-  for (size_t i = 0; i < kills.size(); ++i) {
-    fixture.entity(kills[i].first, "monster", kills[i].second, 100.0 * i, 300);
-    fixture.event(2000 + 300 * static_cast<int>(i), "kill", "green", kills[i].first).weapon =
-        "shotgun";
+  // Twelve kills of as many kinds long after the scene: the highlights have no room for them.
+  const char* const kinds[] = {"imp",         "spectre",  "revenant", "mancubus",
+                               "arachnotron", "archvile", "baron",    "knight",
+                               "soul",        "spider",   "cyborg",   "zombie"};
+  for (int i = 0; i < 12; ++i) {
+    fixture.entity("m" + std::to_string(i + 2), "monster", kinds[i], 100.0 * i, 300);
+    fixture.event(2000 + 300 * i, "kill", "green", "m" + std::to_string(i + 2)).weapon = "shotgun";
   }
   const DirectingScript script = direct(fixture, 1);
   REQUIRE(!script.scenes.empty());
@@ -283,29 +282,39 @@ TEST_CASE("a kill no picture shows is said in a caption after it, and before the
   for (const SceneDirective& scene : script.scenes)
     for (const FrameDirective& frame : scene.frames) frames.push_back(&frame);
   int narrated = 0;
-  for (size_t i = 0; i < kills.size(); ++i) {
-    const int tick = 2000 + 300 * static_cast<int>(i);
-    INFO(kills[i].second);
+  for (int i = 0; i < 12; ++i) {
+    const std::string id = "m" + std::to_string(i + 2);
+    const int tick = 2000 + 300 * i;
+    INFO(kinds[i]);
     const bool shown = std::any_of(frames.begin(), frames.end(), [&](const FrameDirective* f) {
       return std::abs(f->tick - tick) <= 35 &&
-             (f->main == kills[i].first ||
-              std::count(f->secondary.begin(), f->secondary.end(), kills[i].first));
+             (f->main == id || std::count(f->secondary.begin(), f->secondary.end(), id));
     });
-    // Said in the first caption after it, before the words of its own.
-    const auto after = std::find_if(frames.begin(), frames.end(),
-                                    [&](const FrameDirective* f) { return f->tick > tick; });
-    const std::string said = after == frames.end() ? frames.back()->caption : (*after)->caption;
-    // "a zombieman" or "two zombiemen"
-    const std::string stem = kills[i].second.substr(0, kills[i].second.size() - 2);
-    const bool told =
-        said.find(" downs ") != std::string::npos && said.find(stem) != std::string::npos;
-    CHECK(shown != told);
-    narrated += told;
+    // Said once, by a frame after it (the ending takes what comes after the last frame).
+    const auto told = std::count_if(frames.begin(), frames.end(), [&](const FrameDirective* f) {
+      return (f->tick > tick || f == frames.back()) &&
+             f->narration.find(std::string(" ") + kinds[i]) != std::string::npos &&
+             f->narration.find(" downs ") != std::string::npos;
+    });
+    CHECK(told == (shown ? 0 : 1));
+    narrated += static_cast<int>(told);
   }
   CHECK(narrated > 0);
+  // Narrations inside a scene are six frames apart at least.
+  for (const SceneDirective& scene : script.scenes) {
+    int last = -100;
+    for (size_t i = 0; i < scene.frames.size(); ++i) {
+      const FrameDirective& frame = scene.frames[i];
+      if (frame.narration.empty() || frame.idiom == "exposition" || frame.idiom == "ending")
+        continue;
+      CHECK(static_cast<int>(i) - last >= 6);
+      CHECK(frame.balloons.empty());
+      last = static_cast<int>(i);
+    }
+  }
   const FrameDirective& last = *frames.back();
   REQUIRE(last.idiom == "ending");
-  CHECK_THAT(last.caption, Catch::EndsWith("Green: 13 kills, 0 deaths. THE END"));
+  CHECK(last.caption == "Green: 13 kills, 0 deaths. THE END");
 }
 
 // A busy story: fights, talk, pickups and a death, overlapping.
