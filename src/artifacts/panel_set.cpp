@@ -3,6 +3,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <set>
 
@@ -151,16 +152,50 @@ void writeRect(tinyxml2::XMLPrinter& out, const Rect& rect) {
 
 }  // namespace
 
+namespace {
+
+std::string lowered(std::string_view text) {
+  std::string low;
+  for (const char c : text) low += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return low;
+}
+
+// Whether a level's name names a place ("Hydroelectric Plant", "Land of the Lost"): its head
+// word (the last, or the one before "of") is a word for a place. "Be Quiet" and "No Regrets"
+// are titles, not places.
+bool namesAPlace(std::string_view levelName) {
+  static const char* const kPlaces[] = {
+      "area",      "armory",    "armoury",   "base",     "bastion",    "bay",       "burrow",
+      "cave",      "caverns",   "caves",     "cell",     "center",     "centre",    "citadel",
+      "city",      "complex",   "computing", "control",  "datacenter", "depot",     "depths",
+      "disposal",  "facility",  "factory",   "fortress", "gate",       "hall",      "hangar",
+      "intrusion", "jungle",    "keep",      "lab",      "labs",       "lair",      "land",
+      "mines",     "outlands",  "outpost",   "plain",    "plant",      "prison",    "processing",
+      "quarry",    "railroads", "realm",     "redoubt",  "refinery",   "ruins",     "sewers",
+      "site",      "station",   "storage",   "temple",   "tower",      "treatment", "tunnels",
+      "vessel",    "warehouse", "works",     "yard",     "zone",       "capitol",   "chambers"};
+  std::string name = lowered(levelName);
+  const size_t of = name.find(" of ");
+  if (of != std::string::npos) name.resize(of);
+  const size_t space = name.rfind(' ');
+  const std::string head = space == std::string::npos ? name : name.substr(space + 1);
+  return std::any_of(std::begin(kPlaces), std::end(kPlaces),
+                     [&](const char* place) { return head == place; });
+}
+
+}  // namespace
+
 std::string placeWords(std::string_view levelName, std::string_view map) {
   if (levelName.empty()) return std::string(map);
   // A name that has its article, or is a name with a number ("Area 51"), takes none.
-  std::string start;
-  for (const char c : levelName.substr(0, 4))
-    start += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string start = lowered(levelName.substr(0, 4));
   const bool takesNone = start.starts_with("the ") || start.starts_with("a ") ||
                          start.starts_with("an ") ||
                          (levelName.back() >= '0' && levelName.back() <= '9');
-  return (takesNone ? "" : "the ") + bidiIsolated(levelName);
+  if (takesNone) return bidiIsolated(levelName);
+  // A title that names no place is quoted, as a level's name: in “Be Quiet”.
+  return namesAPlace(levelName) ? "the " + bidiIsolated(levelName)
+                                : "\u201c" + bidiIsolated(levelName) + "\u201d";
 }
 
 const char* panelTypeLetter(PanelType type) {

@@ -119,8 +119,9 @@ PanelSet readPanelSet(const std::filesystem::path& path);
 void writePanelSet(const PanelSet& set, const std::filesystem::path& path);
 
 // Where a story happens, for a reader: the level's name with the article it takes ("the
-// Hydroelectric Plant", "Fortress 31", "The Citadel"), the map's id where the WAD names no level
-// ("MAP11"), or "" with neither. A name in a right-to-left script is bidi-isolated.
+// Hydroelectric Plant", "Fortress 31", "The Citadel"), in quotes where the name is a title that
+// names no place ("“Be Quiet”"), the map's id where the WAD names no level ("MAP11"), or "" with
+// neither. A name in a right-to-left script is bidi-isolated.
 std::string placeWords(std::string_view levelName, std::string_view map);
 
 // The words panels.xml and book.xml use: "B", "S", "F", "N"; "speech", "shout", "whisper",

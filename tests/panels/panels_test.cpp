@@ -108,6 +108,12 @@ TEST_CASE("the book's title names the point of view and the level as its WAD nam
   config.levelName = "Fortress 31";
   CHECK(makePanels(scriptOf({frameAt(0, "green")}), session, views, config, dir).title ==
         "Green in Fortress 31");
+  // A title that names no place is quoted; a place with "of" takes its article.
+  config.levelName = "Be Quiet";
+  CHECK(makePanels(scriptOf({frameAt(0, "green")}), session, views, config, dir).title ==
+        "Green in \u201cBe Quiet\u201d");
+  CHECK(placeWords("Land of the Lost", "MAP19") == "the Land of the Lost");
+  CHECK(placeWords("No Regrets", "MAP25") == "\u201cNo Regrets\u201d");
 }
 
 TEST_CASE("a first-person frame leaves out whoever it looks out of") {
