@@ -75,13 +75,15 @@ configure_file(src/core/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/
 # One library per stage, in pipeline order, after core (what all share) and artifacts (the file
 # types stages hand each other, and the seam in front of the renderer); a library depends only
 # on those before it.
-set(GAMECOMIC_MODULES core artifacts log world render sim scener director stylize lettering panels layout publish pipeline batch)
+set(GAMECOMIC_MODULES core artifacts log world render sim importer scener director stylize lettering panels layout publish pipeline batch)
 foreach(module IN LISTS GAMECOMIC_MODULES)
   add_subdirectory(src/${module})
 endforeach()
 add_subdirectory(src/cli)
 
 install(TARGETS gamecomic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The Doom engine that `gamecomic import` runs, when ./run.sh build (engine/build.sh) made it.
+install(PROGRAMS ${PROJECT_BINARY_DIR}/libexec/gamecomic-doom DESTINATION ${CMAKE_INSTALL_LIBEXECDIR} OPTIONAL)
 foreach(data IN LISTS GAMECOMIC_DATA_DIRS)
   install(DIRECTORY ${data}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gamecomic/${data})
 endforeach()

@@ -25,6 +25,7 @@ PACKAGES=(
   icc-profiles-free
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs calibre
   clang libclang-rt-14-dev clang-format time
+  dpkg-dev patch libsdl2-dev libsdl2-mixer-dev
 )
 
 # What the installed program needs to run (deploy/Containerfile's runtime image).
@@ -34,6 +35,7 @@ RUNTIME_PACKAGES=(
   libjpeg62-turbo libssl3 libglib2.0-0 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0 libglu1-mesa
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
   icc-profiles-free
+  libsdl2-2.0-0 libsdl2-mixer-2.0-0 libsamplerate0
 )
 
 # The packages named (default: PACKAGES) that are not installed yet, installed.
@@ -54,13 +56,15 @@ install_missing_packages() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# Warnings are errors here and in CI (a user's own cmake build only warns).
+# Warnings are errors here and in CI (a user's own cmake build only warns). The Doom engine that
+# `gamecomic import` plays demos in is built beside the program (engine/build.sh; once).
 build() {
   local dir=$1
   shift
   if [ ! -f "$dir/build.ninja" ]; then
     cmake -S . -B "$dir" -G Ninja -DGAMECOMIC_WERROR=ON "$@"
   fi
+  engine/build.sh "$dir"
   cmake --build "$dir" --parallel "$(nproc)"
 }
 

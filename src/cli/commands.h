@@ -42,5 +42,6 @@ void addDirectCommand(CLI::App& app);
 void addSnapshotCommand(CLI::App& app);
 void addBatchCommand(CLI::App& app);
 void addGalleryCommand(CLI::App& app);
+void addImportCommand(CLI::App& app);
 
 }  // namespace gamecomic::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   gamecomic::cli::addGalleryCommand(app);
   gamecomic::cli::addValidateCommand(app);
   gamecomic::cli::addSimulateCommand(app);
+  gamecomic::cli::addImportCommand(app);
   gamecomic::cli::addSceneCommand(app);
   gamecomic::cli::addDirectCommand(app);
   gamecomic::cli::addRenderCommand(app);

@@ -12,6 +12,7 @@ declare -A allowed=(
   [world]="core artifacts log world"
   [render]="core artifacts log world render"
   [sim]="core artifacts log world sim"
+  [importer]="core artifacts log world sim importer"
   [scener]="core log scener"
   [director]="core artifacts log world scener director"
   [stylize]="core artifacts stylize"
@@ -21,7 +22,7 @@ declare -A allowed=(
   [publish]="core artifacts layout publish"
   [pipeline]="core artifacts log world render sim scener director stylize lettering panels layout publish pipeline"
   [batch]="core artifacts render publish pipeline batch"
-  [cli]="core artifacts log world render sim scener director stylize lettering panels layout publish pipeline batch cli"
+  [cli]="core artifacts log world render sim importer scener director stylize lettering panels layout publish pipeline batch cli"
 )
 status=0
 for dir in */; do
