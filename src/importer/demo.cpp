@@ -44,33 +44,29 @@ Demo parseDemo(std::vector<uint8_t> bytes, const std::string& source) {
   demo.source = source;
   if (bytes.empty()) throw InputError(where, "an empty file, not a Doom demo");
   const int first = bytes[0];
-  size_t at = 0;
   if (first <= 4) {
-    // The old format (Doom 1.0 to 1.2): skill, episode, map and the players, no version.
-    if (bytes.size() < 7) throw InputError(where, "too short for a Doom demo's header");
-    demo.skill = bytes[0];
-    demo.episode = bytes[1];
-    demo.map = bytes[2];
-    at = 3;
-  } else {
-    if (first != kDoom19 && first != kDoom191) {
-      throw InputError(where, fmt::format("a demo of {} (version {}), which the engine cannot "
-                                          "play: it plays vanilla Doom 1.9 demos (version 109, "
-                                          "or 111 for longtics)",
-                                          formatOf(first), first));
-    }
-    if (bytes.size() < 13) throw InputError(where, "too short for a Doom demo's header");
-    demo.version = first;
-    demo.skill = bytes[1];
-    demo.episode = bytes[2];
-    demo.map = bytes[3];
-    demo.deathmatch = bytes[4] != 0;
-    demo.respawn = bytes[5] != 0;
-    demo.fast = bytes[6] != 0;
-    demo.noMonsters = bytes[7] != 0;
-    demo.consolePlayer = bytes[8];
-    at = 9;
+    throw InputError(where,
+                     "a demo of Doom 1.0 to 1.2 (the old format, with no version), which "
+                     "the engine cannot play: it plays vanilla Doom 1.9 demos (version "
+                     "109, or 111 for longtics)");
   }
+  if (first != kDoom19 && first != kDoom191) {
+    throw InputError(where, fmt::format("a demo of {} (version {}), which the engine cannot "
+                                        "play: it plays vanilla Doom 1.9 demos (version 109, "
+                                        "or 111 for longtics)",
+                                        formatOf(first), first));
+  }
+  if (bytes.size() < 13) throw InputError(where, "too short for a Doom demo's header");
+  demo.version = first;
+  demo.skill = bytes[1];
+  demo.episode = bytes[2];
+  demo.map = bytes[3];
+  demo.deathmatch = bytes[4] != 0;
+  demo.respawn = bytes[5] != 0;
+  demo.fast = bytes[6] != 0;
+  demo.noMonsters = bytes[7] != 0;
+  demo.consolePlayer = bytes[8];
+  size_t at = 9;
   for (int i = 0; i < kMaxPlayers; ++i) demo.inGame[static_cast<size_t>(i)] = bytes[at++] != 0;
   if (demo.skill > 4)
     throw InputError(where, fmt::format("skill {} is not Doom's (0 to 4)", demo.skill));

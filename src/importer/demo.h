@@ -23,7 +23,7 @@ inline constexpr int kMaxPlayers = 4;
 
 struct Demo {
   std::string source;  // the file, for messages
-  int version = 0;     // 109 (Doom 1.9), 111 (Doom 1.91 "longtics"); 0 for the old format
+  int version = 0;     // 109 (Doom 1.9) or 111 (Doom 1.91 "longtics")
   int skill = 0;       // 0..4 (Doom's sk_baby .. sk_nightmare)
   int episode = 1;
   int map = 1;

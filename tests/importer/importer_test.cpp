@@ -1,0 +1,146 @@
+// The importer end to end: freedoom2's own demos played in the engine built by ./run.sh build
+// (build/libexec/gamecomic-doom), their logs checked against what the engine counted.
+#include "importer/importer.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/atomic_file.h"
+#include "importer/demo.h"
+#include "importer/engine.h"
+#include "log/reader.h"
+#include "support/test_paths.h"
+#include "world/wad.h"
+
+using gamecomic::Event;
+using gamecomic::Session;
+using gamecomic::Tick;
+using gamecomic::testing::program;
+using gamecomic::testing::runProgram;
+using gamecomic::testing::scratchDir;
+namespace importer = gamecomic::importer;
+namespace world = gamecomic::world;
+
+namespace {
+
+// A demo lump of freedoom2.wad written out as a .lmp file, as a player would have it.
+std::filesystem::path extractDemo(const std::string& lump, const std::filesystem::path& dir) {
+  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
+  const auto bytes = wad.bytes(lump);
+  const std::filesystem::path path = dir / (lump + ".lmp");
+  gamecomic::writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
+  return path;
+}
+
+std::filesystem::path engine() { return importer::findEngine(program().parent_path()); }
+
+std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
+// Deaths of monsters that count toward a level's kills, as the log tells them: in a
+// single-player game Doom credits the player with each (lost souls do not count).
+int countedMonsterDeaths(const Session& session) {
+  int deaths = 0;
+  for (const Tick& tick : session.ticks) {
+    for (const Event& event : tick.events) {
+      const auto& victim = session.entities[static_cast<size_t>(event.a)];
+      if (event.kind == "die" && victim.entityClass == "monster" && victim.kind != "lost soul")
+        ++deaths;
+    }
+  }
+  return deaths;
+}
+
+}  // namespace
+
+TEST_CASE("each of freedoom2's demos imports, and its log's kills are the engine's") {
+  const auto dir = scratchDir("importer-demos");
+  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
+  // freedoom2's demos play MAP15, MAP10, MAP02 and MAP26.
+  const std::pair<const char*, const char*> demos[] = {
+      {"DEMO1", "MAP15"}, {"DEMO2", "MAP10"}, {"DEMO3", "MAP02"}, {"DEMO4", "MAP26"}};
+  for (const auto& [lump, map] : demos) {
+    INFO(lump);
+    const importer::Demo demo = importer::readDemo(extractDemo(lump, dir));
+    const importer::ImportResult result =
+        importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine());
+    CHECK(result.session.world.map == map);
+    CHECK(result.ending == "demo");
+    CHECK(result.tics == demo.tics);
+    REQUIRE(result.engine.size() == 1);
+    CHECK(result.engine[0].kills > 0);
+    CHECK(result.logKills[0] == result.engine[0].kills);
+    CHECK(countedMonsterDeaths(result.session) == result.engine[0].kills);
+    CHECK(result.session.playerIds() == std::vector<std::string>{"green"});
+  }
+}
+
+TEST_CASE("an imported demo's log validates, reads the same twice and makes a book") {
+  const auto dir = scratchDir("importer-cli");
+  const auto demo = extractDemo("DEMO1", dir);
+  const auto log = dir / "demo1.xml", again = dir / "again.xml", truth = dir / "truth.xml";
+  const auto imported =
+      runProgram("import " + quoted(demo) + " --truth " + quoted(truth) + " -o " + quoted(log));
+  INFO(imported.output);
+  REQUIRE(imported.status == 0);
+  CHECK(imported.output.find("MAP15 of freedoom2.wad, 1415 tics") != std::string::npos);
+  CHECK(imported.output.find("kills: green 11 (the engine counted 11)") != std::string::npos);
+  const auto validated = runProgram("validate " + quoted(log));
+  CHECK(validated.status == 0);
+  CHECK(validated.output.find("a valid session log") != std::string::npos);
+  CHECK(validated.output.find("warning") == std::string::npos);
+
+  // Same demo, same bytes.
+  REQUIRE(runProgram("import " + quoted(demo) + " -o " + quoted(again)).status == 0);
+  CHECK(gamecomic::readWholeFile(log) == gamecomic::readWholeFile(again));
+
+  // The truth holds the player's kills and the death at the end.
+  const std::string beats = gamecomic::readWholeFile(truth);
+  CHECK(beats.find("kind=\"kill\" with=\"m13\" detail=\"shotgun guy\"") != std::string::npos);
+  CHECK(beats.find("kind=\"death\" with=\"m46\" detail=\"imp\"") != std::string::npos);
+
+  const auto book =
+      runProgram("book " + quoted(log) + " --pov green --lod 2 -o " + quoted(dir / "books"));
+  INFO(book.output);
+  CHECK(book.status == 0);
+  CHECK(std::filesystem::file_size(dir / "books/green-lod2/green-lod2.pdf") > 0);
+}
+
+TEST_CASE("import refuses bad demos with the demo's name, exit 1, and writes nothing") {
+  const auto dir = scratchDir("importer-errors");
+  const auto log = dir / "out.xml";
+  const auto demo = extractDemo("DEMO1", dir);
+  const std::string bytes = gamecomic::readWholeFile(demo);
+
+  const auto missing = runProgram("import " + quoted(dir / "none.lmp") + " -o " + quoted(log));
+  CHECK(missing.status == 1);
+  CHECK(missing.output.find("none.lmp: no such demo file") != std::string::npos);
+
+  const auto cut = dir / "cut.lmp";
+  gamecomic::writeFileAtomically(cut, bytes.substr(0, bytes.size() / 2));
+  const auto truncated = runProgram("import " + quoted(cut) + " -o " + quoted(log));
+  CHECK(truncated.status == 1);
+  CHECK(truncated.output.find("cut.lmp: truncated") != std::string::npos);
+
+  const auto boom = dir / "boom.lmp";
+  gamecomic::writeFileAtomically(boom, std::string(1, static_cast<char>(202)) + bytes.substr(1));
+  const auto refused = runProgram("import " + quoted(boom) + " -o " + quoted(log));
+  CHECK(refused.status == 1);
+  CHECK(refused.output.find("boom.lmp: a demo of Boom (version 202)") != std::string::npos);
+
+  // DEMO1 plays MAP15, which freedoom1.wad (episodes, not MAPxx) does not have.
+  const auto other = runProgram("import " + quoted(demo) + " --wad " +
+                                quoted(world::kFreedoom1Path) + " -o " + quoted(log));
+  CHECK(other.status == 1);
+  CHECK(other.output.find("DEMO1.lmp: the demo plays E1M15") != std::string::npos);
+
+  const auto noWad = runProgram("import " + quoted(demo) + " --wad " + quoted(dir / "no.wad") +
+                                " -o " + quoted(log));
+  CHECK(noWad.status == 1);
+  CHECK(noWad.output.find("no.wad") != std::string::npos);
+
+  CHECK_FALSE(std::filesystem::exists(log));
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    CHECK(entry.path().extension() != ".tmp");
+}
