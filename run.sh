@@ -25,7 +25,7 @@ PACKAGES=(
   icc-profiles-free
   libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs calibre
   clang libclang-rt-14-dev clang-format time
-  dpkg-dev patch libsdl2-dev libsdl2-mixer-dev
+  dpkg-dev patch libsdl2-dev libsdl2-mixer-dev dsda-doom
 )
 
 # What the installed program needs to run (deploy/Containerfile's runtime image).
