@@ -2,6 +2,8 @@
 // (build/libexec/gamecomic-doom), their logs checked against what the engine counted.
 #include "importer/importer.h"
 
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include "importer/demo.h"
 #include "importer/engine.h"
 #include "log/reader.h"
+#include "log/writer.h"
 #include "support/test_paths.h"
 #include "world/wad.h"
 
@@ -143,4 +146,72 @@ TEST_CASE("import refuses bad demos with the demo's name, exit 1, and writes not
   CHECK_FALSE(std::filesystem::exists(log));
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     CHECK(entry.path().extension() != ".tmp");
+}
+
+namespace {
+
+// A vanilla demo of MAP01 built here, played by a script. The players start in a column
+// facing east, indigo 48 units south of green: indigo turns north and fires at green over and
+// over, green gets up again each time (use), brown walks to and fro, red stands.
+std::string scriptedDemo(int players, bool deathmatch, int tics) {
+  std::string bytes = {109, 2, 1, 1, static_cast<char>(deathmatch ? 1 : 0), 0, 0, 0, 0};
+  for (int i = 0; i < 4; ++i) bytes.push_back(i < players ? 1 : 0);
+  constexpr char kFire = 1, kUse = 2, kQuarterTurn = 0x40;
+  for (int t = 0; t < tics; ++t) {
+    for (int p = 0; p < players; ++p) {
+      char forward = 0, turn = 0, buttons = 0;
+      if (p == 0 && t % 35 == 34) buttons = kUse;
+      if (p == 1) {
+        turn = t == 0 ? kQuarterTurn : 0;
+        buttons = t % 4 < 2 ? kFire : 0;
+      }
+      if (p == 2) forward = (t / 35) % 2 == 0 ? 25 : -25;
+      bytes += {forward, 0, turn, buttons};
+    }
+  }
+  bytes.push_back(static_cast<char>(0x80));
+  return bytes;
+}
+
+}  // namespace
+
+TEST_CASE("cooperative and deathmatch demos of up to four players import, frags as the engine's") {
+  const auto dir = scratchDir("importer-multiplayer");
+  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
+  for (const auto& [players, deathmatch] : {std::pair{2, false}, std::pair{4, true}}) {
+    INFO(players << " players, deathmatch " << deathmatch);
+    const auto path = dir / fmt::format("{}p{}.lmp", players, deathmatch ? "dm" : "coop");
+    gamecomic::writeFileAtomically(path, scriptedDemo(players, deathmatch, 1400));
+    const importer::Demo demo = importer::readDemo(path);
+    const importer::ImportResult result =
+        importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine());
+    const std::vector<std::string> all = {"green", "indigo", "brown", "red"};
+    CHECK(result.session.playerIds() ==
+          std::vector<std::string>(all.begin(), all.begin() + players));
+    CHECK(result.session.entities[0].name == "Green");
+    CHECK(result.session.entities[1].color == "indigo");
+    REQUIRE(static_cast<int>(result.engine.size()) == players);
+    for (int i = 0; i < players; ++i) CHECK(result.logKills[i] == result.engine[i].kills);
+
+    // Each player's kills of other players in the log are the frags the engine counted.
+    std::vector<int> frags(4, 0), logged(4, 0);
+    for (int i = 0; i < players; ++i) {
+      for (int j = 0; j < players; ++j)
+        if (j != i) frags[i] += result.engine[i].frags[j];
+    }
+    for (const Tick& tick : result.session.ticks) {
+      for (const Event& event : tick.events) {
+        if (event.kind != "kill" || event.a == event.b || event.a >= players || event.b >= players)
+          continue;
+        ++logged[event.a];
+      }
+    }
+    CHECK(logged == frags);
+    if (!deathmatch) CHECK(frags[1] > 0);  // indigo shot green, who got up again
+
+    // The log is one the strict reader takes.
+    const auto log = dir / "log.xml";
+    gamecomic::writeSessionFile(result.session, log);
+    CHECK_NOTHROW(gamecomic::readSession(log));
+  }
 }
