@@ -14,6 +14,11 @@ for file in "$program" "$scratch/moved/share/gamecomic/styles/classic.toml" \
     "$scratch/moved/share/gamecomic/samples/scenarios/demo.toml"; do
   [ -e "$file" ] || { echo "not installed: $file" >&2; exit 1; }
 done
+# The Doom engine that `gamecomic import` runs goes beside it, when the build made one.
+if [ -x "$build/libexec/gamecomic-doom" ] && [ ! -x "$scratch/moved/libexec/gamecomic-doom" ]; then
+  echo "not installed: $scratch/moved/libexec/gamecomic-doom" >&2
+  exit 1
+fi
 cd "$scratch/elsewhere"
 env -u GAMECOMIC_DATA_DIR "$program" book "$log" --pov green --lod 1 --formats pdf,html \
   --style-sheet manga -o books
