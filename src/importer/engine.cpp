@@ -83,6 +83,8 @@ EngineProcess::EngineProcess(const std::filesystem::path& engine, const std::fil
       engine.string(), "-iwad",           iwad.string(), "-nogui",
       "-nodraw",       "-nosound",        "-nomusic",    "-nosfx",
       "-timedemo",     demoCopy.string(), "-gctrace",    std::to_string(kTraceDescriptor)};
+  // A game of players 1 and 3, say, is a network game too (the engine guesses it from player 2).
+  if (demo.multiplayer()) arguments.emplace_back("-netdemo");
   std::vector<char*> argv;
   for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);

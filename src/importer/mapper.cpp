@@ -82,6 +82,7 @@ bool TraceMapper::take(TraceRecord record) {
         // map played once.
         applyTic();
         result_.ending = "restart";
+        result_.tics = tic_;
         complete_ = true;
         return false;
       }

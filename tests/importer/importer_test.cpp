@@ -215,3 +215,34 @@ TEST_CASE("cooperative and deathmatch demos of up to four players import, frags 
     CHECK_NOTHROW(gamecomic::readSession(log));
   }
 }
+
+TEST_CASE("a single-player death that restarts the level ends the session there") {
+  // DEMO2's input played twice over: the player dies near its end and, pressing on, starts
+  // the level again.
+  const auto dir = scratchDir("importer-restart");
+  const std::string bytes = gamecomic::readWholeFile(extractDemo("DEMO2", dir));
+  const std::string input = bytes.substr(13, bytes.size() - 14);
+  const auto path = dir / "twice.lmp";
+  gamecomic::writeFileAtomically(path, bytes.substr(0, 13) + input + input + bytes.back());
+  const importer::Demo demo = importer::readDemo(path);
+  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
+  const importer::ImportResult result =
+      importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine());
+  CHECK(result.ending == "restart");
+  CHECK(result.tics > 4669);  // the death
+  CHECK(result.tics < demo.tics);
+  CHECK(result.session.lastTick() <= result.tics);
+  CHECK(result.engine.empty());
+}
+
+TEST_CASE("import without its engine says how to build it") {
+  const auto dir = scratchDir("importer-no-engine");
+  const auto demo = extractDemo("DEMO1", dir);
+  const auto result = gamecomic::testing::runCommand(
+      "GAMECOMIC_ENGINE=" + (dir / "none").string() + " '" + program().string() + "' import " +
+      quoted(demo) + " -o " + quoted(dir / "out.xml"));
+  CHECK(result.status == 1);
+  CHECK(result.output.find("GAMECOMIC_ENGINE names no program that can be run") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out.xml"));
+}
