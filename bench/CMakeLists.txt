@@ -21,3 +21,4 @@ gamecomic_add_bench(bench_publish SOURCES bench_publish.cpp ${PROJECT_SOURCE_DIR
 target_include_directories(bench_publish PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gamecomic_add_bench(bench_sim SOURCES bench_sim.cpp LIBS gc_sim gc_world gc_log)
 gamecomic_add_bench(bench_director SOURCES bench_director.cpp LIBS gc_director gc_render gc_sim gc_scener gc_world)
+gamecomic_add_bench(bench_import SOURCES bench_import.cpp LIBS gc_importer gc_world gc_log)
