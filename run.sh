@@ -94,9 +94,9 @@ fuzz() {
   cmake --build build-fuzz --parallel "$(nproc)" --target gamecomic_fuzzers
   build-fuzz/tests/fuzz/make_fuzz_seeds build-fuzz/tests/fuzz/seeds/wad
   local -A seeds=([log]=samples/logs [style_sheet]=styles [scenario]=samples/scenarios
-                  [wad]=build-fuzz/tests/fuzz/seeds/wad)
+                  [wad]=build-fuzz/tests/fuzz/seeds/wad [demo]=tests/fuzz/seeds/demo)
   local status=0
-  for target in log style_sheet scenario wad; do
+  for target in log style_sheet scenario wad demo; do
     local corpus=build-fuzz/corpus/$target crashes=build-fuzz/crashes/$target
     mkdir -p "$corpus" "$crashes"
     local dict=()

@@ -1,4 +1,5 @@
-# Fuzz targets for the readers of untrusted input: session logs, style sheets, scenarios, WADs.
+# Fuzz targets for the readers of untrusted input: session logs, style sheets, scenarios, WADs,
+# demos.
 # In the normal build each target is linked with replay_inputs.cpp and the test suite feeds it
 # its seed inputs and the saved regressions. Configured with clang and -DGAMECOMIC_FUZZ=ON
 # (./run.sh fuzz), each is a libFuzzer program instead.
@@ -10,13 +11,15 @@ set(seeds_log ${PROJECT_SOURCE_DIR}/samples/logs)
 set(seeds_style_sheet ${PROJECT_SOURCE_DIR}/styles)
 set(seeds_scenario ${PROJECT_SOURCE_DIR}/samples/scenarios)
 set(seeds_wad ${CMAKE_CURRENT_BINARY_DIR}/seeds/wad)
+set(seeds_demo ${CMAKE_CURRENT_SOURCE_DIR}/seeds/demo)
 set(libs_log gc_log)
 set(libs_style_sheet gc_core)
 set(libs_scenario gc_sim)
 set(libs_wad gc_world)
+set(libs_demo gc_importer)
 
 add_custom_target(gamecomic_fuzzers)
-foreach(target IN ITEMS log style_sheet scenario wad)
+foreach(target IN ITEMS log style_sheet scenario wad demo)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ${libs_${target}} gamecomic_warnings)
   if(GAMECOMIC_FUZZ)
