@@ -20,6 +20,7 @@ constexpr int kZoneSettleTics = 4;       // tics in a new zone before it counts,
 constexpr int kShotReachTics = 35;       // a player's shot is aimed at whom it hits this soon
 constexpr size_t kActivationsKept = 32;  // lines used or crossed lately, to find who opened a door
 constexpr int kActivationTics = 35 * 3;
+constexpr double kTeleportJump = 64;  // units in one tic: further than anything walks or flies
 
 // Doom's weapons (weapontype_t), by the number the trace gives.
 const char* const kWeapons[] = {"fist",     "pistol",          "shotgun",
@@ -205,6 +206,8 @@ void TraceMapper::moveThing(const TraceRecord& record) {
   const int entity = thing.entity;
   if (entity < 0) return;
   EntityState& logged = states_[static_cast<size_t>(entity)];
+  if (std::hypot(state.x - logged.x, state.y - logged.y) > kTeleportJump)
+    zoneTracks_[static_cast<size_t>(entity)].teleported = tic_;
   logged.x = state.x;
   logged.y = state.y;
   logged.z = state.z;
@@ -503,7 +506,11 @@ void TraceMapper::trackZones() {
     Event& enter = emit("enter", static_cast<int>(e));
     enter.zone = zone;
     enter.from = state.zone;
-    enter.via = sim::passageKind(world_, state.zone, zone);
+    // The trace knows a teleport from a walk: a walk between zones no passage joins (it
+    // crossed a small zone in between within the settling tics) went through an opening.
+    const bool jumped = track.teleported >= 0 && tic_ - track.teleported <= kZoneSettleTics;
+    const std::string passage = sim::passageKind(world_, state.zone, zone);
+    enter.via = jumped ? "teleport" : passage == "teleport" ? "opening" : passage;
     state.zone = zone;
     track.candidate = -1;
     touched_[e] = true;

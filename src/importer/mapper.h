@@ -54,6 +54,7 @@ class TraceMapper {
   struct ZoneTrack {
     int candidate = -1;
     int tics = 0;
+    int teleported = -1;  // the tic of its last jump (a teleporter), -1 for none
   };
   struct Activation {
     int tic = 0;
