@@ -93,6 +93,11 @@ TEST_CASE("an imported demo's log validates, reads the same twice and makes a bo
   CHECK(validated.status == 0);
   CHECK(validated.output.find("a valid session log") != std::string::npos);
   CHECK(validated.output.find("warning") == std::string::npos);
+  const auto schema = gamecomic::testing::runCommand(
+      "xmllint --noout --schema '" +
+      (gamecomic::testing::sourceDir() / "docs/log-format.xsd").string() + "' " + quoted(log));
+  INFO(schema.output);
+  CHECK(schema.status == 0);
 
   // Same demo, same bytes.
   REQUIRE(runProgram("import " + quoted(demo) + " -o " + quoted(again)).status == 0);
