@@ -57,17 +57,25 @@ int countedMonsterDeaths(const Session& session) {
 
 }  // namespace
 
-TEST_CASE("each of freedoom2's demos imports, and its log's kills are the engine's") {
+TEST_CASE("each of Freedoom's demos imports, and its log's kills are the engine's") {
   const auto dir = scratchDir("importer-demos");
-  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
-  // freedoom2's demos play MAP15, MAP10, MAP02 and MAP26.
-  const std::pair<const char*, const char*> demos[] = {
-      {"DEMO1", "MAP15"}, {"DEMO2", "MAP10"}, {"DEMO3", "MAP02"}, {"DEMO4", "MAP26"}};
-  for (const auto& [lump, map] : demos) {
-    INFO(lump);
-    const importer::Demo demo = importer::readDemo(extractDemo(lump, dir));
-    const importer::ImportResult result =
-        importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine());
+  // freedoom2's demos play MAP15, MAP10, MAP02 and MAP26; freedoom1's E1M4, E2M3, E3M3, E4M6.
+  const struct {
+    const char* wad;
+    const char* lump;
+    const char* map;
+  } demos[] = {{world::kFreedoom2Path, "DEMO1", "MAP15"}, {world::kFreedoom2Path, "DEMO2", "MAP10"},
+               {world::kFreedoom2Path, "DEMO3", "MAP02"}, {world::kFreedoom2Path, "DEMO4", "MAP26"},
+               {world::kFreedoom1Path, "DEMO1", "E1M4"},  {world::kFreedoom1Path, "DEMO2", "E2M3"},
+               {world::kFreedoom1Path, "DEMO3", "E3M3"},  {world::kFreedoom1Path, "DEMO4", "E4M6"}};
+  for (const auto& [wadPath, lump, map] : demos) {
+    INFO(wadPath << " " << lump);
+    const world::Wad wad = world::Wad::open(wadPath);
+    const auto bytes = wad.bytes(lump);
+    const importer::Demo demo =
+        importer::parseDemo(std::vector<uint8_t>(bytes.begin(), bytes.end()), lump);
+    const importer::ImportResult result = importer::importDemo(
+        demo, wad, wadPath, std::filesystem::path(wadPath).filename().string(), engine());
     CHECK(result.session.world.map == map);
     CHECK(result.ending == "demo");
     CHECK(result.tics == demo.tics);
