@@ -57,44 +57,46 @@ TEST_CASE(
     "every player's position in an imported demo is dsda-doom's at every tic, within a unit") {
   REQUIRE(std::filesystem::exists(kDsdaDoom));
   const auto dir = scratchDir("importer-sync");
-  const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
   const auto engine = importer::findEngine(gamecomic::testing::program().parent_path());
-  for (const char* lump : {"DEMO1", "DEMO2", "DEMO3", "DEMO4"}) {
-    INFO(lump);
-    const auto bytes = wad.bytes(lump);
-    const auto demoPath = dir / (std::string(lump) + ".lmp");
-    gamecomic::writeFileAtomically(demoPath, std::string(bytes.begin(), bytes.end()));
-    const auto ghostPath = dir / lump;
-    const auto played = runCommand(
-        "HOME='" + dir.string() + "' SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy " + kDsdaDoom +
-        " -iwad " + world::kFreedoom2Path + " -nodraw -nosound -nomusic -fastdemo '" +
-        demoPath.string() + "' -export_ghost '" + ghostPath.string() + "'");
-    INFO(played.output);
-    REQUIRE(played.status == 0);
-    const Ghost ghost = readGhost(ghostPath.string() + ".gst");
+  for (const char* wadPath : {world::kFreedoom2Path, world::kFreedoom1Path})
+    for (const char* lump : {"DEMO1", "DEMO2", "DEMO3", "DEMO4"}) {
+      INFO(wadPath << " " << lump);
+      const world::Wad wad = world::Wad::open(wadPath);
+      const auto bytes = wad.bytes(lump);
+      const auto demoPath = dir / (std::filesystem::path(wadPath).stem().string() + lump + ".lmp");
+      gamecomic::writeFileAtomically(demoPath, std::string(bytes.begin(), bytes.end()));
+      const auto ghostPath = dir / demoPath.stem();
+      const auto played =
+          runCommand("HOME='" + dir.string() + "' SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy " +
+                     kDsdaDoom + " -iwad " + wadPath + " -nodraw -nosound -nomusic -fastdemo '" +
+                     demoPath.string() + "' -export_ghost '" + ghostPath.string() + "'");
+      INFO(played.output);
+      REQUIRE(played.status == 0);
+      const Ghost ghost = readGhost(ghostPath.string() + ".gst");
 
-    const importer::Demo demo = importer::readDemo(demoPath);
-    const importer::ImportResult result =
-        importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine);
-    const gamecomic::Session& session = result.session;
-    const std::vector<std::string> players = session.playerIds();
-    REQUIRE(static_cast<int>(players.size()) == ghost.players);
-    const gamecomic::Replay replay(session);
-    std::vector<gamecomic::EntityState> state;
-    double worst = 0;
-    int compared = 0;
-    for (size_t i = 0; i < ghost.frames.size(); ++i) {
-      const GhostFrame& frame = ghost.frames[i];
-      if (frame.map != demo.map || frame.tic > result.tics) continue;
-      const int entity = session.findEntity(players[i % players.size()]);
-      replay.stateAt(frame.tic, state);
-      const auto& at = state[static_cast<size_t>(entity)];
-      for (const auto& [logged, exact] :
-           {std::pair{at.x, frame.x}, std::pair{at.y, frame.y}, std::pair{at.z, frame.z}})
-        worst = std::max(worst, std::abs(logged - exact / 65536.0));
-      ++compared;
+      const importer::Demo demo = importer::readDemo(demoPath);
+      const importer::ImportResult result =
+          importer::importDemo(demo, wad, wadPath, "freedoom.wad", engine);
+      const gamecomic::Session& session = result.session;
+      const std::vector<std::string> players = session.playerIds();
+      REQUIRE(static_cast<int>(players.size()) == ghost.players);
+      const gamecomic::Replay replay(session);
+      std::vector<gamecomic::EntityState> state;
+      double worst = 0;
+      int compared = 0;
+      for (size_t i = 0; i < ghost.frames.size(); ++i) {
+        const GhostFrame& frame = ghost.frames[i];
+        if (frame.map != demo.map || frame.episode != demo.episode || frame.tic > result.tics)
+          continue;
+        const int entity = session.findEntity(players[i % players.size()]);
+        replay.stateAt(frame.tic, state);
+        const auto& at = state[static_cast<size_t>(entity)];
+        for (const auto& [logged, exact] :
+             {std::pair{at.x, frame.x}, std::pair{at.y, frame.y}, std::pair{at.z, frame.z}})
+          worst = std::max(worst, std::abs(logged - exact / 65536.0));
+        ++compared;
+      }
+      CHECK(compared >= result.tics - 1);
+      CHECK(worst <= 1.0);
     }
-    CHECK(compared >= result.tics - 1);
-    CHECK(worst <= 1.0);
-  }
 }
