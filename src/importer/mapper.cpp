@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "log/player_colors.h"
+#include "sim/angles.h"
 #include "sim/arsenal.h"
 #include "sim/movement.h"
+#include "sim/perception.h"
 #include "world/things.h"
 
 namespace gamecomic::importer {
@@ -20,6 +22,7 @@ constexpr int kZoneSettleTics = 4;       // tics in a new zone before it counts,
 constexpr int kShotReachTics = 35;       // a player's shot is aimed at whom it hits this soon
 constexpr size_t kActivationsKept = 32;  // lines used or crossed lately, to find who opened a door
 constexpr int kActivationTics = 35 * 3;
+constexpr double kFieldOfView = 120;  // degrees a player looks ahead, as simulate has it
 constexpr double kTeleportJump = 64;  // units in one tic: further than anything walks or flies
 
 // Doom's weapons (weapontype_t), by the number the trace gives.
@@ -60,7 +63,12 @@ std::string capitalized(std::string_view word) {
 }  // namespace
 
 TraceMapper::TraceMapper(const Demo& demo, const world::World& world, ImportResult& result)
-    : demo_(demo), world_(world), result_(result), session_(result.session), logger_(session_) {
+    : demo_(demo),
+      world_(world),
+      result_(result),
+      session_(result.session),
+      logger_(session_),
+      sight_(world.spatial) {
   const auto& things = world.map.things;
   for (size_t i = 0; i < things.size(); ++i) {
     mapThings_[{things[i].type, static_cast<int>(std::lround(things[i].x)),
@@ -151,6 +159,7 @@ void TraceMapper::applyTic() {
     if (record.kind == 'S') moveSector(record);
   }
   trackZones();
+  if (tic_ > 0 && tic_ % sim::kSightInterval == 0) trackSight();
   if (tic_ > 0) {
     for (size_t e = 0; e < states_.size(); ++e) {
       if (touched_[e]) logger_.update(static_cast<int>(e), states_[e]);
@@ -405,6 +414,7 @@ void TraceMapper::applyEvent(const TraceRecord& record, size_t index) {
           kill.weapon = weapon->second;
       }
       emit("die", victim, killer);
+      unsee(victim);
       if (killer >= 0) {
         beat(victim, "death", killer, nameOf(killer));
         if (killer != victim) beat(killer, "kill", victim, nameOf(victim));
@@ -447,12 +457,15 @@ void TraceMapper::applyEvent(const TraceRecord& record, size_t index) {
 
 void TraceMapper::moveSector(const TraceRecord& record) {
   const auto sector = static_cast<size_t>(record.number(0));
-  if (sector >= world_.motions.size() || sector >= world_.map.sectors.size()) return;
+  if (sector >= world_.motions.size() || sector >= world_.map.sectors.size() ||
+      sector >= sight_.sectorCount())
+    return;
+  const double floor = static_cast<double>(record.number(1)) / kFracUnit;
+  const double ceiling = static_cast<double>(record.number(2)) / kFracUnit;
+  sight_.setHeights(static_cast<int>(sector), {floor, ceiling});
   const world::SectorMotion& motion = world_.motions[sector];
   if (!motion.door && !motion.lift) return;
   const world::Sector& rest = world_.map.sectors[sector];
-  const double floor = static_cast<double>(record.number(1)) / kFracUnit;
-  const double ceiling = static_cast<double>(record.number(2)) / kFracUnit;
   const bool away = motion.door ? ceiling != rest.ceilingHeight : floor != rest.floorHeight;
   const auto open = openMovers_.find(static_cast<int>(sector));
   const char* kind = motion.door ? "door" : "lift";
@@ -514,6 +527,58 @@ void TraceMapper::trackZones() {
     state.zone = zone;
     track.candidate = -1;
     touched_[e] = true;
+  }
+}
+
+void TraceMapper::trackSight() {
+  const auto alive = [this](size_t e) {
+    const EntityState& state = states_[e];
+    return state.present && state.health > 0;
+  };
+  const auto heightOf = [this](size_t e) {
+    const world::ThingKind* kind = world::thingKindNamed(session_.entities[e].kind);
+    return kind ? static_cast<double>(kind->height) : world::kPlayerHeight;
+  };
+  for (const Player& player : players_) {
+    if (player.entity < 0) continue;
+    const auto viewer = static_cast<size_t>(player.entity);
+    std::set<int> now;
+    if (alive(viewer)) {
+      const EntityState& from = states_[viewer];
+      const glm::dvec3 eye(from.x, from.y, from.z + world::kPlayerEyeHeight);
+      for (size_t e = 0; e < states_.size(); ++e) {
+        const std::string& entityClass = session_.entities[e].entityClass;
+        if (e == viewer || (entityClass != "monster" && entityClass != "player") || !alive(e))
+          continue;
+        const EntityState& to = states_[e];
+        const double distance = std::hypot(to.x - from.x, to.y - from.y);
+        if (distance > sim::kSightRange) continue;
+        const double heading = sim::headingTo({from.x, from.y}, {to.x, to.y});
+        if (distance > 64 && std::abs(sim::angleDelta(from.angle, heading)) > kFieldOfView / 2)
+          continue;
+        if (sight_.lineOfSight(eye, {to.x, to.y, to.z + heightOf(e) / 2}))
+          now.insert(static_cast<int>(e));
+      }
+    }
+    std::set<int>& seen = seeing_[player.entity];
+    for (int e : now) {
+      if (!seen.count(e)) emit("see", player.entity, e).on = true;
+    }
+    for (int e : seen) {
+      if (!now.count(e)) emit("see", player.entity, e).on = false;
+    }
+    seen = std::move(now);
+  }
+}
+
+void TraceMapper::unsee(int entity) {
+  // The dead see nothing, and are not seen as the living are (a body is no one in view).
+  if (const auto found = seeing_.find(entity); found != seeing_.end()) {
+    for (int e : found->second) emit("see", entity, e).on = false;
+    found->second.clear();
+  }
+  for (auto& [viewer, seen] : seeing_) {
+    if (seen.erase(entity)) emit("see", viewer, entity).on = false;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <deque>
 #include <map>
+#include <set>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -73,6 +74,9 @@ class TraceMapper {
   void moveSector(const TraceRecord& record);
   void applyEvent(const TraceRecord& record, size_t index);
   void trackZones();
+  // The players' sight, as simulate logs it: see on/off for who is in a player's view.
+  void trackSight();
+  void unsee(int entity);
   int entityOf(int64_t thing) const;
   int addEntity(Thing& thing);
   Event& emit(const std::string& kind, int a, int b = -1);
@@ -104,6 +108,8 @@ class TraceMapper {
   std::deque<Activation> activations_;
   std::unordered_map<int, int> openMovers_;  // sector -> the entity that set it moving
   std::unordered_map<int64_t, std::string> weaponOnTarget_;  // this tic's damage, for kills
+  world::Spatial sight_;  // the map as it stands now (doors open), for lines of sight
+  std::map<int, std::set<int>> seeing_;  // per player entity: whom it sees
 };
 
 }  // namespace gamecomic::importer

@@ -101,6 +101,9 @@ TEST_CASE("an imported demo's log validates, reads the same twice and makes a bo
   CHECK(validated.status == 0);
   CHECK(validated.output.find("a valid session log") != std::string::npos);
   CHECK(validated.output.find("warning") == std::string::npos);
+  for (const char* kind :
+       {" die", " door", " enter", " hit", " kill", " lift", " pickup", " see", " shoot"})
+    CHECK(validated.output.find(kind) != std::string::npos);
   const auto schema = gamecomic::testing::runCommand(
       "xmllint --noout --schema '" +
       (gamecomic::testing::sourceDir() / "docs/log-format.xsd").string() + "' " + quoted(log));
