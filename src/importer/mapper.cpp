@@ -30,7 +30,7 @@ const char* const kWeapons[] = {"fist",     "pistol",          "shotgun",
                                 "chaingun", "rocket launcher", "plasma gun",
                                 "bfg9000",  "chainsaw",        "super shotgun"};
 
-// Projectiles by their sprite (doc/log-format.md's list); other missiles are left out.
+// Projectiles by their sprite (docs/log-format.md's list); other missiles are left out.
 std::string projectileKind(const std::string& sprite) {
   static const std::map<std::string, std::string> kinds = {{"BAL1", "imp fireball"},
                                                            {"BAL2", "cacodemon ball"},
