@@ -30,7 +30,11 @@ if ! ls "$work"/source/${package}_*.dsc > /dev/null 2>&1; then
                -o "APT::Sandbox::User=$(id -un)")
   apt-get -qq "${apt_options[@]}" update
   rm -rf "$work/source.partial" && mkdir -p "$work/source.partial"
-  (cd "$work/source.partial" && apt-get -qq "${apt_options[@]}" source --download-only "$package=$version")
+  (cd "$work/source.partial" && apt-get -qq "${apt_options[@]}" source --download-only "$package=$version") || {
+    echo "engine: cannot fetch $package $version from Debian's archive; if Debian has moved on to" \
+      "another version, set it at the top of engine/build.sh and check that the patch applies" >&2
+    exit 1
+  }
   rm -rf "$work/source" && mv "$work/source.partial" "$work/source"
 fi
 
