@@ -1,4 +1,4 @@
-gamecomic_add_tests(importer_tests SOURCES demo_test.cpp trace_test.cpp importer_test.cpp sync_test.cpp
+gamecomic_add_tests(importer_tests SOURCES demo_test.cpp trace_test.cpp mapper_test.cpp importer_test.cpp sync_test.cpp
   LIBS gc_importer gc_world gc_log)
 
 # The engine is built once: a second build with the same patch fetches and builds nothing.
