@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "importer/demo.h"
 #include "importer/engine.h"
+#include "importer/scripted_demo.h"
 #include "log/reader.h"
 #include "log/writer.h"
 #include "support/test_paths.h"
@@ -164,40 +165,14 @@ TEST_CASE("import refuses bad demos with the demo's name, exit 1, and writes not
     CHECK(entry.path().extension() != ".tmp");
 }
 
-namespace {
-
-// A vanilla demo of MAP01 built here, played by a script. The players start in a column
-// facing east, indigo 48 units south of green: indigo turns north and fires at green over and
-// over, green gets up again each time (use), brown walks to and fro, red stands.
-std::string scriptedDemo(int players, bool deathmatch, int tics) {
-  std::string bytes = {109, 2, 1, 1, static_cast<char>(deathmatch ? 1 : 0), 0, 0, 0, 0};
-  for (int i = 0; i < 4; ++i) bytes.push_back(i < players ? 1 : 0);
-  constexpr char kFire = 1, kUse = 2, kQuarterTurn = 0x40;
-  for (int t = 0; t < tics; ++t) {
-    for (int p = 0; p < players; ++p) {
-      char forward = 0, turn = 0, buttons = 0;
-      if (p == 0 && t % 35 == 34) buttons = kUse;
-      if (p == 1) {
-        turn = t == 0 ? kQuarterTurn : 0;
-        buttons = t % 4 < 2 ? kFire : 0;
-      }
-      if (p == 2) forward = (t / 35) % 2 == 0 ? 25 : -25;
-      bytes += {forward, 0, turn, buttons};
-    }
-  }
-  bytes.push_back(static_cast<char>(0x80));
-  return bytes;
-}
-
-}  // namespace
-
 TEST_CASE("cooperative and deathmatch demos of up to four players import, frags as the engine's") {
   const auto dir = scratchDir("importer-multiplayer");
   const world::Wad wad = world::Wad::open(world::kFreedoom2Path);
   for (const auto& [players, deathmatch] : {std::pair{2, false}, std::pair{4, true}}) {
     INFO(players << " players, deathmatch " << deathmatch);
     const auto path = dir / fmt::format("{}p{}.lmp", players, deathmatch ? "dm" : "coop");
-    gamecomic::writeFileAtomically(path, scriptedDemo(players, deathmatch, 1400));
+    gamecomic::writeFileAtomically(path,
+                                   gamecomic::testing::scriptedDemo(players, deathmatch, 1400));
     const importer::Demo demo = importer::readDemo(path);
     const importer::ImportResult result =
         importer::importDemo(demo, wad, world::kFreedoom2Path, "freedoom2.wad", engine());
