@@ -136,6 +136,7 @@ class StoryDirector {
     }
     nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
+    narrateComebacks(script, session_, occurrences_, pov_);
     narrateKillsOffThePage(script, session_, occurrences_, pov_);
     return script;
   }
@@ -655,7 +656,13 @@ class StoryDirector {
       const int tick = count == 1 ? cast.tick : cast.tick + idiom.span * i / (count - 1);
       FrameDirective frame = fromTemplate(idiom, look, cast, tick);
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
-      if (i == 0 && cast.actor >= 0) frame.soundEffect = deathCryOf(session_, cast.actor);
+      if (i == 0 && cast.actor >= 0) {
+        frame.soundEffect = deathCryOf(session_, cast.actor);
+        // Who did it, which the picture of a body falling cannot say.
+        frame.caption = cast.target >= 0 && cast.target != cast.actor
+                            ? capitalized(nameOf(cast.target)) + " gets " + nameOf(cast.actor) + "!"
+                            : nameOf(cast.actor) + " goes down!";
+      }
       frames.push_back(std::move(frame));
     }
   }

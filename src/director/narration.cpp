@@ -64,13 +64,33 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
         opens || (frame.balloons.empty() && !fall && (!said || i - lastSaid >= kNarrationGap));
     if (pending.empty() || (!can && i + 1 < frames.size())) continue;
     const std::string names = entityNames(session, pending, true);
-    frame.narration = i == 0                        ? who + " has already downed " + names + "."
-                      : frame.idiom == "exposition" ? "On the way, " + who + " downs " + names + "."
-                      : frame.idiom == "ending" ? "Before the end, " + who + " downs " + names + "."
-                                                : who + " also downs " + names + ".";
+    const std::string sentence =
+        i == 0                        ? who + " has already downed " + names + "."
+        : frame.idiom == "exposition" ? "On the way, " + who + " downs " + names + "."
+        : frame.idiom == "ending"     ? "Before the end, " + who + " downs " + names + "."
+                                      : who + " also downs " + names + ".";
+    frame.narration = frame.narration.empty() ? sentence : frame.narration + " " + sentence;
     pending.clear();
     lastSaid = i;
     said = true;
+  }
+}
+
+void narrateComebacks(DirectingScript& script, const Session& session,
+                      const std::vector<Occurrence>& occurrences, int pov) {
+  if (pov < 0) return;
+  for (const Occurrence& occurrence : occurrences) {
+    if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
+    // The first frame after the fall is over (two seconds), unless it is the end.
+    FrameDirective* next = nullptr;
+    for (SceneDirective& scene : script.scenes) {
+      for (FrameDirective& frame : scene.frames) {
+        if (!next && frame.tick > occurrence.tick + 2 * session.tickrate) next = &frame;
+      }
+    }
+    if (!next || next->idiom == "ending" || next->idiom == "death" || !next->narration.empty())
+      continue;
+    next->narration = entityName(session, pov) + " is back in the fight.";
   }
 }
 

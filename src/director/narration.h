@@ -21,4 +21,9 @@ namespace gamecomic::director {
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 
+// After each death of the point of view, the first frame once its fall is over (two seconds on)
+// says it is back: "Green is back in the fight." (not the ending, nor another death).
+void narrateComebacks(DirectingScript& script, const Session& session,
+                      const std::vector<Occurrence>& occurrences, int pov);
+
 }  // namespace gamecomic::director

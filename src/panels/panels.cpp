@@ -18,6 +18,7 @@
 #include "core/hash.h"
 #include "core/text.h"
 #include "lettering/panel_entities.h"
+#include "log/player_colors.h"
 #include "log/replay.h"
 
 namespace gamecomic::panels {
@@ -52,8 +53,7 @@ BalloonKind balloonKind(director::BalloonKind kind) {
 std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& frame) {
   std::vector<lettering::Utterance> utterances;
   if (!frame.caption.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.caption});
-  if (!frame.narration.empty())
-    utterances.push_back({BalloonKind::kCaption, "", frame.narration});
+  if (!frame.narration.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.narration});
   for (const auto& balloon : frame.balloons) {
     utterances.push_back({balloonKind(balloon.kind), balloon.speaker, balloon.text});
   }
@@ -222,6 +222,20 @@ class Workers {
   std::exception_ptr failure_;
 };
 
+// The players' colours as the stylization draws them: their values in the id buffer (the entity's
+// index + 1) to the hues of their colours.
+std::map<uint32_t, double> characterHuesOf(const Session& session) {
+  std::map<uint32_t, double> hues;
+  for (size_t i = 0; i < session.entities.size(); ++i) {
+    const Entity& entity = session.entities[i];
+    if (entity.entityClass != "player") continue;
+    const std::optional<PlayerColor> color = playerColorNamed(entity.color);
+    if (color && playerColorInfo(*color).hue)
+      hues[static_cast<uint32_t>(i + 1)] = *playerColorInfo(*color).hue;
+  }
+  return hues;
+}
+
 std::string sceneTitle(const Session& session, const director::SceneDirective& scene) {
   const int zone = session.findZone(scene.zone);
   if (zone < 0) return fmt::format("Scene {}", scene.number);
@@ -360,6 +374,8 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   const Replay replay(session);
   const int call = cache ? ++cache->data_->calls : 0;
   lettering::Letterer letterer(config.lettering);
+  stylize::StylizeOptions stylizeOptions = config.stylize;
+  stylizeOptions.characterHues = characterHuesOf(session);
   FrameRequest request;
   request.width = config.width;
   request.height = config.height;
@@ -411,8 +427,8 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
           cache->data_->entries.try_emplace(key,
                                             PanelCache::Data::Entry{image, mask, foreground, call});
         }
-        workers.add([buffers, image, mask, &config] {
-          const cv::Mat picture = stylize::stylizePanel(*buffers, config.stylize);
+        workers.add([buffers, image, mask, &stylizeOptions] {
+          const cv::Mat picture = stylize::stylizePanel(*buffers, stylizeOptions);
           writeFileAtomically(image, encodePng(picture));
           cv::Mat ids16;
           stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
@@ -554,6 +570,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
         // The colours are clustered and the strokes found at the working size of the panel's own
         // picture: the print is the same drawing, its ink lines and edges drawn finer.
         stylize::StylizeOptions options = config.stylize;
+        options.characterHues = characterHuesOf(session);
         options.workScale /= scale;
         options.panelWidth = config.width * scale;
         workers.add([buffers, image, options] {

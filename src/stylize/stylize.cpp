@@ -117,8 +117,26 @@ class SeededOpenCvRng {
   uint64_t saved_;
 };
 
+// A character's shade of its own colour, vivid: saturated and bright enough to be told from
+// the others' at a glance; other colours (skin, a gun, shadow) as they are.
+cv::Vec3b vividInHue(const cv::Vec3b& bgr, double hue) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
+  cv::Mat hsv;
+  cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
+  cv::Vec3b& h = hsv.at<cv::Vec3b>(0, 0);
+  const double degrees = h[0] * 360.0 / 256.0;
+  const double distance = std::min(std::fabs(degrees - hue), 360 - std::fabs(degrees - hue));
+  if (distance > 50 || h[1] < 0.12 * 255) return bgr;
+  h[0] = cv::saturate_cast<uint8_t>(hue * 256.0 / 360.0);
+  h[1] = std::max<uint8_t>(h[1], 0.8 * 255);
+  h[2] = std::max<uint8_t>(h[2], 0.62 * 255);
+  cv::cvtColor(hsv, pixel, cv::COLOR_HSV2BGR_FULL);
+  return pixel.at<cv::Vec3b>(0, 0);
+}
+
 // k-means of each entity's colours (paper: k-means of the foreground); every pixel of the
-// entity takes its cluster's colour, toned like the background.
+// entity takes its cluster's colour, toned like the background; a character's shades of its
+// colour vivid.
 void clusterForeground(const FrameBuffers& buffers, const cv::Mat& color, const ToneCurve& tone,
                        const StylizeOptions& options, cv::Mat& out) {
   std::map<uint32_t, std::vector<int>> pixelsById;
@@ -156,10 +174,12 @@ void clusterForeground(const FrameBuffers& buffers, const cv::Mat& color, const 
       }
     }
     std::vector<cv::Vec3b> toned;
+    const auto hue = options.characterHues.find(id);
     for (const cv::Vec3f& centre : palette) {
       const cv::Vec3f t = tone.apply(centre);
       toned.emplace_back(cv::saturate_cast<uint8_t>(t[0]), cv::saturate_cast<uint8_t>(t[1]),
                          cv::saturate_cast<uint8_t>(t[2]));
+      if (hue != options.characterHues.end()) toned.back() = vividInHue(toned.back(), hue->second);
     }
     for (const int pixel : pixels) {
       const cv::Vec3b c = color.at<cv::Vec3b>(pixel / width, pixel % width);

@@ -13,6 +13,7 @@
 
 #include <cstddef>  // before frame_buffers.h, which uses size_t
 #include <cstdint>
+#include <map>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -64,6 +65,10 @@ struct StylizeOptions {
   // Not a style key: the panel's width the line widths scale with, when the frame is more
   // than the panel (a print reaching past it); 0: the frame's own width.
   double panelWidth = 0;
+  // Not a style key: the characters drawn in a colour of their own (the players), by their
+  // value in the id buffer: the hue (degrees) of their colour. Their shades of it are drawn
+  // vivid, so that a reader tells Green from Blue at a glance.
+  std::map<uint32_t, double> characterHues;
 };
 
 // Reads a style sheet's [stylize] table; every key optional, unknown keys left for the

@@ -392,7 +392,24 @@ TEST_CASE("the point of view's death is told moment to moment") {
     CHECK(death[i]->tick - death[i - 1]->tick == Approx(step).margin(1));
     CHECK(death[i]->transition == Transition::kMoment);
   }
-  CHECK(death.front()->tick == 2200);  // the blow, then the fall
+  CHECK(death.front()->tick == 2200);                      // the blow, then the fall
+  CHECK(death.front()->caption == "The imp gets Green!");  // who did it, in words
+}
+
+TEST_CASE("after the point of view's death the story says it is back in the fight") {
+  StoryFixture fixture(2000);
+  fixture.entity("i1", "item", "shotgun", 40, 40);
+  fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
+  fixture.event(300, "kill", "m1", "green");
+  fixture.event(300, "die", "green", "m1");
+  fixture.event(1000, "pickup", "green", "i1");
+  const DirectingScript script = direct(fixture, 4);
+  const FrameDirective* back = nullptr;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (!back && frame.tick > 370) back = &frame;
+  REQUIRE(back);
+  CHECK(back->narration == "Green is back in the fight.");
 }
 
 TEST_CASE("a shielded point of view is shown in first person") {
