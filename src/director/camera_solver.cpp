@@ -498,8 +498,14 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
     memory.pov = script.pov;
     for (size_t i = 0; i < scene.frames.size(); ++i) {
       FrameDirective& frame = scene.frames[i];
-      // Text that goes on is shown in the same picture.
-      if (frame.continued && i > 0 && scene.frames[i - 1].camera) {
+      // Text that goes on is shown in the same picture, and a moment of a fall from the same
+      // camera as the moment before (the body drops within one framing).
+      const FrameDirective* before = i > 0 ? &scene.frames[i - 1] : nullptr;
+      const bool sameView =
+          before && before->camera &&
+          (frame.continued || (frame.transition == Transition::kMoment &&
+                               before->idiom == frame.idiom && before->main == frame.main));
+      if (sameView) {
         frame.camera = scene.frames[i - 1].camera;
       } else {
         const CameraSolution solution = solver.solve(frame, memory, FileLoc{script.source, 0});
