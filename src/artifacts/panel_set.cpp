@@ -237,7 +237,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
     fields.fail("date '" + set.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
   }
   fields.finish();
-  rejectUnknownChildren(*root, file, {"scene", "panel"});
+  rejectUnknownChildren(*root, file, {"scene", "panel", "cover"});
 
   int sceneCount = 0;
   for (const auto* child = root->FirstChildElement("scene"); child;
@@ -267,10 +267,74 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
     if (!ids.insert(panel.id).second) {
       throw InputError(panel.loc, "panel id '" + panel.id + "' is used twice");
     }
-    set.panels.push_back(std::move(panel));
+    if (std::string(child->Name()) == "cover") {
+      if (set.cover) throw InputError(panel.loc, "a panel set has one <cover>");
+      set.cover = std::move(panel);
+    } else {
+      set.panels.push_back(std::move(panel));
+    }
   }
   return set;
 }
+
+namespace {
+
+// One <panel> (or the <cover>) with its children.
+void writePanel(tinyxml2::XMLPrinter& out, const Panel& panel, const char* element) {
+  out.OpenElement(element);
+  out.PushAttribute("id", panel.id.c_str());
+  out.PushAttribute("image", panel.image.c_str());
+  if (!panel.mask.empty()) out.PushAttribute("mask", panel.mask.c_str());
+  out.PushAttribute("width", panel.width);
+  out.PushAttribute("height", panel.height);
+  out.PushAttribute("type", panelTypeLetter(panel.type));
+  out.PushAttribute("scene", panel.scene);
+  out.PushAttribute("tick", panel.tick);
+  if (!panel.mainEntity.empty()) out.PushAttribute("main", panel.mainEntity.c_str());
+  out.PushAttribute("description", panel.description.c_str());
+  if (!panel.foreground.empty()) {
+    out.OpenElement("foreground");
+    writeRect(out, panel.foreground);
+    out.CloseElement();
+  }
+  for (const auto& entity : panel.entities) {
+    out.OpenElement("entity");
+    out.PushAttribute("id", entity.id.c_str());
+    out.PushAttribute("head-x", formatNumber(entity.head.x).c_str());
+    out.PushAttribute("head-y", formatNumber(entity.head.y).c_str());
+    writeRect(out, entity.box);
+    out.CloseElement();
+  }
+  for (const auto& balloon : panel.balloons) {
+    out.OpenElement("balloon");
+    out.PushAttribute("kind", balloonKindName(balloon.kind));
+    if (!balloon.speaker.empty()) out.PushAttribute("speaker", balloon.speaker.c_str());
+    if (!balloon.speakerName.empty())
+      out.PushAttribute("speaker-name", balloon.speakerName.c_str());
+    writeRect(out, balloon.box);
+    if (balloon.tail) {
+      out.PushAttribute("tail-x", formatNumber(balloon.tail->x).c_str());
+      out.PushAttribute("tail-y", formatNumber(balloon.tail->y).c_str());
+    }
+    if (balloon.fontSize > 0)
+      out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
+    out.PushText(balloon.text.c_str());
+    out.CloseElement(true);
+  }
+  for (const auto& print : panel.prints) {
+    out.OpenElement("print");
+    out.PushAttribute("image", print.image.c_str());
+    out.PushAttribute("width", print.width);
+    out.PushAttribute("height", print.height);
+    out.PushAttribute("scale", formatNumber(print.scale).c_str());
+    if (print.x != 0) out.PushAttribute("x", formatNumber(print.x).c_str());
+    if (print.y != 0) out.PushAttribute("y", formatNumber(print.y).c_str());
+    out.CloseElement();
+  }
+  out.CloseElement();
+}
+
+}  // namespace
 
 void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
   tinyxml2::XMLPrinter out;
@@ -296,59 +360,8 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
     out.PushAttribute("end", scene.endTick);
     out.CloseElement();
   }
-  for (const auto& panel : set.panels) {
-    out.OpenElement("panel");
-    out.PushAttribute("id", panel.id.c_str());
-    out.PushAttribute("image", panel.image.c_str());
-    if (!panel.mask.empty()) out.PushAttribute("mask", panel.mask.c_str());
-    out.PushAttribute("width", panel.width);
-    out.PushAttribute("height", panel.height);
-    out.PushAttribute("type", panelTypeLetter(panel.type));
-    out.PushAttribute("scene", panel.scene);
-    out.PushAttribute("tick", panel.tick);
-    if (!panel.mainEntity.empty()) out.PushAttribute("main", panel.mainEntity.c_str());
-    out.PushAttribute("description", panel.description.c_str());
-    if (!panel.foreground.empty()) {
-      out.OpenElement("foreground");
-      writeRect(out, panel.foreground);
-      out.CloseElement();
-    }
-    for (const auto& entity : panel.entities) {
-      out.OpenElement("entity");
-      out.PushAttribute("id", entity.id.c_str());
-      out.PushAttribute("head-x", formatNumber(entity.head.x).c_str());
-      out.PushAttribute("head-y", formatNumber(entity.head.y).c_str());
-      writeRect(out, entity.box);
-      out.CloseElement();
-    }
-    for (const auto& balloon : panel.balloons) {
-      out.OpenElement("balloon");
-      out.PushAttribute("kind", balloonKindName(balloon.kind));
-      if (!balloon.speaker.empty()) out.PushAttribute("speaker", balloon.speaker.c_str());
-      if (!balloon.speakerName.empty())
-        out.PushAttribute("speaker-name", balloon.speakerName.c_str());
-      writeRect(out, balloon.box);
-      if (balloon.tail) {
-        out.PushAttribute("tail-x", formatNumber(balloon.tail->x).c_str());
-        out.PushAttribute("tail-y", formatNumber(balloon.tail->y).c_str());
-      }
-      if (balloon.fontSize > 0)
-        out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
-      out.PushText(balloon.text.c_str());
-      out.CloseElement(true);
-    }
-    for (const auto& print : panel.prints) {
-      out.OpenElement("print");
-      out.PushAttribute("image", print.image.c_str());
-      out.PushAttribute("width", print.width);
-      out.PushAttribute("height", print.height);
-      out.PushAttribute("scale", formatNumber(print.scale).c_str());
-      if (print.x != 0) out.PushAttribute("x", formatNumber(print.x).c_str());
-      if (print.y != 0) out.PushAttribute("y", formatNumber(print.y).c_str());
-      out.CloseElement();
-    }
-    out.CloseElement();
-  }
+  for (const auto& panel : set.panels) writePanel(out, panel, "panel");
+  if (set.cover) writePanel(out, *set.cover, "cover");
   out.CloseElement();
   writeFileAtomically(path, std::string_view(out.CStr(), static_cast<size_t>(out.CStrSize() - 1)));
 }

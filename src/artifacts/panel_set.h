@@ -111,6 +111,9 @@ struct PanelSet {
   std::string date;       // when the session was played, "YYYY-MM-DD[Thh:mm:ss]"; may be empty
   std::vector<PanelScene> scenes;
   std::vector<Panel> panels;  // in reading order
+  // The cover's picture: the story's strongest moment framed for the cover (not a story
+  // panel, never lettered); none where the set has no story.
+  std::optional<Panel> cover;
 };
 
 // Reads panels.xml; strict, InputError with file:line on anything wrong.

@@ -498,13 +498,9 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
     memory.pov = script.pov;
     for (size_t i = 0; i < scene.frames.size(); ++i) {
       FrameDirective& frame = scene.frames[i];
-      // Text that goes on is shown in the same picture, and a moment of a fall from the same
-      // camera as the moment before (the body drops within one framing).
+      // Text that goes on is shown in the same picture.
       const FrameDirective* before = i > 0 ? &scene.frames[i - 1] : nullptr;
-      const bool sameView =
-          before && before->camera &&
-          (frame.continued || (frame.transition == Transition::kMoment &&
-                               before->idiom == frame.idiom && before->main == frame.main));
+      const bool sameView = before && before->camera && frame.continued;
       if (sameView) {
         frame.camera = scene.frames[i - 1].camera;
       } else {

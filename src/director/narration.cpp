@@ -21,6 +21,12 @@ bool shownNear(const std::vector<FrameDirective*>& frames, const std::string& vi
   });
 }
 
+// A frame without words or sounds of its own: a shot's or a fall's sound effect would be crowded
+// out by a caption (or the caption would name the wrong body).
+bool isQuiet(const FrameDirective& frame) {
+  return frame.balloons.empty() && frame.soundEffect.empty();
+}
+
 // The fewest frames between two narrations inside a scene.
 constexpr size_t kNarrationGap = 6;
 
@@ -45,9 +51,9 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                                        : static_cast<size_t>(after - frames.begin())]
         .push_back(event.b);
   }
-  // The kills wait for a frame that can say them: one without words of its own that is not
-  // another victim's fall (the caption would name the wrong body), and not within
-  // kNarrationGap frames of the last narration inside a scene; a scene's opening and the
+  // The kills wait for a frame that can say them: one without words or sounds of its own (not
+  // a shot or a fall: the caption would crowd out its sound, or name the wrong body), and not
+  // within kNarrationGap frames of the last narration inside a scene; a scene's opening and the
   // ending always can.
   const std::string who = entityName(session, pov);
   std::vector<int> pending;
@@ -59,9 +65,7 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
     if (found != killedBefore.end())
       pending.insert(pending.end(), found->second.begin(), found->second.end());
     const bool opens = frame.idiom == "exposition" || frame.idiom == "ending";
-    const bool fall = frame.idiom == "firing" && !isShot(frame);
-    const bool can =
-        opens || (frame.balloons.empty() && !fall && (!said || i - lastSaid >= kNarrationGap));
+    const bool can = opens || (isQuiet(frame) && (!said || i - lastSaid >= kNarrationGap));
     if (pending.empty() || (!can && i + 1 < frames.size())) continue;
     const std::string names = entityNames(session, pending, true);
     const std::string sentence =
@@ -81,16 +85,18 @@ void narrateComebacks(DirectingScript& script, const Session& session,
   if (pov < 0) return;
   for (const Occurrence& occurrence : occurrences) {
     if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
-    // The first frame after the fall is over (two seconds), unless it is the end.
+    // The first quiet frame after the fall is over (two seconds), before another death or the
+    // end.
     FrameDirective* next = nullptr;
+    bool over = false;
     for (SceneDirective& scene : script.scenes) {
       for (FrameDirective& frame : scene.frames) {
-        if (!next && frame.tick > occurrence.tick + 2 * session.tickrate) next = &frame;
+        if (next || over || frame.tick <= occurrence.tick + 2 * session.tickrate) continue;
+        over = frame.idiom == "ending" || frame.idiom == "death";
+        if (!over && isQuiet(frame) && frame.narration.empty()) next = &frame;
       }
     }
-    if (!next || next->idiom == "ending" || next->idiom == "death" || !next->narration.empty())
-      continue;
-    next->narration = entityName(session, pov) + " is back in the fight.";
+    if (next) next->narration = entityName(session, pov) + " is back in the fight.";
   }
 }
 

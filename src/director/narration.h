@@ -15,14 +15,15 @@ namespace gamecomic::director {
 // sentence for those it takes: "On the way, Green downs two imps and a zombieman." on a scene's
 // opening ("Green has already downed …" on the book's first frame), "Green also downs an imp."
 // inside a scene, "Before the end, …" on the ending, whose tally would otherwise count kills a
-// reader never saw. Kills wait for the first frame after them that has no words of its own, is
-// no other victim's fall and comes six frames or more after the last narration inside a scene;
+// reader never saw. Kills wait for the first frame after them with no words or sound effect of its
+// own (no shot, no fall) that comes six frames or more after the last narration inside a scene;
 // a scene's opening, the ending and the last frame always take them.
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 
-// After each death of the point of view, the first frame once its fall is over (two seconds on)
-// says it is back: "Green is back in the fight." (not the ending, nor another death).
+// After each death of the point of view, the first frame with no words or sound of its own once
+// its fall is over (two seconds on), before another death or the ending, says it is back:
+// "Green is back in the fight."
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
 

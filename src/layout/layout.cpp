@@ -314,10 +314,11 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     BookPage title;
     title.kind = PageKind::kTitle;
     title.label = "Cover";
-    if (!panels.panels.empty()) {
-      // The cover art: the panel that shows the most of its characters, a big one (an
+    if (panels.cover || !panels.panels.empty()) {
+      // The cover art: the set's picture for it (the story's strongest moment, framed for the
+      // cover), or else the panel that shows the most of its characters, a big one (an
       // exposition or a crowded moment) first, without its balloons, in the middle of the page.
-      const Panel* art = &panels.panels.front();
+      const Panel* art = panels.cover ? &*panels.cover : &panels.panels.front();
       auto shown = [](const Panel& panel) {
         const double area =
             panel.foreground.empty() ? 0 : panel.foreground.width * panel.foreground.height;
@@ -327,7 +328,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
                (panel.type == PanelType::kBig ? 0.05 : 0.0);
       };
       for (const auto& panel : panels.panels) {
-        if (shown(panel) > shown(*art)) art = &panel;
+        if (!panels.cover && shown(panel) > shown(*art)) art = &panel;
       }
       Panel clean = *art;
       clean.balloons.clear();

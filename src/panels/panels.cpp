@@ -152,6 +152,42 @@ Camera closerView(const Camera& camera, const director::FrameDirective& frame,
   return closer;
 }
 
+// How strongly a frame tells the story's peak, for the cover: the fall of the strongest monster,
+// then the point of view's death blow, a power-up, a crowded exposition, any big frame.
+double coverStrength(const director::FrameDirective& frame, const Session& session) {
+  if (frame.idiom == "firing" && !director::isShot(frame)) {
+    const int victim = session.findEntity(frame.main);
+    if (victim >= 0 && session.entities[static_cast<size_t>(victim)].entityClass == "monster")
+      return 100 + session.entities[static_cast<size_t>(victim)].initial.health / 10.0;
+  }
+  if (frame.idiom == "death" && frame.transition == director::Transition::kSubject) return 90;
+  if (frame.idiom == "shield") return 80;
+  if (frame.idiom == "exposition") return 40 + 5 * static_cast<double>(frame.secondary.size());
+  return frame.hint == director::LayoutHint::kBig ? 30 : 0;
+}
+
+// The scene and frame of the cover's picture: the strongest, the first of equals.
+std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScript& script,
+                                                    const Session& session) {
+  std::optional<std::pair<size_t, size_t>> best;
+  double strongest = -1;
+  for (size_t s = 0; s < script.scenes.size(); ++s) {
+    for (size_t f = 0; f < script.scenes[s].frames.size(); ++f) {
+      const double strength = coverStrength(script.scenes[s].frames[f], session);
+      if (strength > strongest) best = {s, f}, strongest = strength;
+    }
+  }
+  return best;
+}
+
+// The cover's view of its moment: from the same eye, wider, the place around it in the picture.
+Camera coverView(Camera camera) {
+  camera.verticalFov = std::min(100.0, camera.verticalFov * 1.35);
+  return camera;
+}
+
+constexpr const char* kCoverBase = "cover";
+
 std::string encodePng(const cv::Mat& image) {
   std::vector<uint8_t> bytes;
   if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6})) {
@@ -384,6 +420,48 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   int done = 0;
   Workers workers(config.jobs);
   std::vector<EntityState> state;
+  // The picture of a frame from a view (state holding the frame's tick), rendered (or copied
+  // from another book's) and written; what the letterer keeps clear of.
+  auto takePicture = [&](const director::FrameDirective& frame, const Camera& view, int hidden,
+                         const std::string& base) {
+    const uint64_t key = pictureKey(frame, view, config, hidden);
+    const std::filesystem::path image = outputDir / (base + ".png");
+    const std::filesystem::path mask = outputDir / (base + ".ids.png");
+    std::optional<PanelCache::Data::Entry> cached;
+    if (cache) {
+      std::lock_guard lock(cache->data_->mutex);
+      const auto found = cache->data_->entries.find(key);
+      if (found != cache->data_->entries.end() && found->second.call < call) cached = found->second;
+      cache->data_->keyOfImage[image.lexically_normal().string()] = key;
+    }
+    if (cached) {
+      // The same picture another book needed: a copy, written atomically like the rest.
+      ++cache->data_->hits;
+      writeFileAtomically(image, readWholeFile(cached->image));
+      writeFileAtomically(mask, readWholeFile(cached->mask));
+      return cached->foreground;
+    }
+    FrameRequest magnified = request;
+    magnified.spriteMagnify = spriteMagnifyFor(view, frame, session, state, request.height);
+    auto buffers =
+        std::make_shared<FrameBuffers>(views.render(view, frame.tick, hidden, magnified));
+    lettering::PanelForeground foreground = lettering::findPanelForeground(*buffers, entityIds);
+    if (cache) {
+      std::lock_guard lock(cache->data_->mutex);
+      ++cache->data_->misses;
+      cache->data_->entries.try_emplace(key,
+                                        PanelCache::Data::Entry{image, mask, foreground, call});
+    }
+    workers.add([buffers, image, mask, &stylizeOptions] {
+      const cv::Mat picture = stylize::stylizePanel(*buffers, stylizeOptions);
+      writeFileAtomically(image, encodePng(picture));
+      cv::Mat ids16;
+      stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
+      writeFileAtomically(mask, encodePng(ids16));
+    });
+    return foreground;
+  };
+
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const director::SceneDirective& sceneDirective = script.scenes[s];
     const int zone = session.findZone(sceneDirective.zone);
@@ -395,48 +473,6 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {
       const director::FrameDirective& frame = sceneDirective.frames[f];
       const auto [camera, hidden] = frameView(frame, session, replay, state);
-      // The picture from a view, rendered (or copied from another book's) and written; what
-      // the letterer keeps clear of.
-      auto takePicture = [&](const Camera& view, const std::string& base) {
-        const uint64_t key = pictureKey(frame, view, config, hidden);
-        const std::filesystem::path image = outputDir / (base + ".png");
-        const std::filesystem::path mask = outputDir / (base + ".ids.png");
-        std::optional<PanelCache::Data::Entry> cached;
-        if (cache) {
-          std::lock_guard lock(cache->data_->mutex);
-          const auto found = cache->data_->entries.find(key);
-          if (found != cache->data_->entries.end() && found->second.call < call)
-            cached = found->second;
-          cache->data_->keyOfImage[image.lexically_normal().string()] = key;
-        }
-        if (cached) {
-          // The same picture another book needed: a copy, written atomically like the rest.
-          ++cache->data_->hits;
-          writeFileAtomically(image, readWholeFile(cached->image));
-          writeFileAtomically(mask, readWholeFile(cached->mask));
-          return cached->foreground;
-        }
-        FrameRequest magnified = request;
-        magnified.spriteMagnify = spriteMagnifyFor(view, frame, session, state, request.height);
-        auto buffers =
-            std::make_shared<FrameBuffers>(views.render(view, frame.tick, hidden, magnified));
-        lettering::PanelForeground foreground = lettering::findPanelForeground(*buffers, entityIds);
-        if (cache) {
-          std::lock_guard lock(cache->data_->mutex);
-          ++cache->data_->misses;
-          cache->data_->entries.try_emplace(key,
-                                            PanelCache::Data::Entry{image, mask, foreground, call});
-        }
-        workers.add([buffers, image, mask, &stylizeOptions] {
-          const cv::Mat picture = stylize::stylizePanel(*buffers, stylizeOptions);
-          writeFileAtomically(image, encodePng(picture));
-          cv::Mat ids16;
-          stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
-          writeFileAtomically(mask, encodePng(ids16));
-        });
-        return foreground;
-      };
-
       std::vector<lettering::Utterance> utterances = std::move(carried);
       carried.clear();
       for (auto& u : utterancesOf(frame)) utterances.push_back(std::move(u));
@@ -445,8 +481,9 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
       for (int copy = 0;; ++copy) {
         const std::string base = pictureBase(s, f, copy);
         const lettering::PanelForeground foreground = takePicture(
+            frame,
             copy ? closerView(camera, frame, firstSeen, config.width, config.height, copy) : camera,
-            base);
+            hidden, base);
         if (copy == 0) firstSeen = foreground.entities;
         Panel panel;
         panel.id = base;
@@ -481,6 +518,27 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
       if (progress) progress(++done, total);
     }
   }
+  // The cover's picture: the story's strongest moment, framed for the cover.
+  if (const auto at = coverFrame(script, session)) {
+    const director::FrameDirective& frame = script.scenes[at->first].frames[at->second];
+    const auto [camera, hidden] = frameView(frame, session, replay, state);
+    const lettering::PanelForeground foreground =
+        takePicture(frame, coverView(camera), hidden, kCoverBase);
+    Panel cover;
+    cover.id = kCoverBase;
+    cover.image = std::string(kCoverBase) + ".png";
+    cover.mask = std::string(kCoverBase) + ".ids.png";
+    cover.width = config.width;
+    cover.height = config.height;
+    cover.type = PanelType::kBig;
+    cover.scene = static_cast<int>(at->first);
+    cover.tick = frame.tick;
+    cover.mainEntity = frame.shot == director::Shot::kFirstPerson ? std::string() : frame.main;
+    cover.description = frame.description;
+    cover.foreground = foreground.box;
+    cover.entities = foreground.entities;
+    set.cover = std::move(cover);
+  }
   workers.finish();
   writePanelSet(set, outputDir / "panels.xml");
   return set;
@@ -494,103 +552,116 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
   const Replay replay(session);
   std::vector<EntityState> state;
   std::map<std::string, PanelPrint> printOf;  // picture file -> its print
+  stylize::StylizeOptions stylizeOptions = config.stylize;
+  stylizeOptions.characterHues = characterHuesOf(session);
   Workers workers(config.jobs);
+  // The print of the picture base of a frame, as large as a book needs it, if one does; view
+  // turns the frame's camera into the picture's. False when makePanels wrote no such picture.
+  auto addPrint = [&](const std::string& base, const director::FrameDirective& frame,
+                      const std::function<Camera(const Camera&)>& view) {
+    uint64_t key = 0;
+    PanelCache::Data::Need need;
+    {
+      std::lock_guard lock(data.mutex);
+      const auto found =
+          data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
+      if (found == data.keyOfImage.end()) return false;
+      key = found->second;
+      const auto needed = data.needs.find(key);
+      if (needed == data.needs.end()) return true;
+      need = needed->second;
+    }
+    // In eighths, so that the file says its scale plainly.
+    const double scale = std::ceil(need.scale * 8 - 1e-9) / 8;
+    PanelPrint print;
+    print.scale = scale;
+    print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));
+    print.height = static_cast<int>(std::ceil((config.height + 2 * need.reachY) * scale));
+    if (std::max(print.width, print.height) > 8192) return true;  // the renderer's limit
+    print.x = (config.width - print.width / scale) / 2;
+    print.y = (config.height - print.height / scale) / 2;
+    print.image =
+        need.reachX || need.reachY
+            ? fmt::format("{}@{}x-{}x{}.png", base, formatNumber(scale), print.width, print.height)
+            : fmt::format("{}@{}x.png", base, formatNumber(scale));
+    const std::filesystem::path image = outputDir / print.image;
+    printOf[base + ".png"] = print;
+    std::optional<std::filesystem::path> copyFrom;
+    {
+      std::lock_guard lock(data.mutex);
+      const auto found = data.prints.find(key);
+      if (found != data.prints.end() && found->second.call < call &&
+          found->second.width == print.width && found->second.height == print.height) {
+        copyFrom = found->second.image;
+      } else if (found == data.prints.end()) {
+        data.prints.emplace(key, PanelCache::Data::Print{image, print.width, print.height, call});
+      }
+    }
+    if (copyFrom) {
+      writeFileAtomically(image, readWholeFile(*copyFrom));
+      return true;
+    }
+    ++data.printsRendered;
+    const FrameView seen = frameView(frame, session, replay, state);
+    Camera camera = view(seen.camera);
+    // The same centre and focal length in pixels, the field of view as far as it reaches.
+    const double half = camera.verticalFov * std::acos(-1.0) / 360;
+    camera.verticalFov =
+        std::atan(std::tan(half) * print.height / scale / config.height) * 360 / std::acos(-1.0);
+    FrameRequest request;
+    request.width = print.width;
+    request.height = print.height;
+    // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
+    request.spriteMagnify =
+        spriteMagnifyFor(camera, frame, session, state, static_cast<double>(print.height));
+    auto buffers =
+        std::make_shared<FrameBuffers>(views.render(camera, frame.tick, seen.hidden, request));
+    // The colours are clustered and the strokes found at the working size of the panel's own
+    // picture: the print is the same drawing, its ink lines and edges drawn finer.
+    stylize::StylizeOptions options = stylizeOptions;
+    options.workScale /= scale;
+    options.panelWidth = config.width * scale;
+    workers.add([buffers, image, options] {
+      // Large pictures compress for speed: they are read once per book that prints them.
+      std::vector<uint8_t> bytes;
+      if (!cv::imencode(".png", stylize::stylizePanel(*buffers, options), bytes,
+                        {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+        throw std::runtime_error("cannot encode a print picture as PNG");
+      }
+      writeFileAtomically(image, std::string(bytes.begin(), bytes.end()));
+    });
+    return true;
+  };
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const auto& frames = script.scenes[s].frames;
     for (size_t f = 0; f < frames.size(); ++f) {
       for (int copy = 0; copy <= kMostCopies; ++copy) {
-        const std::string base = pictureBase(s, f, copy);
-        uint64_t key = 0;
-        PanelCache::Data::Need need;
-        {
-          std::lock_guard lock(data.mutex);
-          const auto found =
-              data.keyOfImage.find((outputDir / (base + ".png")).lexically_normal().string());
-          if (found == data.keyOfImage.end()) break;  // the frame has no more pictures
-          key = found->second;
-          const auto needed = data.needs.find(key);
-          if (needed == data.needs.end()) continue;
-          need = needed->second;
-        }
-        // In eighths, so that the file says its scale plainly.
-        const double scale = std::ceil(need.scale * 8 - 1e-9) / 8;
-        PanelPrint print;
-        print.scale = scale;
-        print.width = static_cast<int>(std::ceil((config.width + 2 * need.reachX) * scale));
-        print.height = static_cast<int>(std::ceil((config.height + 2 * need.reachY) * scale));
-        if (std::max(print.width, print.height) > 8192) continue;  // the renderer's limit
-        print.x = (config.width - print.width / scale) / 2;
-        print.y = (config.height - print.height / scale) / 2;
-        print.image = need.reachX || need.reachY
-                          ? fmt::format("{}@{}x-{}x{}.png", base, formatNumber(scale), print.width,
-                                        print.height)
-                          : fmt::format("{}@{}x.png", base, formatNumber(scale));
-        const std::filesystem::path image = outputDir / print.image;
-        printOf[base + ".png"] = print;
-        std::optional<std::filesystem::path> copyFrom;
-        {
-          std::lock_guard lock(data.mutex);
-          const auto found = data.prints.find(key);
-          if (found != data.prints.end() && found->second.call < call &&
-              found->second.width == print.width && found->second.height == print.height) {
-            copyFrom = found->second.image;
-          } else if (found == data.prints.end()) {
-            data.prints.emplace(key,
-                                PanelCache::Data::Print{image, print.width, print.height, call});
-          }
-        }
-        if (copyFrom) {
-          writeFileAtomically(image, readWholeFile(*copyFrom));
-          continue;
-        }
-        ++data.printsRendered;
-        auto [camera, hidden] = frameView(frames[f], session, replay, state);
-        if (copy) {
-          // Closer on whom the frame's first picture shows, as makePanels took it.
-          const auto first =
-              std::find_if(set.panels.begin(), set.panels.end(),
-                           [&](const Panel& p) { return p.id == pictureBase(s, f); });
-          camera =
-              closerView(camera, frames[f],
-                         first == set.panels.end() ? std::vector<PanelEntity>{} : first->entities,
-                         config.width, config.height, copy);
-        }
-        // The same centre and focal length in pixels, the field of view as far as it reaches.
-        const double half = camera.verticalFov * std::acos(-1.0) / 360;
-        camera.verticalFov = std::atan(std::tan(half) * print.height / scale / config.height) *
-                             360 / std::acos(-1.0);
-        FrameRequest request;
-        request.width = print.width;
-        request.height = print.height;
-        // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
-        request.spriteMagnify =
-            spriteMagnifyFor(camera, frames[f], session, state, static_cast<double>(print.height));
-        auto buffers =
-            std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
-        // The colours are clustered and the strokes found at the working size of the panel's own
-        // picture: the print is the same drawing, its ink lines and edges drawn finer.
-        stylize::StylizeOptions options = config.stylize;
-        options.characterHues = characterHuesOf(session);
-        options.workScale /= scale;
-        options.panelWidth = config.width * scale;
-        workers.add([buffers, image, options] {
-          // Large pictures compress for speed: they are read once per book that prints them.
-          std::vector<uint8_t> bytes;
-          if (!cv::imencode(".png", stylize::stylizePanel(*buffers, options), bytes,
-                            {cv::IMWRITE_PNG_COMPRESSION, 1})) {
-            throw std::runtime_error("cannot encode a print picture as PNG");
-          }
-          writeFileAtomically(image, std::string(bytes.begin(), bytes.end()));
-        });
+        const bool written =
+            addPrint(pictureBase(s, f, copy), frames[f], [&](const Camera& camera) {
+              if (!copy) return camera;
+              // Closer on whom the frame's first picture shows, as makePanels took it.
+              const auto first =
+                  std::find_if(set.panels.begin(), set.panels.end(),
+                               [&](const Panel& p) { return p.id == pictureBase(s, f); });
+              return closerView(
+                  camera, frames[f],
+                  first == set.panels.end() ? std::vector<PanelEntity>{} : first->entities,
+                  config.width, config.height, copy);
+            });
+        if (!written) break;  // the frame has no more pictures
       }
     }
   }
+  if (const auto at = coverFrame(script, session))
+    addPrint(kCoverBase, script.scenes[at->first].frames[at->second], coverView);
   workers.finish();
-  for (Panel& panel : set.panels) {
+  auto printsOf = [&](Panel& panel) {
     const auto found = printOf.find(panel.image);
     panel.prints.clear();
     if (found != printOf.end()) panel.prints.push_back(found->second);
-  }
+  };
+  for (Panel& panel : set.panels) printsOf(panel);
+  if (set.cover) printsOf(*set.cover);
   writePanelSet(set, outputDir / "panels.xml");
 }
 

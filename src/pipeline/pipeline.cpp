@@ -256,6 +256,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   for (const Made& entry : made) {
     std::map<std::string, const Panel*> panelOf;
     for (const Panel& panel : entry.panels.panels) panelOf[panel.id] = &panel;
+    if (entry.panels.cover) panelOf[entry.panels.cover->id] = &*entry.panels.cover;
     auto need = [&](const BookPanel& placed) {
       const Panel& panel = *panelOf.at(placed.panel);
       const Rect& crop = placed.crop;

@@ -59,6 +59,7 @@ class PanelImages {
  public:
   PanelImages(const PanelSet& panels, std::filesystem::path dir) : dir_(std::move(dir)) {
     for (const auto& panel : panels.panels) byId_[panel.id] = &panel;
+    if (panels.cover) byId_[panels.cover->id] = &*panels.cover;
   }
   ~PanelImages() {
     if (next_.valid()) next_.wait();
@@ -439,6 +440,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   std::vector<ReaderPage> readerPages;
   std::map<std::string, const Panel*> panelOf;  // by id
   for (const Panel& panel : panels.panels) panelOf[panel.id] = &panel;
+  if (panels.cover) panelOf[panels.cover->id] = &*panels.cover;
   std::optional<ProgressBar> progress;
   if (options.showProgress)
     progress.emplace("publish " + options.bookId, static_cast<long>(book.pages.size()));

@@ -226,22 +226,5 @@ TEST_CASE("solving a script gives every frame a camera and reuses it for text th
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 }
 
-TEST_CASE("the moments of a fall are seen from the camera of its first") {
-  Solver s;
-  DirectingScript script;
-  script.pov = "green";
-  SceneDirective scene;
-  scene.frames = {frameOf("green", Shot::kMedium), frameOf("green", Shot::kCloseUp),
-                  frameOf("green", Shot::kLong)};
-  for (FrameDirective& frame : scene.frames) frame.idiom = "death";
-  scene.frames[0].transition = Transition::kSubject;
-  scene.frames[1].transition = scene.frames[2].transition = Transition::kMoment;
-  script.scenes = {scene};
-  solveCameras(script, s.solver);
-  REQUIRE(script.scenes[0].frames[0].camera.has_value());
-  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
-  CHECK(script.scenes[0].frames[2].camera == script.scenes[0].frames[0].camera);
-}
-
 }  // namespace
 }  // namespace gamecomic::director

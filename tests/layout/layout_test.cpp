@@ -373,6 +373,20 @@ TEST_CASE("a page before the last is full: the rows it gave the last page, it gr
     for (const BookPanel& panel : row.panels) CHECK(panel.rect.height == Approx(row.height));
 }
 
+TEST_CASE("the cover's art is the set's cover picture, not a story panel again") {
+  const LayoutStyle style = styleNamed("classic");
+  PanelSet panels = scenesOf({std::vector<PanelType>(6, PanelType::kNeutral)});
+  Panel cover = makePanel("cover", PanelType::kBig, 537, 656);
+  panels.cover = cover;
+  const Book book = layout::layoutBook(panels, style, 1);
+  REQUIRE(book.pages.front().kind == PageKind::kTitle);
+  REQUIRE(book.pages.front().art.size() == 1);
+  CHECK(book.pages.front().art.front().panel == "cover");
+  for (const BookPage& page : book.pages)
+    for (const BookRow& row : page.rows)
+      for (const BookPanel& placed : row.panels) CHECK(placed.panel != "cover");
+}
+
 TEST_CASE("a panel far wider than its picture keeps three quarters of it, reaching past it") {
   Panel panel = makePanel("p", PanelType::kBig, 537, 656);
   const Rect pruned = layout::pruneToAspect(panel, 2.5);

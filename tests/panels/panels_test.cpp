@@ -79,7 +79,7 @@ TEST_CASE("every frame becomes a picture, its entity mask and a panel of panels.
   }
   CHECK(set.panels[1].tick == 10);
   CHECK(set.panels[1].mainEntity == "imp");
-  REQUIRE(views.calls().size() == 2);
+  REQUIRE(views.calls().size() == 3);  // the two frames, then the cover
   CHECK(views.calls()[1].tick == 10);
   CHECK(views.calls()[0].width == 320);
   // Both boxes are in the picture, found from the id buffer.
@@ -124,7 +124,7 @@ TEST_CASE("a first-person frame leaves out whoever it looks out of") {
   frame.camera.reset();  // the panels stage takes the eyes itself
   const PanelSet set = makePanels(scriptOf({frame}), session, views, smallPanels(),
                                   testing::scratchDir("panels-first-person"));
-  REQUIRE(views.calls().size() == 1);
+  REQUIRE(views.calls().size() == 2);  // the frame and the cover
   CHECK(views.calls()[0].hiddenEntity == 0);
   REQUIRE(set.panels.size() == 1);
   CHECK(set.panels[0].mainEntity.empty());
@@ -167,9 +167,9 @@ TEST_CASE("words that do not fit one frame go on in closer pictures after it, ne
   REQUIRE(set.panels.size() > 1);
   CHECK(set.panels[1].id == set.panels[0].id + "-1");
   CHECK(set.panels[1].image == set.panels[0].id + "-1.png");  // a picture of its own
-  REQUIRE(views.calls().size() == set.panels.size());
+  REQUIRE(views.calls().size() == set.panels.size() + 1);  // and the cover
   // Each from the same eye, closer than the one before, on the speaker.
-  for (size_t i = 1; i < views.calls().size(); ++i) {
+  for (size_t i = 1; i < set.panels.size(); ++i) {
     const Camera& before = views.calls()[i - 1].camera;
     const Camera& camera = views.calls()[i].camera;
     CHECK(camera.position == before.position);
@@ -191,12 +191,35 @@ TEST_CASE("a frame two books need is rendered once and both get the same picture
   const fs::path second = testing::scratchDir("panels-cache-2");
   const PanelSet a = makePanels(script, session, views, smallPanels(), first, &cache);
   const PanelSet b = makePanels(script, session, views, smallPanels(), second, &cache);
-  CHECK(views.calls().size() == 2);
-  CHECK(cache.misses() == 2);
-  CHECK(cache.hits() == 2);
+  CHECK(views.calls().size() == 3);  // the two frames and the cover
+  CHECK(cache.misses() == 3);
+  CHECK(cache.hits() == 3);
   for (size_t i = 0; i < a.panels.size(); ++i) {
     CHECK(readWholeFile(first / a.panels[i].image) == readWholeFile(second / b.panels[i].image));
   }
+}
+
+TEST_CASE("the cover's picture is the story's strongest moment, framed wider for the cover") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective quiet = frameAt(0, "green");
+  director::FrameDirective fall = frameAt(10, "imp");
+  fall.idiom = "firing";  // the imp going down
+  fall.transition = director::Transition::kAction;
+  const fs::path dir = testing::scratchDir("panels-cover");
+  const PanelSet set = makePanels(scriptOf({quiet, fall}), session, views, smallPanels(), dir);
+  REQUIRE(set.cover.has_value());
+  CHECK(set.cover->tick == 10);
+  CHECK(set.cover->balloons.empty());
+  CHECK(fs::exists(dir / set.cover->image));
+  REQUIRE(views.calls().size() == 3);
+  CHECK(views.calls()[2].camera.position == views.calls()[1].camera.position);
+  CHECK(views.calls()[2].camera.verticalFov > views.calls()[1].camera.verticalFov);
+  // panels.xml holds it apart from the story.
+  const PanelSet read = readPanelSet(dir / "panels.xml");
+  REQUIRE(read.cover.has_value());
+  CHECK(read.cover->id == set.cover->id);
+  CHECK(read.panels.size() == set.panels.size());
 }
 
 TEST_CASE("a picture placed larger is rendered again once, at the largest size a book needs") {
