@@ -173,7 +173,8 @@ bool namesAPlace(std::string_view levelName) {
       "mines",     "outlands",  "outpost",   "plain",    "plant",      "prison",    "processing",
       "quarry",    "railroads", "realm",     "redoubt",  "refinery",   "ruins",     "sewers",
       "site",      "station",   "storage",   "temple",   "tower",      "treatment", "tunnels",
-      "vessel",    "warehouse", "works",     "yard",     "zone",       "capitol",   "chambers"};
+      "vessel",    "warehouse", "works",     "yard",     "zone",       "capitol",   "chambers",
+      "pool",      "room",      "pit",       "sector",   "court",      "halls",     "bunker"};
   std::string name = lowered(levelName);
   const size_t of = name.find(" of ");
   if (of != std::string::npos) name.resize(of);

@@ -180,6 +180,27 @@ std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScr
   return best;
 }
 
+// The monster the cover shows falling, in title case ("Mancubus", "Baron of Hell"), when it is
+// one of the strong (400 health or more: a cacodemon and up); "" else.
+std::string coverFoe(const director::DirectingScript& script, const Session& session) {
+  const auto at = coverFrame(script, session);
+  if (!at) return "";
+  const director::FrameDirective& frame = script.scenes[at->first].frames[at->second];
+  const int victim = session.findEntity(frame.main);
+  if (frame.idiom != "firing" || director::isShot(frame) || victim < 0) return "";
+  const Entity& entity = session.entities[static_cast<size_t>(victim)];
+  if (entity.entityClass != "monster" || entity.initial.health < 400 || entity.kind.empty())
+    return "";
+  std::string name = entity.kind;
+  for (size_t i = 0; i < name.size(); ++i) {
+    const bool starts = i == 0 || name[i - 1] == ' ' || name[i - 1] == '-';
+    const bool small = name.compare(i, 3, "of ") == 0 && i > 0;
+    if (starts && !small)
+      name[i] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[i])));
+  }
+  return name;
+}
+
 // The cover's view of its moment: from the same eye, wider, the place around it in the picture.
 Camera coverView(Camera camera) {
   camera.verticalFov = std::min(100.0, camera.verticalFov * 1.35);
@@ -398,11 +419,16 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   set.levelOfDetail = script.level;
   set.style = stylize::styleName(config.stylize.style);
   // The title a reader is told: who, and where as the WAD names it ("Green in the Hydroelectric
-  // Plant"); the level of detail is the cover's to say.
+  // Plant"), or the strongest foe the cover shows falling ("Green and the Mancubus of the
+  // Nukage Pool"); the level of detail is the cover's to say.
   const std::string place = placeWords(set.levelName, set.map);
+  const std::string foe = coverFoe(script, session);
+  const std::string who = bidiIsolated(set.povName);
   set.title = !config.title.empty() ? config.title
-              : place.empty()       ? fmt::format("{}'s story", bidiIsolated(set.povName))
-                                    : fmt::format("{} in {}", bidiIsolated(set.povName), place);
+              : !foe.empty()        ? fmt::format("{} and the {}{}", who, foe,
+                                           set.levelName.empty() ? "" : " of " + place)
+              : place.empty()       ? fmt::format("{}'s story", who)
+                                    : fmt::format("{} in {}", who, place);
 
   std::vector<std::string> entityIds;
   for (const Entity& entity : session.entities) entityIds.push_back(entity.id);

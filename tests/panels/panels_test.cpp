@@ -167,7 +167,7 @@ TEST_CASE("words that do not fit one frame go on in closer pictures after it, ne
   REQUIRE(set.panels.size() > 1);
   CHECK(set.panels[1].id == set.panels[0].id + "-1");
   CHECK(set.panels[1].image == set.panels[0].id + "-1.png");  // a picture of its own
-  REQUIRE(views.calls().size() == set.panels.size() + 1);  // and the cover
+  REQUIRE(views.calls().size() == set.panels.size() + 1);     // and the cover
   // Each from the same eye, closer than the one before, on the speaker.
   for (size_t i = 1; i < set.panels.size(); ++i) {
     const Camera& before = views.calls()[i - 1].camera;
@@ -220,6 +220,16 @@ TEST_CASE("the cover's picture is the story's strongest moment, framed wider for
   REQUIRE(read.cover.has_value());
   CHECK(read.cover->id == set.cover->id);
   CHECK(read.panels.size() == set.panels.size());
+  CHECK(set.title == "Green in MAP01");  // an imp is no title's foe
+  // A strong monster's fall names the book.
+  Session strong = session;
+  Entity& imp = strong.entities[static_cast<size_t>(strong.findEntity("imp"))];
+  imp.kind = "baron of hell";
+  imp.initial.health = 1000;
+  PanelsConfig named = smallPanels();
+  named.levelName = "Nukage Pool";
+  CHECK(makePanels(scriptOf({quiet, fall}), strong, views, named, dir).title ==
+        "Green and the Baron of Hell of the Nukage Pool");
 }
 
 TEST_CASE("a picture placed larger is rendered again once, at the largest size a book needs") {
