@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "director/fights.h"
 #include "director/frame_rules.h"
 #include "director/idioms.h"
 #include "director/key_beats.h"
@@ -450,7 +451,7 @@ class StoryDirector {
       if (!action || !shows || !frame.balloons.empty() || frame.shot == Shot::kFirstPerson ||
           std::abs(frame.tick - tick) > config_.talkOverActionGap)
         continue;
-      if (!best || std::abs(frame.tick - tick) < std::abs(best->tick - tick)) best = &frame;
+      if (!best || talkDistance(frame.tick, tick) < talkDistance(best->tick, tick)) best = &frame;
     }
     if (!best) return false;
     best->balloons.push_back({speaker, idOf(say.b), say.text, balloonKindOf(say)});

@@ -211,7 +211,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
         continue;
       // The speaker is the frame's subject: the camera is on it, so is the balloon's tail.
       if (frame.main != line.speaker) continue;
-      const auto distance = [&](size_t k) { return std::abs(frames[k].tick - frames[i].tick); };
+      const auto distance = [&](size_t k) { return talkDistance(frames[k].tick, frames[i].tick); };
       if (!best || distance(j) < distance(*best)) best = j;
     }
     if (!best) {

@@ -27,7 +27,7 @@ struct FightRules {
   int runGap = 70;             // ticks between kills of one run
   int reach = 35;              // ticks around a run's kills that are its fight
   int mergeGap = 17;           // ticks between shots, or falls, told by one frame
-  int fallDelay = 11;          // ticks from a kill to the frame of its fall: the body toppling
+  int fallDelay = 13;          // ticks from a kill to the frame of its fall: the body nearly down
   size_t victimsPerFrame = 3;  // most victims one fall frame shows
 };
 
@@ -35,5 +35,12 @@ struct FightRules {
 // goes over the nearest frame whose subject is its speaker; otherwise it keeps its own frame.
 void tellFightsActionToAction(std::vector<FrameDirective>& frames, std::vector<ToldKill> kills,
                               const Session& session, const FightRules& rules);
+
+// How far a frame at frameTick is from a line said at lineTick, for the line to go over it: a
+// frame before the line counts three times, since it shows the words before what they answer
+// ("That's one less imp!" over the shot, before the imp falls).
+inline int talkDistance(int frameTick, int lineTick) {
+  return frameTick >= lineTick ? frameTick - lineTick : 3 * (lineTick - frameTick);
+}
 
 }  // namespace gamecomic::director

@@ -86,8 +86,8 @@ constexpr int kFlashTicks = 2;   // the muzzle flash this long
 // is fired, so the moment of firing, with the target still standing, is the tick before.
 constexpr int kFlashLeadTicks = 1;
 constexpr int kPainTicks = 4;
-constexpr int kDyingTicksPerFrame = 5;  // a falling body's frames, before it lies still
-constexpr int kDyingFrames = 3;
+constexpr int kDyingTicksPerFrame = 4;  // a falling body's frames, before it lies still
+constexpr int kDyingFrames = 4;
 
 const Poses* posesOf(std::string_view sprite) {
   for (const Poses& poses : kPoses) {

@@ -1,5 +1,6 @@
 // The director on hand-made stories: idioms, exposition, time order, levels of detail.
 #include "director/director.h"
+#include "director/fights.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -597,6 +598,12 @@ TEST_CASE("the highlights are the strongest beats of the whole session, not its 
   CHECK(burst[1] >= 1);
   CHECK(burst[1] < burst[3]);
   CHECK(burst[4] == 8);
+}
+
+TEST_CASE("a line goes over a frame after it rather than one as near before it") {
+  CHECK(talkDistance(110, 100) < talkDistance(95, 100));  // 10 after beats 5 before
+  CHECK(talkDistance(100, 100) == 0);
+  CHECK(talkDistance(97, 100) == 9);
 }
 
 TEST_CASE("a line said during a fight is a balloon on the fight's frame, not frames of its own") {
