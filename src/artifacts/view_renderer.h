@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 
 #include "artifacts/camera.h"
 #include "artifacts/frame_buffers.h"
@@ -40,6 +41,14 @@ struct FrameRequest {
   // frames large enough that a sprite's texel covers several pixels (print pictures): their
   // staircases become diagonals instead of hard blocks. 1 draws the texels as they are.
   int spriteMagnify = 1;
+};
+
+// A view that cannot be drawn as asked, whatever the input's fault: more sprites in sight than
+// the renderer holds at once, even unmagnified. what() says why ("its 900 sprites do not fit
+// …"), for the caller to name the frame.
+class ViewTooCrowded : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 class ViewRenderer {

@@ -15,6 +15,7 @@
 
 #include "artifacts/camera.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/hash.h"
 #include "core/text.h"
 #include "lettering/panel_entities.h"
@@ -111,6 +112,22 @@ int spriteMagnifyFor(const Camera& camera, const director::FrameDirective& frame
 
 std::string pictureBase(size_t scene, size_t frame) {
   return fmt::format("s{:02}-f{:03}", scene + 1, frame + 1);
+}
+
+// Frame f of scene s rendered; a view the renderer cannot draw is an input error naming the
+// frame, its tick and the directing script.
+std::shared_ptr<FrameBuffers> renderFrame(ViewRenderer& views,
+                                          const director::DirectingScript& script, size_t s,
+                                          size_t f, const Camera& camera, int hidden,
+                                          const FrameRequest& request) {
+  const director::FrameDirective& frame = script.scenes[s].frames[f];
+  try {
+    return std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, request));
+  } catch (const ViewTooCrowded& crowded) {
+    throw InputError({script.source.empty() ? "the directing script" : script.source, 0},
+                     "frame " + pictureBase(s, f) + " (tick " + std::to_string(frame.tick) +
+                         ") cannot be drawn: " + crowded.what());
+  }
 }
 
 std::string encodePng(const cv::Mat& image) {
@@ -357,8 +374,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
       } else {
         FrameRequest magnified = request;
         magnified.spriteMagnify = spriteMagnifyFor(camera, frame, session, state, request.height);
-        buffers =
-            std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, magnified));
+        buffers = renderFrame(views, script, s, f, camera, hidden, magnified);
         foreground = lettering::findPanelForeground(*buffers, entityIds);
       }
 
@@ -498,8 +514,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
       // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
       request.spriteMagnify =
           spriteMagnifyFor(camera, frames[f], session, state, static_cast<double>(print.height));
-      auto buffers =
-          std::make_shared<FrameBuffers>(views.render(camera, frames[f].tick, hidden, request));
+      auto buffers = renderFrame(views, script, s, f, camera, hidden, request);
       // The colours are clustered and the strokes found at the working size of the panel's own
       // picture: the print is the same drawing, its ink lines and edges drawn finer.
       stylize::StylizeOptions options = config.stylize;

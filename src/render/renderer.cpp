@@ -24,7 +24,9 @@ namespace gamecomic::render {
 namespace {
 
 constexpr int kMaxFrameSide = 8192;
-constexpr int kSpriteAtlasSide = 2048;
+// The sprite atlas's side, or less where the GL allows less: a frame's sprites magnified four
+// times (print pictures of crowded rooms) fit in it together.
+constexpr int kSpriteAtlasSide = 4096;
 
 // Triangles are grouped in square cells of the map this wide, culled and ordered per frame.
 constexpr float kCellSize = 256.0f;
@@ -77,10 +79,10 @@ struct Renderer::Impl {
   GLint resolveSamples = -1;
 
   // Where each sprite picture lies in the sprite atlas, uploaded on first use.
+  int spriteAtlasSide = kSpriteAtlasSide;
   ShelfPacker spritePacker{kSpriteAtlasSide, kSpriteAtlasSide};
   std::unordered_map<int, ShelfPacker::Place> spritePlaces;  // by picture * 8 + magnification
   int spriteMagnify = 1;                                     // the frame being built's
-  int spriteAtlasGeneration = 0;  // counts the restarts of a full sprite atlas
 
   // Frame targets, remade when the size or the sample count changes.
   int targetWidth = 0, targetHeight = 0, targetSamples = 0;
@@ -102,10 +104,17 @@ struct Renderer::Impl {
   void upload();
   void makeTargets(int width, int height, int samples);
   void releaseTargets();
-  ShelfPacker::Place spritePlace(int picture);
-  // False when the sprites of the frame, magnified spriteMagnify times, do not fit in the
-  // sprite atlas together.
-  bool buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites);
+  // The picture's place in the sprite atlas at spriteMagnify, uploaded there first if it is not
+  // yet; nullopt when the atlas has no room left for it.
+  std::optional<ShelfPacker::Place> spritePlace(int picture);
+  // Every picture in the atlas at spriteMagnify: beside those earlier frames left when there is
+  // room, else in an atlas started again with these alone, tallest first. False when even then
+  // they do not fit.
+  bool placeSprites(const std::vector<const SpriteRotation*>& rotations);
+  std::vector<const SpriteRotation*> spriteRotations(const Camera& camera,
+                                                     std::span<const SpriteInstance> sprites) const;
+  void buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites,
+                    const std::vector<const SpriteRotation*>& rotations);
 };
 
 void Renderer::Impl::upload() {
@@ -207,11 +216,13 @@ void Renderer::Impl::upload() {
                     GL_RG_INTEGER, GL_UNSIGNED_BYTE, texels.data());
   }
 
+  spriteAtlasSide = std::min(kSpriteAtlasSide, maxTextureSize);
+  spritePacker = ShelfPacker(spriteAtlasSide, spriteAtlasSide);
   glGenTextures(1, &spriteAtlas);
   glBindTexture(GL_TEXTURE_2D, spriteAtlas);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, kSpriteAtlasSide, kSpriteAtlasSide, 0, GL_RG_INTEGER,
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8UI, spriteAtlasSide, spriteAtlasSide, 0, GL_RG_INTEGER,
                GL_UNSIGNED_BYTE, nullptr);
 
   // The mesh in the GPU layout. Each surface gets vertices of its own, since the atlas place,
@@ -382,23 +393,15 @@ void Renderer::Impl::makeTargets(int width, int height, int samples) {
   targetSamples = samples;
 }
 
-ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
+std::optional<ShelfPacker::Place> Renderer::Impl::spritePlace(int pictureIndex) {
   const int key = pictureIndex * 8 + spriteMagnify;
   if (auto found = spritePlaces.find(key); found != spritePlaces.end()) return found->second;
   const IndexedPicture& picture = scene.spritePictures[static_cast<size_t>(pictureIndex)];
   checkPicture(picture, "sprite");
   const int width = picture.width * spriteMagnify;
   const int height = picture.height * spriteMagnify;
-  auto place = spritePacker.place(width, height);
-  if (!place) {
-    // Full: start again; the frame being built re-adds what it needs.
-    spritePacker.clear();
-    spritePlaces.clear();
-    ++spriteAtlasGeneration;
-    place = spritePacker.place(width, height);
-    if (!place)
-      throw std::invalid_argument("renderer: a sprite picture is larger than the sprite atlas");
-  }
+  const auto place = spritePacker.place(width, height);
+  if (!place) return std::nullopt;
   std::vector<uint8_t> texels = pictureTexels(picture);
   for (int magnified = 1; magnified < spriteMagnify; magnified *= 2)
     texels = scale2x(texels, picture.width * magnified, picture.height * magnified);
@@ -407,11 +410,30 @@ ShelfPacker::Place Renderer::Impl::spritePlace(int pictureIndex) {
   glTexSubImage2D(GL_TEXTURE_2D, 0, place->x, place->y, width, height, GL_RG_INTEGER,
                   GL_UNSIGNED_BYTE, texels.data());
   spritePlaces.emplace(key, *place);
-  return *place;
+  return place;
 }
 
-bool Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites) {
-  // Resolve every picture first: a full atlas restarts packing, so places are taken after.
+bool Renderer::Impl::placeSprites(const std::vector<const SpriteRotation*>& rotations) {
+  const auto placed = [&](const SpriteRotation* rotation) {
+    return spritePlace(rotation->picture).has_value();
+  };
+  if (std::all_of(rotations.begin(), rotations.end(), placed)) return true;
+  std::vector<int> pictures;
+  for (const SpriteRotation* rotation : rotations) pictures.push_back(rotation->picture);
+  std::sort(pictures.begin(), pictures.end());
+  pictures.erase(std::unique(pictures.begin(), pictures.end()), pictures.end());
+  std::stable_sort(pictures.begin(), pictures.end(), [&](int a, int b) {
+    return scene.spritePictures[static_cast<size_t>(a)].height >
+           scene.spritePictures[static_cast<size_t>(b)].height;
+  });
+  spritePacker.clear();
+  spritePlaces.clear();
+  return std::all_of(pictures.begin(), pictures.end(),
+                     [&](int picture) { return spritePlace(picture).has_value(); });
+}
+
+std::vector<const SpriteRotation*> Renderer::Impl::spriteRotations(
+    const Camera& camera, std::span<const SpriteInstance> sprites) const {
   std::vector<const SpriteRotation*> rotations;
   rotations.reserve(sprites.size());
   for (const SpriteInstance& sprite : sprites) {
@@ -428,15 +450,11 @@ bool Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     }
     rotations.push_back(&rotation);
   }
-  const int generation = spriteAtlasGeneration;
-  for (const SpriteRotation* rotation : rotations) spritePlace(rotation->picture);
-  if (spriteAtlasGeneration != generation) {
-    // The atlas restarted part-way; place again so every sprite of the frame is in it.
-    const int restarted = spriteAtlasGeneration;
-    for (const SpriteRotation* rotation : rotations) spritePlace(rotation->picture);
-    if (spriteAtlasGeneration != restarted) return false;
-  }
+  return rotations;
+}
 
+void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteInstance> sprites,
+                                  const std::vector<const SpriteRotation*>& rotations) {
   const glm::dvec3 right = camera.right();
   const glm::dvec3 forward = camera.forward();
   glm::vec3 facing(-forward.x, -forward.y, 0.0);
@@ -486,7 +504,6 @@ bool Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     corner(rightEdge, bottom, uRight, h);
     corner(rightEdge, top, uRight, 0);
   }
-  return true;
 }
 
 Renderer::Renderer(GlContext& context, const RenderScene& scene)
@@ -540,12 +557,16 @@ void Renderer::render(const Camera& camera, std::span<const SpriteInstance> spri
   }
   s.makeTargets(request.width, request.height, samples);
   // Sprites that do not fit magnified together are drawn less magnified.
-  for (s.spriteMagnify = request.spriteMagnify; !s.buildSprites(camera, sprites);
-       s.spriteMagnify /= 2) {
-    if (s.spriteMagnify == 1)
-      throw std::invalid_argument(
-          "renderer: the sprites of one frame do not fit in the sprite atlas");
+  const std::vector<const SpriteRotation*> rotations = s.spriteRotations(camera, sprites);
+  for (s.spriteMagnify = request.spriteMagnify; !s.placeSprites(rotations); s.spriteMagnify /= 2) {
+    if (s.spriteMagnify == 1) {
+      throw ViewTooCrowded("its " + std::to_string(sprites.size()) +
+                           " sprites do not fit together in the renderer's sprite atlas of " +
+                           std::to_string(s.spriteAtlasSide) + "x" +
+                           std::to_string(s.spriteAtlasSide) + " texels, even unmagnified");
+    }
   }
+  s.buildSprites(camera, sprites, rotations);
 
   // Edge anti-aliasing finds edges in the depth, id and material buffers.
   unsigned drawn = request.buffers;

@@ -323,6 +323,80 @@ TEST_CASE("a sprite frame the scene lacks is refused") {
                     Catch::Contains("no sprite frame NOPEA"));
 }
 
+// The room with `count` more sprites "K<n>", each a picture of its own of width x height,
+// opaque below its diagonal (a staircase, which Scale2x turns into a smooth edge).
+RenderScene roomWithCrowd(int count, int width, int height) {
+  RenderScene scene = roomScene();
+  for (int n = 0; n < count; ++n) {
+    IndexedPicture picture;
+    picture.width = width;
+    picture.height = height;
+    picture.leftOffset = width / 2;
+    picture.topOffset = height;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        picture.index.push_back(
+            static_cast<uint8_t>(testing::paletteIndex(testing::kSpriteHue0, n % 8)));
+        picture.opaque.push_back(x * height <= y * width ? 1 : 0);
+      }
+    }
+    scene.spritePictures.push_back(picture);
+    SpriteFrame frame;
+    frame.fill({static_cast<int>(scene.spritePictures.size()) - 1, false});
+    scene.spriteFrames["K" + std::to_string(n) + "A"] = frame;
+  }
+  return scene;
+}
+
+// Sprites K0 .. K<count - 1>: K0 close ahead of the room camera, the others behind it.
+std::vector<SpriteInstance> crowd(int count) {
+  std::vector<SpriteInstance> sprites;
+  for (int n = 0; n < count; ++n) {
+    SpriteInstance sprite;
+    sprite.entity = n;
+    sprite.sprite = "K" + std::to_string(n);
+    sprite.position = n == 0 ? glm::dvec3(110, testing::kRoomWidth / 2, 10)
+                             : glm::dvec3(20, testing::kRoomWidth / 2, 0);
+    sprites.push_back(sprite);
+  }
+  return sprites;
+}
+
+TEST_CASE("a crowd of sprites that fits the atlas together is drawn as magnified as asked") {
+  const RenderScene scene = roomWithCrowd(100, 64, 96);
+  Renderer renderer(testContext(), scene);
+  FrameRequest request{640, 480};
+  request.buffers = kIdBuffer;
+  request.spriteMagnify = 4;
+  const std::vector<SpriteInstance> sprites = crowd(100);
+  const FrameBuffers alone = renderer.render(roomCamera(), std::span(sprites.data(), 1), request);
+  request.spriteMagnify = 1;
+  const FrameBuffers plain = renderer.render(roomCamera(), std::span(sprites.data(), 1), request);
+  request.spriteMagnify = 2;
+  const FrameBuffers twice = renderer.render(roomCamera(), std::span(sprites.data(), 1), request);
+  // Magnification shows in the picture.
+  REQUIRE(alone.ids != plain.ids);
+  REQUIRE(alone.ids != twice.ids);
+  request.spriteMagnify = 4;
+  // 100 pictures 4 times magnified: 256 x 384 texels each.
+  const FrameBuffers crowded = renderer.render(roomCamera(), sprites, request);
+  CHECK(crowded.ids == alone.ids);
+}
+
+TEST_CASE("a frame of more sprites than the atlas holds is a clear error, not an internal one") {
+  const RenderScene scene = roomWithCrowd(3000, 64, 96);
+  Renderer renderer(testContext(), scene);
+  FrameRequest request{64, 48};
+  request.spriteMagnify = 4;
+  const std::vector<SpriteInstance> sprites = crowd(3000);
+  CHECK_THROWS_MATCHES(renderer.render(roomCamera(), sprites, request), ViewTooCrowded,
+                       Catch::Matchers::Message(
+                           "its 3000 sprites do not fit together in the renderer's sprite atlas "
+                           "of 4096x4096 texels, even unmagnified"));
+  // The next frame is drawn as ever.
+  CHECK_NOTHROW(renderer.render(roomCamera(), std::span(sprites.data(), 1), request));
+}
+
 TEST_CASE("projecting the point the camera looks at gives the picture's centre") {
   Camera camera;
   camera.position = {10, 20, 30};
