@@ -1,15 +1,18 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <mutex>
+#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -62,13 +65,19 @@ void sweepLeftovers(const std::filesystem::path& folder) {
   }
 }
 
+// NAME.tmp.HOST.PID.RANDOM: the host and the process for the sweep, the rest unguessable.
 std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
-  static std::atomic<unsigned> counter{0};
-  sweepLeftovers(target.parent_path());
-  std::ostringstream name;
-  name << target.filename().string() << ".tmp." << hostTag() << "." << ::getpid() << "."
-       << counter++;
-  return target.parent_path() / name.str();
+  static std::mutex mutex;
+  static std::random_device device;
+  uint64_t unguessable = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    unguessable = uint64_t{device()} << 32 | device();
+  }
+  char random[17];
+  std::snprintf(random, sizeof random, "%016llx", static_cast<unsigned long long>(unguessable));
+  return target.parent_path() / (target.filename().string() + ".tmp." + hostTag() + "." +
+                                 std::to_string(::getpid()) + "." + random);
 }
 
 // A file that cannot be written is the user's to fix (a folder that does not exist, no
@@ -85,29 +94,83 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
                                              (error ? std::strerror(error) : "write error") + ")");
 }
 
+// A new file under a fresh unguessable name beside the target, never opened through a link.
+int createTemporary(const std::filesystem::path& target, std::filesystem::path& temp) {
+  sweepLeftovers(target.parent_path());
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    temp = temporaryNameFor(target);
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd >= 0) return fd;
+    if (errno != EEXIST) cannotWrite(target, errno);
+  }
+  cannotWrite(target, EEXIST);
+}
+
 }  // namespace
 
+// An output stream buffer over a file descriptor, which it closes.
+class DescriptorBuffer : public std::streambuf {
+ public:
+  explicit DescriptorBuffer(int fd) : fd_(fd) { setp(bytes_, bytes_ + sizeof bytes_); }
+  ~DescriptorBuffer() override { close(); }
+  // Writes what is buffered and closes; false (and error() says why) when either fails.
+  bool close() {
+    if (fd_ < 0) return error_ == 0;
+    const bool drained = drain();
+    if (::close(fd_) != 0 && drained) error_ = errno;
+    fd_ = -1;
+    return error_ == 0;
+  }
+  bool isOpen() const { return fd_ >= 0; }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    for (const char* from = pbase(); from < pptr();) {
+      const ssize_t written = ::write(fd_, from, static_cast<size_t>(pptr() - from));
+      if (written < 0 && errno == EINTR) continue;
+      if (written <= 0) {
+        error_ = written < 0 ? errno : ENOSPC;
+        return false;
+      }
+      from += written;
+    }
+    setp(bytes_, bytes_ + sizeof bytes_);
+    return true;
+  }
+
+  int fd_;
+  int error_ = 0;
+  char bytes_[1 << 16];
+};
+
 AtomicFile::AtomicFile(std::filesystem::path target)
-    : target_(std::move(target)), temp_(temporaryNameFor(target_)) {
-  errno = 0;
-  out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) cannotWrite(target_, errno);
-}
+    : target_(std::move(target)),
+      buffer_(std::make_unique<DescriptorBuffer>(createTemporary(target_, temp_))),
+      out_(buffer_.get()) {}
 
 AtomicFile::~AtomicFile() {
   if (committed_) return;
-  out_.close();
+  buffer_->close();
   std::error_code ignored;
   std::filesystem::remove(temp_, ignored);
 }
 
 void AtomicFile::commit() {
-  if (out_.is_open()) {
-    errno = 0;
+  if (buffer_->isOpen()) {
     out_.flush();
-    if (!out_) cannotWrite(target_, errno);
-    out_.close();
-    if (!out_) cannotWrite(target_, errno);
+    if (!buffer_->close() || !out_) cannotWrite(target_, buffer_->error());
   }
   std::error_code error;
   std::filesystem::rename(temp_, target_, error);

@@ -2,15 +2,20 @@
 //
 // Content goes to a temporary file next to the target, which is renamed over the target on
 // commit(). If the writer is destroyed without commit() (an exception, a crash of the stage),
-// the temporary file is removed.
+// the temporary file is removed. The temporary file is made new (O_EXCL, never through a
+// symbolic link) under a name no other process can guess, so a link planted in a shared
+// folder cannot send the content elsewhere.
 #pragma once
 
 #include <filesystem>
-#include <fstream>
+#include <memory>
+#include <ostream>
 #include <string>
 #include <string_view>
 
 namespace gamecomic {
+
+class DescriptorBuffer;
 
 class AtomicFile {
  public:
@@ -20,7 +25,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   // The stream to write to. REQUIRES: commit() has not been called.
-  std::ofstream& stream() { return out_; }
+  std::ostream& stream() { return out_; }
   // The temporary path, for libraries that write files themselves (Cairo, libzip).
   const std::filesystem::path& tempPath() const { return temp_; }
   // Flushes, closes and renames onto the target. Throws std::runtime_error on I/O failure.
@@ -29,7 +34,8 @@ class AtomicFile {
  private:
   std::filesystem::path target_;
   std::filesystem::path temp_;
-  std::ofstream out_;
+  std::unique_ptr<DescriptorBuffer> buffer_;
+  std::ostream out_;
   bool committed_ = false;
 };
 

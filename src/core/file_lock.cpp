@@ -18,16 +18,25 @@ FileLock::FileLock(const std::filesystem::path& path) : path_(path) {
   // holds a file no longer there, so it tries again on the one that is.
   for (int attempt = 0; attempt < 100 && !held_; ++attempt) {
     if (fd_ >= 0) ::close(fd_);
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // Never through a link: a lock planted as a link to another file would truncate that file.
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+    if (fd_ < 0 && errno == ELOOP) {
+      throw InputError(FileLoc{path.string(), 0},
+                       "is a symbolic link; a lock is never opened through one (remove it)");
+    }
     if (fd_ < 0) {
       throw InputError(FileLoc{path.string(), 0},
                        std::string("cannot open the lock: ") + std::strerror(errno));
     }
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) return;  // someone holds it
     struct stat opened {};
+    if (::fstat(fd_, &opened) != 0 || !S_ISREG(opened.st_mode)) {
+      ::close(fd_);
+      throw InputError(FileLoc{path.string(), 0}, "is not a plain file; a lock is one (remove it)");
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) return;  // someone holds it
     struct stat named {};
-    held_ = ::fstat(fd_, &opened) == 0 && ::stat(path.c_str(), &named) == 0 &&
-            opened.st_ino == named.st_ino && opened.st_dev == named.st_dev;
+    held_ = ::lstat(path.c_str(), &named) == 0 && opened.st_ino == named.st_ino &&
+            opened.st_dev == named.st_dev;
   }
   if (!held_) return;
   char host[256] = "";

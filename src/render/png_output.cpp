@@ -19,10 +19,10 @@ namespace gamecomic::render {
 namespace {
 
 void writeToStream(png_structp png, png_bytep data, png_size_t length) {
-  auto* stream = static_cast<std::ofstream*>(png_get_io_ptr(png));
+  auto* stream = static_cast<std::ostream*>(png_get_io_ptr(png));
   stream->write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(length));
 }
-void flushStream(png_structp png) { static_cast<std::ofstream*>(png_get_io_ptr(png))->flush(); }
+void flushStream(png_structp png) { static_cast<std::ostream*>(png_get_io_ptr(png))->flush(); }
 
 // Writes rows of `bitDepth` bits per channel (16-bit samples big-endian, as PNG stores them).
 void writePng(const std::filesystem::path& path, int width, int height, int colorType, int bitDepth,

@@ -82,3 +82,30 @@ TEST_CASE("a device or a pipe is not read as a file") {
   CHECK_THROWS_WITH(gamecomic::readWholeFile("/nonexistent/file.xml"),
                     Catch::Contains("No such file or directory"));
 }
+
+TEST_CASE("a link planted under a guessable temporary name is never written through") {
+  const auto dir = testing::scratchDir("atomic-planted");
+  std::ofstream(dir / "victim") << "kept";
+  // Links planted for this process's next temporaries, in the form the names once had.
+  const std::string probe = [&] {
+    const AtomicFile file(dir / "probe");
+    return file.tempPath().filename().string();
+  }();
+  const std::string prefix =
+      "x.xml" + probe.substr(probe.find(".tmp."), probe.rfind('.') + 1 - probe.find(".tmp."));
+  for (int n = 0; n < 50; ++n)
+    fs::create_symlink(dir / "victim", dir / (prefix + std::to_string(n)));
+  writeFileAtomically(dir / "x.xml", "the log");
+  CHECK(readWholeFile(dir / "victim") == "kept");
+  CHECK(readWholeFile(dir / "x.xml") == "the log");
+}
+
+TEST_CASE("temporary names cannot be guessed and two of one target differ") {
+  const auto dir = testing::scratchDir("atomic-names");
+  const AtomicFile first(dir / "out.xml");
+  const AtomicFile second(dir / "out.xml");
+  const std::string name = first.tempPath().filename().string();
+  const std::string tail = name.substr(name.rfind('.') + 1);
+  CHECK(tail.size() == 16);
+  CHECK(first.tempPath() != second.tempPath());
+}
