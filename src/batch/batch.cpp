@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/file_lock.h"
 #include "core/hash.h"
+#include "core/output_paths.h"
 #include "core/text.h"
 #include "core/version.h"
 #include "pipeline/pipeline.h"
@@ -51,11 +52,36 @@ pipeline::BookRequest requestFor(const ManifestSession& session, const BatchOpti
   return request;
 }
 
+// Beside the target, so that the paths the stage files hold relative to themselves are the same.
+fs::path partialFolder(const ManifestSession& session, const fs::path& output) {
+  return output / ("." + session.folder + ".partial");
+}
+
+// Before any work: a session's folder is replaced whole, so it must be one a batch made, and no
+// input of the session may lie inside it or the folders made beside it.
+void checkSessionFolder(const ManifestSession& session, const fs::path& output) {
+  const fs::path target = output / session.folder;
+  std::error_code error;
+  const bool styleFile = fs::is_regular_file(session.styleSheet, error);
+  refuseInputsInside(
+      {{"the session log", session.log},
+       {"the truth file", session.truth},
+       {"the style sheet", styleFile ? fs::path(session.styleSheet) : fs::path()}},
+      {target, partialFolder(session, output), output / ("." + session.folder + ".old")});
+  refuseLinksWithin(output, ".locks");
+  if (fs::exists(fs::symlink_status(target, error)) &&
+      !fs::is_regular_file(target / kDoneMarker, error)) {
+    throw InputError({target.string(), 0},
+                     std::string("was not made by gamecomic batch (it holds no ") + kDoneMarker +
+                         "), and a session's folder is replaced whole; move it away or give "
+                         "another -o");
+  }
+}
+
 void makeSession(const ManifestSession& session, const BatchOptions& options,
                  const std::string& digest, SessionOutcome& outcome) {
   const fs::path target = options.output / session.folder;
-  // Beside the target, so that the paths the stage files hold relative to themselves are the same.
-  const fs::path partial = options.output / ("." + session.folder + ".partial");
+  const fs::path partial = partialFolder(session, options.output);
   fs::remove_all(partial);
   pipeline::BookSummary made;
   try {
@@ -113,6 +139,7 @@ BatchSummary runBatch(const Manifest& manifest, const BatchOptions& options,
     outcome.log = session.log.string();
     const auto start = std::chrono::steady_clock::now();
     try {
+      checkSessionFolder(session, options.output);
       const std::string digest = inputDigest(session);
       const fs::path target = options.output / session.folder;
       if (isDone(target, digest)) {

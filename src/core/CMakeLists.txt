@@ -4,6 +4,7 @@ add_library(gc_core
   error.cpp
   file_lock.cpp
   hash.cpp
+  output_paths.cpp
   progress.cpp
   random.cpp
   strict_toml.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "artifacts/book.h"
@@ -11,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/file_lock.h"
 #include "core/hash.h"
+#include "core/output_paths.h"
 #include "core/style_sheet.h"
 #include "core/text.h"
 #include "director/camera_solver.h"
@@ -84,6 +86,66 @@ BooksRecord::Made recordOf(const publish::PublishedBook& book) {
   return made;
 }
 
+// The folders of the books asked for, as publish names them.
+std::vector<std::string> bookIdsFor(const std::vector<std::string>& povs,
+                                    const std::vector<int>& levels) {
+  std::vector<std::string> ids;
+  for (const std::string& pov : povs) {
+    for (const int level : levels) {
+      Book book;
+      book.pov = pov;
+      book.levelOfDetail = level;
+      ids.push_back(publish::bookIdFor(book));
+    }
+  }
+  return ids;
+}
+
+// The books that the books.xml of an earlier run in `output` names: folders this program made.
+std::set<std::string> booksMadeIn(const fs::path& output) {
+  std::set<std::string> made;
+  std::error_code error;
+  if (!fs::is_regular_file(output / "books.xml", error)) return made;
+  try {
+    for (const auto& book : readBooksRecord(output / "books.xml").books) made.insert(book.id);
+  } catch (const InputError&) {
+    // A books.xml that cannot be read vouches for nothing.
+  }
+  return made;
+}
+
+// Before any work: a book's folder is replaced whole, so it must be one this program made, and
+// no input of the run may lie inside it, in its old copy or in the folder books are made in;
+// no stage folder may be a link out of the output folder.
+void checkOutputFolder(const BookRequest& request, const std::vector<std::string>& povs,
+                       const std::vector<int>& levels) {
+  const std::vector<std::string> ids = bookIdsFor(povs, levels);
+  for (const std::string& pov : povs)
+    refuseLinksWithin(request.output, fs::path("stages") / fileNameFor(pov));
+  for (const std::string& id : ids)
+    refuseLinksWithin(request.output, fs::path("stages") / id / "panels");
+  std::vector<fs::path> replaced = {request.output / ".incoming"};
+  for (const std::string& id : ids) {
+    replaced.push_back(request.output / id);
+    replaced.push_back(request.output / ("." + id + ".old"));
+  }
+  std::error_code error;
+  const bool styleFile = fs::is_regular_file(request.styleSheet, error);
+  refuseInputsInside({{"the session log", request.log},
+                      {"the truth file", request.truth},
+                      {"the style sheet", styleFile ? fs::path(request.styleSheet) : fs::path()},
+                      {"the WAD", request.wad}},
+                     replaced);
+  const std::set<std::string> made = booksMadeIn(request.output);
+  for (const std::string& id : ids) {
+    const fs::path folder = request.output / id;
+    if (!fs::exists(fs::symlink_status(folder, error)) || made.count(id)) continue;
+    throw InputError({folder.string(), 0},
+                     "was not made by gamecomic book (no books.xml beside it names it), and a "
+                     "book's folder is replaced whole; move it away or give another -o");
+  }
+}
+
 }  // namespace
 
 BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
@@ -151,6 +213,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
       }
     }
   }
+  checkOutputFolder(request, povs, levels);
   const fs::path stylesDir = publish::dataDir() / "styles";
   const StyleSheet sheet = StyleSheet::load(request.styleSheet, {stylesDir});
   panels::PanelsConfig panelsConfig = panels::readPanelsConfig(sheet);
@@ -204,8 +267,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   std::vector<Made> made;
   for (const std::string& pov : povs) {
     // Folder names are made from ids safely: an id is no path.
-    const fs::path povDir = stages / fileNameFor(pov);
-    fs::create_directories(povDir);
+    const fs::path povDir = folderWithin(request.output, fs::path("stages") / fileNameFor(pov));
     scener::ScenerConfig scenerConfig;
     scenerConfig.pov = pov;
     scenerConfig.logPath = relativeTo(request.log, povDir);
@@ -216,8 +278,9 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
     scener::plotStory(story, povDir / "figure3.svg");
     for (const int level : levels) {
       stage(fmt::format("directing and rendering {}-lod{}", fileNameFor(pov), level));
-      const fs::path dir = stages / fmt::format("{}-lod{}", fileNameFor(pov), level);
-      fs::create_directories(dir);
+      const std::string stageName = fmt::format("{}-lod{}", fileNameFor(pov), level);
+      const fs::path dir = stages / stageName;
+      folderWithin(request.output, fs::path("stages") / stageName / "panels");
       director::DirectorConfig directorConfig;
       directorConfig.level = level;
       directorConfig.scenedPath = relativeTo(povDir / "scened.xml", dir);

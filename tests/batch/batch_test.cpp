@@ -136,6 +136,45 @@ TEST_CASE("a session another run is making is left to it") {
   CHECK_FALSE(fs::exists(dir / "out/held"));
 }
 
+TEST_CASE("a log kept inside its session's folder is refused, named, and kept") {
+  const fs::path dir = testing::scratchDir("batch-input-inside");
+  Manifest manifest = manifestOf(dir, {"s1"});
+  fs::create_directories(dir / "out/s1");
+  fs::rename(dir / "logs/s1.xml", dir / "out/s1/s1.xml");
+  manifest.sessions[0].log = dir / "out/s1/s1.xml";
+  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
+  REQUIRE(summary.sessions.size() == 1);
+  CHECK(summary.sessions[0].status == Status::kFailed);
+  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1.xml: the session log lies inside") &&
+                                            Catch::Contains("which this run replaces whole"));
+  CHECK(fs::exists(dir / "out/s1/s1.xml"));
+}
+
+TEST_CASE("a session's folder that batch did not make is kept and its session refused") {
+  const fs::path dir = testing::scratchDir("batch-not-ours");
+  const Manifest manifest = manifestOf(dir, {"s1"});
+  fs::create_directories(dir / "out/s1");
+  std::ofstream(dir / "out/s1/notes.txt") << "my notes";
+  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
+  REQUIRE(summary.sessions.size() == 1);
+  CHECK(summary.sessions[0].status == Status::kFailed);
+  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1: was not made by gamecomic batch"));
+  CHECK(readWholeFile(dir / "out/s1/notes.txt") == "my notes");
+}
+
+TEST_CASE("a session's lock planted as a link is refused and the file it names kept") {
+  const fs::path dir = testing::scratchDir("batch-lock-link");
+  const Manifest manifest = manifestOf(dir, {"s1"});
+  std::ofstream(dir / "victim") << "kept";
+  fs::create_directories(dir / "out/.locks");
+  fs::create_symlink("../../victim", dir / "out/.locks/s1.lock");
+  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
+  REQUIRE(summary.sessions.size() == 1);
+  CHECK(summary.sessions[0].status == Status::kFailed);
+  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1.lock: is a symbolic link"));
+  CHECK(readWholeFile(dir / "victim") == "kept");
+}
+
 TEST_CASE("the library lists every session of every shard and links only to what exists") {
   const fs::path dir = testing::scratchDir("batch-library");
   const Manifest manifest = manifestOf(dir, {"alpha", "beta", "gamma"});

@@ -220,6 +220,54 @@ TEST_CASE("a book request that does not fit is refused before any work") {
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 
+TEST_CASE("an input inside a folder that book replaces is refused before any work and kept") {
+  const fs::path dir = testing::scratchDir("book-input-inside");
+  const fs::path sample = testing::sourceDir() / "samples/logs/courtyard.xml";
+  fs::create_directories(dir / "out/green-lod1");
+  fs::copy_file(sample, dir / "out/green-lod1/session.xml");
+  pipeline::BookRequest request = requestFor(dir / "out/green-lod1/session.xml", dir / "out");
+  request.levels = {1};
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("session.xml: the session log lies inside") &&
+                        Catch::Contains("green-lod1, which this run replaces whole"));
+  CHECK(fs::exists(dir / "out/green-lod1/session.xml"));
+
+  fs::create_directories(dir / "out/.incoming");
+  std::ofstream(dir / "out/.incoming/mine.toml") << "extends = \"classic\"\n";
+  request.log = sample;
+  request.styleSheet = (dir / "out/.incoming/mine.toml").string();
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("mine.toml: the style sheet lies inside"));
+  CHECK(fs::exists(dir / "out/.incoming/mine.toml"));
+  CHECK_FALSE(fs::exists(dir / "out/stages"));
+}
+
+TEST_CASE("a folder of a book's name that book did not make is kept and the run refused") {
+  const fs::path dir = testing::scratchDir("book-not-ours");
+  fs::create_directories(dir / "out/green-lod1");
+  std::ofstream(dir / "out/green-lod1/notes.txt") << "my notes";
+  pipeline::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {1};
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("green-lod1: was not made by gamecomic book"));
+  CHECK(readWholeFile(dir / "out/green-lod1/notes.txt") == "my notes");
+  CHECK_FALSE(fs::exists(dir / "out/stages"));
+}
+
+TEST_CASE("a stage folder planted as a link out of the output folder is refused") {
+  const fs::path dir = testing::scratchDir("book-stages-link");
+  fs::create_directories(dir / "elsewhere");
+  fs::create_directories(dir / "out");
+  fs::create_directory_symlink(dir / "elsewhere", dir / "out/stages");
+  pipeline::BookRequest request =
+      requestFor(testing::sourceDir() / "samples/logs/courtyard.xml", dir / "out");
+  request.levels = {1};
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("stages: is a symbolic link, and none is followed inside"));
+  CHECK(fs::is_empty(dir / "elsewhere"));
+}
+
 TEST_CASE("one run at a time makes books in a folder, and a book made again replaces the old") {
   const fs::path dir = testing::scratchDir("book-folder");
   pipeline::BookRequest request =
