@@ -4,10 +4,14 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <future>
 #include <map>
@@ -15,6 +19,7 @@
 #include <optional>
 
 #include "core/atomic_file.h"
+#include "core/output_paths.h"
 #include "core/progress.h"
 #include "core/svg_ids.h"
 #include "core/text.h"
@@ -44,6 +49,38 @@ void check(cairo_status_t status, const std::string& what) {
   if (status != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error(what + ": " + cairo_status_to_string(status));
   }
+}
+
+// A file opened for reading, closed when it goes.
+struct OpenFile {
+  int fd = -1;
+  ~OpenFile() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+cairo_status_t readFromFile(void* closure, unsigned char* data, unsigned int length) {
+  const int fd = static_cast<OpenFile*>(closure)->fd;
+  for (unsigned int got = 0; got < length;) {
+    const ssize_t read = ::read(fd, data + got, length - got);
+    if (read < 0 && errno == EINTR) continue;
+    if (read <= 0) return CAIRO_STATUS_READ_ERROR;
+    got += static_cast<unsigned int>(read);
+  }
+  return CAIRO_STATUS_SUCCESS;
+}
+
+// The width and height a PNG's header gives, or (0, 0) when the bytes are no PNG's.
+std::pair<long, long> pngHeaderSize(int fd) {
+  unsigned char header[24];
+  if (::pread(fd, header, sizeof header, 0) != static_cast<ssize_t>(sizeof header) ||
+      std::memcmp(header, "\x89PNG\r\n\x1a\n", 8) != 0 || std::memcmp(header + 12, "IHDR", 4) != 0)
+    return {0, 0};
+  auto word = [&](int at) {
+    return long{header[at]} << 24 | long{header[at + 1]} << 16 | long{header[at + 2]} << 8 |
+           long{header[at + 3]};
+  };
+  return {word(16), word(20)};
 }
 
 std::string pageName(size_t index, const char* extension) {
@@ -118,7 +155,14 @@ class PanelImages {
     return placed;
   }
 
+  // The image drawn for a placement, read from inside the panels folder.
   Job job(const BookPanel& placed, const std::string& bookFile, double dpi) const {
+    Job j = chooseImage(placed, bookFile, dpi);
+    refuseLinksWithin(dir_, j.image);
+    return j;
+  }
+
+  Job chooseImage(const BookPanel& placed, const std::string& bookFile, double dpi) const {
     const auto found = byId_.find(placed.panel);
     if (found == byId_.end()) {
       throw InputError(FileLoc{bookFile, 0}, "the book places panel '" + placed.panel +
@@ -154,19 +198,30 @@ class PanelImages {
     return j;
   }
 
+  // The image decoded, once its header says it has the size panels.xml gives: a picture of
+  // another size is never decoded, however large it claims to be.
   static SurfacePtr load(const Job& j) {
-    SurfacePtr image(cairo_image_surface_create_from_png(j.path.c_str()));
-    if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
-      throw InputError(j.loc, "cannot read panel image '" + j.path.string() + "' (" +
-                                  cairo_status_to_string(cairo_surface_status(image.get())) +
-                                  "; panel images are PNG)");
+    OpenFile file{::open(j.path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC)};
+    if (file.fd < 0) {
+      const std::string why =
+          errno == ELOOP ? "a symbolic link, which is never followed" : std::strerror(errno);
+      throw InputError(j.loc, "cannot read panel image '" + j.path.string() + "' (" + why + ")");
     }
-    const int width = cairo_image_surface_get_width(image.get());
-    const int height = cairo_image_surface_get_height(image.get());
+    const auto [width, height] = pngHeaderSize(file.fd);
+    if (width == 0) {
+      throw InputError(j.loc,
+                       "panel image '" + j.path.string() + "' is not a PNG (panel images are PNG)");
+    }
     if (width != j.width || height != j.height) {
       throw InputError(j.loc, "panel image '" + j.image + "' is " + std::to_string(width) + "x" +
                                   std::to_string(height) + ", panels.xml says " +
                                   std::to_string(j.width) + "x" + std::to_string(j.height));
+    }
+    SurfacePtr image(cairo_image_surface_create_from_png_stream(readFromFile, &file));
+    if (cairo_surface_status(image.get()) != CAIRO_STATUS_SUCCESS) {
+      throw InputError(j.loc, "cannot read panel image '" + j.path.string() + "' (" +
+                                  cairo_status_to_string(cairo_surface_status(image.get())) +
+                                  "; panel images are PNG)");
     }
     return image;
   }

@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <cctype>
 #include <cstdio>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -794,6 +796,43 @@ TEST_CASE("a missing panel image is an input error naming the file") {
   CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
                                          publish::readPublishStyle(sheet), options),
                     Catch::Contains("p0003.png"));
+}
+
+// Publishes a six-panel book whose third image is changed by `plant` first.
+void publishPlanted(const std::filesystem::path& root,
+                    const std::function<void(const std::filesystem::path&)>& plant) {
+  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6});
+  plant(root / "panels" / "p0003.png");
+  const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
+  const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  publish::PublishOptions options;
+  options.outDir = root / "out";
+  options.bookId = "book";
+  options.templatesDir = kTemplates;
+  publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+}
+
+TEST_CASE("a panel image whose header claims 16384x16384 is refused before it is decoded") {
+  const auto root = testing::scratchDir("publish-huge");
+  auto plant = [](const std::filesystem::path& image) {
+    // The signature and an IHDR of 16384 x 16384 RGBA, and no pixels.
+    const std::string header("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x40\0\0\0\x40\0\x08\x06\0\0\0",
+                             29);
+    std::ofstream(image, std::ios::binary) << header << std::string(4, '\0');
+  };
+  CHECK_THROWS_WITH(publishPlanted(root, plant),
+                    Catch::Contains("'p0003.png' is 16384x16384, panels.xml says 800x600"));
+}
+
+TEST_CASE("a panel image linked from outside the panels folder is refused") {
+  const auto root = testing::scratchDir("publish-linked");
+  auto plant = [&](const std::filesystem::path& image) {
+    std::filesystem::copy_file(image, root / "outside.png");
+    std::filesystem::remove(image);
+    std::filesystem::create_symlink(root / "outside.png", image);
+  };
+  CHECK_THROWS_WITH(publishPlanted(root, plant),
+                    Catch::Contains("p0003.png: is a symbolic link, and none is followed inside"));
 }
 
 TEST_CASE("a font family that is not installed is a warning naming it") {
