@@ -16,14 +16,17 @@ void pushIfSet(tinyxml2::XMLPrinter& printer, const char* name, const std::strin
   if (!value.empty()) printer.PushAttribute(name, value.c_str());
 }
 
-// A file a gallery links to: relative, inside the folder, no "..".
+// A file a gallery links to: relative, inside the folder, no "..", no scheme ("javascript:"),
+// however its characters are percent-encoded.
 std::string linkedFile(XmlFields& fields, const char* name) {
   const std::string value = fields.text(name);
   if (value.empty()) return value;
-  const std::filesystem::path path(value);
+  const std::string decoded = percentDecoded(value);
+  const std::filesystem::path path(decoded);
   bool climbs = false;
   for (const auto& part : path) climbs = climbs || part == "..";
-  if (path.is_absolute() || climbs || value.find('\\') != std::string::npos) {
+  const bool scheme = decoded.find(':') < decoded.find('/');
+  if (path.is_absolute() || climbs || scheme || decoded.find('\\') != std::string::npos) {
     fields.fail(std::string(name) + " '" + value +
                 "' is not a path inside the folder of books.xml");
   }

@@ -39,6 +39,14 @@ std::string jsonQuoted(const std::string& text);
 // Joins with a separator: join({"a","b"}, ", ") == "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 
+// A relative path as a link: every byte but letters, digits, '-', '.', '_', '~' and '/'
+// percent-encoded, so that no part of it reads as a scheme, a query or a fragment:
+// urlPath("javascript:x y/index.html") == "javascript%3Ax%20y/index.html".
+std::string urlPath(std::string_view path);
+
+// Every %XX of the text decoded ("%2e%2e" is ".."); a '%' not followed by two hex digits stays.
+std::string percentDecoded(std::string_view text);
+
 // Text from a file made safe to print on a terminal: control characters (but line feeds and
 // tabs), DEL and the C1 controls U+0080..U+009F are written as \xNN, so a log cannot clear the
 // screen or set the window's title through a message that quotes it.

@@ -335,8 +335,10 @@ std::string durationWords(double seconds) {
   return std::to_string(minutes) + " min" + (rest ? " " + std::to_string(rest) + " s" : "");
 }
 
+// A link to a file of a session's folder: a relative path, percent-encoded, so that no folder
+// name ("javascript:…") reads as a scheme.
 std::string linkIn(const std::string& folder, const std::string& file) {
-  return file.empty() ? file : folder + "/" + file;
+  return file.empty() ? file : urlPath(folder + "/" + file);
 }
 
 mustache::data sessionData(const LibrarySession& session) {
@@ -360,7 +362,7 @@ mustache::data sessionData(const LibrarySession& session) {
   data.set("levels", (levels.size() == 1 ? "level " : "levels ") + join(levelNames, ", "));
   data.set("bookCount",
            std::to_string(record.books.size()) + (record.books.size() == 1 ? " book" : " books"));
-  if (session.hasGallery) data.set("gallery", session.folder + "/index.html");
+  if (session.hasGallery) data.set("gallery", linkIn(session.folder, "index.html"));
   // Each point of view: the cover of its first level, and a link to every level's reader.
   mustache::data povs{mustache::data::type::list};
   for (const auto& books : booksByPov(record.books)) {

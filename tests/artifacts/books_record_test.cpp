@@ -52,6 +52,18 @@ TEST_CASE("a books record reads back as it was written") {
   CHECK(formatBooksRecord(read) == formatBooksRecord(written));
 }
 
+TEST_CASE("a books record whose links are percent-encoded climbs or schemes is refused") {
+  const std::string text = formatBooksRecord(sample());
+  const std::string pdf = "green-lod1/green-lod1.pdf";
+  for (const std::string bad : {"%2e%2e/%2E%2E/etc/passwd", "javascript:alert(1)",
+                                "javascript%3Aalert(1)", "a/%2e%2e/%2e%2e/b"}) {
+    std::string changed = text;
+    changed.replace(changed.find(pdf), pdf.size(), bad);
+    INFO(bad);
+    CHECK_THROWS_WITH(parseBooksRecord(changed, "books.xml"), Catch::Contains("not a path inside"));
+  }
+}
+
 TEST_CASE("a books record whose links leave its folder is refused at the line") {
   std::string text = formatBooksRecord(sample());
   const std::string pdf = "green-lod1/green-lod1.pdf";

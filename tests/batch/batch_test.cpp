@@ -199,6 +199,13 @@ TEST_CASE("the library lists every session of every shard and links only to what
     CHECK(fs::exists(dir / "out" / (*it)[1].str()));
   }
   CHECK(links >= 9);
+  // A folder named like a script is a relative link, percent-encoded.
+  fs::rename(dir / "out/alpha", dir / "out/javascript:document.title='x';0");
+  writeLibrary(dir / "out");
+  const std::string scripted = readWholeFile(dir / "out/index.html");
+  CHECK_THAT(scripted, !Catch::Contains("href=\"javascript:"));
+  CHECK_THAT(scripted,
+             Catch::Contains("href=\"javascript%3Adocument.title%3D%27x%27%3B0/index.html\""));
   // A session's own folder is not a library.
   CHECK_THROWS_AS(writeLibrary(dir / "out/alpha"), UsageError);
 }
