@@ -438,6 +438,14 @@ class SessionParser {
           " hours into the session; the longest session this program reads is " +
           formatNumber(limits_.maxSeconds / 3600.0) + " hours");
     }
+    if (t > limits_.maxLastTick) {
+      const double minutes = limits_.maxLastTick / static_cast<double>(session_.tickrate) / 60;
+      attributes.fail("tick " + std::to_string(t) + " is beyond tick " +
+                      std::to_string(limits_.maxLastTick) +
+                      ", the last this program reads whatever the tick rate (at this log's " +
+                      std::to_string(session_.tickrate) + " ticks a second, a session of " +
+                      formatNumber(std::round(minutes * 10) / 10) + " minutes)");
+    }
     if (static_cast<long>(session_.ticks.size()) >= limits_.maxTicks) {
       attributes.fail("more than " + std::to_string(limits_.maxTicks) + " ticks");
     }

@@ -14,6 +14,9 @@ struct LogLimits {
   long maxEntities = 200'000;
   long maxZones = 100'000;
   double maxSeconds = 16 * 3600;  // the longest session: a tick later than this is refused
+  // The last tick read, whatever the tick rate: the stages after the reader work tick by tick,
+  // so a faster clock makes the longest session shorter. Default: 16 hours at 35 a second.
+  long maxLastTick = 16 * 3600 * 35;
 };
 
 Session readSession(const std::filesystem::path& path, const LogLimits& limits = {});

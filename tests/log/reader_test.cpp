@@ -320,6 +320,12 @@ TEST_CASE("a tick past the longest session and an engine not drawn are refused")
              Catch::StartsWith("s.xml:7: tick 100000000 is 793.65 hours into the session") &&
                  Catch::Contains("longest session this program reads is 16 hours"));
   CHECK(errorOf(withBody("  <tick t=\"2016000\"/>\n")) == "accepted");  // 16 hours at 35 a second
+  // A faster clock is no way around the cost: the stages work tick by tick.
+  std::string fast = withBody("  <tick t=\"57600000\"/>\n");
+  fast.replace(fast.find("tickrate=\"35\""), 13, "tickrate=\"1000\"");
+  CHECK(errorOf(fast) ==
+        "s.xml:7: tick 57600000 is beyond tick 2016000, the last this program reads whatever the "
+        "tick rate (at this log's 1000 ticks a second, a session of 33.6 minutes)");
   std::string quake = withBody("");
   quake.replace(quake.find("engine=\"doom\""), 13, "engine=\"quake\"");
   CHECK_THAT(errorOf(quake), Catch::StartsWith("s.xml:3: engine 'quake' is not one"));
