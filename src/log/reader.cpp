@@ -553,6 +553,13 @@ class SessionParser {
     event.weapon = attributes.text("weapon");
     event.damage = attributes.number("damage");
     event.text = attributes.text("text");
+    const auto characters = std::count_if(event.text.begin(), event.text.end(),
+                                          [](char c) { return (c & 0xc0) != 0x80; });
+    if (characters > limits_.maxTextCharacters) {
+      attributes.fail("its text is " + std::to_string(characters) +
+                      " characters long; the longest this program letters is " +
+                      std::to_string(limits_.maxTextCharacters) + " (split it over events)");
+    }
     event.extra = attributes.unclaimed();
     if (event.kind == "enter" && event.zone < 0)
       attributes.fail("an 'enter' event needs the attribute 'zone'");

@@ -17,6 +17,9 @@ struct LogLimits {
   // The last tick read, whatever the tick rate: the stages after the reader work tick by tick,
   // so a faster clock makes the longest session shorter. Default: 16 hours at 35 a second.
   long maxLastTick = 16 * 3600 * 35;
+  // The longest `text` of an event, in characters: each line is lettered whole, over as many
+  // panels as it needs, and a longer one would take minutes to letter.
+  long maxTextCharacters = 2'000;
 };
 
 Session readSession(const std::filesystem::path& path, const LogLimits& limits = {});

@@ -400,6 +400,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         panel.mask = base + ".ids.png";
         lettering::LetteredPanel lettered = letterer.letterPanel(
             {config.width, config.height, foreground.mask, foreground.entities}, utterances);
+        const bool placedNothing = lettered.balloons.empty();
         panel.balloons = std::move(lettered.balloons);
         for (Balloon& balloon : panel.balloons) {
           const int speaker = session.findEntity(balloon.speaker);
@@ -408,10 +409,11 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         }
         set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
-        // The next frame of the scene may be the equivalent frame that goes on with the words.
+        // The next frame of the scene may be the equivalent frame that goes on with the words;
+        // else as many equivalent frames as the words need, while each takes some.
         const bool nextContinues =
             f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
-        if (utterances.empty() || nextContinues || copy >= 8) break;
+        if (utterances.empty() || nextContinues || placedNothing) break;
       }
       carried = std::move(utterances);
       const std::filesystem::path image = outputDir / (base + ".png");

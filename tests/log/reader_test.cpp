@@ -320,6 +320,12 @@ TEST_CASE("a tick past the longest session and an engine not drawn are refused")
              Catch::StartsWith("s.xml:7: tick 100000000 is 793.65 hours into the session") &&
                  Catch::Contains("longest session this program reads is 16 hours"));
   CHECK(errorOf(withBody("  <tick t=\"2016000\"/>\n")) == "accepted");  // 16 hours at 35 a second
+  // A line too long to letter is refused at its line, not cut short later.
+  const std::string said = "  <tick t=\"3\">\n    <event kind=\"say\" a=\"green\" text=\"" +
+                           std::string(2'001, 'a') + "\"/>\n  </tick>\n";
+  CHECK(errorOf(withBody(said)) ==
+        "s.xml:8: its text is 2001 characters long; the longest this program letters is 2000 "
+        "(split it over events)");
   // A faster clock is no way around the cost: the stages work tick by tick.
   std::string fast = withBody("  <tick t=\"57600000\"/>\n");
   fast.replace(fast.find("tickrate=\"35\""), 13, "tickrate=\"1000\"");

@@ -163,6 +163,29 @@ TEST_CASE("words that do not fit one frame go on in equivalent frames after it")
   CHECK(views.calls().size() == 1);                   // rendered once
 }
 
+TEST_CASE("the longest line a log may hold keeps every word, in as many frames as it needs") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective frame = frameAt(0, "green");
+  std::string speech;
+  for (int i = 0; speech.size() < 1'990; ++i) speech += "word" + std::to_string(i) + " ";
+  frame.balloons = {{"green", "", speech, director::BalloonKind::kSpeech}};
+  PanelsConfig config = smallPanels();
+  config.width = 200;
+  config.height = 150;
+  const PanelSet set = makePanels(scriptOf({frame}), session, views, config,
+                                  testing::scratchDir("panels-every-word"));
+  std::string told;
+  for (const Panel& panel : set.panels) {
+    for (const Balloon& balloon : panel.balloons) told += balloon.text + " ";
+  }
+  CHECK(set.panels.size() > 9);
+  for (const char* word : {"word0 ", "word100 ", "word200 "})
+    CHECK_THAT(told, Catch::Contains(word));
+  const std::string last = speech.substr(speech.rfind(' ', speech.size() - 2) + 1);
+  CHECK_THAT(told, Catch::Contains(last));
+}
+
 TEST_CASE("a frame two books need is rendered once and both get the same picture") {
   const Session session = twoOfThem();
   testing::SyntheticViews views(session);
