@@ -58,6 +58,14 @@ std::map<std::string, std::string> filesUnder(const fs::path& folder) {
   return files;
 }
 
+// The error of the one session of a manifest that a batch into `output` fails.
+std::string failureOf(const Manifest& manifest, const fs::path& output) {
+  const BatchSummary summary = runBatch(manifest, optionsFor(output));
+  REQUIRE(summary.sessions.size() == 1);
+  CHECK(summary.sessions[0].status == Status::kFailed);
+  return summary.sessions[0].error;
+}
+
 }  // namespace
 
 TEST_CASE("a bad log fails its own session and the others are made") {
@@ -142,11 +150,9 @@ TEST_CASE("a log kept inside its session's folder is refused, named, and kept") 
   fs::create_directories(dir / "out/s1");
   fs::rename(dir / "logs/s1.xml", dir / "out/s1/s1.xml");
   manifest.sessions[0].log = dir / "out/s1/s1.xml";
-  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
-  REQUIRE(summary.sessions.size() == 1);
-  CHECK(summary.sessions[0].status == Status::kFailed);
-  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1.xml: the session log lies inside") &&
-                                            Catch::Contains("which this run replaces whole"));
+  CHECK_THAT(failureOf(manifest, dir / "out"),
+             Catch::Contains("s1.xml: the session log lies inside") &&
+                 Catch::Contains("which this run replaces whole"));
   CHECK(fs::exists(dir / "out/s1/s1.xml"));
 }
 
@@ -155,10 +161,8 @@ TEST_CASE("a session's folder that batch did not make is kept and its session re
   const Manifest manifest = manifestOf(dir, {"s1"});
   fs::create_directories(dir / "out/s1");
   std::ofstream(dir / "out/s1/notes.txt") << "my notes";
-  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
-  REQUIRE(summary.sessions.size() == 1);
-  CHECK(summary.sessions[0].status == Status::kFailed);
-  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1: was not made by gamecomic batch"));
+  CHECK_THAT(failureOf(manifest, dir / "out"),
+             Catch::Contains("s1: was not made by gamecomic batch"));
   CHECK(readWholeFile(dir / "out/s1/notes.txt") == "my notes");
 }
 
@@ -168,10 +172,7 @@ TEST_CASE("a session's lock planted as a link is refused and the file it names k
   std::ofstream(dir / "victim") << "kept";
   fs::create_directories(dir / "out/.locks");
   fs::create_symlink("../../victim", dir / "out/.locks/s1.lock");
-  const BatchSummary summary = runBatch(manifest, optionsFor(dir / "out"));
-  REQUIRE(summary.sessions.size() == 1);
-  CHECK(summary.sessions[0].status == Status::kFailed);
-  CHECK_THAT(summary.sessions[0].error, Catch::Contains("s1.lock: is a symbolic link"));
+  CHECK_THAT(failureOf(manifest, dir / "out"), Catch::Contains("s1.lock: is a symbolic link"));
   CHECK(readWholeFile(dir / "victim") == "kept");
 }
 

@@ -783,21 +783,6 @@ TEST_CASE("text from the log stays inert in the HTML, the SVG and the PDF metada
             .status == 0);
 }
 
-TEST_CASE("a missing panel image is an input error naming the file") {
-  const auto root = testing::scratchDir("publish-missing");
-  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6});
-  std::filesystem::remove(root / "panels" / "p0003.png");
-  const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
-  const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
-  publish::PublishOptions options;
-  options.outDir = root / "out";
-  options.bookId = "book";
-  options.templatesDir = kTemplates;
-  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
-                                         publish::readPublishStyle(sheet), options),
-                    Catch::Contains("p0003.png"));
-}
-
 // Publishes a six-panel book whose third image is changed by `plant` first.
 void publishPlanted(const std::filesystem::path& root,
                     const std::function<void(const std::filesystem::path&)>& plant) {
@@ -810,6 +795,12 @@ void publishPlanted(const std::filesystem::path& root,
   options.bookId = "book";
   options.templatesDir = kTemplates;
   publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+}
+
+TEST_CASE("a missing panel image is an input error naming the file") {
+  const auto root = testing::scratchDir("publish-missing");
+  auto plant = [](const std::filesystem::path& image) { std::filesystem::remove(image); };
+  CHECK_THROWS_WITH(publishPlanted(root, plant), Catch::Contains("p0003.png"));
 }
 
 TEST_CASE("a panel image whose header claims 16384x16384 is refused before it is decoded") {
