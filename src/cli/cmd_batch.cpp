@@ -2,6 +2,7 @@
 // way a scheduler runs them, and the library page over them once every shard is done.
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "batch/batch.h"
@@ -19,8 +20,8 @@ namespace {
 struct BatchCommandOptions {
   std::string manifest;
   std::string output;
-  std::string shard;
-  int shards = 0;
+  std::optional<std::string> shard;  // absent, not empty, when not given
+  std::optional<int> shards;
   int jobs = 0;
 };
 
@@ -55,17 +56,19 @@ void runBatchCommand(const BatchCommandOptions& options) {
   const batch::Manifest manifest = batch::readManifest(options.manifest);
   if (options.jobs < 0)
     throw UsageError("--jobs: " + std::to_string(options.jobs) + " threads make no sense");
-  if (options.shards < 0) throw UsageError("--shards: give a number of shards, 1 or more");
-  const int count = options.shards > 0 ? options.shards : manifest.shards;
+  if (options.shards && *options.shards < 1)
+    throw UsageError("--shards: " + std::to_string(*options.shards) +
+                     " shards make no sense; give a number of shards, 1 or more");
+  const int count = options.shards ? *options.shards : manifest.shards;
   batch::BatchOptions batchOptions;
   batchOptions.output = options.output;
   batchOptions.jobs = options.jobs;
   batchOptions.cacheDir = scener::defaultCacheDir();
-  if (!options.shard.empty()) {
-    batchOptions.shard = batch::parseShard(options.shard);
-    if (options.shards > 0 && options.shards != batchOptions.shard.count) {
-      throw UsageError("--shard " + options.shard + " and --shards " +
-                       std::to_string(options.shards) + " disagree on the number of shards");
+  if (options.shard) {
+    batchOptions.shard = batch::parseShard(*options.shard);
+    if (options.shards && *options.shards != batchOptions.shard.count) {
+      throw UsageError("--shard " + *options.shard + " and --shards " +
+                       std::to_string(*options.shards) + " disagree on the number of shards");
     }
   } else {
     batchOptions.shard = batch::shardFromEnvironment(batch::processEnvironment(), count);

@@ -396,6 +396,13 @@ std::optional<int64_t> sourceDateEpoch() {
   if (!value || *value < 0) {
     throw UsageError(std::string("SOURCE_DATE_EPOCH='") + text + "' is not a count of seconds");
   }
+  // Dates are written with four-digit years (PDF, ComicInfo): the last second of 9999 at most.
+  constexpr int64_t kLastSecondOf9999 = 253'402'300'799;
+  if (*value > kLastSecondOf9999) {
+    throw UsageError(std::string("SOURCE_DATE_EPOCH='") + text +
+                     "' is after the year 9999; dates are written with four-digit years (at most " +
+                     std::to_string(kLastSecondOf9999) + ")");
+  }
   return *value;
 }
 

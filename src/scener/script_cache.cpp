@@ -118,7 +118,8 @@ bool decodeOffsets(Decoder& in, int entityCount, size_t records, std::vector<uin
 }  // namespace
 
 std::filesystem::path defaultCacheDir() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+  // The XDG base directory specification: a relative path is invalid and is ignored.
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg == '/')
     return std::filesystem::path(xdg) / "gamecomic";
   if (const char* home = std::getenv("HOME"); home && *home) {
     return std::filesystem::path(home) / ".cache" / "gamecomic";

@@ -33,7 +33,14 @@ std::string printable(std::string_view name) {
 Wad Wad::open(const std::filesystem::path& path) {
   const std::string label = path.filename().string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+    throw InputError(FileLoc{path.string(), 0}, "is a folder, not a WAD file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InputError(FileLoc{path.string(), 0},
+                     "is not a regular file (a device, a pipe or a socket), not a WAD file");
+  }
+  if (!std::filesystem::is_regular_file(status)) {
     std::string message = "no such WAD file " + path.string();
     if (path == kFreedoom1Path || path == kFreedoom2Path || path.filename() == "freedoom1.wad" ||
         path.filename() == "freedoom2.wad")

@@ -21,6 +21,10 @@ std::filesystem::path findWad(const std::filesystem::path& named,
                                   ", a folder, not a WAD file; give the file, such as " +
                                   (candidate / "freedoom2.wad").string());
     }
+    if (std::filesystem::exists(candidate, error)) {
+      throw InputError(where, "the WAD '" + named.string() + "' is " + candidate.string() +
+                                  ", not a regular file (a device, a pipe or a socket)");
+    }
   }
   std::string looked;
   for (const auto& candidate : candidates)

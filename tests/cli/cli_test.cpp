@@ -240,6 +240,11 @@ TEST_CASE(
   CHECK_THAT(whole.output, Catch::Contains("1 of 2 sessions of shard 1/1 have no books yet"));
   CHECK(runProgram(batch + " --shard 3/2").status == 2);
   CHECK(runProgram(batch + " --shard 1/2 --shards 3").status == 2);
+  // An empty shard or no shards at all is a mistake, not the whole batch.
+  CHECK_THAT(runProgram(batch + " --shard ''").output, Catch::Contains("--shard: '' is not I/N"));
+  const auto none = runProgram(batch + " --shards 0");
+  CHECK(none.status == 2);
+  CHECK_THAT(none.output, Catch::Contains("--shards: 0 shards make no sense"));
   const auto library = runProgram("gallery '" + (dir / "out").string() + "'");
   CHECK(library.status == 0);
   CHECK_THAT(library.output, Catch::Contains("1 session, 1 book:"));

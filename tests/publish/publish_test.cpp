@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -795,6 +796,14 @@ void publishPlanted(const std::filesystem::path& root,
   options.bookId = "book";
   options.templatesDir = kTemplates;
   publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+}
+
+TEST_CASE("a SOURCE_DATE_EPOCH past the year 9999 is refused, not written as a bad date") {
+  ::setenv("SOURCE_DATE_EPOCH", "253402300800", 1);
+  CHECK_THROWS_WITH(publish::sourceDateEpoch(), Catch::Contains("after the year 9999"));
+  ::setenv("SOURCE_DATE_EPOCH", "253402300799", 1);
+  CHECK(publish::sourceDateEpoch() == 253402300799);
+  ::unsetenv("SOURCE_DATE_EPOCH");
 }
 
 TEST_CASE("a missing panel image is an input error naming the file") {

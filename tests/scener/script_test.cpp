@@ -1,5 +1,6 @@
 // The interaction script: proximity with a grid, event intervals, and its cache on disk.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 
@@ -204,6 +205,22 @@ TEST_CASE("a changed log or profile is never served a stale script") {
   heavier.kinds["shoot"].weight = 30;
   CHECK(scriptKey(changed, heavier) == scriptKey(changed, profile));
   CHECK(obtainInteractionScript(session, changed, heavier, {dir}).fromCache);
+}
+
+TEST_CASE("a relative XDG_CACHE_HOME is not used, as the XDG specification says") {
+  const char* saved = std::getenv("XDG_CACHE_HOME");
+  const std::string before = saved ? saved : "";
+  ::setenv("XDG_CACHE_HOME", "relative/cache", 1);
+  const std::filesystem::path relative = defaultCacheDir();
+  ::setenv("XDG_CACHE_HOME", "/var/cache/someone", 1);
+  const std::filesystem::path absolute = defaultCacheDir();
+  if (saved) {
+    ::setenv("XDG_CACHE_HOME", before.c_str(), 1);
+  } else {
+    ::unsetenv("XDG_CACHE_HOME");
+  }
+  CHECK(absolute == "/var/cache/someone/gamecomic");
+  CHECK(relative.string().find("relative/cache") == std::string::npos);
 }
 
 TEST_CASE("a cache folder that cannot be written gives a warning and a good script") {

@@ -6,6 +6,7 @@
 #include "world/map.h"
 #include "world/textures.h"
 #include "world/wad_builder.h"
+#include "world/wad_search.h"
 #include "world/world.h"
 
 namespace gamecomic::world {
@@ -120,6 +121,16 @@ TEST_CASE("a map that is not in the WAD is refused with the nearest map name") {
 TEST_CASE("a missing WAD file is refused naming the path") {
   CHECK_THAT(errorOf([] { Wad::open("/nonexistent/none.wad"); }),
              Catch::Contains("no such WAD file /nonexistent/none.wad"));
+}
+
+TEST_CASE("a device or a pipe given as a WAD is refused as such, not as missing") {
+  CHECK_THAT(errorOf([] { Wad::open("/dev/zero"); }),
+             Catch::Contains("/dev/zero: is not a regular file"));
+  CHECK_THAT(
+      errorOf([] {
+        findWad("/dev/zero", "", {"session.xml", 3});
+      }),
+      Catch::Contains("session.xml:3: the WAD '/dev/zero' is /dev/zero, not a regular file"));
 }
 
 TEST_CASE("a missing Freedoom WAD is refused naming the Debian package") {
