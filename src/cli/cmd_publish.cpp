@@ -11,6 +11,9 @@
 #include "artifacts/book.h"
 #include "artifacts/panel_set.h"
 #include "cli/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/output_paths.h"
 #include "core/style_sheet.h"
 #include "core/text.h"
 #include "publish/publish.h"
@@ -32,6 +35,42 @@ struct LoadedBook {
   std::filesystem::path panelsDir;
   std::string id;
 };
+
+// Whether a folder holds what publish makes of the book `id` (its PDF, its CBZ, its pages), or
+// nothing at all.
+bool holdsPublishedBook(const std::filesystem::path& folder, const std::string& id) {
+  std::error_code error;
+  for (const std::string& name :
+       {id + ".pdf", id + ".cbz", std::string("reader"), std::string("png"), std::string("svg")}) {
+    if (std::filesystem::exists(folder / name, error)) return true;
+  }
+  return std::filesystem::is_empty(folder, error);
+}
+
+// Before any work: each book's folder in outDir is replaced whole, so it must hold a book that
+// publish made, and no book or panels read may lie inside it.
+void checkBookFolders(const std::vector<LoadedBook>& loaded, const std::filesystem::path& outDir) {
+  std::vector<NamedInput> inputs;
+  std::vector<std::filesystem::path> replaced = {outDir / ".incoming"};
+  for (const LoadedBook& entry : loaded) {
+    inputs.push_back({"the book", entry.path});
+    inputs.push_back({"its panels", entry.panelsDir});
+    replaced.push_back(outDir / entry.id);
+    replaced.push_back(outDir / ("." + entry.id + ".old"));
+  }
+  refuseInputsInside(inputs, replaced);
+  for (const LoadedBook& entry : loaded) {
+    const std::filesystem::path folder = outDir / entry.id;
+    std::error_code error;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(folder, error)) ||
+        holdsPublishedBook(folder, entry.id))
+      continue;
+    throw InputError({folder.string(), 0},
+                     "holds no book that publish made (no " + entry.id + ".pdf, " + entry.id +
+                         ".cbz, reader/, png/ or svg/), and a book's folder is replaced whole; "
+                         "move it away or give another -o");
+  }
+}
 
 }  // namespace
 
@@ -76,6 +115,11 @@ void addPublishCommand(CLI::App& app) {
     }
 
     const std::filesystem::path outDir(args->output);
+    checkBookFolders(loaded, outDir);
+    // Each book is published beside its place and then takes it whole, so no page of an older
+    // book of the same name survives beside the new one.
+    const std::filesystem::path incoming = outDir / ".incoming";
+    std::filesystem::remove_all(incoming);
     std::vector<publish::PublishedBook> published;
     std::optional<publish::PublishStyle> galleryStyle;
     std::string profileWarning;
@@ -98,7 +142,7 @@ void addPublishCommand(CLI::App& app) {
       const publish::PublishStyle style = publish::readPublishStyle(sheet);
       publish::PublishOptions options;
       options.formats = formats;
-      options.outDir = outDir;
+      options.outDir = incoming;
       options.bookId = entry.id;
       options.templatesDir = templatesDir;
       options.sourceDateEpoch = epoch;
@@ -106,6 +150,7 @@ void addPublishCommand(CLI::App& app) {
       options.outputProfile = profile;
       publish::PublishedBook done =
           publish::publishBook(entry.book, entry.panels, entry.panelsDir, style, options);
+      replaceFolder(incoming / entry.id, outDir / entry.id);
       for (const auto& warning : done.warnings)
         std::fprintf(stderr, "gamecomic: warning: %s\n", terminalSafe(warning).c_str());
       std::printf("%s: %d pages into %s\n", entry.path.string().c_str(), done.pageCount,
@@ -113,6 +158,7 @@ void addPublishCommand(CLI::App& app) {
       if (!galleryStyle) galleryStyle = style;
       published.push_back(std::move(done));
     }
+    std::filesystem::remove_all(incoming);
     if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
       publish::writeGallery(published, *galleryStyle, templatesDir, outDir);
       std::printf("gallery: %s\n", (outDir / "index.html").string().c_str());

@@ -11,6 +11,8 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
+#include <regex>
+#include <set>
 #include <thread>
 
 #include "artifacts/camera.h"
@@ -127,6 +129,33 @@ std::shared_ptr<FrameBuffers> renderFrame(ViewRenderer& views,
     throw InputError({script.source.empty() ? "the directing script" : script.source, 0},
                      "frame " + pictureBase(s, f) + " (tick " + std::to_string(frame.tick) +
                          ") cannot be drawn: " + crowded.what());
+  }
+}
+
+// Whether a file name is one of the pictures this stage writes: s01-f001.png, its .ids.png
+// mask, its prints s01-f001@2x.png and s01-f001@2x-1300x980.png.
+bool isPictureName(const std::string& name) {
+  static const std::regex picture(
+      R"(s[0-9]{2,}-f[0-9]{3,}(\.ids|@[0-9.]+x(-[0-9]+x[0-9]+)?)?\.png)");
+  return std::regex_match(name, picture);
+}
+
+// The set's panels.xml written, and the pictures of an earlier run in outputDir that the set
+// does not name removed, so the folder holds what panels.xml says and no more. Files of other
+// names are left alone.
+void finishPanelsFolder(const PanelSet& set, const std::filesystem::path& outputDir) {
+  writePanelSet(set, outputDir / "panels.xml");
+  std::set<std::string> named;
+  for (const Panel& panel : set.panels) {
+    named.insert(panel.image);
+    named.insert(panel.mask);
+    for (const PanelPrint& print : panel.prints) named.insert(print.image);
+  }
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(outputDir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(error) && isPictureName(name) && !named.count(name))
+      std::filesystem::remove(entry.path(), error);
   }
 }
 
@@ -445,7 +474,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     }
   }
   workers.finish();
-  writePanelSet(set, outputDir / "panels.xml");
+  finishPanelsFolder(set, outputDir);
   return set;
 }
 
@@ -539,7 +568,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
     panel.prints.clear();
     if (found != printOf.end()) panel.prints.push_back(found->second);
   }
-  writePanelSet(set, outputDir / "panels.xml");
+  finishPanelsFolder(set, outputDir);
 }
 
 }  // namespace gamecomic::panels

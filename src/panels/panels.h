@@ -40,7 +40,8 @@ class PanelCache;
 
 // Renders, stylizes and letters every frame into outputDir (created if missing): one image a
 // frame (PNG), its entity mask (16-bit PNG) and panels.xml. Text that does not fit a frame goes
-// on in an equivalent frame after it. Files are written atomically.
+// on in an equivalent frame after it. Files are written atomically; pictures an earlier run left
+// there that this set does not name are removed.
 // Pictures come from views, the world of session at each frame's tick. REQUIRES: script was
 // directed from a story of session, and views show that session.
 // cache may be null. progress, when set, gets (frames done, frames in all).

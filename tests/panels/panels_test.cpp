@@ -186,6 +186,25 @@ TEST_CASE("the longest line a log may hold keeps every word, in as many frames a
   CHECK_THAT(told, Catch::Contains(last));
 }
 
+TEST_CASE("pictures an earlier run left in the panels folder are removed, other files kept") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  const fs::path dir = testing::scratchDir("panels-stale");
+  fs::create_directories(dir);
+  for (const char* name : {"s01-f009.png", "s01-f009.ids.png", "s01-f001@2x.png", "notes.png"})
+    writeFileAtomically(dir / name, "old");
+  const PanelSet set =
+      makePanels(scriptOf({frameAt(0, "green")}), session, views, smallPanels(), dir);
+  REQUIRE(set.panels.size() == 1);
+  CHECK(fs::exists(dir / set.panels[0].image));
+  CHECK(fs::exists(dir / set.panels[0].mask));
+  for (const char* name : {"s01-f009.png", "s01-f009.ids.png", "s01-f001@2x.png"}) {
+    INFO(name);
+    CHECK_FALSE(fs::exists(dir / name));
+  }
+  CHECK(fs::exists(dir / "notes.png"));
+}
+
 TEST_CASE("a frame two books need is rendered once and both get the same picture") {
   const Session session = twoOfThem();
   testing::SyntheticViews views(session);

@@ -892,6 +892,24 @@ TEST_CASE("gamecomic layout and publish make a book from panels.xml") {
   CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.cbz"));
   CHECK(std::filesystem::exists(root / "out" / "index.html"));
   CHECK(!std::filesystem::exists(root / "out" / "green-lod2" / "svg"));
+
+  // Published again over an older book of more pages: none of its pages is left.
+  std::ofstream(root / "out" / "green-lod2" / "reader" / "0099.html") << "an older page";
+  REQUIRE(testing::runProgram("publish " + quoted(root / "book" / "book.xml") +
+                              " --formats pdf,html,cbz -o " + quoted(root / "out"))
+              .status == 0);
+  CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.pdf"));
+  CHECK_FALSE(std::filesystem::exists(root / "out" / "green-lod2" / "reader" / "0099.html"));
+  CHECK_FALSE(std::filesystem::exists(root / "out" / ".incoming"));
+
+  // A folder of the book's name that publish did not make is kept, and nothing is published.
+  std::filesystem::create_directories(root / "mine" / "green-lod2");
+  std::ofstream(root / "mine" / "green-lod2" / "notes.txt") << "my notes";
+  const auto refused = testing::runProgram("publish " + quoted(root / "book" / "book.xml") +
+                                           " --formats pdf -o " + quoted(root / "mine"));
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Catch::Contains("green-lod2: holds no book that publish made"));
+  CHECK(readWholeFile(root / "mine" / "green-lod2" / "notes.txt") == "my notes");
 }
 
 TEST_CASE("gamecomic layout with a misspelt style key exits 1 naming the file and line") {
