@@ -1,10 +1,12 @@
 #include "batch/manifest.h"
 
+#include <algorithm>
 #include <map>
 
 #include "core/atomic_file.h"
 #include "core/strict_toml.h"
 #include "core/text.h"
+#include "publish/publish.h"
 
 namespace gamecomic::batch {
 namespace {
@@ -39,6 +41,13 @@ ManifestSession sessionFrom(StrictTable& table, const fs::path& baseDir) {
   const std::string truth = table.string("truth", "");
   if (!truth.empty()) session.truth = resolved(truth, baseDir);
   session.formats = table.strings("formats");
+  for (const std::string& format : session.formats) {
+    const auto& known = publish::formatNames();
+    if (std::find(known.begin(), known.end(), format) == known.end()) {
+      table.fail("formats", "unknown format '" + format + "'" + didYouMean(format, known) +
+                                "; formats: " + join(known, ","));
+    }
+  }
   session.date = table.date("date");
   session.seed = static_cast<uint64_t>(table.integer("seed", 1, {0, 9.2e18}));
   session.report = table.boolean("report", !session.truth.empty());

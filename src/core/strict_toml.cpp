@@ -141,6 +141,12 @@ std::string StrictTable::date(const std::string& key) {
   }
   if (const auto* moment = node->as_date_time()) {
     const toml::date_time& t = moment->get();
+    // Books carry the local time of the session as it was written; an offset would be lost.
+    if (t.offset) {
+      fail(key,
+           "a date and time with an offset is not taken: give the local time alone, "
+           "2026-12-14T20:15:00");
+    }
     std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d", t.date.year, t.date.month,
                   t.date.day, t.time.hour, t.time.minute, t.time.second);
     return text;

@@ -146,6 +146,31 @@ void checkOutputFolder(const BookRequest& request, const std::vector<std::string
   }
 }
 
+// The truth file of the request, checked against the session: its tick rate, and every player
+// and other party of a beat an entity of the log.
+Truth truthOfSession(const BookRequest& request, const Session& session) {
+  Truth truth = readTruthFile(request.truth);
+  const FileLoc where{request.truth.string(), 0};
+  if (truth.tickrate != session.tickrate) {
+    throw InputError(where, fmt::format("its tick rate is {}, the log's ({}) is {}", truth.tickrate,
+                                        request.log.string(), session.tickrate));
+  }
+  for (const auto& [player, beats] : truth.players) {
+    if (session.findEntity(player) < 0) {
+      throw InputError(where, "the player '" + player + "' is not in " + request.log.string() +
+                                  ": is it that session's truth?");
+    }
+    for (const KeyBeat& beat : beats) {
+      if (beat.with.empty() || session.findEntity(beat.with) >= 0) continue;
+      throw InputError(where,
+                       fmt::format("the {} of '{}' at tick {} names '{}', who is not in {}: "
+                                   "is it that session's truth?",
+                                   beat.kind, player, beat.tick, beat.with, request.log.string()));
+    }
+  }
+  return truth;
+}
+
 }  // namespace
 
 BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
@@ -196,23 +221,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   }
   for (const std::string& pov : povs) scener::findPointOfView(session, pov);
   std::optional<Truth> truth;
-  if (!request.truth.empty()) {
-    truth = readTruthFile(request.truth);
-    if (truth->tickrate != session.tickrate) {
-      throw InputError({request.truth.string(), 0},
-                       fmt::format("its tick rate is {}, the log's ({}) is {}", truth->tickrate,
-                                   request.log.string(), session.tickrate));
-    }
-    for (const auto& [player, beats] : truth->players) {
-      const bool known = std::any_of(session.entities.begin(), session.entities.end(),
-                                     [&](const Entity& entity) { return entity.id == player; });
-      if (!known) {
-        throw InputError({request.truth.string(), 0}, "the player '" + player + "' is not in " +
-                                                          request.log.string() +
-                                                          ": is it that session's truth?");
-      }
-    }
-  }
+  if (!request.truth.empty()) truth = truthOfSession(request, session);
   checkOutputFolder(request, povs, levels);
   const fs::path stylesDir = publish::dataDir() / "styles";
   const StyleSheet sheet = StyleSheet::load(request.styleSheet, {stylesDir});

@@ -82,10 +82,14 @@ TEST_CASE("manifests that make no batch are refused at their line") {
              Catch::Contains("expected an array of strings"));
   CHECK_THAT(errorOf("[[session]]\nlog = \"a.xml\"\ndate = \"yesterday\"\n"),
              Catch::Contains("expected a date"));
+  CHECK_THAT(errorOf("[[session]]\nlog = \"a.xml\"\ndate = 2026-12-14T20:15:00+05:00\n"),
+             Catch::Contains(":3:") && Catch::Contains("with an offset is not taken"));
   CHECK_THAT(errorOf("shards = 0\n[[session]]\nlog = \"a.xml\"\n"),
              Catch::Contains(":1:") && Catch::Contains("shards"));
   CHECK_THAT(
       errorOf("[[session]]\nlog = \"x/duel.xml\"\n[[session]]\nlog = \"y/duel.xml\"\n"),
       Catch::Contains(":3:") && Catch::Contains("session at line 1") && Catch::Contains("'duel/'"));
   CHECK_THAT(errorOf("[[session]\nlog = \"a.xml\"\n"), Catch::Contains("sessions.toml:1:"));
+  CHECK_THAT(errorOf("[[session]]\nlog = \"a.xml\"\nformats = [\"pdf\", \"epub\"]\n"),
+             Catch::StartsWith("sessions.toml:3: 'session.formats': unknown format 'epub'"));
 }

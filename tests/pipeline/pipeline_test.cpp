@@ -217,6 +217,11 @@ TEST_CASE("a book request that does not fit is refused before any work") {
   writeTruthFile(stranger, dir / "truth.xml");
   request.truth = dir / "truth.xml";
   CHECK_THROWS_WITH(pipeline::makeBooks(request), Catch::Contains("the player 'red' is not in"));
+  Truth strangerKilled;
+  strangerKilled.players["green"] = {{35, "green", "kill", "m99", "imp"}};
+  writeTruthFile(strangerKilled, dir / "truth.xml");
+  CHECK_THROWS_WITH(pipeline::makeBooks(request),
+                    Catch::Contains("the kill of 'green' at tick 35 names 'm99', who is not in"));
   CHECK_FALSE(fs::exists(dir / "out"));
 }
 
