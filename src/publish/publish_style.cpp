@@ -63,8 +63,12 @@ PublishStyle readPublishStyle(const StyleSheet& sheet) {
   l.font = text.string("font", l.font);
   l.fallback = text.string("fallback", l.fallback);
   l.size = readLength(text, "size", l.size, 72);
+  if (l.size <= 0) text.fail("size", "letters of 0pt cannot be read; give a size such as 8pt");
   l.minSize = readLength(text, "min-size", l.minSize, 72);
-  if (l.minSize > l.size) text.fail("min-size", "is larger than size");
+  if (l.minSize > l.size) {
+    text.fail("min-size",
+              formatNumber(l.minSize) + "pt is larger than size (" + formatNumber(l.size) + "pt)");
+  }
   l.weight = text.choice("weight", l.weight, {"normal", "bold"});
   l.upperCase = text.choice("case", "upper", {"upper", "as-written"}) == "upper";
   l.padding = readLength(text, "padding", l.padding, 72);

@@ -798,6 +798,22 @@ void publishPlanted(const std::filesystem::path& root,
   publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
 }
 
+TEST_CASE("letters of size 0pt are refused at the size, not blamed on min-size") {
+  auto errorOf = [](const std::string& lettering) {
+    try {
+      publish::readPublishStyle(
+          StyleSheet::parse("[lettering]\n" + lettering, "mine.toml", {kStyles}));
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(errorOf("size = \"0pt\"\n"),
+             Catch::StartsWith("mine.toml:2: 'lettering.size': letters of 0pt cannot be read"));
+  CHECK_THAT(errorOf("size = \"6pt\"\nmin-size = \"7pt\"\n"),
+             Catch::Contains("'lettering.min-size': 7pt is larger than size (6pt)"));
+}
+
 TEST_CASE("a SOURCE_DATE_EPOCH past the year 9999 is refused, not written as a bad date") {
   ::setenv("SOURCE_DATE_EPOCH", "253402300800", 1);
   CHECK_THROWS_WITH(publish::sourceDateEpoch(), Catch::Contains("after the year 9999"));
