@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "core/hash.h"
+
 namespace gamecomic {
 
 std::optional<double> parseFiniteNumber(std::string_view text) {
@@ -244,7 +246,13 @@ std::string terminalSafe(std::string_view text) {
 
 std::string fileNameFor(std::string_view id) {
   static const char kHex[] = "0123456789ABCDEF";
+  // A longer name is cut (never inside an escape) and the id's digest put after it, so that
+  // every name made from it (a book's "-lod4", a batch's ".NAME.partial", a lock) stays well
+  // within the 255 bytes file systems take, and within a book id's 100 characters.
+  constexpr size_t kMaxName = 80;
+  constexpr size_t kKept = kMaxName - 17;  // "-" and 16 hex digits
   std::string name;
+  size_t kept = 0;  // the length of the name at the last whole character within kKept
   for (const char c : id) {
     const auto byte = static_cast<unsigned char>(c);
     if ((byte >= 'a' && byte <= 'z') || (byte >= 'A' && byte <= 'Z') ||
@@ -255,7 +263,9 @@ std::string fileNameFor(std::string_view id) {
       name += kHex[byte >> 4];
       name += kHex[byte & 0xF];
     }
+    if (name.size() <= kKept) kept = name.size();
   }
+  if (name.size() > kMaxName) name = name.substr(0, kept) + "-" + ContentHash().add(id).hex();
   return name.empty() ? "_" : name;
 }
 

@@ -62,6 +62,24 @@ TEST_CASE("a name made from an id has no separator, no dot, and is the id's alon
   }
 }
 
+TEST_CASE("a name made from a long id stays short, whole escapes and distinct") {
+  std::string cjk;
+  for (int i = 0; i < 11; ++i) cjk += "\xe6\xbc\xa2";  // 11 CJK characters, 33 bytes
+  std::string cyrillic;
+  for (int i = 0; i < 90; ++i) cyrillic += "\xd0\x96";
+  for (const std::string& id : {cjk, cyrillic, std::string(300, 'a')}) {
+    const std::string name = gamecomic::fileNameFor(id);
+    INFO(name);
+    CHECK(name.size() <= 80);
+    CHECK(name.size() + std::string("-lod4").size() <= 100);  // a book id
+    const std::string kept = name.substr(0, name.size() - 17);
+    const size_t lastEscape = kept.rfind('_');  // no escape cut in two
+    CHECK((lastEscape == std::string::npos || lastEscape + 3 <= kept.size()));
+  }
+  CHECK(gamecomic::fileNameFor(cyrillic) != gamecomic::fileNameFor(cyrillic + "\xd0\x96"));
+  CHECK(gamecomic::fileNameFor("green") == "green");  // short names as they were
+}
+
 TEST_CASE("text an XML document cannot hold is named") {
   CHECK(gamecomic::textProblem("plain, caf\xc3\xa9, \xf0\x9f\x98\x80, tab\t") == "");
   CHECK(gamecomic::textProblem("a\x01") == "the control character U+0001");
