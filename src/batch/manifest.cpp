@@ -65,15 +65,22 @@ Manifest parseManifest(const std::string& text, const std::string& name, const f
   Manifest manifest;
   manifest.source = name;
   manifest.shards = static_cast<int>(root.integer("shards", 0, {1, 100000}));
-  std::map<std::string, FileLoc> folders;
+  // By folder name in lower case: names that differ only by case are one folder on macOS,
+  // Windows and exFAT, where books are unpacked and shared.
+  std::map<std::string, std::pair<std::string, FileLoc>> folders;
   for (StrictTable& table : root.tableArray("session")) {
     ManifestSession session = sessionFrom(table, baseDir);
-    const auto [place, fresh] = folders.emplace(session.folder, session.loc);
+    const std::string key = asciiLower(session.folder);
+    const auto [place, fresh] = folders.emplace(key, std::make_pair(session.folder, session.loc));
     if (!fresh) {
-      throw InputError(session.loc, "this session's books would go to '" + session.folder +
-                                        "/', as those of the session at line " +
-                                        std::to_string(place->second.line) +
-                                        " do: the logs' file names must differ");
+      const auto& [otherFolder, otherLoc] = place->second;
+      const std::string how =
+          otherFolder == session.folder
+              ? "as those of the session at line " + std::to_string(otherLoc.line) + " do"
+              : "which is '" + otherFolder + "/' of the session at line " +
+                    std::to_string(otherLoc.line) + " on file systems that ignore case";
+      throw InputError(session.loc, "this session's books would go to '" + session.folder + "/', " +
+                                        how + ": the logs' file names must differ");
     }
     manifest.sessions.push_back(std::move(session));
   }

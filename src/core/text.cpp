@@ -197,6 +197,14 @@ std::string urlPath(std::string_view path) {
   return out;
 }
 
+std::string asciiLower(std::string_view text) {
+  std::string lower(text);
+  for (char& c : lower) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return lower;
+}
+
 std::string percentDecoded(std::string_view text) {
   auto hexValue = [](char c) {
     if (c >= '0' && c <= '9') return c - '0';

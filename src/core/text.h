@@ -44,6 +44,10 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 // urlPath("javascript:x y/index.html") == "javascript%3Ax%20y/index.html".
 std::string urlPath(std::string_view path);
 
+// ASCII letters in lower case, every other byte as it is: the key under which names that
+// differ only by case (one file on macOS, Windows and exFAT) meet.
+std::string asciiLower(std::string_view text);
+
 // Every %XX of the text decoded ("%2e%2e" is ".."); a '%' not followed by two hex digits stays.
 std::string percentDecoded(std::string_view text);
 

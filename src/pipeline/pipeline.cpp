@@ -120,6 +120,16 @@ std::set<std::string> booksMadeIn(const fs::path& output) {
 void checkOutputFolder(const BookRequest& request, const std::vector<std::string>& povs,
                        const std::vector<int>& levels) {
   const std::vector<std::string> ids = bookIdsFor(povs, levels);
+  std::map<std::string, std::string> povOfFolder;  // by folder name in lower case
+  for (const std::string& pov : povs) {
+    const std::string key = asciiLower(fileNameFor(pov));
+    const auto [place, fresh] = povOfFolder.emplace(key, pov);
+    if (fresh) continue;
+    throw InputError({request.log.string(), 0},
+                     "the points of view '" + place->second + "' and '" + pov +
+                         "' would have folders that differ only by case, one folder on macOS, "
+                         "Windows and exFAT; give --pov to make the books of one of them");
+  }
   for (const std::string& pov : povs)
     refuseLinksWithin(request.output, fs::path("stages") / fileNameFor(pov));
   for (const std::string& id : ids)

@@ -90,6 +90,9 @@ TEST_CASE("manifests that make no batch are refused at their line") {
       errorOf("[[session]]\nlog = \"x/duel.xml\"\n[[session]]\nlog = \"y/duel.xml\"\n"),
       Catch::Contains(":3:") && Catch::Contains("session at line 1") && Catch::Contains("'duel/'"));
   CHECK_THAT(errorOf("[[session]\nlog = \"a.xml\"\n"), Catch::Contains("sessions.toml:1:"));
+  CHECK(errorOf("[[session]]\nlog = \"S1.xml\"\n[[session]]\nlog = \"s1.xml\"\n") ==
+        "sessions.toml:3: this session's books would go to 's1/', which is 'S1/' of the session at "
+        "line 1 on file systems that ignore case: the logs' file names must differ");
   CHECK_THAT(errorOf("[[session]]\nlog = \"a.xml\"\nformats = [\"pdf\", \"epub\"]\n"),
              Catch::StartsWith("sessions.toml:3: 'session.formats': unknown format 'epub'"));
 }

@@ -260,6 +260,21 @@ TEST_CASE("a folder of a book's name that book did not make is kept and the run 
   CHECK_FALSE(fs::exists(dir / "out/stages"));
 }
 
+TEST_CASE("points of view whose folders differ only by case are refused before any work") {
+  const fs::path dir = testing::scratchDir("book-case-twins");
+  std::string log = readWholeFile(testing::sourceDir() / "samples/logs/courtyard.xml");
+  log.replace(log.find("<entity "), 0,
+              "<entity id=\"Green\" class=\"player\" x=\"0\" y=\"0\"/>\n  ");
+  std::ofstream(dir / "twins.xml") << log;
+  pipeline::BookRequest request = requestFor(dir / "twins.xml", dir / "out");
+  request.povs = {"green", "Green"};
+  request.levels = {1};
+  CHECK_THROWS_WITH(
+      pipeline::makeBooks(request),
+      Catch::Contains("'green' and 'Green' would have folders that differ only by case"));
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
+
 TEST_CASE("a stage folder planted as a link out of the output folder is refused") {
   const fs::path dir = testing::scratchDir("book-stages-link");
   fs::create_directories(dir / "elsewhere");
