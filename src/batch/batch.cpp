@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/file_lock.h"
 #include "core/hash.h"
+#include "core/interrupt.h"
 #include "core/output_paths.h"
 #include "core/text.h"
 #include "core/version.h"
@@ -157,6 +158,8 @@ BatchSummary runBatch(const Manifest& manifest, const BatchOptions& options,
       }
     } catch (const render::GlUnavailableError&) {
       throw;  // no session of this batch can be made here
+    } catch (const Interrupted&) {
+      throw;  // the batch stops, its session's .partial removed
     } catch (const InputError& error) {
       outcome.status = Status::kFailed;
       outcome.error = error.what();

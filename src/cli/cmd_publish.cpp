@@ -118,8 +118,8 @@ void addPublishCommand(CLI::App& app) {
     checkBookFolders(loaded, outDir);
     // Each book is published beside its place and then takes it whole, so no page of an older
     // book of the same name survives beside the new one.
-    const std::filesystem::path incoming = outDir / ".incoming";
-    std::filesystem::remove_all(incoming);
+    const ScratchFolder scratch(outDir / ".incoming");
+    const std::filesystem::path& incoming = scratch.path();
     std::vector<publish::PublishedBook> published;
     std::optional<publish::PublishStyle> galleryStyle;
     std::string profileWarning;
@@ -158,7 +158,6 @@ void addPublishCommand(CLI::App& app) {
       if (!galleryStyle) galleryStyle = style;
       published.push_back(std::move(done));
     }
-    std::filesystem::remove_all(incoming);
     if (std::find(formats.begin(), formats.end(), "html") != formats.end()) {
       publish::writeGallery(published, *galleryStyle, templatesDir, outDir);
       std::printf("gallery: %s\n", (outDir / "index.html").string().c_str());

@@ -7,11 +7,13 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/text.h"
 #include "core/version.h"
 #include "render/gl_context.h"
 
 int main(int argc, char** argv) {
+  gamecomic::stopCleanlyOnSignals();
   CLI::App app{
       "GameComic turns a recorded session of a 3D game into comic books.\n"
       "Exit status: 0 done, 1 bad input, 2 bad usage, 3 internal error, 4 this machine cannot\n"
@@ -45,6 +47,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "gamecomic: %s\nRun with --help for more information.\n", e.what());
     return 2;
+  } catch (const gamecomic::Interrupted& stop) {
+    std::fprintf(stderr, "gamecomic: %s; what the run was making is removed\n", stop.what());
+    return 128 + stop.signal();
   } catch (const gamecomic::InputError& e) {
     std::fprintf(stderr, "gamecomic: %s\n", gamecomic::terminalSafe(e.what()).c_str());
     return 1;

@@ -4,6 +4,7 @@ add_library(gc_core
   error.cpp
   file_lock.cpp
   hash.cpp
+  interrupt.cpp
   output_paths.cpp
   progress.cpp
   random.cpp

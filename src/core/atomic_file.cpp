@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/text.h"
 
 namespace gamecomic {
@@ -96,6 +97,7 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& target) {
 
 // A new file under a fresh unguessable name beside the target, never opened through a link.
 int createTemporary(const std::filesystem::path& target, std::filesystem::path& temp) {
+  throwIfInterrupted();  // a run asked to stop writes nothing more
   sweepLeftovers(target.parent_path());
   for (int attempt = 0; attempt < 100; ++attempt) {
     temp = temporaryNameFor(target);
@@ -168,6 +170,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+  throwIfInterrupted();  // nor does it put anything more in place
   if (buffer_->isOpen()) {
     out_.flush();
     if (!buffer_->close() || !out_) cannotWrite(target_, buffer_->error());

@@ -51,4 +51,11 @@ fs::path folderWithin(const fs::path& base, const fs::path& relative) {
   return base / relative;
 }
 
+ScratchFolder::ScratchFolder(fs::path path) : path_(std::move(path)) { fs::remove_all(path_); }
+
+ScratchFolder::~ScratchFolder() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+}
+
 }  // namespace gamecomic

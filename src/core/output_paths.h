@@ -31,4 +31,19 @@ void refuseLinksWithin(const std::filesystem::path& base, const std::filesystem:
 std::filesystem::path folderWithin(const std::filesystem::path& base,
                                    const std::filesystem::path& relative);
 
+// A folder the run makes beside its outputs (".incoming"), removed however the run ends: done,
+// failed, or stopped by a signal.
+class ScratchFolder {
+ public:
+  // Removes what an earlier run left there.
+  explicit ScratchFolder(std::filesystem::path path);
+  ~ScratchFolder();
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace gamecomic

@@ -397,8 +397,8 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
   std::vector<publish::PublishedBook> published;
   // Each book is published beside its place and then takes it whole, so no page of an older
   // book of the same name survives beside the new one.
-  const fs::path incoming = request.output / ".incoming";
-  fs::remove_all(incoming);
+  const ScratchFolder scratch(request.output / ".incoming");
+  const fs::path& incoming = scratch.path();
   std::vector<std::string> keywords = {session.world.map, session.world.wad};
   if (!panelsConfig.levelName.empty()) keywords.push_back(panelsConfig.levelName);
   for (const auto& player : record.players)
@@ -437,7 +437,6 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
     publish::writeGallery(published, publishStyle, publish::dataDir() / "templates" / "html",
                           request.output);
   }
-  fs::remove_all(incoming);
   writeBooksRecord(record, request.output / "books.xml");
   summary.panelsRendered = panelCache.misses();
   summary.panelsShared = panelCache.hits();

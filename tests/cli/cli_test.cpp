@@ -264,3 +264,23 @@ TEST_CASE("numbers on the command line are range-checked: no nan, no negative co
     CHECK(result.status == 2);
   }
 }
+
+TEST_CASE("a book stopped by SIGTERM leaves no lock, no temporary file, no folder being made") {
+  namespace fs = std::filesystem;
+  const fs::path dir = gamecomic::testing::scratchDir("cli-sigterm");
+  const fs::path out = dir / "out";
+  // SIGTERM once the run has begun writing its stages, then its exit status.
+  const auto run = gamecomic::testing::runCommand(
+      "( '" + gamecomic::testing::program().string() + "' book '" +
+      (sourceDir() / "samples/logs/courtyard.xml").string() + "' --lod 1,2,3,4 -o '" +
+      out.string() + "' & pid=$!; while [ ! -e '" + (out / "stages").string() +
+      "' ]; do sleep 0.05; done; kill -TERM $pid; wait $pid; echo \"status $?\" )");
+  INFO(run.output);
+  CHECK_THAT(run.output, Catch::Contains("stopped by SIGTERM") && Catch::Contains("status 143"));
+  CHECK_FALSE(fs::exists(out / ".gamecomic.lock"));
+  CHECK_FALSE(fs::exists(out / ".incoming"));
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    INFO(entry.path().string());
+    CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
+  }
+}
