@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "core/hash.h"
+
 namespace gamecomic {
 
 std::optional<double> parseFiniteNumber(std::string_view text) {
@@ -177,6 +179,53 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
   return out;
 }
 
+std::string urlPath(std::string_view path) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char c : path) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool alphanumeric =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (alphanumeric || c == '-' || c == '.' || c == '_' || c == '~' || c == '/') {
+      out += c;
+    } else {
+      out += '%';
+      out += kHex[byte >> 4];
+      out += kHex[byte & 15];
+    }
+  }
+  return out;
+}
+
+std::string asciiLower(std::string_view text) {
+  std::string lower(text);
+  for (char& c : lower) {
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  }
+  return lower;
+}
+
+std::string percentDecoded(std::string_view text) {
+  auto hexValue = [](char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  std::string out;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const int high = i + 2 < text.size() && text[i] == '%' ? hexValue(text[i + 1]) : -1;
+    const int low = high >= 0 ? hexValue(text[i + 2]) : -1;
+    if (low < 0) {
+      out += text[i];
+      continue;
+    }
+    out += static_cast<char>(high * 16 + low);
+    i += 2;
+  }
+  return out;
+}
+
 std::string terminalSafe(std::string_view text) {
   static const char kHex[] = "0123456789ABCDEF";
   std::string out;
@@ -205,7 +254,13 @@ std::string terminalSafe(std::string_view text) {
 
 std::string fileNameFor(std::string_view id) {
   static const char kHex[] = "0123456789ABCDEF";
+  // A longer name is cut (never inside an escape) and the id's digest put after it, so that
+  // every name made from it (a book's "-lod4", a batch's ".NAME.partial", a lock) stays well
+  // within the 255 bytes file systems take, and within a book id's 100 characters.
+  constexpr size_t kMaxName = 80;
+  constexpr size_t kKept = kMaxName - 17;  // "-" and 16 hex digits
   std::string name;
+  size_t kept = 0;  // the length of the name at the last whole character within kKept
   for (const char c : id) {
     const auto byte = static_cast<unsigned char>(c);
     if ((byte >= 'a' && byte <= 'z') || (byte >= 'A' && byte <= 'Z') ||
@@ -216,7 +271,9 @@ std::string fileNameFor(std::string_view id) {
       name += kHex[byte >> 4];
       name += kHex[byte & 0xF];
     }
+    if (name.size() <= kKept) kept = name.size();
   }
+  if (name.size() > kMaxName) name = name.substr(0, kept) + "-" + ContentHash().add(id).hex();
   return name.empty() ? "_" : name;
 }
 

@@ -11,10 +11,13 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
+#include <regex>
+#include <set>
 #include <thread>
 
 #include "artifacts/camera.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/hash.h"
 #include "core/text.h"
 #include "lettering/panel_entities.h"
@@ -118,9 +121,6 @@ std::string pictureBase(size_t scene, size_t frame, int copy = 0) {
                      copy ? fmt::format("-{}", copy) : std::string());
 }
 
-// The most pictures after a frame's first that go on with its words.
-constexpr int kMostCopies = 8;
-
 // The picture that goes on with words the one before could not hold: from the same eye (nothing
 // new comes in the way), closer on who speaks them, or on whom they are said to where the
 // speaker is out of the first picture, or on the subject; so that no picture is shown twice in a
@@ -208,6 +208,52 @@ Camera coverView(Camera camera) {
 }
 
 constexpr const char* kCoverBase = "cover";
+
+// A frame's picture (named base) rendered; a view the renderer cannot draw is an input error
+// naming the picture, its tick and the directing script.
+std::shared_ptr<FrameBuffers> renderFrame(ViewRenderer& views,
+                                          const director::DirectingScript& script,
+                                          const director::FrameDirective& frame,
+                                          const std::string& base, const Camera& camera, int hidden,
+                                          const FrameRequest& request) {
+  try {
+    return std::make_shared<FrameBuffers>(views.render(camera, frame.tick, hidden, request));
+  } catch (const ViewTooCrowded& crowded) {
+    throw InputError({script.source.empty() ? "the directing script" : script.source, 0},
+                     "frame " + base + " (tick " + std::to_string(frame.tick) +
+                         ") cannot be drawn: " + crowded.what());
+  }
+}
+
+// Whether a file name is one of the pictures this stage writes: s01-f001.png (s01-f001-1.png
+// for words that go on, cover.png for the cover), its .ids.png mask, its prints s01-f001@2x.png
+// and s01-f001@2x-1300x980.png.
+bool isPictureName(const std::string& name) {
+  static const std::regex picture(
+      R"((s[0-9]{2,}-f[0-9]{3,}(-[0-9]+)?|cover)(\.ids|@[0-9.]+x(-[0-9]+x[0-9]+)?)?\.png)");
+  return std::regex_match(name, picture);
+}
+
+// The set's panels.xml written, and the pictures of an earlier run in outputDir that the set
+// does not name removed, so the folder holds what panels.xml says and no more. Files of other
+// names are left alone.
+void finishPanelsFolder(const PanelSet& set, const std::filesystem::path& outputDir) {
+  writePanelSet(set, outputDir / "panels.xml");
+  std::set<std::string> named;
+  auto name = [&](const Panel& panel) {
+    named.insert(panel.image);
+    named.insert(panel.mask);
+    for (const PanelPrint& print : panel.prints) named.insert(print.image);
+  };
+  for (const Panel& panel : set.panels) name(panel);
+  if (set.cover) name(*set.cover);
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(outputDir, error)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file(error) && isPictureName(name) && !named.count(name))
+      std::filesystem::remove(entry.path(), error);
+  }
+}
 
 std::string encodePng(const cv::Mat& image) {
   std::vector<uint8_t> bytes;
@@ -469,8 +515,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     }
     FrameRequest magnified = request;
     magnified.spriteMagnify = spriteMagnifyFor(view, frame, session, state, request.height);
-    auto buffers =
-        std::make_shared<FrameBuffers>(views.render(view, frame.tick, hidden, magnified));
+    auto buffers = renderFrame(views, script, frame, base, view, hidden, magnified);
     lettering::PanelForeground foreground = lettering::findPanelForeground(*buffers, entityIds);
     if (cache) {
       std::lock_guard lock(cache->data_->mutex);
@@ -527,6 +572,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         panel.mask = base + ".ids.png";
         lettering::LetteredPanel lettered = letterer.letterPanel(
             {config.width, config.height, foreground.mask, foreground.entities}, utterances);
+        const bool placedNothing = lettered.balloons.empty();
         panel.balloons = std::move(lettered.balloons);
         for (Balloon& balloon : panel.balloons) {
           const int speaker = session.findEntity(balloon.speaker);
@@ -535,10 +581,11 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         }
         set.panels.push_back(std::move(panel));
         utterances = std::move(lettered.carriedOver);
-        // The next frame of the scene may be the equivalent frame that goes on with the words.
+        // The next frame of the scene may be the equivalent frame that goes on with the words;
+        // else as many equivalent frames as the words need, while each takes some.
         const bool nextContinues =
             f + 1 < sceneDirective.frames.size() && sceneDirective.frames[f + 1].continued;
-        if (utterances.empty() || nextContinues || copy >= kMostCopies) break;
+        if (utterances.empty() || nextContinues || placedNothing) break;
       }
       carried = std::move(utterances);
       if (progress) progress(++done, total);
@@ -566,7 +613,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     set.cover = std::move(cover);
   }
   workers.finish();
-  writePanelSet(set, outputDir / "panels.xml");
+  finishPanelsFolder(set, outputDir);
   return set;
 }
 
@@ -640,8 +687,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
     // Doom's sprites are pixel art: enlarged, their texels would print as hard blocks.
     request.spriteMagnify =
         spriteMagnifyFor(camera, frame, session, state, static_cast<double>(print.height));
-    auto buffers =
-        std::make_shared<FrameBuffers>(views.render(camera, frame.tick, seen.hidden, request));
+    auto buffers = renderFrame(views, script, frame, base, camera, seen.hidden, request);
     // The colours are clustered and the strokes found at the working size of the panel's own
     // picture: the print is the same drawing, its ink lines and edges drawn finer.
     stylize::StylizeOptions options = stylizeOptions;
@@ -661,7 +707,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const auto& frames = script.scenes[s].frames;
     for (size_t f = 0; f < frames.size(); ++f) {
-      for (int copy = 0; copy <= kMostCopies; ++copy) {
+      for (int copy = 0;; ++copy) {
         const bool written =
             addPrint(pictureBase(s, f, copy), frames[f], [&](const Camera& camera) {
               if (!copy) return camera;
@@ -688,7 +734,7 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
   };
   for (Panel& panel : set.panels) printsOf(panel);
   if (set.cover) printsOf(*set.cover);
-  writePanelSet(set, outputDir / "panels.xml");
+  finishPanelsFolder(set, outputDir);
 }
 
 }  // namespace gamecomic::panels

@@ -58,6 +58,14 @@ std::map<std::string, std::string> filesUnder(const fs::path& folder) {
   return files;
 }
 
+// The error of the one session of a manifest that a batch into `output` fails.
+std::string failureOf(const Manifest& manifest, const fs::path& output) {
+  const BatchSummary summary = runBatch(manifest, optionsFor(output));
+  REQUIRE(summary.sessions.size() == 1);
+  CHECK(summary.sessions[0].status == Status::kFailed);
+  return summary.sessions[0].error;
+}
+
 }  // namespace
 
 TEST_CASE("a bad log fails its own session and the others are made") {
@@ -136,6 +144,38 @@ TEST_CASE("a session another run is making is left to it") {
   CHECK_FALSE(fs::exists(dir / "out/held"));
 }
 
+TEST_CASE("a log kept inside its session's folder is refused, named, and kept") {
+  const fs::path dir = testing::scratchDir("batch-input-inside");
+  Manifest manifest = manifestOf(dir, {"s1"});
+  fs::create_directories(dir / "out/s1");
+  fs::rename(dir / "logs/s1.xml", dir / "out/s1/s1.xml");
+  manifest.sessions[0].log = dir / "out/s1/s1.xml";
+  CHECK_THAT(failureOf(manifest, dir / "out"),
+             Catch::Contains("s1.xml: the session log lies inside") &&
+                 Catch::Contains("which this run replaces whole"));
+  CHECK(fs::exists(dir / "out/s1/s1.xml"));
+}
+
+TEST_CASE("a session's folder that batch did not make is kept and its session refused") {
+  const fs::path dir = testing::scratchDir("batch-not-ours");
+  const Manifest manifest = manifestOf(dir, {"s1"});
+  fs::create_directories(dir / "out/s1");
+  std::ofstream(dir / "out/s1/notes.txt") << "my notes";
+  CHECK_THAT(failureOf(manifest, dir / "out"),
+             Catch::Contains("s1: was not made by gamecomic batch"));
+  CHECK(readWholeFile(dir / "out/s1/notes.txt") == "my notes");
+}
+
+TEST_CASE("a session's lock planted as a link is refused and the file it names kept") {
+  const fs::path dir = testing::scratchDir("batch-lock-link");
+  const Manifest manifest = manifestOf(dir, {"s1"});
+  std::ofstream(dir / "victim") << "kept";
+  fs::create_directories(dir / "out/.locks");
+  fs::create_symlink("../../victim", dir / "out/.locks/s1.lock");
+  CHECK_THAT(failureOf(manifest, dir / "out"), Catch::Contains("s1.lock: is a symbolic link"));
+  CHECK(readWholeFile(dir / "victim") == "kept");
+}
+
 TEST_CASE("the library lists every session of every shard and links only to what exists") {
   const fs::path dir = testing::scratchDir("batch-library");
   const Manifest manifest = manifestOf(dir, {"alpha", "beta", "gamma"});
@@ -160,6 +200,13 @@ TEST_CASE("the library lists every session of every shard and links only to what
     CHECK(fs::exists(dir / "out" / (*it)[1].str()));
   }
   CHECK(links >= 9);
+  // A folder named like a script is a relative link, percent-encoded.
+  fs::rename(dir / "out/alpha", dir / "out/javascript:document.title='x';0");
+  writeLibrary(dir / "out");
+  const std::string scripted = readWholeFile(dir / "out/index.html");
+  CHECK_THAT(scripted, !Catch::Contains("href=\"javascript:"));
+  CHECK_THAT(scripted,
+             Catch::Contains("href=\"javascript%3Adocument.title%3D%27x%27%3B0/index.html\""));
   // A session's own folder is not a library.
   CHECK_THROWS_AS(writeLibrary(dir / "out/alpha"), UsageError);
 }

@@ -240,6 +240,11 @@ TEST_CASE(
   CHECK_THAT(whole.output, Catch::Contains("1 of 2 sessions of shard 1/1 have no books yet"));
   CHECK(runProgram(batch + " --shard 3/2").status == 2);
   CHECK(runProgram(batch + " --shard 1/2 --shards 3").status == 2);
+  // An empty shard or no shards at all is a mistake, not the whole batch.
+  CHECK_THAT(runProgram(batch + " --shard ''").output, Catch::Contains("--shard: '' is not I/N"));
+  const auto none = runProgram(batch + " --shards 0");
+  CHECK(none.status == 2);
+  CHECK_THAT(none.output, Catch::Contains("--shards: 0 shards make no sense"));
   const auto library = runProgram("gallery '" + (dir / "out").string() + "'");
   CHECK(library.status == 0);
   CHECK_THAT(library.output, Catch::Contains("1 session, 1 book:"));
@@ -257,5 +262,25 @@ TEST_CASE("numbers on the command line are range-checked: no nan, no negative co
     INFO(arguments);
     const auto result = runProgram(arguments);
     CHECK(result.status == 2);
+  }
+}
+
+TEST_CASE("a book stopped by SIGTERM leaves no lock, no temporary file, no folder being made") {
+  namespace fs = std::filesystem;
+  const fs::path dir = gamecomic::testing::scratchDir("cli-sigterm");
+  const fs::path out = dir / "out";
+  // SIGTERM once the run has begun writing its stages, then its exit status.
+  const auto run = gamecomic::testing::runCommand(
+      "( '" + gamecomic::testing::program().string() + "' book '" +
+      (sourceDir() / "samples/logs/courtyard.xml").string() + "' --lod 1,2,3,4 -o '" +
+      out.string() + "' & pid=$!; while [ ! -e '" + (out / "stages").string() +
+      "' ]; do sleep 0.05; done; kill -TERM $pid; wait $pid; echo \"status $?\" )");
+  INFO(run.output);
+  CHECK_THAT(run.output, Catch::Contains("stopped by SIGTERM") && Catch::Contains("status 143"));
+  CHECK_FALSE(fs::exists(out / ".gamecomic.lock"));
+  CHECK_FALSE(fs::exists(out / ".incoming"));
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    INFO(entry.path().string());
+    CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
   }
 }

@@ -182,6 +182,48 @@ TEST_CASE("words that do not fit one frame go on in closer pictures after it, ne
         set.panels[1].width / 4.0);
 }
 
+TEST_CASE("the longest line a log may hold keeps every word, in as many frames as it needs") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective frame = frameAt(0, "green");
+  std::string speech;
+  for (int i = 0; speech.size() < 1'990; ++i) speech += "word" + std::to_string(i) + " ";
+  frame.balloons = {{"green", "", speech, director::BalloonKind::kSpeech}};
+  PanelsConfig config = smallPanels();
+  config.width = 200;
+  config.height = 150;
+  const PanelSet set = makePanels(scriptOf({frame}), session, views, config,
+                                  testing::scratchDir("panels-every-word"));
+  std::string told;
+  for (const Panel& panel : set.panels) {
+    for (const Balloon& balloon : panel.balloons) told += balloon.text + " ";
+  }
+  CHECK(set.panels.size() > 9);
+  for (const char* word : {"word0 ", "word100 ", "word200 "})
+    CHECK_THAT(told, Catch::Contains(word));
+  const std::string last = speech.substr(speech.rfind(' ', speech.size() - 2) + 1);
+  CHECK_THAT(told, Catch::Contains(last));
+}
+
+TEST_CASE("pictures an earlier run left in the panels folder are removed, other files kept") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  const fs::path dir = testing::scratchDir("panels-stale");
+  fs::create_directories(dir);
+  for (const char* name : {"s01-f009.png", "s01-f009.ids.png", "s01-f001@2x.png", "notes.png"})
+    writeFileAtomically(dir / name, "old");
+  const PanelSet set =
+      makePanels(scriptOf({frameAt(0, "green")}), session, views, smallPanels(), dir);
+  REQUIRE(set.panels.size() == 1);
+  CHECK(fs::exists(dir / set.panels[0].image));
+  CHECK(fs::exists(dir / set.panels[0].mask));
+  for (const char* name : {"s01-f009.png", "s01-f009.ids.png", "s01-f001@2x.png"}) {
+    INFO(name);
+    CHECK_FALSE(fs::exists(dir / name));
+  }
+  CHECK(fs::exists(dir / "notes.png"));
+}
+
 TEST_CASE("a frame two books need is rendered once and both get the same picture") {
   const Session session = twoOfThem();
   testing::SyntheticViews views(session);

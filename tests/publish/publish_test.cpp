@@ -8,6 +8,9 @@
 #include <catch2/catch.hpp>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -781,19 +784,71 @@ TEST_CASE("text from the log stays inert in the HTML, the SVG and the PDF metada
             .status == 0);
 }
 
-TEST_CASE("a missing panel image is an input error naming the file") {
-  const auto root = testing::scratchDir("publish-missing");
+// Publishes a six-panel book whose third image is changed by `plant` first.
+void publishPlanted(const std::filesystem::path& root,
+                    const std::function<void(const std::filesystem::path&)>& plant) {
   const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6});
-  std::filesystem::remove(root / "panels" / "p0003.png");
+  plant(root / "panels" / "p0003.png");
   const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
   const Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
   publish::PublishOptions options;
   options.outDir = root / "out";
   options.bookId = "book";
   options.templatesDir = kTemplates;
-  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
-                                         publish::readPublishStyle(sheet), options),
-                    Catch::Contains("p0003.png"));
+  publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+}
+
+TEST_CASE("letters of size 0pt are refused at the size, not blamed on min-size") {
+  auto errorOf = [](const std::string& lettering) {
+    try {
+      publish::readPublishStyle(
+          StyleSheet::parse("[lettering]\n" + lettering, "mine.toml", {kStyles}));
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(errorOf("size = \"0pt\"\n"),
+             Catch::StartsWith("mine.toml:2: 'lettering.size': letters of 0pt cannot be read"));
+  CHECK_THAT(errorOf("size = \"6pt\"\nmin-size = \"7pt\"\n"),
+             Catch::Contains("'lettering.min-size': 7pt is larger than size (6pt)"));
+}
+
+TEST_CASE("a SOURCE_DATE_EPOCH past the year 9999 is refused, not written as a bad date") {
+  ::setenv("SOURCE_DATE_EPOCH", "253402300800", 1);
+  CHECK_THROWS_WITH(publish::sourceDateEpoch(), Catch::Contains("after the year 9999"));
+  ::setenv("SOURCE_DATE_EPOCH", "253402300799", 1);
+  CHECK(publish::sourceDateEpoch() == 253402300799);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+TEST_CASE("a missing panel image is an input error naming the file") {
+  const auto root = testing::scratchDir("publish-missing");
+  auto plant = [](const std::filesystem::path& image) { std::filesystem::remove(image); };
+  CHECK_THROWS_WITH(publishPlanted(root, plant), Catch::Contains("p0003.png"));
+}
+
+TEST_CASE("a panel image whose header claims 16384x16384 is refused before it is decoded") {
+  const auto root = testing::scratchDir("publish-huge");
+  auto plant = [](const std::filesystem::path& image) {
+    // The signature and an IHDR of 16384 x 16384 RGBA, and no pixels.
+    const std::string header("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x40\0\0\0\x40\0\x08\x06\0\0\0",
+                             29);
+    std::ofstream(image, std::ios::binary) << header << std::string(4, '\0');
+  };
+  CHECK_THROWS_WITH(publishPlanted(root, plant),
+                    Catch::Contains("'p0003.png' is 16384x16384, panels.xml says 800x600"));
+}
+
+TEST_CASE("a panel image linked from outside the panels folder is refused") {
+  const auto root = testing::scratchDir("publish-linked");
+  auto plant = [&](const std::filesystem::path& image) {
+    std::filesystem::copy_file(image, root / "outside.png");
+    std::filesystem::remove(image);
+    std::filesystem::create_symlink(root / "outside.png", image);
+  };
+  CHECK_THROWS_WITH(publishPlanted(root, plant),
+                    Catch::Contains("p0003.png: is a symbolic link, and none is followed inside"));
 }
 
 TEST_CASE("a font family that is not installed is a warning naming it") {
@@ -853,6 +908,24 @@ TEST_CASE("gamecomic layout and publish make a book from panels.xml") {
   CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.cbz"));
   CHECK(std::filesystem::exists(root / "out" / "index.html"));
   CHECK(!std::filesystem::exists(root / "out" / "green-lod2" / "svg"));
+
+  // Published again over an older book of more pages: none of its pages is left.
+  std::ofstream(root / "out" / "green-lod2" / "reader" / "0099.html") << "an older page";
+  REQUIRE(testing::runProgram("publish " + quoted(root / "book" / "book.xml") +
+                              " --formats pdf,html,cbz -o " + quoted(root / "out"))
+              .status == 0);
+  CHECK(std::filesystem::exists(root / "out" / "green-lod2" / "green-lod2.pdf"));
+  CHECK_FALSE(std::filesystem::exists(root / "out" / "green-lod2" / "reader" / "0099.html"));
+  CHECK_FALSE(std::filesystem::exists(root / "out" / ".incoming"));
+
+  // A folder of the book's name that publish did not make is kept, and nothing is published.
+  std::filesystem::create_directories(root / "mine" / "green-lod2");
+  std::ofstream(root / "mine" / "green-lod2" / "notes.txt") << "my notes";
+  const auto refused = testing::runProgram("publish " + quoted(root / "book" / "book.xml") +
+                                           " --formats pdf -o " + quoted(root / "mine"));
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Catch::Contains("green-lod2: holds no book that publish made"));
+  CHECK(readWholeFile(root / "mine" / "green-lod2" / "notes.txt") == "my notes");
 }
 
 TEST_CASE("gamecomic layout with a misspelt style key exits 1 naming the file and line") {
