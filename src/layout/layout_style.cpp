@@ -46,7 +46,11 @@ std::vector<std::string> words(const std::string& text) {
   return out;
 }
 
-double readLength(StrictTable& table, const std::string& key, double fallback) {
+// The most bleed or slug a page takes: printers trim a few millimetres, and book.xml's reader
+// refuses more than ten inches.
+constexpr double kMaxTrimmedPoints = 72;
+
+double readLength(StrictTable& table, const std::string& key, double fallback, double max = 1e9) {
   if (!table.has(key)) {
     table.string(key, "");
     return fallback;
@@ -55,6 +59,10 @@ double readLength(StrictTable& table, const std::string& key, double fallback) {
   double points = 0;
   if (!parseLength(text, points) || points < 0) {
     table.fail(key, "'" + text + "' is not a length such as 0.125in, 3mm or 9pt");
+  }
+  if (points > max) {
+    table.fail(
+        key, "'" + text + "' is more than a page takes (" + formatNumber(max / 72) + "in at most)");
   }
   return points;
 }
@@ -103,7 +111,7 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
 
   StrictTable page = sheet.section("page");
   readSize(page, geometry);
-  geometry.bleed = readLength(page, "bleed", 9);
+  geometry.bleed = readLength(page, "bleed", 9, kMaxTrimmedPoints);
   // CSS margin shorthand: one to four lengths, top right bottom left.
   const std::string marginText = page.string("margin", "0.375in");
   std::vector<double> margin;
@@ -125,7 +133,7 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   }
   const std::string marks = page.choice("marks", "none", {"none", "crop"});
   geometry.cropMarks = marks == "crop";
-  geometry.slug = geometry.cropMarks ? readLength(page, "slug", 18) : 0;
+  geometry.slug = geometry.cropMarks ? readLength(page, "slug", 18, kMaxTrimmedPoints) : 0;
   if (!geometry.cropMarks) page.string("slug", "");
   geometry.rightToLeft = page.choice("direction", "ltr", {"ltr", "rtl"}) == "rtl";
   geometry.grayscale = page.choice("color", "color", {"color", "gray"}) == "gray";

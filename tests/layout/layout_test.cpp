@@ -523,6 +523,18 @@ TEST_CASE("a bad length in a style sheet names the key and its line") {
   CHECK_THROWS_WITH(layout::readLayoutStyle(sheet), Catch::Contains("mine.toml:3: 'page.bleed'"));
 }
 
+TEST_CASE("a bleed or slug larger than a page takes is refused at its line") {
+  const StyleSheet bleed =
+      StyleSheet::parse("[page]\nsize = \"A4\"\nbleed = \"100in\"\n", "mine.toml", {kStyles});
+  CHECK_THROWS_WITH(
+      layout::readLayoutStyle(bleed),
+      Catch::StartsWith("mine.toml:3: 'page.bleed': '100in' is more than a page takes "
+                        "(1in at most)"));
+  const StyleSheet slug = StyleSheet::parse(
+      "[page]\nsize = \"A4\"\nmarks = \"crop\"\nslug = \"2in\"\n", "mine.toml", {kStyles});
+  CHECK_THROWS_WITH(layout::readLayoutStyle(slug), Catch::Contains("mine.toml:4: 'page.slug'"));
+}
+
 TEST_CASE("style sheets that extend each other in a circle are refused") {
   const auto dir = testing::scratchDir("style-cycle");
   writeFileAtomically(dir / "a.toml", "extends = \"b.toml\"\n");
