@@ -1,6 +1,5 @@
 // The director on hand-made stories: idioms, exposition, time order, levels of detail.
 #include "director/director.h"
-#include "director/fights.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -10,6 +9,7 @@
 #include <tuple>
 
 #include "director/directing_io.h"
+#include "director/fights.h"
 #include "director/idioms.h"
 #include "director/story_fixture.h"
 #include "director/wording.h"
