@@ -134,8 +134,15 @@ Camera closerView(const Camera& camera, const director::FrameDirective& frame,
     subjects.push_back(frame.balloons.front().addressee);
   }
   subjects.push_back(frame.main);
+  // Closer at each copy, kZoomSteps steps; a line that takes more starts closing in again (so
+  // two pictures in a row never match), on the next of the subjects seen.
+  constexpr int kZoomSteps = 5;
+  const int step = (copy - 1) % kZoomSteps + 1;
+  const size_t round = static_cast<size_t>((copy - 1) / kZoomSteps);
+  std::rotate(subjects.begin(), subjects.begin() + static_cast<long>(round % subjects.size()),
+              subjects.end());
   Camera closer = camera;
-  closer.verticalFov = std::max(3.0, camera.verticalFov / (1 + 0.6 * copy));
+  closer.verticalFov = std::max(3.0, camera.verticalFov / (1 + 0.6 * step));
   for (const std::string& id : subjects) {
     const auto found = std::find_if(seen.begin(), seen.end(),
                                     [&](const PanelEntity& entity) { return entity.id == id; });

@@ -168,13 +168,16 @@ TEST_CASE("words that do not fit one frame go on in closer pictures after it, ne
   CHECK(set.panels[1].id == set.panels[0].id + "-1");
   CHECK(set.panels[1].image == set.panels[0].id + "-1.png");  // a picture of its own
   REQUIRE(views.calls().size() == set.panels.size() + 1);     // and the cover
-  // Each from the same eye, closer than the one before, on the speaker.
+  // Each from the same eye, never the picture before; the first after the frame closer on the
+  // speaker.
   for (size_t i = 1; i < set.panels.size(); ++i) {
     const Camera& before = views.calls()[i - 1].camera;
     const Camera& camera = views.calls()[i].camera;
     CHECK(camera.position == before.position);
-    CHECK(camera.verticalFov < before.verticalFov);
+    CHECK((camera.verticalFov != before.verticalFov || camera.yaw != before.yaw ||
+           camera.pitch != before.pitch));
   }
+  CHECK(views.calls()[1].camera.verticalFov < views.calls()[0].camera.verticalFov);
   const auto green = std::find_if(set.panels[1].entities.begin(), set.panels[1].entities.end(),
                                   [](const PanelEntity& e) { return e.id == "green"; });
   REQUIRE(green != set.panels[1].entities.end());
