@@ -20,6 +20,9 @@
 
 namespace gamecomic {
 
+// The styles shipped in styles/, as a command's help lists them.
+inline constexpr const char* kShippedStyleList = "classic, a4, web, manga, pod";
+
 class StyleSheet {
  public:
   // nameOrPath: a file, or the name of a style in one of searchDirs ("classic" is

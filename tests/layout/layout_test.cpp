@@ -515,8 +515,18 @@ TEST_CASE("a panel image path that leaves the panels folder is refused") {
                     Catch::Contains("panels.xml:2: image '../../etc/passwd'"));
 }
 
-TEST_CASE("every shipped style sheet loads") {
-  for (const std::string name : {"classic", "a4", "web", "manga", "pod"}) {
+TEST_CASE("every shipped style sheet loads, and the commands' help lists each") {
+  std::vector<std::string> listed, shipped;
+  std::string list = kShippedStyleList;
+  for (size_t at = 0; at <= list.size();) {
+    const size_t comma = std::min(list.find(", ", at), list.size());
+    listed.push_back(list.substr(at, comma - at));
+    at = comma + 2;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(kStyles))
+    if (entry.path().extension() == ".toml") shipped.push_back(entry.path().stem().string());
+  CHECK_THAT(listed, Catch::Matchers::UnorderedEquals(shipped));
+  for (const std::string& name : listed) {
     INFO(name);
     const StyleSheet sheet = StyleSheet::load(name, {kStyles});
     CHECK(sheet.name() == name);
