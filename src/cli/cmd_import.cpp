@@ -9,6 +9,7 @@
 
 #include "artifacts/truth.h"
 #include "cli/commands.h"
+#include "cli/session_output.h"
 #include "core/atomic_file.h"
 #include "core/progress.h"
 #include "importer/demo.h"
@@ -52,13 +53,7 @@ void runImport(const ImportOptions& options) {
         bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
       });
   bar.finish();
-  result.session.world.wadSha1 = world::wadSha1(wad);
-  writeSession(result.session, log.stream());
-  if (truth)
-    truth->stream() << formatTruth(
-        truthOf(result.truth, result.session.tickrate, result.session.playerIds()));
-  log.commit();
-  if (truth) truth->commit();
+  commitSession(result.session, result.truth, wad, log, truth);
 
   const char* ending = result.ending == "exit"   ? "the level was finished"
                        : result.ending == "demo" ? "the demo ended"

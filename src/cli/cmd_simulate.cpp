@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/session_output.h"
 #include "core/atomic_file.h"
 #include "core/progress.h"
 #include "core/text.h"
@@ -76,13 +77,7 @@ void runSimulate(const SimulateOptions& options, CLI::App& command) {
         bar.update(static_cast<long>(done) * 1000 / std::max(1, total));
       });
   bar.finish();
-  result.session.world.wadSha1 = world::wadSha1(wad);
-  writeSession(result.session, log.stream());
-  if (truth)
-    truth->stream() << formatTruth(
-        truthOf(result.truth, result.session.tickrate, result.session.playerIds()));
-  log.commit();
-  if (truth) truth->commit();
+  commitSession(result.session, result.truth, wad, log, truth);
 }
 
 }  // namespace

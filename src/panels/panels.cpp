@@ -187,12 +187,9 @@ std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScr
   return best;
 }
 
-// The monster the cover shows falling, in title case ("Mancubus", "Baron of Hell"), when it is
-// one of the strong (400 health or more: a cacodemon and up); "" else.
-std::string coverFoe(const director::DirectingScript& script, const Session& session) {
-  const auto at = coverFrame(script, session);
-  if (!at) return "";
-  const director::FrameDirective& frame = script.scenes[at->first].frames[at->second];
+// The monster the cover's frame shows falling, in title case ("Mancubus", "Baron of Hell"), when it
+// is one of the strong (400 health or more: a cacodemon and up); "" else.
+std::string coverFoe(const director::FrameDirective& frame, const Session& session) {
   const int victim = session.findEntity(frame.main);
   if (frame.idiom != "firing" || director::isShot(frame) || victim < 0) return "";
   const Entity& entity = session.entities[static_cast<size_t>(victim)];
@@ -475,7 +472,9 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   // Plant"), or the strongest foe the cover shows falling ("Green and the Mancubus of the
   // Nukage Pool"); the level of detail is the cover's to say.
   const std::string place = placeWords(set.levelName, set.map);
-  const std::string foe = coverFoe(script, session);
+  const auto coverAt = coverFrame(script, session);
+  const std::string foe =
+      coverAt ? coverFoe(script.scenes[coverAt->first].frames[coverAt->second], session) : "";
   const std::string who = bidiIsolated(set.povName);
   set.title = !config.title.empty() ? config.title
               : !foe.empty()        ? fmt::format("{} and the {}{}", who, foe,
@@ -599,7 +598,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     }
   }
   // The cover's picture: the story's strongest moment, framed for the cover.
-  if (const auto at = coverFrame(script, session)) {
+  if (const auto& at = coverAt) {
     const director::FrameDirective& frame = script.scenes[at->first].frames[at->second];
     const auto [camera, hidden] = frameView(frame, session, replay, state);
     const lettering::PanelForeground foreground =
