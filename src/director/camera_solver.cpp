@@ -67,7 +67,6 @@ double boxShare(Shot shot) {
   }
   return 0;
 }
-constexpr double kMostZoom = 5;        // the narrowest field of view: Doom's divided by this
 constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
 
 // Where a point of the picture lands once the camera turns to aim and zooms k times.
@@ -329,8 +328,11 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         if (cut) score -= 30;
         // A subject that fills the picture (the camera pressed against it by a wall) leaves
         // no room for its words or its surroundings: farther is better, even from behind.
-        if (candidate.mainPixels > 4 * target)
-          score -= 40 * std::min(1.0, (candidate.mainPixels - 4 * target) / (0.5 * pixels));
+        // A shooter seen over its shoulder is big by design, whatever the shot's size.
+        const double crowded =
+            4 * (firing ? std::max(target, targetShare(Shot::kMedium) * pixels) : target);
+        if (candidate.mainPixels > crowded)
+          score -= 40 * std::min(1.0, (candidate.mainPixels - crowded) / (0.5 * pixels));
         if (!secondaries.empty())
           score += 20.0 * candidate.secondariesSeen / static_cast<double>(secondaries.size()) +
                    10 * std::min(1.0, candidate.secondaryPixels / target);
@@ -408,14 +410,24 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
   if (chosen.usable && main >= 0 && boxShare(shot) > 0) {
     // What must stay in the picture with the subject: the one it acts on (the target of a
-    // shot, the item picked up), not the one it speaks to (that is the reverse shot's) nor
-    // the killer of a victim shown falling (the frame before showed it striking).
-    const bool fall = (frame.idiom == "firing" && !isShot(frame)) || frame.idiom == "death";
-    frameTheShot(frame.tick, shot, main, shot != Shot::kCloseUp && !frame.frontView && !fall,
-                 chosen);
+    // shot, the item picked up), not the one it speaks to (that is the reverse
+    // shot's) nor the killer of a victim shown falling (the frame before showed it striking). The
+    // point of view's death blow keeps its attacker where the two are close enough.
+    const bool blow = frame.idiom == "death" && frame.transition == Transition::kSubject;
+    const bool fall =
+        (frame.idiom == "firing" && !isShot(frame)) || (frame.idiom == "death" && !blow);
+    const Keep keep = shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject
+                      : blow                                            ? Keep::kSecondaryIfRoom
+                                                                        : Keep::kSecondary;
+    frameTheShot(frame.tick, shot, main, keep, chosen);
   }
   solution.camera = chosen.camera;
-  CameraPose& pose = solution.pose;
+  solution.pose = poseOf(chosen);
+  return solution;
+}
+
+CameraPose CameraSolver::poseOf(const CandidateCamera& chosen) {
+  CameraPose pose;
   pose.x = rounded(chosen.camera.position.x, 100);
   pose.y = rounded(chosen.camera.position.y, 100);
   pose.z = rounded(chosen.camera.position.z, 100);
@@ -424,7 +436,38 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   pose.fov = rounded(chosen.camera.verticalFov, 1000);
   pose.mainPixels = chosen.mainPixels;
   pose.mainCut = chosen.mainCut;
-  return solution;
+  return pose;
+}
+
+CameraPose CameraSolver::fromTheSameEye(const FrameDirective& frame, const CameraPose& before) {
+  const int main = session_.findEntity(frame.main);
+  if (main < 0) return before;
+  CandidateCamera candidate;
+  candidate.camera.position = {before.x, before.y, before.z};
+  candidate.camera.yaw = before.yaw;
+  candidate.camera.pitch = before.pitch;
+  candidate.camera.verticalFov = before.fov;
+  candidate.usable = true;
+  const FrameRequest request = idRequest();
+  FrameBuffers buffers;
+  views_.renderInto(candidate.camera, frame.tick, -1, request, buffers);
+  const uint32_t id = static_cast<uint32_t>(main) + 1;
+  const double w = buffers.width, h = buffers.height;
+  for (int y = 0; y < buffers.height; ++y) {
+    for (int x = 0; x < buffers.width; ++x) {
+      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] != id) continue;
+      ++candidate.mainPixels;
+      candidate.mainCut = candidate.mainCut || x == 0 || y == 0 || x == buffers.width - 1 ||
+                          y == buffers.height - 1;
+      candidate.mainBox.add(x / w, y / h, 1 / w, 1 / h);
+    }
+  }
+  if (candidate.mainPixels == 0) return before;  // gone from that eye: the picture as it was
+  // A little closer at most: a falling body magnified until it fills its share again would be
+  // blocks of pixels, not a figure.
+  constexpr double kMomentZoom = 1.5;
+  frameTheShot(frame.tick, frame.shot, main, Keep::kSubject, candidate, kMomentZoom);
+  return poseOf(candidate);
 }
 
 FrameRequest CameraSolver::idRequest() const {
@@ -436,17 +479,17 @@ FrameRequest CameraSolver::idRequest() const {
   return request;
 }
 
-void CameraSolver::frameTheShot(int tick, Shot shot, int main, bool keepSecondary,
-                                CandidateCamera& chosen) {
+void CameraSolver::frameTheShot(int tick, Shot shot, int main, Keep keep, CandidateCamera& chosen,
+                                double mostZoom) {
   const ShareBox subject = chosen.mainBox;  // from the render that scored it
   if (subject.empty()) return;
   ShareBox kept = subject;
-  if (keepSecondary) kept.add(chosen.secondaryBox);
+  if (keep != Keep::kSubject) kept.add(chosen.secondaryBox);
   const bool close = shot == Shot::kCloseUp;
   // The narrowest view that keeps what must be seen inside the picture, up to the one whose
   // subject covers its share: a close-up keeps the head near the top, the others are centred.
-  double best = 1, bestX = 0.5, bestY = 0.5;
-  for (double k = 1; k <= kMostZoom; k *= 1.04) {
+  double best = 1, bestX = 0.5, bestY = 0.5, covered = 0;
+  for (double k = 1; k <= mostZoom; k *= 1.04) {
     const double aimX = (kept.x0 + kept.x1) / 2;
     const double aimY =
         close ? std::min((subject.y0 + subject.y1) / 2, subject.y0 + (0.5 - 2 * kFrameMargin) / k)
@@ -463,7 +506,12 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, bool keepSecondar
                          std::clamp(zoomed(subject.x0, aimX, k), 0.0, 1.0);
     const double height = std::clamp(zoomed(subject.y1, aimY, k), 0.0, 1.0) -
                           std::clamp(zoomed(subject.y0, aimY, k), 0.0, 1.0);
-    if (width * height >= boxShare(shot)) break;
+    covered = width * height;
+    if (covered >= boxShare(shot)) break;
+  }
+  if (keep == Keep::kSecondaryIfRoom && covered < boxShare(shot) / 2) {
+    frameTheShot(tick, shot, main, Keep::kSubject, chosen, mostZoom);
+    return;
   }
   if (best <= 1.0001) return;
   const FrameRequest request = idRequest();
@@ -498,11 +546,16 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
     memory.pov = script.pov;
     for (size_t i = 0; i < scene.frames.size(); ++i) {
       FrameDirective& frame = scene.frames[i];
-      // Text that goes on is shown in the same picture.
+      // Text that goes on is shown in the same picture; a moment after the one before (a fall,
+      // moment to moment) from the same eye, so that only time moves, closer if need be.
       const FrameDirective* before = i > 0 ? &scene.frames[i - 1] : nullptr;
+      const bool moment = before && before->camera && frame.transition == Transition::kMoment &&
+                          before->idiom == frame.idiom && before->main == frame.main;
       const bool sameView = before && before->camera && frame.continued;
       if (sameView) {
         frame.camera = scene.frames[i - 1].camera;
+      } else if (moment) {
+        frame.camera = solver.fromTheSameEye(frame, *before->camera);
       } else {
         const CameraSolution solution = solver.solve(frame, memory, FileLoc{script.source, 0});
         frame.camera = solution.pose;

@@ -110,6 +110,10 @@ class CameraSolver {
 
   // Throws InputError (at where) when the frame names an entity the session lacks.
   CameraSolution solve(const FrameDirective& frame, SceneMemory& memory, const FileLoc& where);
+  // The frame seen from the eye of the pose before it (a moment later: only time moves), turned
+  // and narrowed a little, never widened, toward its main entity's share again; the pose
+  // as it is when that eye no longer sees the main entity.
+  CameraPose fromTheSameEye(const FrameDirective& frame, const CameraPose& before);
 
   ViewRenderer& views() { return views_; }
   const Session& session() const { return session_; }
@@ -122,11 +126,20 @@ class CameraSolver {
   double distanceFor(Shot shot) const;
   // The request of the low-resolution id renders that score and frame the candidates.
   FrameRequest idRequest() const;
+  static CameraPose poseOf(const CandidateCamera& chosen);
   // Frames the chosen camera to the shot's size: from the same eye (so nothing new stands in
   // the way), it turns to the subject and narrows its field of view until the main entity's
   // box covers the shot's share of the picture, keeping the first secondary in the picture too
-  // when keepSecondary.
-  void frameTheShot(int tick, Shot shot, int main, bool keepSecondary, CandidateCamera& chosen);
+  // as keep says.
+  enum class Keep {
+    kSubject,          // the main entity alone
+    kSecondary,        // the first secondary too, however small that leaves the subject
+    kSecondaryIfRoom,  // the first secondary too, unless the subject would be half its size
+  };
+  // mostZoom: the most the field of view narrows (at most, Doom's divided by kMostZoom).
+  static constexpr double kMostZoom = 5;
+  void frameTheShot(int tick, Shot shot, int main, Keep keep, CandidateCamera& chosen,
+                    double mostZoom = kMostZoom);
   bool placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle, double distance,
                    double elevation, CandidateCamera& candidate) const;
 

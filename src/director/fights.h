@@ -24,10 +24,10 @@ struct ToldKill {
 };
 
 struct FightRules {
-  int runGap = 70;             // ticks between kills of one run
-  int reach = 35;              // ticks around a run's kills that are its fight
-  int mergeGap = 17;           // ticks between shots, or falls, told by one frame
-  int fallDelay = 13;          // ticks from a kill to the frame of its fall: the body nearly down
+  int runGap = 70;    // ticks between kills of one run
+  int reach = 35;     // ticks around a run's kills that are its fight
+  int mergeGap = 17;  // ticks between shots, or falls, told by one frame
+  int fallDelay = 6;  // ticks from a kill to its fall's frame: hit, going down, still a figure
   size_t victimsPerFrame = 3;  // most victims one fall frame shows
 };
 

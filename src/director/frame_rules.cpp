@@ -10,8 +10,9 @@ void varyShots(std::vector<FrameDirective>& frames) {
   for (size_t i = 1; i < frames.size(); ++i) {
     FrameDirective& frame = frames[i];
     const FrameDirective& before = frames[i - 1];
+    // The point of view's death is the scene's peak: its blow stays as close as it was asked.
     if (frame.continued || frame.transition == Transition::kMoment ||
-        frame.shot == Shot::kFirstPerson)
+        frame.shot == Shot::kFirstPerson || frame.idiom == "death")
       continue;
     if (frame.shot != before.shot || frame.main != before.main) continue;
     switch (frame.shot) {

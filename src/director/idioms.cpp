@@ -3,6 +3,8 @@
 
 #include <map>
 
+#include "world/things.h"
+
 namespace gamecomic::director {
 
 namespace {
@@ -34,8 +36,8 @@ std::vector<Idiom> makeIdioms() {
   death.kind = "die";
   death.pov = PovRole::kActor;
   death.form = IdiomForm::kMomentToMoment;
-  death.moments = 4;
-  death.span = 15;  // the fall: the blow, two frames going down, the body still
+  death.moments = 3;
+  death.span = 12;  // the fall: the blow, going down, nearly down (a later death: the blow, down)
   death.frames = {frame(kEvent, 0, kPov, kTarget, Shot::kMedium, Transition::kMoment,
                         LayoutHint::kSmall, "{actor} falls")};
   idioms.push_back(death);
@@ -200,6 +202,23 @@ std::string deathCryOf(const Session& session, int entity) {
   if (entity < 0) return deathCryFor("");
   const Entity& e = session.entities[static_cast<size_t>(entity)];
   return deathCryFor(e.entityClass == "player" ? "player" : e.kind);
+}
+
+int shotStreaks(const Session& session, int entity, const std::string& weapon) {
+  if (entity < 0) return 0;
+  static const std::map<std::string, int> streaks = {
+      {"pistol", 1},    {"chaingun", 2},    {"shotgun", 3},           {"super shotgun", 5},
+      {"zombieman", 1}, {"shotgun guy", 3}, {"heavy weapon dude", 2}, {"spider mastermind", 2},
+  };
+  const Entity& e = session.entities[static_cast<size_t>(entity)];
+  if (e.entityClass == "player") {
+    const auto found = streaks.find(weapon);
+    return found != streaks.end() ? found->second : 0;
+  }
+  const world::ThingKind* kind = world::thingKindNamed(e.kind);
+  if (!kind || kind->attack != world::AttackKind::kHitscan) return 0;  // the arch-vile's flame too
+  const auto found = streaks.find(e.kind);
+  return found != streaks.end() ? found->second : 0;
 }
 
 }  // namespace gamecomic::director

@@ -88,4 +88,9 @@ std::string deathCryFor(const std::string& kind);
 // The cry of an entity of the session: a player's, or its kind's.
 std::string deathCryOf(const Session& session, int entity);
 
+// How many streaks a shot of the entity leaves in its picture, for its lines of fire: a bullet
+// one, a chaingun's burst two, a shotgun's spread three, the super shotgun's five; 0 for a shot
+// the picture shows itself (a missile, a fireball, a fist, a claw). weapon: what a player holds.
+int shotStreaks(const Session& session, int entity, const std::string& weapon);
+
 }  // namespace gamecomic::director

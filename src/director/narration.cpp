@@ -65,7 +65,12 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
     if (found != killedBefore.end())
       pending.insert(pending.end(), found->second.begin(), found->second.end());
     const bool opens = frame.idiom == "exposition" || frame.idiom == "ending";
-    const bool can = opens || (isQuiet(frame) && (!said || i - lastSaid >= kNarrationGap));
+    // The point of view's death blow says them first, in its own caption: they come before
+    // it, and nothing of the fall after it may say them.
+    const bool blow = frame.idiom == "death" && frame.transition == Transition::kSubject;
+    const bool dying = frame.idiom == "death" && !blow;
+    const bool can =
+        opens || blow || (!dying && isQuiet(frame) && (!said || i - lastSaid >= kNarrationGap));
     if (pending.empty() || (!can && i + 1 < frames.size())) continue;
     const std::string names = entityNames(session, pending, true);
     const std::string sentence =
@@ -73,7 +78,20 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
         : frame.idiom == "exposition" ? "On the way, " + who + " downs " + names + "."
         : frame.idiom == "ending"     ? "Before the end, " + who + " downs " + names + "."
                                       : who + " also downs " + names + ".";
-    frame.narration = frame.narration.empty() ? sentence : frame.narration + " " + sentence;
+    if (blow && !frame.caption.empty()) {
+      // Short, the blow's words being the news: "Green downs an imp. The imp gets Green!";
+      // "After five more kills, the imp gets Green!".
+      std::string blowWords = frame.caption;
+      if (!blowWords.empty() && blowWords.rfind("The ", 0) == 0) blowWords[0] = 't';
+      static const char* const kCounts[] = {"", "one", "two", "three", "four", "five", "six"};
+      const size_t count = pending.size();
+      frame.caption = count <= 2
+                          ? who + " downs " + names + ". " + frame.caption
+                          : "After " +
+                                (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) +
+                                " more kills, " + blowWords;
+    } else
+      frame.narration = frame.narration.empty() ? sentence : frame.narration + " " + sentence;
     pending.clear();
     lastSaid = i;
     said = true;
@@ -86,7 +104,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
   for (const Occurrence& occurrence : occurrences) {
     if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
     // The first quiet frame after the fall is over (two seconds), before another death or the
-    // end.
+    // end (a shot's sound would be crowded out).
     FrameDirective* next = nullptr;
     bool over = false;
     for (SceneDirective& scene : script.scenes) {

@@ -168,8 +168,18 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
     crop.width = crop.height * aspect;
   }
 
+  // What must stay whole: the balloons and the subject.
   bool hasBalloons = false;
   double bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;
+  auto keepWhole = [&](const Rect& box) {
+    if (!hasBalloons) {
+      bx0 = box.x, by0 = box.y, bx1 = box.right(), by1 = box.bottom();
+      hasBalloons = true;
+    } else {
+      bx0 = std::min(bx0, box.x), by0 = std::min(by0, box.y);
+      bx1 = std::max(bx1, box.right()), by1 = std::max(by1, box.bottom());
+    }
+  };
   for (const auto& balloon : panel.balloons) {
     Rect box = balloon.box;
     if (balloon.tail) {  // the tail's tip is part of the balloon
@@ -178,16 +188,15 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
       const double y1 = std::max(box.bottom(), balloon.tail->y);
       box = Rect{x0, y0, x1 - x0, y1 - y0};
     }
-    if (!hasBalloons) {
-      bx0 = box.x, by0 = box.y, bx1 = box.right(), by1 = box.bottom();
-      hasBalloons = true;
-    } else {
-      bx0 = std::min(bx0, box.x), by0 = std::min(by0, box.y);
-      bx1 = std::max(bx1, box.right()), by1 = std::max(by1, box.bottom());
-    }
+    keepWhole(box);
   }
+  // A panel that cut off the one who acts would lose its action.
+  const auto main = std::find_if(panel.entities.begin(), panel.entities.end(),
+                                 [&](const PanelEntity& e) { return e.id == panel.mainEntity; });
+  if (!panel.mainEntity.empty() && main != panel.entities.end()) keepWhole(main->box);
   if (hasBalloons) {
-    // Balloons are never cut: widen the window (past the image if need be) to hold them.
+    // Balloons and the subject are never cut: widen the window (past the image if need be) to
+    // hold them.
     const double grow = std::max({1.0, (bx1 - bx0) / crop.width, (by1 - by0) / crop.height});
     crop.width *= grow;
     crop.height *= grow;

@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/text.h"
+#include "director/idioms.h"
 #include "lettering/panel_entities.h"
 #include "log/player_colors.h"
 #include "log/replay.h"
@@ -112,6 +113,81 @@ int spriteMagnifyFor(const Camera& camera, const director::FrameDirective& frame
   const double texel =
       height / 2 / (distance * std::tan(camera.verticalFov * std::acos(-1.0) / 360));
   return texel >= 3 ? 4 : texel >= 1.5 ? 2 : 1;
+}
+
+// Who fires at whom in a frame: the firing idiom's shot (its subject at the ones it aims at),
+// the point of view's death blow (its killer at it); nullopt for any other frame.
+struct ShotOf {
+  std::string shooter;
+  std::vector<std::string> targets;
+};
+std::optional<ShotOf> shotOf(const director::FrameDirective& frame) {
+  if (director::isShot(frame)) return ShotOf{frame.main, frame.secondary};
+  if (frame.idiom == "death" && frame.transition == director::Transition::kSubject &&
+      !frame.secondary.empty() && frame.secondary.front() != frame.main)
+    return ShotOf{frame.secondary.front(), {frame.main}};
+  return std::nullopt;
+}
+
+// The lines of fire of a shot frame (shotOf): from the shooter's gun to each one it aims at that
+// the picture shows, in shares of a picture width x height pixels taken with
+// camera (state holding the frame's tick); seen: the entities the picture shows. None for a
+// weapon whose shot the picture draws itself (a missile, a fist).
+std::vector<stylize::ActionLine> actionLinesOf(const director::FrameDirective& frame,
+                                               const Session& session,
+                                               const std::vector<EntityState>& state,
+                                               const Camera& camera, int width, int height,
+                                               const std::vector<PanelEntity>& seen) {
+  std::vector<stylize::ActionLine> lines;
+  const std::optional<ShotOf> shot = shotOf(frame);
+  const int shooter = shot ? session.findEntity(shot->shooter) : -1;
+  if (shooter < 0) return lines;
+  const EntityState& from = state[static_cast<size_t>(shooter)];
+  const int streaks = director::shotStreaks(session, shooter, from.weapon);
+  if (streaks == 0) return lines;
+  const bool firstPerson = frame.shot == director::Shot::kFirstPerson;
+  for (const std::string& id : shot->targets) {
+    const int victim = session.findEntity(id);
+    if (victim < 0) continue;
+    const EntityState& to = state[static_cast<size_t>(victim)];
+    stylize::ActionLine line;
+    line.streaks = streaks;
+    // The hit: the victim's chest as the picture shows it, else where it stands.
+    const auto shown = std::find_if(seen.begin(), seen.end(),
+                                    [&](const PanelEntity& entity) { return entity.id == id; });
+    if (shown != seen.end()) {
+      line.toX = (shown->box.x + shown->box.width / 2) / width;
+      line.toY = (shown->box.y + 0.4 * shown->box.height) / height;
+      line.burst = std::clamp(0.4 * shown->box.width * 1024 / width, 12.0, 24.0);
+    } else {
+      const auto hit = projectToPixel(camera, width, height, {to.x, to.y, to.z + 30});
+      if (!hit || hit->x < 0 || hit->y < 0 || hit->x > width || hit->y > height) continue;
+      line.toX = hit->x / width;
+      line.toY = hit->y / height;
+      line.burst = 12;
+    }
+    // The gun: out of the shooter's chest toward the victim (Doom fires from 32 units up), or
+    // below the picture's bottom edge when the picture is the shooter's eyes.
+    if (firstPerson && shot->shooter == frame.main) {
+      line.fromX = 0.5;
+      line.fromY = 1.05;
+    } else {
+      const glm::dvec2 toward = glm::dvec2(to.x - from.x, to.y - from.y);
+      const glm::dvec2 step =
+          glm::length(toward) > 1 ? glm::normalize(toward) * 16.0 : glm::dvec2(0, 0);
+      const auto gun =
+          projectToPixel(camera, width, height, {from.x + step.x, from.y + step.y, from.z + 34});
+      if (!gun) {
+        line.fromX = line.toX;  // the shooter behind the camera: the burst alone
+        line.fromY = line.toY;
+      } else {
+        line.fromX = gun->x / width;
+        line.fromY = gun->y / height;
+      }
+    }
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 // The name of a frame's picture (and panel): the copy-th that goes on with its words after the
@@ -449,6 +525,11 @@ uint64_t pictureKey(const director::FrameDirective& frame, const Camera& camera,
   hash.add(static_cast<uint64_t>(config.width)).add(static_cast<uint64_t>(config.height));
   hash.add(stylize::styleName(config.stylize.style))
       .add(static_cast<uint64_t>(config.stylize.seed));
+  // A shot's lines of fire are drawn into its picture.
+  if (const std::optional<ShotOf> shot = shotOf(frame)) {
+    hash.add(shot->shooter);
+    for (const std::string& id : shot->targets) hash.add(id);
+  }
   return hash.value();
 }
 
@@ -529,8 +610,11 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
       cache->data_->entries.try_emplace(key,
                                         PanelCache::Data::Entry{image, mask, foreground, call});
     }
-    workers.add([buffers, image, mask, &stylizeOptions] {
-      const cv::Mat picture = stylize::stylizePanel(*buffers, stylizeOptions);
+    stylize::StylizeOptions options = stylizeOptions;
+    options.actionLines = actionLinesOf(frame, session, state, view, config.width, config.height,
+                                        foreground.entities);
+    workers.add([buffers, image, mask, options = std::move(options)] {
+      const cv::Mat picture = stylize::stylizePanel(*buffers, options);
       writeFileAtomically(image, encodePng(picture));
       cv::Mat ids16;
       stylize::entityIds(*buffers).convertTo(ids16, CV_16U);
@@ -683,6 +767,23 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
     ++data.printsRendered;
     const FrameView seen = frameView(frame, session, replay, state);
     Camera camera = view(seen.camera);
+    // The lines of fire where the panel's picture has them, in the print's shares.
+    stylize::StylizeOptions options = stylizeOptions;
+    {
+      const Panel* panel = base == kCoverBase ? (set.cover ? &*set.cover : nullptr) : nullptr;
+      for (const Panel& p : set.panels) panel = p.id == base ? &p : panel;
+      options.actionLines =
+          actionLinesOf(frame, session, state, camera, config.width, config.height,
+                        panel ? panel->entities : std::vector<PanelEntity>{});
+      auto toPrint = [&](double& x, double& y) {
+        x = (x * config.width - print.x) * scale / print.width;
+        y = (y * config.height - print.y) * scale / print.height;
+      };
+      for (stylize::ActionLine& line : options.actionLines) {
+        toPrint(line.fromX, line.fromY);
+        toPrint(line.toX, line.toY);
+      }
+    }
     // The same centre and focal length in pixels, the field of view as far as it reaches.
     const double half = camera.verticalFov * std::acos(-1.0) / 360;
     camera.verticalFov =
@@ -696,7 +797,6 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
     auto buffers = renderFrame(views, script, frame, base, camera, seen.hidden, request);
     // The colours are clustered and the strokes found at the working size of the panel's own
     // picture: the print is the same drawing, its ink lines and edges drawn finer.
-    stylize::StylizeOptions options = stylizeOptions;
     options.workScale /= scale;
     options.panelWidth = config.width * scale;
     workers.add([buffers, image, options] {

@@ -1,5 +1,6 @@
 # stylize: the paper's cartoon and focus styles on the renderer's buffers (OpenCV).
 add_library(gc_stylize
+  action_lines.cpp
   ink.cpp
   lift.cpp
   stylize.cpp)

@@ -393,6 +393,8 @@ cv::Mat stylizePanel(const FrameBuffers& buffers, const StylizeOptions& options)
       }
     }
   }
+  drawActionLines(panel, options.actionLines, scale,
+                  cv::Scalar(inkColor[0], inkColor[1], inkColor[2]));
   return panel;
 }
 

@@ -16,9 +16,11 @@
 #include <map>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "artifacts/frame_buffers.h"
 #include "core/strict_toml.h"
+#include "stylize/action_lines.h"
 
 namespace gamecomic::stylize {
 
@@ -69,6 +71,8 @@ struct StylizeOptions {
   // value in the id buffer: the hue (degrees) of their colour. Their shades of it are drawn
   // vivid, so that a reader tells Green from Blue at a glance.
   std::map<uint32_t, double> characterHues;
+  // Not a style key: the picture's shots, drawn over it as lines of fire (action_lines.h).
+  std::vector<ActionLine> actionLines;
 };
 
 // Reads a style sheet's [stylize] table; every key optional, unknown keys left for the

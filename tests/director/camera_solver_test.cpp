@@ -226,5 +226,25 @@ TEST_CASE("solving a script gives every frame a camera and reuses it for text th
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 }
 
+TEST_CASE("the moments of a fall are seen from one eye, so that only time moves") {
+  Solver s;
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  scene.frames = {frameOf("green", Shot::kMedium, {"imp"}),
+                  frameOf("green", Shot::kMedium, {"imp"}),
+                  frameOf("green", Shot::kMedium, {"imp"})};
+  for (FrameDirective& frame : scene.frames) frame.idiom = "death";
+  scene.frames[0].transition = Transition::kSubject;
+  scene.frames[1].transition = Transition::kMoment;
+  scene.frames[2].transition = Transition::kMoment;
+  scene.frames[2].idiom = "firing";  // another idiom's frame: a view of its own
+  scene.frames[2].shot = Shot::kLong;
+  script.scenes = {scene};
+  solveCameras(script, s.solver);
+  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
+  CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
+}
+
 }  // namespace
 }  // namespace gamecomic::director

@@ -383,10 +383,10 @@ TEST_CASE("a finer level of detail tells every event a coarser one tells") {
   }
 }
 
-TEST_CASE("the point of view's death is told moment to moment") {
+TEST_CASE("the point of view's death is told moment to moment: the blow, then the fall") {
   const DirectingScript script = direct(busyStory(), 1);
   const auto death = framesOf(script, "death");
-  REQUIRE(death.size() == 4);
+  REQUIRE(death.size() == 3);
   const int step = death[1]->tick - death[0]->tick;
   CHECK(step > 0);
   for (size_t i = 1; i < death.size(); ++i) {

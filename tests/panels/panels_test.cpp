@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/atomic_file.h"
 #include "support/synthetic_log.h"
@@ -319,6 +320,48 @@ TEST_CASE("a picture placed larger is rendered again once, at the largest size a
   const PanelSet read = readPanelSet(second / "panels.xml");
   REQUIRE(read.panels[0].prints.size() == 1);
   CHECK(read.panels[0].prints[0].height == 510);
+}
+
+}  // namespace
+}  // namespace gamecomic::panels
+
+namespace gamecomic::panels {
+namespace {
+
+// Pixels of a picture in the tracer's yellow, the colour of a line of fire.
+int tracerPixels(const fs::path& image) {
+  const cv::Mat picture = cv::imread(image.string(), cv::IMREAD_COLOR);
+  int count = 0;
+  for (int y = 0; y < picture.rows; ++y)
+    for (int x = 0; x < picture.cols; ++x)
+      count += picture.at<cv::Vec3b>(y, x) == cv::Vec3b(170, 245, 255);
+  return count;
+}
+
+TEST_CASE("a shot's picture draws its line of fire from the gun to the one it hits") {
+  Session session = twoOfThem();
+  session.entities[0].initial.weapon = "shotgun";
+  testing::SyntheticViews views(session);
+  director::FrameDirective shot = frameAt(0, "green");
+  shot.idiom = "firing";
+  shot.transition = director::Transition::kSubject;
+  shot.secondary = {"imp"};
+  director::FrameDirective after = shot;
+  after.tick = 1;
+  after.transition = director::Transition::kAction;  // the outcome: no line
+  const fs::path dir = testing::scratchDir("panels-line-of-fire");
+  const PanelSet set = makePanels(scriptOf({shot, after}), session, views, smallPanels(), dir);
+  REQUIRE(set.panels.size() == 2);
+  CHECK(tracerPixels(dir / set.panels[0].image) > 100);
+  CHECK(tracerPixels(dir / set.panels[1].image) == 0);
+
+  SECTION("a fist's blow needs none: the picture shows it") {
+    session.entities[0].initial.weapon = "fist";
+    testing::SyntheticViews fists(session);
+    const fs::path other = testing::scratchDir("panels-line-of-fire-fist");
+    const PanelSet punched = makePanels(scriptOf({shot}), session, fists, smallPanels(), other);
+    CHECK(tracerPixels(other / punched.panels[0].image) == 0);
+  }
 }
 
 }  // namespace

@@ -272,3 +272,45 @@ TEST_CASE("every shipped style sheet's stylize section is read without a stray k
     CHECK_NOTHROW(table.finish());
   }
 }
+
+TEST_CASE("a shot is drawn as streaks from the gun to a burst where it hits") {
+  cv::Mat panel(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+  ActionLine line;
+  line.fromX = 0.1, line.fromY = 0.5, line.toX = 0.9, line.toY = 0.5;
+  drawActionLines(panel, {line}, 320 / 1024.0, cv::Scalar(24, 20, 22));
+  auto bright = [&](double x, double y) {
+    const cv::Vec3b p = panel.at<cv::Vec3b>(static_cast<int>(y * 240), static_cast<int>(x * 320));
+    return p[2] > 200 && p[1] > 150;  // the tracer's and the burst's yellows
+  };
+  CHECK(bright(0.5, 0.5));                                       // along the line
+  CHECK(bright(0.9, 0.5));                                       // the burst
+  CHECK_FALSE(bright(0.5, 0.3));                                 // the picture away from it
+  CHECK(panel.at<cv::Vec3b>(72, 160) == cv::Vec3b(90, 90, 90));  // untouched
+  CHECK(panel.at<cv::Vec3b>(120, 30) == cv::Vec3b(90, 90, 90));  // a gap at the gun, its flash
+
+  SECTION("a shotgun's spread is a fan of streaks, apart at the hit and together at the gun") {
+    cv::Mat spread(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+    line.streaks = 3;
+    line.burst = 6;
+    drawActionLines(spread, {line}, 1.0, cv::Scalar(24, 20, 22));
+    auto rowsLit = [&](int x) {
+      int runs = 0;
+      bool lit = false;
+      for (int y = 60; y < 180; ++y) {
+        const cv::Vec3b p = spread.at<cv::Vec3b>(y, x);
+        const bool now = p[2] > 200 && p[1] > 150;
+        runs += now && !lit;
+        lit = now;
+      }
+      return runs;
+    };
+    CHECK(rowsLit(250) == 3);  // three streaks near the hit
+    CHECK(rowsLit(70) == 1);   // one near the gun
+  }
+
+  SECTION("the same lines give the same pixels") {
+    cv::Mat again(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+    drawActionLines(again, {line}, 320 / 1024.0, cv::Scalar(24, 20, 22));
+    CHECK(samePixels(again, panel));
+  }
+}
