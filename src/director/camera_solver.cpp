@@ -546,16 +546,24 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
     memory.pov = script.pov;
     for (size_t i = 0; i < scene.frames.size(); ++i) {
       FrameDirective& frame = scene.frames[i];
-      // Text that goes on is shown in the same picture; a moment after the one before (a fall,
-      // moment to moment) from the same eye, so that only time moves, closer if need be.
+      // Text that goes on is shown in the same picture; a moment of a moment-to-moment run (a
+      // fall) from the eye of the run's first frame, so that only time moves, a little closer
+      // if need be. Another idiom's frame may come between (the killer's own fall).
       const FrameDirective* before = i > 0 ? &scene.frames[i - 1] : nullptr;
-      const bool moment = before && before->camera && frame.transition == Transition::kMoment &&
-                          before->idiom == frame.idiom && before->main == frame.main;
+      const FrameDirective* opening = nullptr;
+      for (size_t j = i; frame.transition == Transition::kMoment && j-- > 0;) {
+        const FrameDirective& earlier = scene.frames[j];
+        if (earlier.idiom != frame.idiom || earlier.main != frame.main) continue;
+        if (earlier.transition != Transition::kMoment) {
+          if (earlier.camera) opening = &earlier;
+          break;
+        }
+      }
       const bool sameView = before && before->camera && frame.continued;
       if (sameView) {
         frame.camera = scene.frames[i - 1].camera;
-      } else if (moment) {
-        frame.camera = solver.fromTheSameEye(frame, *before->camera);
+      } else if (opening) {
+        frame.camera = solver.fromTheSameEye(frame, *opening->camera);
       } else {
         const CameraSolution solution = solver.solve(frame, memory, FileLoc{script.source, 0});
         frame.camera = solution.pose;

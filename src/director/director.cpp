@@ -137,6 +137,7 @@ class StoryDirector {
     }
     nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
+    narrateTheStrongestFall(script, session_);
     narrateComebacks(script, session_, occurrences_, pov_);
     narrateKillsOffThePage(script, session_, occurrences_, pov_);
     return script;

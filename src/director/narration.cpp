@@ -114,8 +114,29 @@ void narrateComebacks(DirectingScript& script, const Session& session,
         if (!over && isQuiet(frame) && frame.narration.empty()) next = &frame;
       }
     }
-    if (next) next->narration = entityName(session, pov) + " is back in the fight.";
+    if (next) next->narration = entityName(session, pov) + " respawns.";
   }
+}
+
+void narrateTheStrongestFall(DirectingScript& script, const Session& session) {
+  constexpr int kStrong = 400;  // a cacodemon and up, as the cover's title counts them
+  FrameDirective* strongest = nullptr;
+  int most = kStrong - 1;
+  for (SceneDirective& scene : script.scenes) {
+    for (FrameDirective& frame : scene.frames) {
+      if (frame.idiom != "firing" || isShot(frame)) continue;
+      const int victim = session.findEntity(frame.main);
+      if (victim < 0) continue;
+      const Entity& entity = session.entities[static_cast<size_t>(victim)];
+      if (entity.entityClass != "monster" || entity.kind.empty() || entity.initial.health <= most)
+        continue;
+      most = entity.initial.health;
+      strongest = &frame;
+    }
+  }
+  if (!strongest || !strongest->caption.empty() || !strongest->balloons.empty()) return;
+  const Entity& foe = session.entities[static_cast<size_t>(session.findEntity(strongest->main))];
+  strongest->caption = "The " + foe.kind + " falls!";
 }
 
 }  // namespace gamecomic::director

@@ -23,8 +23,13 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
 
 // After each death of the point of view, the first frame with no words or sound of its own once
 // its fall is over (two seconds on), before another death or the ending, says it is back:
-// "Green is back in the fight."
+// "Green respawns."
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
+
+// The fall of the strongest monster the book shows going down (400 health or more: what the
+// cover's title names) is said where it happens, so the story pays off what its title promised:
+// "The hell knight falls!" on that frame, unless it has words of its own.
+void narrateTheStrongestFall(DirectingScript& script, const Session& session);
 
 }  // namespace gamecomic::director

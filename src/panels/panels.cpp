@@ -56,8 +56,13 @@ BalloonKind balloonKind(director::BalloonKind kind) {
 
 std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& frame) {
   std::vector<lettering::Utterance> utterances;
+  // The narrator's words read in the order they tell: the ending's tally and "THE END" last.
+  const bool ending = frame.idiom == "ending";
+  if (!frame.narration.empty() && ending)
+    utterances.push_back({BalloonKind::kCaption, "", frame.narration});
   if (!frame.caption.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.caption});
-  if (!frame.narration.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.narration});
+  if (!frame.narration.empty() && !ending)
+    utterances.push_back({BalloonKind::kCaption, "", frame.narration});
   for (const auto& balloon : frame.balloons) {
     utterances.push_back({balloonKind(balloon.kind), balloon.speaker, balloon.text});
   }

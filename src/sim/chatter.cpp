@@ -27,6 +27,7 @@ void scheduleTimedLines(Game& game) {
 
 void schedule(Game& game, PendingLine line) {
   if (line.speaker < 0) return;
+  game.said.insert(line.text);
   game.lines.push_back(std::move(line));
 }
 
@@ -35,8 +36,8 @@ void talk(Game& game, int speaker, int to, Situation situation, const std::strin
   if (game.tick < player.talkAfter) return;
   player.talkAfter = game.tick + kTalkCooldown;
   const std::string name = to >= 0 ? game.actors[to].name : "";
-  schedule(game, {game.tick + 1, speaker, to, lineFor(situation, game.rng, name, kind), situation,
-                  kind, false});
+  schedule(game, {game.tick + 1, speaker, to, lineFor(situation, game.rng, name, kind, game.said),
+                  situation, kind, false});
 }
 
 void sayLines(Game& game) {
@@ -55,7 +56,8 @@ void sayLines(Game& game) {
     game.beat(line.speaker, "conversation", b, line.text);
     speaker.player.talkAfter = std::max(speaker.player.talkAfter, game.tick + kReplyDelay);
     if (!line.reply && line.to >= 0 && game.actors[line.to].role == Role::kPlayer) {
-      const std::string reply = replyFor(line.situation, game.rng, speaker.name, line.kind);
+      const std::string reply =
+          replyFor(line.situation, game.rng, speaker.name, line.kind, game.said);
       if (!reply.empty()) {
         schedule(game, {game.tick + kReplyDelay + static_cast<int>(game.rng.uniformInt(0, 20)),
                         line.to, line.speaker, reply, line.situation, line.kind, true});

@@ -1,5 +1,6 @@
 #include "sim/dialogue.h"
 
+#include <set>
 #include <span>
 #include <vector>
 
@@ -15,16 +16,19 @@ const Lines& linesFor(Situation situation) {
   static const Lines greeting{
       {"There you are, {name}!", "Good to see you, {name}.", "{name}! Stick with me.",
        "About time, {name}. This place is crawling."},
-      {"Miss me?", "Right behind you.", "Let's clear this place out.", "Lead the way."}};
-  static const Lines warning{{"Watch out, {name}, {a kind}!", "{kind} ahead!",
-                              "Contact! There's {a kind}!", "Heads up, {name}, {kind} incoming!"},
-                             {"I see it!", "Cover me!", "On it!", "I've got your back."}};
+      {"Miss me?", "Right behind you.", "Let's clear this place out.", "Lead the way.",
+       "Together, then.", "I was starting to worry."}};
+  static const Lines warning{
+      {"Watch out, {name}, {a kind}!", "{kind} ahead!", "Contact! There's {a kind}!",
+       "Heads up, {name}, {kind} incoming!"},
+      {"I see it!", "Cover me!", "On it!", "I've got your back.", "Where?", "Leave it to me!"}};
   static const Lines taunt{
-      {"Got it!", "That's one less {kind}.", "Rest in pieces!", "Scratch one {kind}."},
-      {"Nice shot!", "Good one.", "Keep it up!"}};
+      {"Got it!", "That's one less {kind}.", "Rest in pieces!", "Scratch one {kind}.", "Stay down!",
+       "Next!", "Who's next?", "Down you go, {kind}!"},
+      {"Nice shot!", "Good one.", "Keep it up!", "Show-off.", "Not bad!", "Save some for me!"}};
   static const Lines hurt{
-      {"I need health, {name}!", "I'm hit bad!", "Cover me, I'm hurting!"},
-      {"Hang on, I'm coming!", "Find a medikit!", "Fall back, I'll hold them."}};
+      {"I need health, {name}!", "I'm hit bad!", "Cover me, I'm hurting!", "That one hurt!"},
+      {"Hang on, I'm coming!", "Find a medikit!", "Fall back, I'll hold them.", "Stay with me!"}};
   static const Lines newWeapon{
       {"Found {a kind}!", "{a kind}! Now we're talking.", "Look what I found: {a kind}."},
       {"Save some for me.", "Put it to good use."}};
@@ -84,20 +88,27 @@ std::string fill(std::string text, std::string_view name, std::string_view kind)
 }
 
 std::string pick(const std::vector<const char*>& lines, Rng& rng, std::string_view name,
-                 std::string_view kind) {
+                 std::string_view kind, const std::set<std::string>& said) {
   if (lines.empty()) return {};
-  return fill(lines[static_cast<size_t>(rng.uniformInt(0, static_cast<int64_t>(lines.size()) - 1))],
-              name, kind);
+  const size_t drawn =
+      static_cast<size_t>(rng.uniformInt(0, static_cast<int64_t>(lines.size()) - 1));
+  for (size_t step = 0; step < lines.size(); ++step) {
+    std::string text = fill(lines[(drawn + step) % lines.size()], name, kind);
+    if (!said.count(text)) return text;
+  }
+  return fill(lines[drawn], name, kind);
 }
 
 }  // namespace
 
-std::string lineFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind) {
-  return pick(linesFor(situation).said, rng, name, kind);
+std::string lineFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind,
+                    const std::set<std::string>& said) {
+  return pick(linesFor(situation).said, rng, name, kind, said);
 }
 
-std::string replyFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind) {
-  return pick(linesFor(situation).replies, rng, name, kind);
+std::string replyFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind,
+                     const std::set<std::string>& said) {
+  return pick(linesFor(situation).replies, rng, name, kind, said);
 }
 
 }  // namespace gamecomic::sim

@@ -2,6 +2,7 @@
 // conversations. "{name}" stands for the addressee's name, "{kind}" for a monster's kind.
 #pragma once
 
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -21,9 +22,13 @@ enum class Situation {
   kQuiet,        // nothing has happened for a while
 };
 
-// A line for the situation, with {name} and {kind} filled in.
-std::string lineFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind);
-// A reply to a line said in that situation; "" when this situation gets no reply.
-std::string replyFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind);
+// A line for the situation, with {name} and {kind} filled in: one not in said while the
+// situation has such a line (people do not say the same words twice in a row of minutes).
+// One draw of rng whatever said holds, so the words never change how the game is played.
+std::string lineFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind,
+                    const std::set<std::string>& said = {});
+// A reply to a line said in that situation, likewise; "" when this situation gets no reply.
+std::string replyFor(Situation situation, Rng& rng, std::string_view name, std::string_view kind,
+                     const std::set<std::string>& said = {});
 
 }  // namespace gamecomic::sim

@@ -2,6 +2,7 @@
 // projectiles, movers, the random generator whose order of draws makes a session, the log.
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,7 @@ struct Game {
   Movers movers;
   std::vector<const world::Thing*> deathmatchStarts;
   std::vector<PendingLine> lines;  // lines to be said, in the order they were scheduled
+  std::set<std::string> said;      // every line said or to be said: words are not said twice
   int nextProjectile = 1;          // the number in the next projectile's id
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -134,6 +135,28 @@ cv::Vec3b vividInHue(const cv::Vec3b& bgr, double hue) {
   return pixel.at<cv::Vec3b>(0, 0);
 }
 
+// A grey a marine's armour could be: unsaturated, neither black nor white.
+bool isArmourGrey(const cv::Vec3b& bgr) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
+  cv::Mat hsv;
+  cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
+  const cv::Vec3b h = hsv.at<cv::Vec3b>(0, 0);
+  return h[1] < 0.35 * 255 && h[2] > 0.2 * 255 && h[2] < 0.95 * 255;
+}
+
+// A grey painted in a character's colour: its hue, clearly saturated, bright enough to see.
+cv::Vec3b tintedInHue(const cv::Vec3b& bgr, double hue) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
+  cv::Mat hsv;
+  cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
+  cv::Vec3b& h = hsv.at<cv::Vec3b>(0, 0);
+  h[0] = cv::saturate_cast<uint8_t>(hue * 256.0 / 360.0);
+  h[1] = std::max<uint8_t>(h[1], 0.6 * 255);
+  h[2] = std::max<uint8_t>(h[2], 0.5 * 255);
+  cv::cvtColor(hsv, pixel, cv::COLOR_HSV2BGR_FULL);
+  return pixel.at<cv::Vec3b>(0, 0);
+}
+
 // k-means of each entity's colours (paper: k-means of the foreground); every pixel of the
 // entity takes its cluster's colour, toned like the background; a character's shades of its
 // colour vivid.
@@ -174,15 +197,20 @@ void clusterForeground(const FrameBuffers& buffers, const cv::Mat& color, const 
       }
     }
     std::vector<cv::Vec3b> toned;
+    std::vector<bool> inHue;
     const auto hue = options.characterHues.find(id);
     for (const cv::Vec3f& centre : palette) {
       const cv::Vec3f t = tone.apply(centre);
       toned.emplace_back(cv::saturate_cast<uint8_t>(t[0]), cv::saturate_cast<uint8_t>(t[1]),
                          cv::saturate_cast<uint8_t>(t[2]));
-      if (hue != options.characterHues.end()) toned.back() = vividInHue(toned.back(), hue->second);
+      const cv::Vec3b plain = toned.back();
+      if (hue != options.characterHues.end()) toned.back() = vividInHue(plain, hue->second);
+      inHue.push_back(toned.back() != plain);
     }
-    for (const int pixel : pixels) {
-      const cv::Vec3b c = color.at<cv::Vec3b>(pixel / width, pixel % width);
+    std::vector<uint8_t> nearest(pixels.size());
+    std::vector<size_t> counts(palette.size(), 0);
+    for (size_t i = 0; i < pixels.size(); ++i) {
+      const cv::Vec3b c = color.at<cv::Vec3b>(pixels[i] / width, pixels[i] % width);
       size_t best = 0;
       float bestDistance = 1e30f;
       for (size_t p = 0; p < palette.size(); ++p) {
@@ -193,8 +221,25 @@ void clusterForeground(const FrameBuffers& buffers, const cv::Mat& color, const 
           best = p;
         }
       }
-      out.at<cv::Vec3b>(pixel / width, pixel % width) = toned[best];
+      nearest[i] = static_cast<uint8_t>(best);
+      ++counts[best];
     }
+    // A character drawn with little of its colour (a marine's death frames are mostly grey
+    // armour and red) has its armour, its largest grey, painted in its colour, so that the one
+    // who falls is still the one a reader knows.
+    if (hue != options.characterHues.end()) {
+      size_t coloured = 0;
+      std::optional<size_t> armour;
+      for (size_t p = 0; p < palette.size(); ++p) {
+        if (inHue[p]) coloured += counts[p];
+        if (!inHue[p] && isArmourGrey(toned[p]) && (!armour || counts[p] > counts[*armour]))
+          armour = p;
+      }
+      if (armour && coloured * 10 < pixels.size() * 3)
+        toned[*armour] = tintedInHue(toned[*armour], hue->second);
+    }
+    for (size_t i = 0; i < pixels.size(); ++i)
+      out.at<cv::Vec3b>(pixels[i] / width, pixels[i] % width) = toned[nearest[i]];
   }
 }
 

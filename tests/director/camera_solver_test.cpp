@@ -244,6 +244,20 @@ TEST_CASE("the moments of a fall are seen from one eye, so that only time moves"
   solveCameras(script, s.solver);
   CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
+
+  SECTION("the killer's fall between the blow and the fall does not change the eye") {
+    DirectingScript fall = script;
+    std::vector<FrameDirective>& frames = fall.scenes[0].frames;
+    for (FrameDirective& frame : frames) frame.camera.reset();
+    frames[2] = frames[1];
+    frames[1] = frameOf("imp", Shot::kMedium, {"green"});
+    frames[1].idiom = "firing";
+    frames[1].transition = Transition::kAction;
+    solveCameras(fall, s.solver);
+    CHECK(frames[2].camera->x == frames[0].camera->x);
+    CHECK(frames[2].camera->y == frames[0].camera->y);
+    CHECK(frames[1].camera != frames[0].camera);
+  }
 }
 
 }  // namespace

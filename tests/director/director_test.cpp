@@ -397,7 +397,7 @@ TEST_CASE("the point of view's death is told moment to moment: the blow, then th
   CHECK(death.front()->caption == "The imp gets Green!");  // who did it, in words
 }
 
-TEST_CASE("after the point of view's death the story says it is back in the fight") {
+TEST_CASE("after the point of view's death the story says it respawns") {
   StoryFixture fixture(2000);
   fixture.entity("i1", "item", "shotgun", 40, 40);
   fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
@@ -410,7 +410,7 @@ TEST_CASE("after the point of view's death the story says it is back in the figh
     for (const FrameDirective& frame : scene.frames)
       if (!back && frame.tick > 370) back = &frame;
   REQUIRE(back);
-  CHECK(back->narration == "Green is back in the fight.");
+  CHECK(back->narration == "Green respawns.");
 }
 
 TEST_CASE("a shielded point of view is shown in first person") {
@@ -736,6 +736,28 @@ TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a 
       CHECK((frame.hint == LayoutHint::kBig) == peak);
     }
   }
+}
+
+TEST_CASE("the strongest monster's fall is said where it happens, as the title promised") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 700, 45);
+  fixture.entity("baron", "monster", "baron of hell", 300, 0);
+  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
+  fixture.event(500, "kill", "green", "baron").weapon = "rocket launcher";
+  Session session = fixture.session();
+  session.entities[static_cast<size_t>(session.findEntity("baron"))].initial.health = 1000;
+  DirectorConfig config;
+  config.level = 4;
+  const DirectingScript script = directStory(fixture.story(), session, config);
+  int said = 0;
+  for (const SceneDirective& scene : script.scenes) {
+    for (const FrameDirective& frame : scene.frames) {
+      const bool fall = frame.main == "baron" && frame.idiom == "firing" && !isShot(frame);
+      CHECK((frame.caption == "The baron of hell falls!") == fall);
+      said += fall;
+    }
+  }
+  CHECK(said == 1);
 }
 
 TEST_CASE("no kill is told by a body alone: a kill with no shot in the log is framed with one") {

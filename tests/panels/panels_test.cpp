@@ -338,6 +338,22 @@ int tracerPixels(const fs::path& image) {
   return count;
 }
 
+TEST_CASE("the ending tells the last kills before its tally and THE END") {
+  const Session session = twoOfThem();
+  testing::SyntheticViews views(session);
+  director::FrameDirective last = frameAt(0, "green");
+  last.idiom = "ending";
+  last.caption = "Green: 3 kills, 0 deaths. THE END";
+  last.narration = "Before the end, Green downs an imp.";
+  const PanelSet set = makePanels(scriptOf({last}), session, views, smallPanels(),
+                                  testing::scratchDir("panels-ending-order"));
+  // The words as a reader meets them, over as many pictures as they take.
+  std::string said;
+  for (const Panel& panel : set.panels)
+    for (const Balloon& balloon : panel.balloons) said += (said.empty() ? "" : " ") + balloon.text;
+  CHECK(said == last.narration + " " + last.caption);
+}
+
 TEST_CASE("a shot's picture draws its line of fire from the gun to the one it hits") {
   Session session = twoOfThem();
   session.entities[0].initial.weapon = "shotgun";

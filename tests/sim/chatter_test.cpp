@@ -3,7 +3,10 @@
 #include "sim/chatter.h"
 
 #include <catch2/catch.hpp>
+#include <set>
+#include <string>
 
+#include "sim/dialogue.h"
 #include "sim/small_world.h"
 
 namespace gamecomic::sim {
@@ -44,6 +47,33 @@ TEST_CASE("a line said to a player is answered after the reply delay") {
   CHECK(game.lines.empty());
   game.logger.finish();
   CHECK(eventsOfKind(game.result.session, "say") == 2);
+}
+
+TEST_CASE("a bot does not say the same words twice while it has others for the moment") {
+  const Scenario scenario = twoPlayers();
+  Game game(scenario, smallWorld());
+  const int green = addPlayer(game, 0, {200, 470});
+  const int blue = addPlayer(game, 1, {300, 470});
+  std::set<std::string> heard;
+  for (int i = 0; i < 4; ++i) {  // the taunts after four kills: four lines, four answers
+    game.tick = 1000 * (i + 1);
+    game.actors[green].player.talkAfter = 0;
+    talk(game, green, blue, Situation::kTaunt, "imp");
+    REQUIRE(game.lines.size() == 1);
+    CHECK(heard.insert(game.lines[0].text).second);
+    game.tick += 1;
+    sayLines(game);
+    REQUIRE(game.lines.size() == 1);  // the answer
+    CHECK(heard.insert(game.lines[0].text).second);
+    game.tick = game.lines[0].tick;
+    sayLines(game);
+  }
+  const Rng before = game.rng;
+  Rng same = before;
+  // The words chosen take one draw, whatever was said: the game plays the same.
+  (void)lineFor(Situation::kTaunt, game.rng, "Blue", "imp", game.said);
+  (void)lineFor(Situation::kTaunt, same, "Blue", "imp");
+  CHECK(game.rng.uniformInt(0, 1000000) == same.uniformInt(0, 1000000));
 }
 
 TEST_CASE("a player who has just spoken says nothing more for a while") {
