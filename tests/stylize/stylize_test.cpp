@@ -314,3 +314,36 @@ TEST_CASE("a shot is drawn as streaks from the gun to a burst where it hits") {
     CHECK(samePixels(again, panel));
   }
 }
+
+TEST_CASE("a player drawn in its colour stays in it when its sprite has little of it") {
+  // A marine falling is mostly grey armour: its colour's hue is painted on the grey.
+  testing::SyntheticEntity grey;
+  grey.r = grey.g = grey.b = 128;
+  const FrameBuffers buffers = testing::syntheticFrame(320, 240, {grey});
+  StylizeOptions options;
+  options.characterHues = {{1, 220.0}};  // blue
+  const cv::Mat panel = stylizePanel(buffers, options);
+  const cv::Mat mask = foregroundMask(buffers);
+  cv::Mat hsv;
+  cv::cvtColor(panel, hsv, cv::COLOR_BGR2HSV_FULL);
+  int inHue = 0, all = 0;
+  for (int y = 0; y < panel.rows; ++y) {
+    for (int x = 0; x < panel.cols; ++x) {
+      if (!mask.at<uint8_t>(y, x)) continue;
+      const cv::Vec3b h = hsv.at<cv::Vec3b>(y, x);
+      const double degrees = h[0] * 360.0 / 256.0;
+      inHue += h[1] > 0.4 * 255 && std::fabs(degrees - 220) < 30;
+      ++all;
+    }
+  }
+  REQUIRE(all > 0);
+  CHECK(inHue > all / 5);
+  // Not a player: the same grey stays grey.
+  StylizeOptions plain;
+  cv::cvtColor(stylizePanel(buffers, plain), hsv, cv::COLOR_BGR2HSV_FULL);
+  int coloured = 0;
+  for (int y = 0; y < panel.rows; ++y)
+    for (int x = 0; x < panel.cols; ++x)
+      coloured += mask.at<uint8_t>(y, x) && hsv.at<cv::Vec3b>(y, x)[1] > 0.4 * 255;
+  CHECK(coloured < all / 20);
+}
