@@ -11,11 +11,13 @@
 namespace gamecomic::director {
 namespace {
 
-// Whether a frame within reach ticks of tick has the victim in it.
+// Whether a frame within reach ticks of tick shows the victim killed: a shot at it, its fall, or
+// its kill (a frame that merely has it in the picture, alive, tells no kill).
 bool shownNear(const std::vector<FrameDirective*>& frames, const std::string& victim, int tick,
                int reach) {
   return std::any_of(frames.begin(), frames.end(), [&](const FrameDirective* frame) {
-    return std::abs(frame->tick - tick) <= reach &&
+    const bool killing = frame->idiom == "firing" || frame->idiom == "kill";
+    return killing && std::abs(frame->tick - tick) <= reach &&
            (frame->main == victim || std::find(frame->secondary.begin(), frame->secondary.end(),
                                                victim) != frame->secondary.end());
   });
@@ -79,14 +81,21 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
         : frame.idiom == "ending"     ? "Before the end, " + who + " downs " + names + "."
                                       : who + " also downs " + names + ".";
     if (blow && !frame.caption.empty()) {
-      // Short, the blow's words being the news: "Green downs an imp. The imp gets Green!";
-      // "After five more kills, the imp gets Green!".
+      // Short, the blow's words being the news: "Green downs an imp. Another imp gets Green!"
+      // (another: one of those downed was of its killer's kind); "After five more kills, the
+      // demon gets Green!".
+      const int killer = frame.secondary.empty() ? -1 : session.findEntity(frame.secondary.front());
+      const bool another =
+          killer >= 0 && std::any_of(pending.begin(), pending.end(), [&](int victim) {
+            return session.entities[static_cast<size_t>(victim)].kind ==
+                   session.entities[static_cast<size_t>(killer)].kind;
+          });
       std::string blowWords = frame.caption;
-      if (!blowWords.empty() && blowWords.rfind("The ", 0) == 0) blowWords[0] = 't';
+      if (blowWords.rfind("The ", 0) == 0) blowWords.replace(0, 4, another ? "another " : "the ");
       static const char* const kCounts[] = {"", "one", "two", "three", "four", "five", "six"};
       const size_t count = pending.size();
       frame.caption = count <= 2
-                          ? who + " downs " + names + ". " + frame.caption
+                          ? who + " downs " + names + ". " + capitalized(blowWords)
                           : "After " +
                                 (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) +
                                 " more kills, " + blowWords;

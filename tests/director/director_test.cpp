@@ -397,6 +397,18 @@ TEST_CASE("the point of view's death is told moment to moment: the blow, then th
   CHECK(death.front()->caption == "The imp gets Green!");  // who did it, in words
 }
 
+TEST_CASE("kills no picture showed before the death blow are said with it, first") {
+  StoryFixture fixture = busyStory();
+  fixture.entity("m4", "monster", "imp", -100, 50);
+  fixture.event(2150, "kill", "green", "m4").weapon = "pistol";
+  fixture.event(2151, "die", "m4", "green");
+  const DirectingScript script = direct(fixture, 1);
+  const auto death = framesOf(script, "death");
+  REQUIRE(!death.empty());
+  // The imp downed is not the one that gets Green: "another".
+  CHECK(death.front()->caption == "Green downs an imp. Another imp gets Green!");
+}
+
 TEST_CASE("after the point of view's death the story says it respawns") {
   StoryFixture fixture(2000);
   fixture.entity("i1", "item", "shotgun", 40, 40);
