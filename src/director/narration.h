@@ -11,7 +11,7 @@
 namespace gamecomic::director {
 
 // Over a told script (its ending included): the point of view's kills that no frame shows (no
-// frame within a second of the kill has the victim in it) are said in a frame's narration, one
+// shot, fall or kill frame within a second of the kill has the victim in it) are said in a frame's narration, one
 // sentence for those it takes: "On the way, Green downs two imps and a zombieman." on a scene's
 // opening ("Green has already downed …" on the book's first frame), "Green also downs an imp."
 // inside a scene, "Before the end, …" on the ending, whose tally would otherwise count kills a
