@@ -419,7 +419,9 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     const Keep keep = shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject
                       : blow                                            ? Keep::kSecondaryIfRoom
                                                                         : Keep::kSecondary;
-    frameTheShot(frame.tick, shot, main, keep, chosen);
+    // A body going down is not magnified into blocks of pixels: its fall is seen whole.
+    constexpr double kFallZoom = 2;
+    frameTheShot(frame.tick, shot, main, keep, chosen, fall ? kFallZoom : kMostZoom);
   }
   solution.camera = chosen.camera;
   solution.pose = poseOf(chosen);

@@ -11,13 +11,13 @@
 namespace gamecomic::director {
 
 // Over a told script (its ending included): the point of view's kills that no frame shows (no
-// shot, fall or kill frame within a second of the kill has the victim in it) are said in a frame's narration, one
-// sentence for those it takes: "On the way, Green downs two imps and a zombieman." on a scene's
-// opening ("Green has already downed …" on the book's first frame), "Green also downs an imp."
-// inside a scene, "Before the end, …" on the ending, whose tally would otherwise count kills a
-// reader never saw. Kills wait for the first frame after them with no words or sound effect of its
-// own (no shot, no fall) that comes six frames or more after the last narration inside a scene;
-// a scene's opening, the ending and the last frame always take them.
+// shot, fall or kill frame within a second of the kill has the victim in it) are said in a frame's
+// narration, one sentence for those it takes: "On the way, Green downs two imps and a zombieman."
+// on a scene's opening ("Green has already downed …" on the book's first frame), "Green also downs
+// an imp." inside a scene, "Before the end, …" on the ending, whose tally would otherwise count
+// kills a reader never saw. Kills wait for the first frame after them with no words or sound effect
+// of its own (no shot, no fall) that comes six frames or more after the last narration inside a
+// scene; a scene's opening, the ending and the last frame always take them.
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 

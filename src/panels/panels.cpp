@@ -157,6 +157,7 @@ std::vector<stylize::ActionLine> actionLinesOf(const director::FrameDirective& f
     const EntityState& to = state[static_cast<size_t>(victim)];
     stylize::ActionLine line;
     line.streaks = streaks;
+    line.target = static_cast<uint32_t>(victim) + 1;
     // The hit: the victim's chest as the picture shows it, else where it stands.
     const auto shown = std::find_if(seen.begin(), seen.end(),
                                     [&](const PanelEntity& entity) { return entity.id == id; });

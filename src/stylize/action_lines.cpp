@@ -85,4 +85,29 @@ void drawActionLines(cv::Mat& panel, const std::vector<ActionLine>& lines, doubl
   }
 }
 
+void glowAroundTargets(cv::Mat& panel, const cv::Mat& ids, const std::vector<ActionLine>& lines,
+                       double unit) {
+  const int reach = std::max(2, static_cast<int>(std::lround(22 * unit)));
+  for (const ActionLine& line : lines) {
+    if (line.target == 0) continue;
+    cv::Mat figure = ids == static_cast<int>(line.target);
+    if (cv::countNonZero(figure) == 0) continue;
+    // How far each pixel is from the figure, up to reach: the glow is strongest at its outline.
+    cv::Mat outside, distance;
+    cv::bitwise_not(figure, outside);
+    cv::distanceTransform(outside, distance, cv::DIST_L2, 3);
+    const cv::Vec3f flash(120, 235, 255);  // BGR: the muzzle flash's pale yellow
+    for (int y = 0; y < panel.rows; ++y) {
+      const float* d = distance.ptr<float>(y);
+      cv::Vec3b* row = panel.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < panel.cols; ++x) {
+        if (d[x] <= 0 || d[x] > reach) continue;
+        const float a = 0.9f * std::sqrt(1 - d[x] / static_cast<float>(reach));
+        for (int c = 0; c < 3; ++c)
+          row[x][c] = cv::saturate_cast<uint8_t>(row[x][c] * (1 - a) + flash[c] * a);
+      }
+    }
+  }
+}
+
 }  // namespace gamecomic::stylize

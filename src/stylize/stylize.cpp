@@ -427,6 +427,8 @@ cv::Mat stylizePanel(const FrameBuffers& buffers, const StylizeOptions& options)
   // Ink is a warm near-black, laid over the colours once a dark picture is lifted.
   const cv::Vec3f inkColor(24, 20, 22);
   liftDarks(panel, ink, inkColor, foreground, options.liftDarks);
+  if (!options.actionLines.empty())
+    glowAroundTargets(panel, entityIds(buffers), options.actionLines, scale);
   for (int y = 0; y < size.height; ++y) {
     cv::Vec3b* row = panel.ptr<cv::Vec3b>(y);
     const uint8_t* amount = ink.ptr<uint8_t>(y);

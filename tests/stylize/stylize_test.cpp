@@ -347,3 +347,15 @@ TEST_CASE("a player drawn in its colour stays in it when its sprite has little o
       coloured += mask.at<uint8_t>(y, x) && hsv.at<cv::Vec3b>(y, x)[1] > 0.4 * 255;
   CHECK(coloured < all / 20);
 }
+
+TEST_CASE("the one a shot hits is lit around its outline, the rest of the picture left alone") {
+  cv::Mat panel(100, 100, CV_8UC3, cv::Scalar(40, 40, 40));
+  cv::Mat ids(100, 100, CV_32S, cv::Scalar(0));
+  ids(cv::Rect(40, 40, 20, 20)).setTo(3);
+  ActionLine line;
+  line.target = 3;
+  glowAroundTargets(panel, ids, {line}, 1.0);
+  CHECK(panel.at<cv::Vec3b>(50, 61)[2] > 150);                  // just outside the figure
+  CHECK(panel.at<cv::Vec3b>(50, 50) == cv::Vec3b(40, 40, 40));  // the figure itself
+  CHECK(panel.at<cv::Vec3b>(5, 5) == cv::Vec3b(40, 40, 40));    // far from it
+}
