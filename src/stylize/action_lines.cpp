@@ -46,6 +46,10 @@ std::vector<cv::Point2d> star(cv::Point2d centre, double radius) {
   return corners;
 }
 
+// Whether a point, in shares of the picture, lies within a picture's size of it: the most a line
+// is drawn from, so that its corners stay far inside the fixed-point range of the polygons.
+bool nearThePicture(double x, double y) { return x >= -1 && x <= 2 && y >= -1 && y <= 2; }
+
 }  // namespace
 
 void drawActionLines(cv::Mat& panel, const std::vector<ActionLine>& lines, double unit,
@@ -55,7 +59,18 @@ void drawActionLines(cv::Mat& panel, const std::vector<ActionLine>& lines, doubl
   const cv::Point2d size(panel.cols, panel.rows);
   // Every outline before any fill, so that streaks crossing read as one spray.
   for (const bool inked : {true, false}) {
-    for (const ActionLine& line : lines) {
+    for (const ActionLine& drawn : lines) {
+      ActionLine line = drawn;
+      if (!nearThePicture(line.toX, line.toY) || !std::isfinite(line.fromX) ||
+          !std::isfinite(line.fromY))
+        continue;
+      // A gun far outside the picture (a shooter beside the camera, seen through a narrow
+      // field of view): the line from where it comes into reach.
+      for (int step = 0; step < 64 && !nearThePicture(line.fromX, line.fromY); ++step) {
+        line.fromX = (line.fromX + line.toX) / 2;
+        line.fromY = (line.fromY + line.toY) / 2;
+      }
+      if (!nearThePicture(line.fromX, line.fromY)) continue;
       const cv::Point2d from(line.fromX * size.x, line.fromY * size.y);
       const cv::Point2d to(line.toX * size.x, line.toY * size.y);
       const double length = cv::norm(to - from);

@@ -359,3 +359,17 @@ TEST_CASE("the one a shot hits is lit around its outline, the rest of the pictur
   CHECK(panel.at<cv::Vec3b>(50, 50) == cv::Vec3b(40, 40, 40));  // the figure itself
   CHECK(panel.at<cv::Vec3b>(5, 5) == cv::Vec3b(40, 40, 40));    // far from it
 }
+
+TEST_CASE("a gun far outside the picture still draws its line, and a hit far off it none") {
+  cv::Mat panel(120, 160, CV_8UC3, cv::Scalar(90, 90, 90));
+  ActionLine far;
+  far.fromX = -1e12, far.fromY = 0.5, far.toX = 0.8, far.toY = 0.5;
+  drawActionLines(panel, {far}, 0.5, cv::Scalar(24, 20, 22));
+  const cv::Vec3b along = panel.at<cv::Vec3b>(60, 40);
+  CHECK((along[2] > 200 && along[1] > 150));
+  cv::Mat untouched(120, 160, CV_8UC3, cv::Scalar(90, 90, 90));
+  ActionLine off;
+  off.fromX = 0.5, off.fromY = 0.5, off.toX = 1e9, off.toY = -1e9;
+  drawActionLines(untouched, {off}, 0.5, cv::Scalar(24, 20, 22));
+  CHECK(cv::countNonZero(untouched.reshape(1) != 90) == 0);
+}
