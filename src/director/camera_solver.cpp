@@ -69,6 +69,22 @@ double boxShare(Shot shot) {
 }
 constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
 
+// The main entity (an index of the session) as an id render shows it: its pixels, whether it
+// touches the picture's edge, its box, counted into candidate.
+void seeMain(const FrameBuffers& buffers, int main, CandidateCamera& candidate) {
+  const uint32_t id = static_cast<uint32_t>(main) + 1;
+  const double w = buffers.width, h = buffers.height;
+  for (int y = 0; y < buffers.height; ++y) {
+    for (int x = 0; x < buffers.width; ++x) {
+      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] != id) continue;
+      ++candidate.mainPixels;
+      candidate.mainCut = candidate.mainCut || x == 0 || y == 0 || x == buffers.width - 1 ||
+                          y == buffers.height - 1;
+      candidate.mainBox.add(x / w, y / h, 1 / w, 1 / h);
+    }
+  }
+}
+
 // Where a point of the picture lands once the camera turns to aim and zooms k times.
 double zoomed(double v, double aim, double k) { return 0.5 + (v - aim) * k; }
 
@@ -413,7 +429,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     // shot, the item picked up), not the one it speaks to (that is the reverse
     // shot's) nor the killer of a victim shown falling (the frame before showed it striking). The
     // point of view's death blow keeps its attacker where the two are close enough.
-    const bool blow = frame.idiom == "death" && frame.transition == Transition::kSubject;
+    const bool blow = isDeathBlow(frame);
     const bool fall =
         (frame.idiom == "firing" && !isShot(frame)) || (frame.idiom == "death" && !blow);
     const Keep keep = shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject
@@ -445,25 +461,11 @@ CameraPose CameraSolver::fromTheSameEye(const FrameDirective& frame, const Camer
   const int main = session_.findEntity(frame.main);
   if (main < 0) return before;
   CandidateCamera candidate;
-  candidate.camera.position = {before.x, before.y, before.z};
-  candidate.camera.yaw = before.yaw;
-  candidate.camera.pitch = before.pitch;
-  candidate.camera.verticalFov = before.fov;
+  candidate.camera = cameraOf(before);
   candidate.usable = true;
-  const FrameRequest request = idRequest();
   FrameBuffers buffers;
-  views_.renderInto(candidate.camera, frame.tick, -1, request, buffers);
-  const uint32_t id = static_cast<uint32_t>(main) + 1;
-  const double w = buffers.width, h = buffers.height;
-  for (int y = 0; y < buffers.height; ++y) {
-    for (int x = 0; x < buffers.width; ++x) {
-      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] != id) continue;
-      ++candidate.mainPixels;
-      candidate.mainCut = candidate.mainCut || x == 0 || y == 0 || x == buffers.width - 1 ||
-                          y == buffers.height - 1;
-      candidate.mainBox.add(x / w, y / h, 1 / w, 1 / h);
-    }
-  }
+  views_.renderInto(candidate.camera, frame.tick, -1, idRequest(), buffers);
+  seeMain(buffers, main, candidate);
   if (candidate.mainPixels == 0) return before;  // gone from that eye: the picture as it was
   // A little closer at most: a falling body magnified until it fills its share again would be
   // blocks of pixels, not a figure.
@@ -525,20 +527,12 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, Keep keep, Candid
                   2 * std::atan(std::tan(half) / best) / kDegrees);
   FrameBuffers buffers;
   views_.renderInto(camera, tick, -1, request, buffers);
-  const uint32_t id = static_cast<uint32_t>(main) + 1;
-  int pixels = 0;
-  bool cut = false;
-  for (int y = 0; y < buffers.height; ++y) {
-    for (int x = 0; x < buffers.width; ++x) {
-      if (buffers.ids[static_cast<size_t>(y) * buffers.width + x] != id) continue;
-      ++pixels;
-      cut = cut || x == 0 || y == 0 || x == buffers.width - 1 || y == buffers.height - 1;
-    }
-  }
-  if (pixels == 0) return;  // turned away from it: keep the wider view
+  CandidateCamera framed;
+  seeMain(buffers, main, framed);
+  if (framed.mainPixels == 0) return;  // turned away from it: keep the wider view
   chosen.camera = camera;
-  chosen.mainPixels = pixels;
-  chosen.mainCut = cut;
+  chosen.mainPixels = framed.mainPixels;
+  chosen.mainCut = framed.mainCut;
 }
 
 void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* progress) {

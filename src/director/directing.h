@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "artifacts/camera.h"
+
 namespace gamecomic::director {
 
 inline constexpr int kDirectingFormatVersion = 1;
@@ -48,6 +50,16 @@ struct CameraPose {
   bool operator==(const CameraPose&) const = default;
 };
 
+// The camera a pose describes (Doom's field of view where the pose gives none).
+inline Camera cameraOf(const CameraPose& pose) {
+  Camera camera;
+  camera.position = {pose.x, pose.y, pose.z};
+  camera.yaw = pose.yaw;
+  camera.pitch = pose.pitch;
+  if (pose.fov > 0) camera.verticalFov = pose.fov;
+  return camera;
+}
+
 struct Point3 {
   double x = 0, y = 0, z = 0;
   bool operator==(const Point3&) const = default;
@@ -78,6 +90,12 @@ struct FrameDirective {
 // not its outcome on the one hit: the shot opens the exchange, subject to subject.
 inline bool isShot(const FrameDirective& frame) {
   return frame.idiom == "firing" && frame.transition == Transition::kSubject;
+}
+
+// Whether the frame is the point of view's death blow: the first frame of its death, its killer
+// striking; the frames after it show the fall.
+inline bool isDeathBlow(const FrameDirective& frame) {
+  return frame.idiom == "death" && frame.transition == Transition::kSubject;
 }
 
 struct SceneDirective {

@@ -92,8 +92,7 @@ void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
   int strongestHealth = 0, weakestHealth = 0;
   for (FrameDirective& frame : frames) {
-    if ((frame.idiom == "death" && frame.transition == Transition::kSubject) ||
-        frame.idiom == "shield") {
+    if (isDeathBlow(frame) || frame.idiom == "shield") {
       frame.hint = LayoutHint::kBig;
       continue;
     }

@@ -69,7 +69,7 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
     const bool opens = frame.idiom == "exposition" || frame.idiom == "ending";
     // The point of view's death blow says them first, in its own caption: they come before
     // it, and nothing of the fall after it may say them.
-    const bool blow = frame.idiom == "death" && frame.transition == Transition::kSubject;
+    const bool blow = isDeathBlow(frame);
     const bool dying = frame.idiom == "death" && !blow;
     const bool can =
         opens || blow || (!dying && isQuiet(frame) && (!said || i - lastSaid >= kNarrationGap));
@@ -92,13 +92,9 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
           });
       std::string blowWords = frame.caption;
       if (blowWords.rfind("The ", 0) == 0) blowWords.replace(0, 4, another ? "another " : "the ");
-      static const char* const kCounts[] = {"", "one", "two", "three", "four", "five", "six"};
-      const size_t count = pending.size();
-      frame.caption = count <= 2
+      frame.caption = pending.size() <= 2
                           ? who + " downs " + names + ". " + capitalized(blowWords)
-                          : "After " +
-                                (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) +
-                                " more kills, " + blowWords;
+                          : "After " + countWord(pending.size()) + " more kills, " + blowWords;
     } else
       frame.narration = frame.narration.empty() ? sentence : frame.narration + " " + sentence;
     pending.clear();
@@ -128,9 +124,8 @@ void narrateComebacks(DirectingScript& script, const Session& session,
 }
 
 void narrateTheStrongestFall(DirectingScript& script, const Session& session) {
-  constexpr int kStrong = 400;  // a cacodemon and up, as the cover's title counts them
   FrameDirective* strongest = nullptr;
-  int most = kStrong - 1;
+  int most = kStrongMonsterHealth - 1;
   for (SceneDirective& scene : script.scenes) {
     for (FrameDirective& frame : scene.frames) {
       if (frame.idiom != "firing" || isShot(frame)) continue;

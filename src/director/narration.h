@@ -27,9 +27,13 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
 
-// The fall of the strongest monster the book shows going down (400 health or more: what the
-// cover's title names) is said where it happens, so the story pays off what its title promised:
-// "The hell knight falls!" on that frame, unless it has words of its own.
+// The health from which a monster is one of the strong (a cacodemon and up): the ones a book's
+// title names when the cover shows them falling.
+inline constexpr int kStrongMonsterHealth = 400;
+
+// The fall of the strongest monster the book shows going down (kStrongMonsterHealth or more:
+// what the cover's title names) is said where it happens, so the story pays off what its title
+// promised: "The hell knight falls!" on that frame, unless it has words of its own.
 void narrateTheStrongestFall(DirectingScript& script, const Session& session);
 
 }  // namespace gamecomic::director

@@ -55,19 +55,23 @@ std::string entityNames(const Session& session, const std::vector<int>& entities
     else
       ++found->second;
   }
-  static const char* const kCounts[] = {"", "", "two", "three", "four", "five", "six"};
   std::string text;
   for (size_t i = 0; i < counted.size(); ++i) {
     auto [name, count] = counted[i];
     if (count > 1 && name.rfind("the ", 0) == 0) {
       name = plural(name.substr(4));
-      name = (count < 7 ? std::string(kCounts[count]) : std::to_string(count)) + " " + name;
+      name = countWord(static_cast<size_t>(count)) + " " + name;
     } else if (indefinite && name.rfind("the ", 0) == 0) {
       name = withIndefiniteArticle(name.substr(4));
     }
     text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
   }
   return text;
+}
+
+std::string countWord(size_t count) {
+  static const char* const kCounts[] = {"zero", "one", "two", "three", "four", "five", "six"};
+  return count < 7 ? kCounts[count] : std::to_string(count);
 }
 
 std::string zoneName(const Session& session, const std::string& zoneId) {

@@ -22,6 +22,8 @@ std::string withIndefiniteArticle(const std::string& name);
 std::string zoneName(const Session& session, const std::string& zoneId);
 
 std::string capitalized(std::string text);
+// A count in words up to six ("one", "two" … "six"), in digits beyond.
+std::string countWord(size_t count);
 void replaceAll(std::string& text, const std::string& from, const std::string& to);
 
 // Shout for "!", whisper for "...", speech otherwise, unless the event says its tone.

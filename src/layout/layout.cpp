@@ -169,12 +169,12 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
   }
 
   // What must stay whole: the balloons and the subject.
-  bool hasBalloons = false;
+  bool hasKept = false;
   double bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;
   auto keepWhole = [&](const Rect& box) {
-    if (!hasBalloons) {
+    if (!hasKept) {
       bx0 = box.x, by0 = box.y, bx1 = box.right(), by1 = box.bottom();
-      hasBalloons = true;
+      hasKept = true;
     } else {
       bx0 = std::min(bx0, box.x), by0 = std::min(by0, box.y);
       bx1 = std::max(bx1, box.right()), by1 = std::max(by1, box.bottom());
@@ -194,7 +194,7 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
   const auto main = std::find_if(panel.entities.begin(), panel.entities.end(),
                                  [&](const PanelEntity& e) { return e.id == panel.mainEntity; });
   if (!panel.mainEntity.empty() && main != panel.entities.end()) keepWhole(main->box);
-  if (hasBalloons) {
+  if (hasKept) {
     // Balloons and the subject are never cut: widen the window (past the image if need be) to
     // hold them.
     const double grow = std::max({1.0, (bx1 - bx0) / crop.width, (by1 - by0) / crop.height});
@@ -212,8 +212,8 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
   };
   const Rect& fg = panel.foreground;
   const bool hasFg = !fg.empty();
-  crop.x = place(width, crop.width, fg.x, fg.right(), hasFg, hasBalloons, bx0, bx1);
-  crop.y = place(height, crop.height, fg.y, fg.bottom(), hasFg, hasBalloons, by0, by1);
+  crop.x = place(width, crop.width, fg.x, fg.right(), hasFg, hasKept, bx0, bx1);
+  crop.y = place(height, crop.height, fg.y, fg.bottom(), hasFg, hasKept, by0, by1);
   return crop;
 }
 

@@ -21,6 +21,7 @@
 #include "core/hash.h"
 #include "core/text.h"
 #include "director/idioms.h"
+#include "director/narration.h"
 #include "lettering/panel_entities.h"
 #include "log/player_colors.h"
 #include "log/replay.h"
@@ -73,14 +74,7 @@ std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& f
 
 Camera cameraFor(const director::FrameDirective& frame, const Session& session,
                  const std::vector<EntityState>& state) {
-  if (frame.camera) {
-    Camera camera;
-    camera.position = {frame.camera->x, frame.camera->y, frame.camera->z};
-    camera.yaw = frame.camera->yaw;
-    camera.pitch = frame.camera->pitch;
-    if (frame.camera->fov > 0) camera.verticalFov = frame.camera->fov;
-    return camera;
-  }
+  if (frame.camera) return director::cameraOf(*frame.camera);
   // A frame the solver left without a camera looks out of its main entity's eyes.
   const int main = session.findEntity(frame.main);
   if (main >= 0) {
@@ -128,8 +122,8 @@ struct ShotOf {
 };
 std::optional<ShotOf> shotOf(const director::FrameDirective& frame) {
   if (director::isShot(frame)) return ShotOf{frame.main, frame.secondary};
-  if (frame.idiom == "death" && frame.transition == director::Transition::kSubject &&
-      !frame.secondary.empty() && frame.secondary.front() != frame.main)
+  if (director::isDeathBlow(frame) && !frame.secondary.empty() &&
+      frame.secondary.front() != frame.main)
     return ShotOf{frame.secondary.front(), {frame.main}};
   return std::nullopt;
 }
@@ -249,7 +243,7 @@ double coverStrength(const director::FrameDirective& frame, const Session& sessi
     if (victim >= 0 && session.entities[static_cast<size_t>(victim)].entityClass == "monster")
       return 100 + session.entities[static_cast<size_t>(victim)].initial.health / 10.0;
   }
-  if (frame.idiom == "death" && frame.transition == director::Transition::kSubject) return 90;
+  if (director::isDeathBlow(frame)) return 90;
   if (frame.idiom == "shield") return 80;
   if (frame.idiom == "exposition") return 40 + 5 * static_cast<double>(frame.secondary.size());
   return frame.hint == director::LayoutHint::kBig ? 30 : 0;
@@ -270,12 +264,13 @@ std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScr
 }
 
 // The monster the cover's frame shows falling, in title case ("Mancubus", "Baron of Hell"), when it
-// is one of the strong (400 health or more: a cacodemon and up); "" else.
+// is one of the strong (director::kStrongMonsterHealth or more: a cacodemon and up); "" else.
 std::string coverFoe(const director::FrameDirective& frame, const Session& session) {
   const int victim = session.findEntity(frame.main);
   if (frame.idiom != "firing" || director::isShot(frame) || victim < 0) return "";
   const Entity& entity = session.entities[static_cast<size_t>(victim)];
-  if (entity.entityClass != "monster" || entity.initial.health < 400 || entity.kind.empty())
+  if (entity.entityClass != "monster" || entity.initial.health < director::kStrongMonsterHealth ||
+      entity.kind.empty())
     return "";
   std::string name = entity.kind;
   for (size_t i = 0; i < name.size(); ++i) {

@@ -120,41 +120,43 @@ class SeededOpenCvRng {
 
 // A character's shade of its own colour, vivid: saturated and bright enough to be told from
 // the others' at a glance; other colours (skin, a gun, shadow) as they are.
-cv::Vec3b vividInHue(const cv::Vec3b& bgr, double hue) {
-  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
-  cv::Mat hsv;
+// One colour in OpenCV's full-range HSV (hue 0..255 for 0..360 degrees), and back.
+cv::Vec3b toHsv(const cv::Vec3b& bgr) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2])), hsv;
   cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
-  cv::Vec3b& h = hsv.at<cv::Vec3b>(0, 0);
+  return hsv.at<cv::Vec3b>(0, 0);
+}
+cv::Vec3b fromHsv(const cv::Vec3b& hsv) {
+  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(hsv[0], hsv[1], hsv[2])), bgr;
+  cv::cvtColor(pixel, bgr, cv::COLOR_HSV2BGR_FULL);
+  return bgr.at<cv::Vec3b>(0, 0);
+}
+
+// A colour in a character's hue, at least as saturated and bright as given (0..1).
+cv::Vec3b shadeInHue(cv::Vec3b hsv, double hue, double saturation, double value) {
+  hsv[0] = cv::saturate_cast<uint8_t>(hue * 256.0 / 360.0);
+  hsv[1] = std::max<uint8_t>(hsv[1], saturation * 255);
+  hsv[2] = std::max<uint8_t>(hsv[2], value * 255);
+  return fromHsv(hsv);
+}
+
+cv::Vec3b vividInHue(const cv::Vec3b& bgr, double hue) {
+  const cv::Vec3b h = toHsv(bgr);
   const double degrees = h[0] * 360.0 / 256.0;
   const double distance = std::min(std::fabs(degrees - hue), 360 - std::fabs(degrees - hue));
   if (distance > 50 || h[1] < 0.12 * 255) return bgr;
-  h[0] = cv::saturate_cast<uint8_t>(hue * 256.0 / 360.0);
-  h[1] = std::max<uint8_t>(h[1], 0.8 * 255);
-  h[2] = std::max<uint8_t>(h[2], 0.62 * 255);
-  cv::cvtColor(hsv, pixel, cv::COLOR_HSV2BGR_FULL);
-  return pixel.at<cv::Vec3b>(0, 0);
+  return shadeInHue(h, hue, 0.8, 0.62);
 }
 
 // A grey a marine's armour could be: unsaturated, neither black nor white.
 bool isArmourGrey(const cv::Vec3b& bgr) {
-  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
-  cv::Mat hsv;
-  cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
-  const cv::Vec3b h = hsv.at<cv::Vec3b>(0, 0);
+  const cv::Vec3b h = toHsv(bgr);
   return h[1] < 0.35 * 255 && h[2] > 0.2 * 255 && h[2] < 0.95 * 255;
 }
 
 // A grey painted in a character's colour: its hue, clearly saturated, bright enough to see.
 cv::Vec3b tintedInHue(const cv::Vec3b& bgr, double hue) {
-  cv::Mat pixel(1, 1, CV_8UC3, cv::Scalar(bgr[0], bgr[1], bgr[2]));
-  cv::Mat hsv;
-  cv::cvtColor(pixel, hsv, cv::COLOR_BGR2HSV_FULL);
-  cv::Vec3b& h = hsv.at<cv::Vec3b>(0, 0);
-  h[0] = cv::saturate_cast<uint8_t>(hue * 256.0 / 360.0);
-  h[1] = std::max<uint8_t>(h[1], 0.6 * 255);
-  h[2] = std::max<uint8_t>(h[2], 0.5 * 255);
-  cv::cvtColor(hsv, pixel, cv::COLOR_HSV2BGR_FULL);
-  return pixel.at<cv::Vec3b>(0, 0);
+  return shadeInHue(toHsv(bgr), hue, 0.6, 0.5);
 }
 
 // k-means of each entity's colours (paper: k-means of the foreground); every pixel of the

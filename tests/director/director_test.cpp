@@ -728,7 +728,8 @@ TEST_CASE("the story ends with the point of view's last moment and the tally of 
   }
 }
 
-TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a power-up") {
+// At level 4: Green kills an imp, then a baron of hell (1000 health), then takes a power-up.
+DirectingScript directBaronStory() {
   StoryFixture fixture(1000);
   fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 700, 45);
   fixture.entity("baron", "monster", "baron of hell", 300, 0);
@@ -739,7 +740,11 @@ TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a 
   session.entities[static_cast<size_t>(session.findEntity("baron"))].initial.health = 1000;
   DirectorConfig config;
   config.level = 4;
-  const DirectingScript script = directStory(fixture.story(), session, config);
+  return directStory(fixture.story(), session, config);
+}
+
+TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a power-up") {
+  const DirectingScript script = directBaronStory();
   for (const SceneDirective& scene : script.scenes) {
     for (const FrameDirective& frame : scene.frames) {
       INFO(frame.tick << " " << frame.description);
@@ -751,16 +756,7 @@ TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a 
 }
 
 TEST_CASE("the strongest monster's fall is said where it happens, as the title promised") {
-  StoryFixture fixture(1000);
-  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 700, 45);
-  fixture.entity("baron", "monster", "baron of hell", 300, 0);
-  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
-  fixture.event(500, "kill", "green", "baron").weapon = "rocket launcher";
-  Session session = fixture.session();
-  session.entities[static_cast<size_t>(session.findEntity("baron"))].initial.health = 1000;
-  DirectorConfig config;
-  config.level = 4;
-  const DirectingScript script = directStory(fixture.story(), session, config);
+  const DirectingScript script = directBaronStory();
   int said = 0;
   for (const SceneDirective& scene : script.scenes) {
     for (const FrameDirective& frame : scene.frames) {
