@@ -22,8 +22,8 @@ PACKAGES=(
   libglm-dev libepoxy-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglu1-mesa-dev
   catch2 libbenchmark-dev
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
-  icc-profiles-free
-  libxml2-utils qpdf poppler-utils librsvg2-bin chromium nodejs calibre
+  icc-profiles-free libgs-common
+  libxml2-utils qpdf poppler-utils ghostscript librsvg2-bin chromium nodejs calibre
   clang libclang-rt-14-dev clang-format time
   dpkg-dev patch libsdl2-dev libsdl2-mixer-dev dsda-doom
 )
@@ -34,7 +34,7 @@ RUNTIME_PACKAGES=(
   libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406 libzip4 libqpdf29 libpng16-16
   libjpeg62-turbo libssl3 libglib2.0-0 libepoxy0 libegl1 libgl1-mesa-dri libegl-mesa0 libglu1-mesa
   freedoom fonts-comic-neue fonts-dejavu-core fonts-wqy-microhei fonts-noto-color-emoji
-  icc-profiles-free
+  icc-profiles-free libgs-common
   libsdl2-2.0-0 libsdl2-mixer-2.0-0 libsamplerate0
 )
 

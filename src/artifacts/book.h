@@ -28,6 +28,9 @@ struct PageGeometry {
   bool outsideBleed = false;
   bool separateCover = false;
   double paperThickness = 0.002252 * 72;  // points a page adds to the spine
+  // A print shop's safe margin: nothing but art this close to the trim (folios included);
+  // 0 for none.
+  double safeMargin = 0;
 
   double mediaWidth() const { return width + (outsideBleed ? 1 : 2) * bleed + 2 * slug; }
   double mediaHeight() const { return height + 2 * (bleed + slug); }

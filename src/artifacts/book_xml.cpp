@@ -143,6 +143,7 @@ void writeBook(const Book& book, const std::filesystem::path& path) {
   out.PushAttribute("direction", g.rightToLeft ? "rtl" : "ltr");
   out.PushAttribute("color", g.grayscale ? "gray" : "color");
   if (g.outsideBleed) out.PushAttribute("bleed-edges", "outside");
+  if (g.safeMargin > 0) pushNumber(out, "safe-margin", g.safeMargin);
   if (g.separateCover) {
     out.PushAttribute("cover", "separate");
     pushNumber(out, "paper-thickness", g.paperThickness);
@@ -237,6 +238,7 @@ Book readBook(const std::filesystem::path& path) {
     out.outsideBleed = g.choice("bleed-edges", {"all", "outside"}, 0) == 1;
     out.separateCover = g.choice("cover", {"inside", "separate"}, 0) == 1;
     out.paperThickness = g.number("paper-thickness", out.paperThickness, 0, 72);
+    out.safeMargin = g.number("safe-margin", 0, 0, 720);
     book.panelsPerRow = static_cast<int>(g.integer("panels-per-row", 4, 1, 8));
     book.regularWidth = g.number("regular-width", 0, 0, kLimit);
     book.gutter = g.number("gutter", 0, 0, kLimit);

@@ -1,6 +1,7 @@
 // Reading the [page] and [layout] sections, with lengths and page sizes spelled as in print CSS.
 #include "layout/layout_style.h"
 
+#include <algorithm>
 #include <cctype>
 #include <map>
 #include <sstream>
@@ -142,6 +143,12 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   geometry.paperThickness = readLength(page, "paper-thickness", geometry.paperThickness);
   if (geometry.paperThickness <= 0 || geometry.paperThickness > 7.2)
     page.fail("paper-thickness", "a page of paper is more than 0 and at most 0.1in thick");
+  geometry.safeMargin = readLength(page, "safe-margin", 0, kMaxTrimmedPoints);
+  if (std::min({left, top, right, bottom}) < geometry.safeMargin) {
+    page.fail("safe-margin",
+              "the margins reach into the safe margin, where words may be cut: "
+              "make every margin at least as wide");
+  }
   page.finish();
 
   StrictTable layout = sheet.section("layout");

@@ -28,16 +28,30 @@ BookDate bookDate(const Book& book, const std::optional<int64_t>& sourceDateEpoc
 void setPdfMetadata(cairo_surface_t* pdf, const Book& book, const PublishStyle& style,
                     const std::vector<std::string>& keywords, const BookDate& date);
 
+// The colour profiles a PDF's output intent names: rgb (sRGB) says what Cairo's colours mean;
+// printer, when not empty, is the print shop's CMYK profile and makes the PDF a PDF/X-4.
+struct PdfColours {
+  std::string rgb;
+  std::string printer;
+};
+// The CMYK printer profile PDF/X-4 names (Ghostscript's SWOP profile, US web coated paper, as
+// a US comic is printed); InputError naming the style when it is not installed.
+inline constexpr const char* kPrinterProfilePath =
+    "/usr/share/color/icc/ghostscript/default_cmyk.icc";
+inline constexpr const char* kPrinterCondition = "CGATS TR 001";
+inline constexpr const char* kPrinterConditionInfo = "U.S. Web Coated (SWOP)";
+std::string printerProfile(const std::string& styleName);
+
 // Cairo's PDF of the book's pages at the indices `pages` (in order), finished with qpdf:
 // TrimBox and BleedBox on every page, page labels, the reading direction, the dates in the D:
-// form, an output intent with iccProfile (RGB; none when empty), and a deterministic /ID.
-// Returns the new file's bytes.
+// form, an output intent (none when colours.rgb is empty; PDF/X-4 with colours.printer), and
+// a deterministic /ID. Returns the new file's bytes.
 std::string finishPdf(const std::string& cairoPdf, const Book& book, const BookDate& date,
-                      const std::string& iccProfile, const std::vector<size_t>& pages);
+                      const PdfColours& colours, const std::vector<size_t>& pages);
 // The same for the cover spread of a book printed with its cover apart (one page: back
 // cover, spine `spine` points wide, front cover, with bleed all round).
 std::string finishCoverPdf(const std::string& cairoPdf, const Book& book, double spine,
-                           const BookDate& date, const std::string& iccProfile);
+                           const BookDate& date, const PdfColours& colours);
 
 // One page as the CBZ and the HTML reader see it.
 struct PageImage {

@@ -18,6 +18,12 @@
 namespace gamecomic::publish {
 namespace {
 
+// A shadow on the title page's background, drawn opaque: a print shop asks for a cover
+// without transparency.
+Color darkened(const Color& background, double shade) {
+  return Color{background.r * (1 - shade), background.g * (1 - shade), background.b * (1 - shade)};
+}
+
 constexpr double kPi = 3.14159265358979323846;
 
 // The narrowest width that keeps the number of lines: balanced lines make the block of text
@@ -457,13 +463,14 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
 void PagePainter::paintFolio(cairo_t* cr, const BookPage& page) const {
   if (page.number <= 0) return;
   const PageGeometry& g = book_.geometry;
-  const double bottomMargin = g.height - g.live.bottom();
-  if (bottomMargin < 8) return;
-  const double size = std::min(9.0, bottomMargin * 0.45);
+  // Between the live area and the safe margin (the trim without one).
+  const double band = g.height - g.safeMargin - g.live.bottom();
+  if (band < 8) return;
+  const double size = std::min(9.0, band * 0.45);
   LayoutPtr layout =
       makeLayout(cr, std::to_string(page.number),
                  familyList(style_.lettering, style_.lettering.font), size, true, false);
-  paintLines(cr, layout.get(), g.live.x + g.live.width / 2, g.live.bottom() + bottomMargin / 2,
+  paintLines(cr, layout.get(), g.live.x + g.live.width / 2, g.live.bottom() + band / 2,
              style_.lettering.ink, nullptr);
 }
 
@@ -510,7 +517,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   pango_cairo_layout_path(cr, logo.get());
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_width(cr, size * 0.16);
-  cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
+  setColor(cr, darkened(style_.titleBackground, 0.55));
   cairo_stroke(cr);
   cairo_move_to(cr, live.x, logoY);
   pango_cairo_layout_path(cr, logo.get());
@@ -531,7 +538,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
     const double frame = std::max(3.0, r.width * 0.015);
     cairo_rectangle(cr, r.x - frame + frame, r.y - frame + frame, r.width + 2 * frame,
                     r.height + 2 * frame);
-    cairo_set_source_rgba(cr, 0, 0, 0, 0.45);
+    setColor(cr, darkened(style_.titleBackground, 0.45));
     cairo_fill(cr);
     cairo_rectangle(cr, r.x - frame, r.y - frame, r.width + 2 * frame, r.height + 2 * frame);
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -556,7 +563,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
     const Extent extent = extentOf(layout.get());
     const double height = std::min(boxHeight, extent.height + 16);
     cairo_rectangle(cr, live.x, boxTop, live.width, height);
-    cairo_set_source_rgba(cr, 0, 0, 0, 0.35);
+    setColor(cr, darkened(style_.titleBackground, 0.35));
     cairo_fill(cr);
     setColor(cr, style_.titleInk);
     cairo_move_to(cr, live.x + 12, boxTop + 8);

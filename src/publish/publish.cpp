@@ -468,6 +468,15 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     check(cairo_surface_status(pdfSurface.get()), "creating the PDF");
     setPdfMetadata(pdfSurface.get(), book, style, keywords, date);
   }
+  PdfColours colours{options.outputProfile, ""};
+  if (pdf && style.pdfStandard == "x4") {
+    if (colours.rgb.empty()) {
+      throw InputError(FileLoc{style.name, 0},
+                       "[pdf] standard = \"x4\" needs the sRGB profile of Debian's "
+                       "icc-profiles-free, which is not installed");
+    }
+    colours.printer = printerProfile(style.name);
+  }
 
   PanelImages images(panels, panelsDir);
   // Screen pages (PNG, CBZ, the reader) at the style's resolution, but never longer than
@@ -665,7 +674,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     check(cairo_surface_status(pdfSurface.get()), "writing the PDF");
     pdfSurface.reset();
     writeFileAtomically(bookDir / (options.bookId + ".pdf"),
-                        finishPdf(pdfBytes, book, date, options.outputProfile, pdfPages));
+                        finishPdf(pdfBytes, book, date, colours, pdfPages));
     published.pdf = prefix + options.bookId + ".pdf";
     published.files.push_back(published.pdf);
     const auto title = std::find_if(book.pages.begin(), book.pages.end(),
@@ -689,8 +698,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
         check(cairo_surface_status(surface.get()), "writing the cover PDF");
       }
       const std::string name = options.bookId + "-cover.pdf";
-      writeFileAtomically(bookDir / name,
-                          finishCoverPdf(coverBytes, book, spine, date, options.outputProfile));
+      writeFileAtomically(bookDir / name, finishCoverPdf(coverBytes, book, spine, date, colours));
       published.files.push_back(prefix + name);
     }
   }

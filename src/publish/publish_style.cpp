@@ -92,6 +92,7 @@ PublishStyle readPublishStyle(const StyleSheet& sheet) {
   style.author = pdf.string("author", style.author);
   style.subject = pdf.string("subject", style.subject);
   style.keywords = pdf.string("keywords", style.keywords);
+  style.pdfStandard = pdf.choice("standard", style.pdfStandard, {"none", "x4"});
   pdf.finish();
 
   StrictTable png = sheet.section("png");

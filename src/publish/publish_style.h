@@ -47,6 +47,7 @@ struct PublishStyle {
   std::string author = "GameComic";
   std::string subject = "A comic book of a recorded game session";
   std::string keywords = "comic, game, session";
+  std::string pdfStandard = "none";  // none, x4 (PDF/X-4 with a CMYK printer's output intent)
   // [png]
   double pngDpi = 192;  // PNG and CBZ pages; the HTML panels are 1x at half of it, 3x at 1.5 times
   // [html]

@@ -580,6 +580,16 @@ TEST_CASE("a bleed or slug larger than a page takes is refused at its line") {
   CHECK_THROWS_WITH(layout::readLayoutStyle(slug), Catch::Contains("mine.toml:4: 'page.slug'"));
 }
 
+TEST_CASE("a safe margin wider than a page margin is refused at its line") {
+  const StyleSheet sheet = StyleSheet::parse(
+      "[page]\nsize = \"A4\"\nmargin = \"0.5in 0.25in\"\nsafe-margin = \"0.5in\"\n", "mine.toml",
+      {kStyles});
+  CHECK_THROWS_WITH(layout::readLayoutStyle(sheet),
+                    Catch::StartsWith("mine.toml:4: 'page.safe-margin': the margins reach into"));
+  const StyleSheet pod = StyleSheet::load("pod", {kStyles});
+  CHECK(layout::readLayoutStyle(pod).geometry.safeMargin == 36);
+}
+
 TEST_CASE("style sheets that extend each other in a circle are refused") {
   const auto dir = testing::scratchDir("style-cycle");
   writeFileAtomically(dir / "a.toml", "extends = \"b.toml\"\n");

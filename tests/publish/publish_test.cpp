@@ -230,6 +230,105 @@ TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
         std::string::npos);  // the summary on the back
 }
 
+TEST_CASE("pod's interior and cover are PDF/X-4 with a CMYK printer's output intent") {
+  const Published& p = published("pod");
+  const std::filesystem::path cover = p.bookDir / (p.result.id + "-cover.pdf");
+  for (const std::filesystem::path& file : {pdfOf(p), cover}) {
+    INFO(file);
+    CHECK(field(shell("pdfinfo " + quoted(file)).output, "PDF version") == "1.6");
+    const Shell objects = shell("qpdf --qdf --object-streams=disable " + quoted(file) + " -");
+    REQUIRE(objects.status == 0);
+    const std::string& qdf = objects.output;
+    CHECK(qdf.find("/GTS_PDFXVersion (PDF/X-4)") != std::string::npos);
+    CHECK(qdf.find("/Trapped /False") != std::string::npos);
+    CHECK(qdf.find("<pdfxid:GTS_PDFXVersion>PDF/X-4</pdfxid:GTS_PDFXVersion>") !=
+          std::string::npos);
+    CHECK(qdf.find("/OutputConditionIdentifier (CGATS TR 001)") != std::string::npos);
+    // The intent's profile, as its ICC header says: an output (printer) profile of CMYK.
+    CHECK(qdf.find("prtrCMYKLab ") != std::string::npos);
+    // Every RGB colour is defined: no device RGB left, and a default RGB space where drawn.
+    CHECK(qdf.find("/DeviceRGB") == std::string::npos);
+    CHECK(qdf.find("/DefaultRGB") != std::string::npos);
+    // Ghostscript converts it to a CMYK PDF/X without a word.
+    const std::filesystem::path converted = p.root / "gs-x.pdf";
+    const Shell gs = shell(
+        "gs -q -dPDFX -dBATCH -dNOPAUSE -dNOSAFER -sDEVICE=pdfwrite -sColorConversionStrategy=CMYK "
+        "-sProcessColorModel=DeviceCMYK -sOutputFile=" +
+        quoted(converted) + " " + quoted(file) + " 2>&1");
+    CHECK(gs.status == 0);
+    CHECK(gs.output.empty());
+  }
+  // The cover draws nothing transparent: no soft mask, no alpha below 1, no transparency group.
+  const Shell objects = shell("qpdf --qdf --object-streams=disable " + quoted(cover) + " -");
+  CHECK(objects.output.find("/SMask") == std::string::npos);
+  CHECK(objects.output.find("/Group") == std::string::npos);
+  std::istringstream lines(objects.output);
+  int alphas = 0;
+  for (std::string line; std::getline(lines, line);) {
+    for (const char* key : {"/ca ", "/CA "}) {
+      const size_t alpha = line.find(key);
+      if (alpha == std::string::npos) continue;
+      INFO(line);
+      ++alphas;
+      CHECK(std::stod(line.substr(alpha + 4)) == 1);
+    }
+  }
+  CHECK(alphas <= 2);  // at most Cairo's one opaque graphics state
+}
+
+// The words of a PDF with their boxes, as pdftotext -bbox gives them: page, xMin, yMin, xMax,
+// yMax in points.
+struct PdfWord {
+  int page = 0;
+  double xMin = 0, yMin = 0, xMax = 0, yMax = 0;
+  std::string text;
+};
+std::vector<PdfWord> pdfWords(const std::filesystem::path& pdf) {
+  const Shell boxes = shell("pdftotext -bbox " + quoted(pdf) + " -");
+  std::vector<PdfWord> words;
+  int page = 0;
+  std::istringstream lines(boxes.output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("<page ") != std::string::npos) ++page;
+    if (line.find("<word ") == std::string::npos) continue;
+    PdfWord word;
+    word.page = page;
+    auto number = [&](const std::string& key) {
+      const size_t at = line.find(key + "=\"");
+      return std::stod(line.substr(at + key.size() + 2));
+    };
+    word.xMin = number("xMin");
+    word.yMin = number("yMin");
+    word.xMax = number("xMax");
+    word.yMax = number("yMax");
+    word.text = line.substr(line.find('>') + 1);
+    words.push_back(word);
+  }
+  return words;
+}
+
+TEST_CASE("pod keeps every word, the folios too, out of the 0.5 in next to the trim") {
+  const Published& p = published("pod");
+  const Shell boxes = shell("pdfinfo -box -f 1 -l 64 " + quoted(pdfOf(p)));
+  const std::vector<PdfWord> words = pdfWords(pdfOf(p));
+  REQUIRE(!words.empty());
+  bool folio = false;
+  for (const PdfWord& word : words) {
+    INFO("page " << word.page << ": " << word.text);
+    // The trim box in pdftotext's coordinates (y down from the media box's top).
+    const std::vector<double> trim = pageBox(boxes.output, word.page, "TrimBox");
+    const std::vector<double> media = pageBox(boxes.output, word.page, "MediaBox");
+    REQUIRE(trim.size() == 4);
+    const double top = media[3] - trim[3], bottom = media[3] - trim[1];
+    CHECK(word.xMin >= trim[0] + 36 - 0.5);
+    CHECK(word.xMax <= trim[2] - 36 + 0.5);
+    CHECK(word.yMin >= top + 36 - 0.5);
+    CHECK(word.yMax <= bottom - 36 + 0.5);
+    if (word.text.find(std::to_string(word.page)) == 0 && word.yMin > bottom - 72) folio = true;
+  }
+  CHECK(folio);  // the folios are there, only further in
+}
+
 TEST_CASE("every font in the PDF is embedded") {
   for (const auto& style : kShippedStyles) {
     const Shell fonts = shell("pdffonts " + quoted(pdfOf(published(style))));
