@@ -71,8 +71,9 @@ struct BookRow {
 };
 
 // The title page (the cover), story pages, and the pages that pad a printed book to its
-// page count: an end page with the book's details, then blank pages.
-enum class PageKind { kTitle, kStory, kEnd, kBlank };
+// page count: the cast (portraits, art panels named by their descriptions), an end page with
+// the book's details, then blank pages.
+enum class PageKind { kTitle, kStory, kEnd, kBlank, kCast };
 
 struct BookPage {
   PageKind kind = PageKind::kStory;
@@ -80,7 +81,7 @@ struct BookPage {
   std::string label;                // PDF page label: "Cover", "1", "2"...
   std::vector<int> scenesStarting;  // scene indices whose first panel is on this page
   std::vector<BookRow> rows;
-  std::vector<BookPanel> art;  // the title page's cover art
+  std::vector<BookPanel> art;  // the title page's cover art; the cast page's portraits
 };
 
 struct Book {

@@ -238,7 +238,7 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
     fields.fail("date '" + set.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
   }
   fields.finish();
-  rejectUnknownChildren(*root, file, {"scene", "panel", "cover"});
+  rejectUnknownChildren(*root, file, {"scene", "character", "panel", "cover"});
 
   int sceneCount = 0;
   for (const auto* child = root->FirstChildElement("scene"); child;
@@ -261,6 +261,19 @@ PanelSet readPanelSet(const std::filesystem::path& path) {
       scene.finish();
       rejectUnknownChildren(*child, file, {});
       set.scenes.push_back(std::move(entry));
+      continue;
+    }
+    if (std::string(child->Name()) == "character") {
+      XmlFields character(*child, file);
+      if (panelSeen) character.fail("<character> elements come before the first <panel>");
+      CastMember member;
+      member.id = character.required("id");
+      member.role = character.choice("role", {"player", "monster"}, 0) == 0 ? "player" : "monster";
+      member.name = character.required("name");
+      member.until = static_cast<int>(character.integer("until", -1, 0, 2'000'000'000));
+      character.finish();
+      rejectUnknownChildren(*child, file, {});
+      set.cast.push_back(std::move(member));
       continue;
     }
     panelSeen = true;
@@ -359,6 +372,14 @@ void writePanelSet(const PanelSet& set, const std::filesystem::path& path) {
     if (!scene.zoneName.empty()) out.PushAttribute("zone-name", scene.zoneName.c_str());
     out.PushAttribute("start", scene.startTick);
     out.PushAttribute("end", scene.endTick);
+    out.CloseElement();
+  }
+  for (const auto& member : set.cast) {
+    out.OpenElement("character");
+    out.PushAttribute("id", member.id.c_str());
+    out.PushAttribute("role", member.role.c_str());
+    out.PushAttribute("name", member.name.c_str());
+    if (member.until >= 0) out.PushAttribute("until", member.until);
     out.CloseElement();
   }
   for (const auto& panel : set.panels) writePanel(out, panel, "panel");

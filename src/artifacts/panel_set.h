@@ -99,6 +99,15 @@ struct PanelScene {
   std::string zoneName;  // "the courtyard"; empty: unknown
 };
 
+// Someone seen in the panels, for the book's cast page: a player by its name, a monster by
+// its kind.
+struct CastMember {
+  std::string id;    // entity id, as the panels' <entity> elements name it
+  std::string role;  // "player" or "monster"
+  std::string name;  // "Green"; for a monster its kind: "imp"
+  int until = -1;    // a monster: the tick it is killed; -1 when it lives on
+};
+
 struct PanelSet {
   std::string title;      // the book's title
   std::string session;    // the session log it came from
@@ -110,7 +119,8 @@ struct PanelSet {
   std::string style;      // cartoon, focus
   std::string date;       // when the session was played, "YYYY-MM-DD[Thh:mm:ss]"; may be empty
   std::vector<PanelScene> scenes;
-  std::vector<Panel> panels;  // in reading order
+  std::vector<CastMember> cast;  // in the order they are first seen
+  std::vector<Panel> panels;     // in reading order
   // The cover's picture: the story's strongest moment framed for the cover (not a story
   // panel, never lettered); none where the set has no story.
   std::optional<Panel> cover;

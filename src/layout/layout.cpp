@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 
+#include "layout/end_matter.h"
+
 namespace gamecomic::layout {
 namespace {
 
@@ -432,21 +434,27 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       y += row.height + style.gutter;
     }
   }
-  // A printed book's pages a multiple of padPagesTo: an end page, then blank pages.
-  if (style.padPagesTo > 1) {
+  // A printed book's pages at least minPages and a multiple of padPagesTo: the cast where two
+  // pages or more are to fill, an end page, then blank pages.
+  if (style.padPagesTo > 1 || style.minPages > 0) {
     auto printed = [&] {
       return static_cast<int>(
           std::count_if(book.pages.begin(), book.pages.end(), [&](const BookPage& p) {
             return !(style.geometry.separateCover && p.kind == PageKind::kTitle);
           }));
     };
-    if (printed() % style.padPagesTo != 0) {
+    const int padTo = std::max(1, style.padPagesTo);
+    const int wanted = (std::max(style.minPages, printed()) + padTo - 1) / padTo * padTo;
+    if (wanted - printed() >= 2) {
+      if (auto cast = castPage(panels, style)) book.pages.push_back(std::move(*cast));
+    }
+    if (printed() < wanted) {
       BookPage end;
       end.kind = PageKind::kEnd;
       end.label = "End";
       book.pages.push_back(std::move(end));
     }
-    while (printed() % style.padPagesTo != 0) {
+    while (printed() < wanted) {
       BookPage blank;
       blank.kind = PageKind::kBlank;
       blank.label = "Blank";

@@ -166,6 +166,7 @@ LayoutStyle readLayoutStyle(const StyleSheet& sheet) {
   style.titlePage = layout.boolean("title-page", true);
   style.pageNumbers = layout.boolean("page-numbers", true);
   style.padPagesTo = static_cast<int>(layout.integer("pad-pages-to", 1, {1, 64}));
+  style.minPages = static_cast<int>(layout.integer("min-pages", 0, {0, 1000}));
   layout.finish();
   if (style.gutter * (style.panelsPerRow - 1) >= geometry.live.width * 0.8 ||
       style.gutter * (style.rowsPerPage - 1) >= geometry.live.height * 0.8) {

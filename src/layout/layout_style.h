@@ -24,6 +24,7 @@ struct LayoutStyle {
   bool titlePage = true;       // a title page before the story
   bool pageNumbers = true;     // folios on story pages
   int padPagesTo = 1;  // the printed pages a multiple of this: an end page, then blank pages
+  int minPages = 0;    // the printed pages at least this many: the cast, the end, blank pages
   // Not a style key: the share of a picture's width and height a panel keeps at least when
   // its aspect differs from the picture's, the rest of the panel reaching past the picture.
   // 0 (pruning only) unless the caller renders pictures again to cover the panels

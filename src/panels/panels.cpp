@@ -420,6 +420,34 @@ std::map<uint32_t, double> characterHuesOf(const Session& session) {
   return hues;
 }
 
+// The players and monsters the panels show, in the order they are first seen, with the tick
+// each monster is killed.
+std::vector<CastMember> castOf(const PanelSet& set, const Session& session) {
+  std::map<int, int> killedAt;  // entity index to tick
+  for (const Tick& tick : session.ticks) {
+    for (const Event& event : tick.events) {
+      if (event.kind == "kill" && event.b >= 0) killedAt.try_emplace(event.b, tick.t);
+    }
+  }
+  std::vector<CastMember> cast;
+  std::set<std::string> seen;
+  for (const Panel& panel : set.panels) {
+    for (const PanelEntity& shown : panel.entities) {
+      const int index = session.findEntity(shown.id);
+      if (index < 0 || !seen.insert(shown.id).second) continue;
+      const Entity& entity = session.entities[static_cast<size_t>(index)];
+      if (entity.entityClass == "player") {
+        cast.push_back({entity.id, "player", entity.name.empty() ? entity.id : entity.name});
+      } else if (entity.entityClass == "monster") {
+        const auto killed = killedAt.find(index);
+        cast.push_back({entity.id, "monster", entity.kind.empty() ? entity.name : entity.kind,
+                        killed == killedAt.end() ? -1 : killed->second});
+      }
+    }
+  }
+  return cast;
+}
+
 std::string sceneTitle(const Session& session, const director::SceneDirective& scene) {
   const int zone = session.findZone(scene.zone);
   if (zone < 0) return fmt::format("Scene {}", scene.number);
@@ -704,6 +732,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
     set.cover = std::move(cover);
   }
   workers.finish();
+  set.cast = castOf(set, session);
   finishPanelsFolder(set, outputDir);
   return set;
 }

@@ -117,6 +117,26 @@ void PagePainter::paintEndPage(cairo_t* cr) const {
   showText(cr, made.get(), Rect{live.x, live.bottom() - 20, live.width, 20}, ink);
 }
 
+void PagePainter::paintCastPage(cairo_t* cr, const BookPage& page,
+                                const PanelRaster& raster) const {
+  const Rect& live = book_.geometry.live;
+  const Color& ink = style_.lettering.ink;
+  LayoutPtr heading =
+      makeLayout(cr, "The cast", familyList(style_.lettering, style_.titleFont), 28, true, true);
+  pango_layout_set_alignment(heading.get(), PANGO_ALIGN_CENTER);
+  showText(cr, heading.get(), Rect{live.x, live.y, live.width, 0}, ink);
+  for (const BookPanel& portrait : page.art) {
+    paintPanel(cr, portrait, raster);
+    LayoutPtr name =
+        makeLayout(cr, portrait.description, familyList(style_.lettering, style_.lettering.font),
+                   12, true, style_.lettering.upperCase);
+    pango_layout_set_alignment(name.get(), PANGO_ALIGN_CENTER);
+    pango_layout_set_ellipsize(name.get(), PANGO_ELLIPSIZE_END);
+    const Rect& r = portrait.rect;
+    showText(cr, name.get(), Rect{r.x - 6, r.bottom() + 5, r.width + 12, 0}, ink);
+  }
+}
+
 void PagePainter::paintCoverSpread(cairo_t* cr, const BookPage& title, double spine,
                                    const PanelRaster& raster) const {
   const PageGeometry& g = book_.geometry;

@@ -91,6 +91,14 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
     line.set("said", mustache::data{mustache::data::type::list});
     lines.push_back(line);
   }
+  if (page.kind == PageKind::kCast) {
+    std::vector<std::string> names;
+    for (const BookPanel& portrait : page.art) names.push_back(portrait.description);
+    mustache::data line;
+    line.set("seen", "The cast: " + join(names, ", ") + ".");
+    line.set("said", mustache::data{mustache::data::type::list});
+    lines.push_back(line);
+  }
   for (const auto& row : page.rows) {
     for (const auto& panel : row.panels) addPanel(panel);
   }
@@ -98,7 +106,16 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
 }
 
 std::string pageName(const BookPage& page) {
-  return page.kind == PageKind::kTitle ? "Cover" : "Page " + page.label;
+  switch (page.kind) {
+    case PageKind::kTitle:
+      return "Cover";
+    case PageKind::kCast:
+      return "The cast";
+    case PageKind::kEnd:
+      return "The end";
+    default:
+      return "Page " + page.label;
+  }
 }
 
 void setCommon(mustache::data& data, const Book& book, const PublishStyle& style) {

@@ -279,6 +279,8 @@ void PagePainter::paint(cairo_t* cr, const BookPage& page, const PanelRaster& ra
     paintTitlePage(cr, page, raster);
   } else if (page.kind == PageKind::kEnd) {
     paintEndPage(cr);
+  } else if (page.kind == PageKind::kCast) {
+    paintCastPage(cr, page, raster);
   } else if (page.kind == PageKind::kStory) {
     for (const auto& row : page.rows) {
       for (const auto& panel : row.panels) paintPanel(cr, panel, raster);

@@ -54,6 +54,8 @@ class PagePainter {
   void paintFolio(cairo_t* cr, const BookPage& page) const;
   // The end page that pads a printed book: "The end" and the book's details.
   void paintEndPage(cairo_t* cr) const;
+  // The cast: "The cast" over the portraits, each named under it.
+  void paintCastPage(cairo_t* cr, const BookPage& page, const PanelRaster& raster) const;
   // What the cover says under its art, as Pango markup: the level of detail for a reader, in
   // the accent colour ("The short telling"), and when the session was played, when known.
   std::string creditsMarkup() const;

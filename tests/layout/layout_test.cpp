@@ -449,6 +449,42 @@ TEST_CASE("book.xml reads back as it was written") {
   CHECK(again.geometry.rightToLeft);
 }
 
+TEST_CASE("a book short of its minimum pages ends with the cast, the end page and blank pages") {
+  const auto dir = testing::scratchDir("layout-min-pages");
+  PanelSet set = testing::makeSyntheticPanels(dir, {.panels = 8});
+  // Two imps: one kind, one portrait; a figure too small to be made out gets none.
+  set.cast.push_back({"imp-2", "monster", "imp"});
+  set.panels[1].entities.push_back({"imp-2", Point{10, 10}, Rect{5, 5, 12, 20}});
+  const StyleSheet sheet = StyleSheet::load("pod", {kStyles});
+  const Book book = layout::layoutBook(set, layout::readLayoutStyle(sheet), 1);
+  std::vector<PageKind> kinds;
+  for (const BookPage& page : book.pages) {
+    if (page.kind != PageKind::kTitle) kinds.push_back(page.kind);  // pod prints it apart
+  }
+  CHECK(kinds.size() == 24);
+  const auto cast = std::find(kinds.begin(), kinds.end(), PageKind::kCast);
+  REQUIRE(cast != kinds.end());
+  CHECK(std::all_of(kinds.begin(), cast, [](PageKind k) { return k == PageKind::kStory; }));
+  CHECK(*(cast + 1) == PageKind::kEnd);
+  CHECK(std::all_of(cast + 2, kinds.end(), [](PageKind k) { return k == PageKind::kBlank; }));
+  const BookPage& page = *std::find_if(book.pages.begin(), book.pages.end(),
+                                       [](const BookPage& p) { return p.kind == PageKind::kCast; });
+  std::vector<std::string> names;
+  for (const BookPanel& portrait : page.art) {
+    names.push_back(portrait.description);
+    // Inside the live area, each cut from the picture at the portrait's aspect.
+    CHECK(portrait.rect.x >= book.geometry.live.x - 0.01);
+    CHECK(portrait.rect.right() <= book.geometry.live.right() + 0.01);
+    CHECK(portrait.rect.bottom() <= book.geometry.live.bottom() + 0.01);
+    CHECK(portrait.crop.width / portrait.crop.height ==
+          Approx(portrait.rect.width / portrait.rect.height).epsilon(0.01));
+  }
+  CHECK(names == std::vector<std::string>{"Green", "Blue", "Imp", "Demon"});
+  // The book reads back with its cast page.
+  writeBook(book, dir / "book.xml");
+  CHECK(readBook(dir / "book.xml").pages.size() == book.pages.size());
+}
+
 TEST_CASE("panels.xml reads back as it was written") {
   const auto dir = testing::scratchDir("panels-roundtrip");
   const PanelSet set = testing::makeSyntheticPanels(dir, {.panels = 12, .hostileText = true});
@@ -456,6 +492,9 @@ TEST_CASE("panels.xml reads back as it was written") {
   REQUIRE(again.panels.size() == set.panels.size());
   CHECK(again.title == set.title);
   CHECK(again.panels[5].balloons.size() == set.panels[5].balloons.size());
+  REQUIRE(again.cast.size() == 4);
+  CHECK(again.cast[2].id == "imp");
+  CHECK(again.cast[2].role == "monster");
   writePanelSet(again, dir / "again.xml");
   CHECK(readWholeFile(dir / "panels.xml") == readWholeFile(dir / "again.xml"));
 }

@@ -136,6 +136,12 @@ PanelSet makeSyntheticPanels(const std::filesystem::path& dir,
   set.levelOfDetail = 2;
   set.style = "cartoon";
   set.date = "2026-03-14T15:09:26";
+  for (const Figure& figure : kFigures) {
+    const std::string name = figure.monster         ? figure.id
+                             : figure.id == "green" ? set.povName
+                                                    : "Blue";
+    set.cast.push_back({figure.id, figure.monster ? "monster" : "player", name});
+  }
   const std::vector<std::string> places = {"the courtyard", "the hangar", "the nukage pit",
                                            "the armory"};
   for (int s = 0; s < options.scenes; ++s) {

@@ -208,9 +208,20 @@ TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
   const int story = static_cast<int>(
       std::count_if(p.book.pages.begin(), p.book.pages.end(),
                     [](const BookPage& page) { return page.kind == PageKind::kStory; }));
-  CHECK(pages == (story + 3) / 4 * 4);
+  // A paperback's 24 pages at least: the cast, the end page, then blank pages.
+  CHECK(pages == std::max(24, (story + 3) / 4 * 4));
   const Shell text = shell("pdftotext " + quoted(pdfOf(p)) + " -");
-  CHECK((lower(text.output).find("the end") != std::string::npos) == (story % 4 != 0));
+  CHECK(lower(text.output).find("the end") != std::string::npos);
+  const Shell cast = shell("pdftotext -f " + std::to_string(story + 1) + " -l " +
+                           std::to_string(story + 1) + " " + quoted(pdfOf(p)) + " -");
+  const std::string castWords = lower(cast.output);
+  CHECK(castWords.find("the cast") != std::string::npos);
+  for (const char* name : {"green", "blue", "imp", "demon"}) {
+    INFO(name);
+    CHECK(castWords.find(name) != std::string::npos);
+  }
+  // Green, whose book it is, comes first.
+  CHECK(castWords.find("green") < castWords.find("blue"));
 
   const std::filesystem::path cover = p.bookDir / (p.result.id + "-cover.pdf");
   REQUIRE(std::filesystem::exists(cover));
@@ -284,10 +295,12 @@ struct PdfWord {
   std::string text;
 };
 std::vector<PdfWord> pdfWords(const std::filesystem::path& pdf) {
-  const Shell boxes = shell("pdftotext -bbox " + quoted(pdf) + " -");
+  // Into a file: blank pages make pdftotext say so on stderr, between the words.
+  const std::filesystem::path html = pdf.string() + ".words.html";
+  REQUIRE(shell("pdftotext -bbox " + quoted(pdf) + " " + quoted(html)).status == 0);
   std::vector<PdfWord> words;
   int page = 0;
-  std::istringstream lines(boxes.output);
+  std::istringstream lines(readWholeFile(html));
   for (std::string line; std::getline(lines, line);) {
     if (line.find("<page ") != std::string::npos) ++page;
     if (line.find("<word ") == std::string::npos) continue;
@@ -309,7 +322,8 @@ std::vector<PdfWord> pdfWords(const std::filesystem::path& pdf) {
 
 TEST_CASE("pod keeps every word, the folios too, out of the 0.5 in next to the trim") {
   const Published& p = published("pod");
-  const Shell boxes = shell("pdfinfo -box -f 1 -l 64 " + quoted(pdfOf(p)));
+  const std::string pages = field(shell("pdfinfo " + quoted(pdfOf(p))).output, "Pages");
+  const Shell boxes = shell("pdfinfo -box -f 1 -l " + pages + " " + quoted(pdfOf(p)));
   const std::vector<PdfWord> words = pdfWords(pdfOf(p));
   REQUIRE(!words.empty());
   bool folio = false;
