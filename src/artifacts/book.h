@@ -81,7 +81,9 @@ struct BookPage {
   std::string label;                // PDF page label: "Cover", "1", "2"...
   std::vector<int> scenesStarting;  // scene indices whose first panel is on this page
   std::vector<BookRow> rows;
-  std::vector<BookPanel> art;  // the title page's cover art; the cast page's portraits
+  // The title page's cover art, then, for a cover printed apart, the back cover's picture (in
+  // the back's own page coordinates); the cast page's portraits.
+  std::vector<BookPanel> art;
 };
 
 struct Book {

@@ -67,6 +67,7 @@ std::string formatBooksRecord(const BooksRecord& record) {
       printer.PushAttribute("thumbnail-height", book.thumbnailHeight);
     }
     pushIfSet(printer, "pdf", book.pdf);
+    pushIfSet(printer, "cover-pdf", book.coverPdf);
     pushIfSet(printer, "cbz", book.cbz);
     printer.CloseElement();
   }
@@ -123,6 +124,7 @@ BooksRecord parseBooksRecord(const std::string& text, const std::string& name) {
     made.thumbnailWidth = static_cast<int>(book.integer("thumbnail-width", 0, 0, 100000));
     made.thumbnailHeight = static_cast<int>(book.integer("thumbnail-height", 0, 0, 100000));
     made.pdf = linkedFile(book, "pdf");
+    made.coverPdf = linkedFile(book, "cover-pdf");
     made.cbz = linkedFile(book, "cbz");
     book.finish();
     record.books.push_back(std::move(made));

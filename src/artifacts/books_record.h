@@ -33,6 +33,7 @@ struct BooksRecord {
     int thumbnailWidth = 0;
     int thumbnailHeight = 0;
     std::string pdf;
+    std::string coverPdf;  // the cover spread of a book printed with its cover apart
     std::string cbz;
   };
   std::string source;  // where it was read from, for messages

@@ -345,6 +345,28 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       clean.balloons.clear();
       const Rect rect{live.x, live.y + live.height * 0.24, live.width, live.height * 0.54};
       title.art.push_back(placePanel(clean, rect, style.panelsPerRow, style.keepPicture));
+      // A cover printed apart has a back: a picture of the story's first two thirds (the end
+      // is the book's to tell), another moment than the front's (ten seconds away, in another
+      // scene where one can), the one that shows most of its characters.
+      const Panel* back = nullptr;
+      const size_t before = std::max<size_t>(1, panels.panels.size() * 2 / 3);
+      auto apart = [&](const Panel& panel) {
+        return (panel.scene != art->scene ? 2 : 0) + (std::abs(panel.tick - art->tick) > 350);
+      };
+      for (size_t i = 0; style.geometry.separateCover && i < before; ++i) {
+        const Panel& panel = panels.panels[i];
+        if (&panel == art) continue;
+        if (!back || apart(panel) > apart(*back) ||
+            (apart(panel) == apart(*back) && shown(panel) > shown(*back)))
+          back = &panel;
+      }
+      if (back) {
+        Panel picture = *back;
+        picture.balloons.clear();
+        title.art.push_back(placePanel(
+            picture, Rect{live.x, live.y + live.height * 0.16, live.width, live.height * 0.42},
+            style.panelsPerRow, style.keepPicture));
+      }
     }
     book.pages.push_back(std::move(title));
   }

@@ -82,6 +82,7 @@ BooksRecord::Made recordOf(const publish::PublishedBook& book) {
   made.thumbnailWidth = book.thumbnailWidth;
   made.thumbnailHeight = book.thumbnailHeight;
   made.pdf = book.pdf;
+  made.coverPdf = book.coverPdf;
   made.cbz = book.cbz;
   return made;
 }

@@ -13,6 +13,11 @@
 namespace gamecomic::publish {
 namespace {
 
+// The area a print shop prints its barcode in, in the back cover's lower outside corner
+// (2 x 1.2 in, as KDP and IngramSpark ask), inside the live area.
+constexpr double kBarcodeWidth = 2 * 72;
+constexpr double kBarcodeHeight = 1.2 * 72;
+
 std::string hexOf(const Color& color) {
   char hex[8];
   g_snprintf(hex, sizeof hex, "%02x%02x%02x", static_cast<int>(color.r * 255),
@@ -157,7 +162,8 @@ void PagePainter::paintCoverSpread(cairo_t* cr, const BookPage& title, double sp
   paint(cr, title, raster);
   cairo_restore(cr);
 
-  // The back cover: the title, the book's summary, its details.
+  // The back cover: the title, a picture of the story, the book's summary, its details; the
+  // lower outside corner left clear for the print shop's barcode.
   const Rect& live = g.live;
   const Rect back{backX + live.x, live.y, live.width, live.height};
   const std::string heading = book_.title.empty() ? "A GameComic" : book_.title;
@@ -165,19 +171,33 @@ void PagePainter::paintCoverSpread(cairo_t* cr, const BookPage& title, double sp
       makeLayout(cr, heading, familyList(style_.lettering, style_.titleFont), 22, true, true);
   pango_layout_set_auto_dir(name.get(), FALSE);
   showText(cr, name.get(), back, style_.titleAccent);
-  const double nameHeight = extentOf(name.get()).height;
-  LayoutPtr text = makeLayout(cr, summary(), familyList(style_.lettering, style_.lettering.font),
-                              16, false, false);
-  const Rect textBox{back.x, back.y + nameHeight + 18, back.width, back.height * 0.5};
-  fitSize(text.get(), familyList(style_.lettering, style_.lettering.font), 16, false, textBox);
-  showText(cr, text.get(), textBox, style_.titleInk);
+  double textTop = back.y + extentOf(name.get()).height + 18;
+  if (title.art.size() > 1) {
+    BookPanel picture = title.art[1];
+    picture.rect.x += backX;
+    picture.rect.y = std::max(picture.rect.y, textTop - 6);
+    cairo_rectangle(cr, picture.rect.x - 3, picture.rect.y - 3, picture.rect.width + 6,
+                    picture.rect.height + 6);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill(cr);
+    paintPanel(cr, picture, raster);
+    textTop = picture.rect.bottom() + 18;
+  }
   LayoutPtr details =
       makeLayout(cr, "", familyList(style_.lettering, style_.lettering.font), 10, true, false);
   pango_layout_set_markup(details.get(), creditsMarkup().c_str(), -1);
-  pango_layout_set_width(details.get(), static_cast<int>(back.width * PANGO_SCALE));
+  const double detailsWidth = back.width - kBarcodeWidth - 12;
+  pango_layout_set_width(details.get(), static_cast<int>(detailsWidth * PANGO_SCALE));
   const double detailsHeight = extentOf(details.get()).height;
-  showText(cr, details.get(), Rect{back.x, back.bottom() - detailsHeight, back.width, 0},
+  const double detailsX = g.rightToLeft ? back.right() - detailsWidth : back.x;
+  showText(cr, details.get(), Rect{detailsX, back.bottom() - detailsHeight, detailsWidth, 0},
            style_.titleInk);
+  LayoutPtr text = makeLayout(cr, summary(), familyList(style_.lettering, style_.lettering.font),
+                              16, false, false);
+  const Rect textBox{back.x, textTop, back.width,
+                     std::max(24.0, back.bottom() - kBarcodeHeight - 12 - textTop)};
+  fitSize(text.get(), familyList(style_.lettering, style_.lettering.font), 16, false, textBox);
+  showText(cr, text.get(), textBox, style_.titleInk);
 
   // The spine: the title along it, read from the top, where there is room for letters.
   if (spine >= 9) {

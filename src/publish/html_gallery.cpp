@@ -328,6 +328,7 @@ void writeGallery(const std::vector<PublishedBook>& books, const PublishStyle& s
                           (book->title.empty() ? std::string("A GameComic") : book->title) + ", " +
                           levelOfDetailPhrase(book->levelOfDetail));
       if (!book->pdf.empty()) item.set("pdf", book->pdf);
+      if (!book->coverPdf.empty()) item.set("coverPdf", book->coverPdf);
       if (!book->cbz.empty()) item.set("cbz", book->cbz);
       items.push_back(item);
     }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <span>
 
 #include "core/hash.h"
 #include "core/random.h"
@@ -531,7 +532,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   cairo_restore(cr);
 
   // The cover art, framed in white, tilted a little like a snapshot.
-  for (const auto& art : page.art) {
+  for (const auto& art : std::span(page.art).first(std::min<size_t>(1, page.art.size()))) {
     const Rect& r = art.rect;
     cairo_save(cr);
     cairo_translate(cr, r.x + r.width / 2, r.y + r.height / 2);

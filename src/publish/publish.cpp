@@ -699,7 +699,8 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       }
       const std::string name = options.bookId + "-cover.pdf";
       writeFileAtomically(bookDir / name, finishCoverPdf(coverBytes, book, spine, date, colours));
-      published.files.push_back(prefix + name);
+      published.coverPdf = prefix + name;
+      published.files.push_back(published.coverPdf);
     }
   }
   if (cbz) {

@@ -61,6 +61,7 @@ struct PublishedBook {
   int thumbnailWidth = 0;
   int thumbnailHeight = 0;
   std::string pdf;
+  std::string coverPdf;  // the cover spread of a book whose cover is printed apart
   std::string cbz;
   std::vector<std::string> warnings;  // missing fonts and the like
 };

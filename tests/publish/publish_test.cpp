@@ -239,6 +239,16 @@ TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
   const Shell back = shell("pdftotext " + quoted(cover) + " -");
   CHECK(back.output.find("Green's story in MAP01, the short telling.") !=
         std::string::npos);  // the summary on the back
+  // Two pictures: the front's art and the back's, of another moment.
+  const Shell images = shell("pdfimages -list " + quoted(cover));
+  INFO(images.output);
+  CHECK(std::count(images.output.begin(), images.output.end(), '\n') == 2 + 2);
+  REQUIRE(p.book.pages.front().art.size() == 2);
+  CHECK(p.book.pages.front().art[0].panel != p.book.pages.front().art[1].panel);
+  // The gallery links the cover spread beside the interior.
+  const std::string index = readWholeFile(p.root / "out" / "index.html");
+  CHECK(index.find("href=\"" + p.result.id + "/" + p.result.id + "-cover.pdf\"") !=
+        std::string::npos);
 }
 
 TEST_CASE("pod's interior and cover are PDF/X-4 with a CMYK printer's output intent") {
@@ -320,7 +330,7 @@ std::vector<PdfWord> pdfWords(const std::filesystem::path& pdf) {
   return words;
 }
 
-TEST_CASE("pod keeps every word, the folios too, out of the 0.5 in next to the trim") {
+TEST_CASE("pod keeps every word out of the 0.5 in next to the trim and the barcode's corner") {
   const Published& p = published("pod");
   const std::string pages = field(shell("pdfinfo " + quoted(pdfOf(p))).output, "Pages");
   const Shell boxes = shell("pdfinfo -box -f 1 -l " + pages + " " + quoted(pdfOf(p)));
@@ -341,6 +351,18 @@ TEST_CASE("pod keeps every word, the folios too, out of the 0.5 in next to the t
     if (word.text.find(std::to_string(word.page)) == 0 && word.yMin > bottom - 72) folio = true;
   }
   CHECK(folio);  // the folios are there, only further in
+
+  // The back cover keeps its lower outside corner clear for the barcode: 2 x 1.2 in inside the
+  // live area (the back is the left half, after 9 pt of bleed).
+  const Rect live = p.book.geometry.live;
+  const Rect barcode{9 + live.right() - 144, 9 + live.bottom() - 86.4, 144, 86.4};
+  const std::vector<PdfWord> back = pdfWords(p.bookDir / (p.result.id + "-cover.pdf"));
+  REQUIRE(!back.empty());
+  for (const PdfWord& word : back) {
+    INFO(word.text << " at " << word.xMin << ", " << word.yMin);
+    CHECK((word.xMax <= barcode.x || word.xMin >= barcode.right() || word.yMax <= barcode.y ||
+           word.yMin >= barcode.bottom()));
+  }
 }
 
 TEST_CASE("every font in the PDF is embedded") {
