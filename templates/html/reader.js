@@ -1,16 +1,26 @@
-// The book reader. Page view: arrow keys turn the pages (mirrored for right-to-left books). Guided
-// view (?view=guided, the "Panel by panel" button): one panel at a time, fitted to the screen,
-// arrow keys, space, a swipe or a tap on either side move panel by panel across pages, and
-// #ID opens at that panel. A panel whose lettering would be too small on the screen is shown
-// larger, a screenful at a time. A link from another level of detail (?tick=T) lands on the page, and
-// in the guided view on the panel, that shows that moment here; either view keeps the reader's
-// place when switching to the other or to another level.
+// The book reader. Page view: arrow keys and swipes turn the pages (mirrored for right-to-left
+// books). Guided view (?view=guided, the "Panel by panel" button): one panel at a time, fitted
+// to the screen; arrow keys, space, a swipe, a tap on either side or the Previous and Next
+// buttons move panel by panel across pages, and #ID opens at that panel. A panel whose
+// lettering would be too small on the screen is shown larger, a screenful at a time. A screen
+// too narrow for the page's lettering (a phone) opens in the guided view, unless the reader
+// chose the whole page (?view=page, or the switch, remembered). A link from another level of
+// detail (?tick=T) lands on the page, and in the guided view on the panel, that shows that
+// moment here; either view keeps the reader's place when switching to the other or to another
+// level.
 (function () {
   'use strict';
   var body = document.body;
   var rtl = body.getAttribute('data-direction') === 'rtl';
   var params = new URLSearchParams(window.location.search);
-  var guided = params.get('view') === 'guided';
+  var asked = params.get('view');  // guided, page, or none
+  var chosen = null;  // the view the reader last switched to, on any page
+  try {
+    chosen = window.localStorage.getItem('gamecomic-view');
+  } catch (error) {
+    chosen = null;  // storage refused (private browsing): nothing remembered
+  }
+  var guided = asked === 'guided' || (!asked && chosen === 'guided');
   var here = window.location.pathname.split('/').pop();
 
   var wanted = params.has('tick') ? parseInt(params.get('tick'), 10) : NaN;
@@ -55,7 +65,7 @@
       link.setAttribute('href', parts[0] + '?' + query.toString());
     });
     if (viewSwitch) {
-      viewSwitch.setAttribute('href', (guided ? here : here + '?view=guided') + '#' + panel.id);
+      viewSwitch.setAttribute('href', here + (guided ? '?view=page' : '?view=guided') + '#' + panel.id);
     }
   }
 
@@ -151,9 +161,36 @@
   }
   if (hash === 'last') current = Math.max(0, panels.length - 1);
 
+  // A screen on which the page, at its width, would show its smallest line of lettering under
+  // the readable height opens panel by panel.
+  if (!guided && !asked && chosen !== 'page' && panels.length) {
+    measureLines();
+    var smallest = Math.min.apply(null, panels.map(function (panel) { return panel.smallestLine; }));
+    if (isFinite(smallest) && smallest * window.innerWidth < readable) guided = true;
+  }
+
   if (viewSwitch) {
     viewSwitch.hidden = false;
     viewSwitch.textContent = guided ? 'Whole page' : 'Panel by panel';
+    viewSwitch.addEventListener('click', function () {
+      try {
+        window.localStorage.setItem('gamecomic-view', guided ? 'page' : 'guided');
+      } catch (error) {
+        // Not remembered; the address still says the view.
+      }
+    });
+  }
+  var startX = null;
+  function swiped(event) {
+    if (startX === null) return 0;
+    var moved = event.changedTouches[0].clientX - startX;
+    startX = null;
+    return Math.abs(moved) > 40 ? moved : 0;
+  }
+  if (figure) {
+    figure.addEventListener('touchstart', function (event) {
+      startX = event.changedTouches[0].clientX;
+    }, { passive: true });
   }
   if (guided && panels.length) {
     body.classList.add('guided');
@@ -174,23 +211,30 @@
         fit();
       });
     }
-    var startX = null;
-    figure.addEventListener('touchstart', function (event) {
-      startX = event.changedTouches[0].clientX;
-    }, { passive: true });
     figure.addEventListener('touchend', function (event) {
-      if (startX === null) return;
-      var moved = event.changedTouches[0].clientX - startX;
-      startX = null;
-      if (Math.abs(moved) > 40) step(rtl ? moved > 0 : moved < 0);
+      var moved = swiped(event);
+      if (moved) step(rtl ? moved > 0 : moved < 0);
     });
     document.addEventListener('click', function (event) {
       if (event.target.closest('a, button, .bar')) return;
       var onRight = event.clientX > window.innerWidth / 2;
       step(rtl ? !onRight : onRight);
     });
+    var guide = document.querySelector('.guide');
+    if (guide) {
+      guide.hidden = false;
+      guide.querySelector('.guide-back').addEventListener('click', function () { step(false); });
+      guide.querySelector('.guide-on').addEventListener('click', function () { step(true); });
+    }
   } else {
     keepPlace();
+    if (figure) {
+      figure.addEventListener('touchend', function (event) {
+        var moved = swiped(event);
+        var target = body.getAttribute((rtl ? moved > 0 : moved < 0) ? 'data-next' : 'data-prev');
+        if (moved && target) go(target);
+      });
+    }
   }
 
   document.addEventListener('keydown', function (event) {
@@ -200,7 +244,7 @@
     if (guided) {
       if (event.key === forward || event.key === ' ' || event.key === 'PageDown') step(true);
       else if (event.key === backward || event.key === 'PageUp') step(false);
-      else if (event.key === 'Escape') go(here + '#' + panels[current].id);
+      else if (event.key === 'Escape') go(here + '?view=page#' + panels[current].id);
       else return;
       event.preventDefault();
       return;

@@ -1,12 +1,15 @@
 // Loads a page of the HTML gallery in headless Chromium over the DevTools pipe and reports
 // what a reader would meet: console errors, exceptions, failed loads, images without alt text
 // or size, and where arrow keys lead.
-//   [VIEWPORT=WxH] [WALK=1] node check_reader.js CHROMIUM URL [KEY...]
+//   [VIEWPORT=WxH[xDPR]] [WALK=1] [CLICKS="SELECTOR;SELECTOR"] node check_reader.js CHROMIUM URL [KEY...]
 // Prints "error: ...", "image-without-alt: SRC", "image-without-size: SRC", "broken-image: SRC",
 // "images: N", "lettering: LINE | LINE…", "lettering-px: N" (the smallest line of lettering
 // the reader sees),
 // "lettering-font: loaded|missing", in the guided view "shown-picture: FILE" (the panel's picture
-// shown), "at: URL" and, per key, "after KEY: URL".
+// shown) and "picture-density: N" (its image pixels per device pixel across), "way-on: visible"
+// or "way-on: below", "panel-buttons: shown|none" (the guided view's Previous and Next) (the page view's Next link, without scrolling), "at: URL", per key
+// "after KEY: URL" and per selector "after click SELECTOR: URL" (a mouse click at the middle
+// of the element).
 'use strict';
 const { spawn } = require('child_process');
 const fs = require('fs');
@@ -72,9 +75,9 @@ async function main() {
   });
   for (const domain of ['Runtime', 'Log', 'Page', 'Network']) await send(domain + '.enable', {}, sessionId);
   if (process.env.VIEWPORT) {  // "375x812": a phone's screen
-    const [width, height] = process.env.VIEWPORT.split('x').map(Number);
+    const [width, height, ratio] = process.env.VIEWPORT.split('x').map(Number);
     await send('Emulation.setDeviceMetricsOverride',
-               { width, height, deviceScaleFactor: 1, mobile: false }, sessionId);
+               { width, height, deviceScaleFactor: ratio || 1, mobile: false }, sessionId);
   }
   const evaluate = async (expression) =>
     (await send('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true }, sessionId)).result.value;
@@ -100,6 +103,22 @@ async function main() {
     }
     settle();
   });
+  // Set when the page asks to leave for another document.
+  let leaving = false;
+  listeners.push((message) => {
+    if (message.sessionId === sessionId && message.method === 'Page.frameRequestedNavigation' &&
+        message.params.frameId === mainFrame) leaving = true;
+  });
+  // What a key or a click did: 'left' (another document was asked for), 'moved' (the view or
+  // the address changed) or, after ten seconds of neither, 'still'.
+  const changed = async (before) => {
+    for (let wait = 0; wait < 200; ++wait) {
+      if (leaving) return 'left';
+      if ((await evaluate(where)) !== before) return 'moved';
+      await sleep(50);
+    }
+    return 'still';
+  };
   const settled = (timeout) =>
     new Promise((resolve) => {
       const timer = setTimeout(() => { onSettled = null; resolve(false); }, timeout);
@@ -119,6 +138,7 @@ async function main() {
     if (!(await navigate(url))) console.log('error: ' + url + ' did not finish loading');
   };
 
+  const where = `location.href + ' ' + (document.querySelector('figure.page') || {}).style?.transform`;
   // The heights of the lines of lettering a reader sees: every line in the page view; in the
   // guided view those of the panel shown, on the screen.
   const seenLines = `() => {
@@ -159,7 +179,18 @@ async function main() {
     }
     const shown = document.body.classList.contains('guided')
       ? document.getElementById(decodeURIComponent(location.hash.slice(1))) : null;
-    if (shown) out.push('shown-picture: ' + shown.currentSrc.split('/').pop());
+    if (shown) {
+      out.push('shown-picture: ' + shown.currentSrc.split('/').pop());
+      const across = shown.getBoundingClientRect().width * devicePixelRatio;
+      out.push('picture-density: ' + (shown.naturalWidth / across).toFixed(2));
+    }
+    const guide = document.querySelector('.guide');
+    if (guide) out.push('panel-buttons: ' + (guide.getClientRects().length ? 'shown' : 'none'));
+    const next = document.querySelector('.turn-bar .next');
+    if (next && !document.body.classList.contains('guided')) {
+      const box = next.getBoundingClientRect();
+      out.push('way-on: ' + (box.width > 0 && box.bottom <= innerHeight ? 'visible' : 'below'));
+    }
     out.push('at: ' + location.href);
     return out;
   })()`);
@@ -169,7 +200,6 @@ async function main() {
   // page, until the next page loads: "walk: N steps through ID ID…" (the panels in the order
   // shown) and "walk-lettering-px: N", the smallest line seen on the way.
   if (process.env.WALK) {
-    const where = `location.href + ' ' + (document.querySelector('figure.page') || {}).style?.transform`;
     let steps = 0, smallest = Infinity;
     const visited = [];
     for (; steps < 400; ++steps) {
@@ -179,21 +209,44 @@ async function main() {
       if (visited[visited.length - 1] !== panel) visited.push(panel);
       const before = await evaluate(where);
       loadedLoader = null;
-      const moved = settled(300);
+      leaving = false;
+      const loaded = settled(10000);
       for (const type of ['keyDown', 'keyUp']) {
         await send('Input.dispatchKeyEvent', { type, key: ' ', code: 'Space', windowsVirtualKeyCode: 32 }, sessionId);
       }
-      if (await moved) break;  // the next page
-      // The end of the page, unless the view is only slow to move (a loaded machine).
-      let still = true;
-      for (let wait = 0; wait < 20 && still; ++wait) {
-        still = (await evaluate(where)) === before;
-        if (still) await sleep(100);
+      // The key either moves the view or asks for the next page: whichever happens first.
+      const outcome = await changed(before);
+      if (outcome === 'left') {
+        await loaded;  // the next page
+        break;
       }
-      if (still) break;
+      if (outcome === 'still') break;  // the end of the book
     }
     console.log('walk: ' + (steps + 1) + ' steps through ' + visited.join(' '));
     if (isFinite(smallest)) console.log('walk-lettering-px: ' + smallest.toFixed(1));
+  }
+
+  for (const selector of (process.env.CLICKS || '').split(';').filter(Boolean)) {
+    await load(startUrl);
+    const box = await evaluate(`(() => {
+      const element = document.querySelector(${JSON.stringify(selector)});
+      if (!element) return null;
+      const r = element.getBoundingClientRect();
+      return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+    })()`);
+    if (!box) {
+      console.log('error: no ' + selector);
+      continue;
+    }
+    const before = await evaluate(where);
+    loadedLoader = null;
+    leaving = false;
+    const loaded = settled(10000);
+    for (const type of ['mousePressed', 'mouseReleased']) {
+      await send('Input.dispatchMouseEvent', { type, x: box.x, y: box.y, button: 'left', clickCount: 1 }, sessionId);
+    }
+    if ((await changed(before)) === 'left') await loaded;
+    console.log('after click ' + selector + ': ' + (await evaluate('location.href')));
   }
 
   for (const key of keys) {

@@ -669,8 +669,9 @@ TEST_CASE(
            {"classic", "ArrowRight", "ArrowLeft"}, {"manga", "ArrowLeft", "ArrowRight"}}) {
     const Published& p = published(style);
     const auto page = p.bookDir / "reader" / "0002.html";
-    const Shell run = shell("node " + script + " chromium 'file://" + page.string() + "' " +
-                            forward + " " + backward);
+    // A desktop's screen, where the page view opens and its way on shows without scrolling.
+    const Shell run = shell("VIEWPORT=1280x900 node " + script + " chromium 'file://" +
+                            page.string() + "' " + forward + " " + backward);
     INFO(style << "\n" << run.output);
     REQUIRE(run.status == 0);
     CHECK(run.output.find("error:") == std::string::npos);
@@ -699,6 +700,9 @@ TEST_CASE(
     }
     CHECK(words > 3);
     CHECK(run.output.find("lettering-font: loaded") != std::string::npos);
+    CHECK(run.output.find("way-on: visible") != std::string::npos);
+    CHECK(run.output.find("panel-buttons: none") != std::string::npos);
+    CHECK(run.output.find("at: file://" + page.string() + "\n") != std::string::npos);
     CHECK(run.output.find("after " + forward + ": file://" +
                           (p.bookDir / "reader" / "0003.html").string()) != std::string::npos);
     CHECK(run.output.find("after " + backward + ": file://" +
@@ -742,6 +746,25 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
   CHECK(last.find("at: " + page + "?view=guided#" + ids.back()) != std::string::npos);
   CHECK(last.find("after ArrowRight: file://" + (reader / "0003.html").string() +
                   "?view=guided#") != std::string::npos);
+  // Opened with no view asked, on a phone at 3x, the page is read panel by panel, its words at
+  // 16 px at least; the buttons move on and back, and the switch leads to the whole page.
+  const std::string phone =
+      run(page, "", "VIEWPORT=375x812x3 CLICKS='.guide-on;.guide-back;.view-switch'");
+  CHECK(phone.find("at: " + page + "?view=guided#" + ids[0]) != std::string::npos);
+  CHECK(phone.find("panel-buttons: shown") != std::string::npos);
+  {
+    const size_t at = phone.find("lettering-px: ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(phone.substr(at + 14)) >= 16);
+    const size_t on = phone.find("after click .guide-on: " + page + "?view=guided#");
+    REQUIRE(on != std::string::npos);
+    const std::string shown = phone.substr(phone.find('#', on) + 1);
+    CHECK((shown.rfind(ids[0] + "\n", 0) == 0 || shown.rfind(ids[1] + "\n", 0) == 0));
+  }
+  CHECK(phone.find("after click .guide-back: file://" + (reader / "0001.html").string() +
+                   "?view=guided#cover") != std::string::npos);
+  CHECK(phone.find("after click .view-switch: " + page + "?view=page#" + ids[0]) !=
+        std::string::npos);
   // Space through the whole page: every panel in reading order, and every line of lettering
   // shown at least 16 CSS px high.
   const std::string walk = run(page + "?view=guided", "", "WALK=1");
