@@ -62,6 +62,7 @@ void writePanel(tinyxml2::XMLPrinter& out, const BookPanel& panel, const char* e
       pushNumber(out, "tail-y", balloon.tail->y);
     }
     if (balloon.fontSize > 0) pushNumber(out, "font-size", balloon.fontSize);
+    if (balloon.continues) out.PushAttribute("continues", 1);
     out.PushText(balloon.text.c_str());
     out.CloseElement(true);
   }
@@ -95,6 +96,7 @@ BookPanel readPanel(const tinyxml2::XMLElement& element, const std::string& file
     if (tailX.has_value() != tailY.has_value()) b.fail("<balloon> needs both tail-x and tail-y");
     if (tailX) balloon.tail = Point{*tailX, *tailY};
     balloon.fontSize = b.number("font-size", 0, 0, 1000);
+    balloon.continues = b.flag("continues", false);
     b.finish();
     rejectUnknownChildren(*child, file, {});
     balloon.text = child->GetText() ? child->GetText() : "";

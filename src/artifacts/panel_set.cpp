@@ -59,6 +59,7 @@ Balloon readBalloon(const tinyxml2::XMLElement& element, const std::string& file
   if (tailX.has_value() != tailY.has_value()) fields.fail("<balloon> needs both tail-x and tail-y");
   if (tailX) balloon.tail = Point{*tailX, *tailY};
   balloon.fontSize = fields.number("font-size", 0, 0, 1000);
+  balloon.continues = fields.flag("continues", false);
   fields.finish();
   rejectUnknownChildren(element, file, {});
   balloon.text = element.GetText() ? element.GetText() : "";
@@ -332,6 +333,7 @@ void writePanel(tinyxml2::XMLPrinter& out, const Panel& panel, const char* eleme
     }
     if (balloon.fontSize > 0)
       out.PushAttribute("font-size", formatNumber(balloon.fontSize).c_str());
+    if (balloon.continues) out.PushAttribute("continues", 1);
     out.PushText(balloon.text.c_str());
     out.CloseElement(true);
   }

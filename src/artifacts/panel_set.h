@@ -44,6 +44,7 @@ struct Balloon {
   double fontSize = 0;        // in image pixels; 0 lets the style sheet decide
   std::string speakerName;    // the speaker's name, for words about the balloon (alt text,
                               // transcript, comic-library metadata); empty: unknown
+  bool continues = false;     // its words go on in a later panel's balloon of the same speaker
 };
 
 // B, S, F, N of the paper's §8.

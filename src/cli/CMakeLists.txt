@@ -12,6 +12,7 @@ add_executable(gamecomic
   cmd_snapshot.cpp
   cmd_validate.cpp
   main.cpp
-  session_output.cpp)
+  session_output.cpp
+  style_words.cpp)
 target_link_libraries(gamecomic PRIVATE gc_log gc_render gc_sim gc_importer gc_scener gc_director gc_panels gc_layout gc_publish gc_pipeline gc_batch CLI11::CLI11 gamecomic_warnings)
 set_target_properties(gamecomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -92,7 +92,7 @@ pipeline::BookSummary runBooks(const pipeline::BookRequest& request) {
 void addBookOptions(CLI::App* command, BookOptions& options) {
   command
       ->add_option("--style-sheet", options.styleSheet,
-                   std::string("a shipped style (") + kShippedStyleList + ") or a file")
+                   std::string("a shipped style (") + shippedStyleWords() + ") or a file")
       ->capture_default_str();
   command->add_option("--style", options.style, "cartoon or focus (default: the style sheet's)")
       ->check(CLI::IsMember({"cartoon", "focus"}));

@@ -34,7 +34,7 @@ void addLayoutCommand(CLI::App& app) {
   command->add_option("PANELS", args->panels, "panels.xml, or the folder holding it")->required();
   command
       ->add_option("--style-sheet", args->styleSheet,
-                   std::string("a style sheet file, or a shipped style: ") + kShippedStyleList)
+                   std::string("a style sheet file, or a shipped style: ") + shippedStyleWords())
       ->capture_default_str();
   command->add_option("--seed", args->seed, "seed of the random panel sizes")
       ->check(kSeed)

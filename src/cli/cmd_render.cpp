@@ -80,7 +80,7 @@ void addRenderCommand(CLI::App& app) {
       ->check(CLI::IsMember({"cartoon", "focus"}));
   command
       ->add_option("--style-sheet", options->styleSheet,
-                   std::string("a shipped style (") + kShippedStyleList + ") or a file")
+                   std::string("a shipped style (") + shippedStyleWords() + ") or a file")
       ->capture_default_str();
   command->add_option("--jobs", options->jobs, "threads for stylization (default: all cores)")
       ->check(CLI::NonNegativeNumber);

@@ -30,6 +30,10 @@ inline const CLI::Validator kFiniteNumber(
     },
     "NUMBER");
 
+// The shipped styles, as a command's help names them: "classic, a4, manga, pod, web", read
+// from the styles folder; "see the styles folder" where it cannot be found.
+std::string shippedStyleWords();
+
 void addValidateCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);

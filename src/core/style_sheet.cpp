@@ -155,6 +155,19 @@ StyleSheet StyleSheet::parse(const std::string& text, const std::string& name,
   return sheet;
 }
 
+std::vector<std::string> styleNamesIn(const std::filesystem::path& stylesDir) {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (std::filesystem::directory_iterator it(stylesDir, error), end; !error && it != end;
+       it.increment(error)) {
+    if (it->path().extension() == ".toml") names.push_back(it->path().stem().string());
+  }
+  std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    return std::make_pair(a != "classic", a) < std::make_pair(b != "classic", b);
+  });
+  return names;
+}
+
 StyleSheet StyleSheet::load(const std::string& nameOrPath,
                             const std::vector<std::filesystem::path>& searchDirs) {
   const auto path = resolveStyle(nameOrPath, {}, searchDirs, FileLoc{nameOrPath, 0});

@@ -20,8 +20,9 @@
 
 namespace gamecomic {
 
-// The styles shipped in styles/, as a command's help lists them.
-inline constexpr const char* kShippedStyleList = "classic, a4, web, manga, pod";
+// The names of the styles in a folder of style sheets (its *.toml files), classic first, the
+// rest in alphabetical order; none when the folder cannot be read.
+std::vector<std::string> styleNamesIn(const std::filesystem::path& stylesDir);
 
 class StyleSheet {
  public:

@@ -625,6 +625,7 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
     if (utterance.kind == BalloonKind::kSound || utterance.kind == BalloonKind::kCaption) {
       balloon.speaker.clear();
     }
+    balloon.continues = !rest.empty();
     result.balloons.push_back(balloon);
     if (!rest.empty()) {
       Utterance carried = utterance;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <kainjow/mustache.hpp>
 #include <map>
+#include <set>
 
 #include "core/atomic_file.h"
 #include "core/text.h"
@@ -56,14 +57,46 @@ std::string cssColor(const Color& color) {
   return text;
 }
 
+// A line lettered over several panels, said whole where it starts: the whole words of each
+// balloon that continues, and the balloons that only go on with one.
+struct JoinedLines {
+  std::map<const Balloon*, std::string> whole;
+  std::set<const Balloon*> goingOn;
+};
+
+JoinedLines joinedLines(const Book& book) {
+  JoinedLines joined;
+  std::map<std::pair<std::string, BalloonKind>, const Balloon*> open;  // by speaker and kind
+  for (const BookPage& page : book.pages) {
+    for (const BookRow& row : page.rows) {
+      for (const BookPanel& panel : row.panels) {
+        for (const Balloon& balloon : panel.balloons) {
+          const auto key = std::make_pair(balloon.speaker, balloon.kind);
+          const auto started = open.find(key);
+          if (started != open.end()) {
+            joined.whole[started->second] += " " + balloon.text;
+            joined.goingOn.insert(&balloon);
+            if (!balloon.continues) open.erase(started);
+          } else if (balloon.continues) {
+            joined.whole[&balloon] = balloon.text;
+            open[key] = &balloon;
+          }
+        }
+      }
+    }
+  }
+  return joined;
+}
+
 // What a page shows and says, in reading order.
-mustache::data transcriptLines(const Book& book, const BookPage& page) {
+mustache::data transcriptLines(const Book& book, const BookPage& page, const JoinedLines& joined) {
   mustache::data lines{mustache::data::type::list};
   auto addPanel = [&](const BookPanel& panel) {
     mustache::data line;
     line.set("seen", panel.description.empty() ? "A panel." : panel.description);
     mustache::data said{mustache::data::type::list};
     for (const auto& balloon : panel.balloons) {
+      if (joined.goingOn.count(&balloon)) continue;
       mustache::data words;
       words.set("kind", balloonKindName(balloon.kind));
       if (balloon.kind == BalloonKind::kCaption) {
@@ -77,7 +110,8 @@ mustache::data transcriptLines(const Book& book, const BookPage& page) {
                               : balloon.kind == BalloonKind::kShout   ? " shouts:"
                                                                       : ":"));
       }
-      words.set("text", balloon.text);
+      const auto whole = joined.whole.find(&balloon);
+      words.set("text", whole == joined.whole.end() ? balloon.text : whole->second);
       said.push_back(words);
     }
     line.set("said", said);
@@ -178,6 +212,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
                  std::vector<std::string>& files) {
   const auto readerDir = options.outDir / options.bookId / "reader";
   const std::string prefix = options.bookId + "/reader/";
+  const JoinedLines joined = joinedLines(book);
   // Levels of detail tell a story with other scenes, but at the same moments: the level switch
   // lands on the page of the other book that shows the moment this page begins with.
   std::string pageTicks;
@@ -258,7 +293,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
       }
     }
     data.set("levels", levelList);
-    data.set("lines", transcriptLines(book, *page.page));
+    data.set("lines", transcriptLines(book, *page.page, joined));
     data.set("strip", style.strip);
     writeFileAtomically(readerDir / page.file,
                         renderTemplate(options.templatesDir, "reader.mustache", data));
@@ -287,7 +322,7 @@ void writeReader(const Book& book, const PanelSet& /*panels*/, const PublishStyl
       scenes.push_back(mustache::data(title));
     }
     item.set("scenes", scenes);
-    item.set("lines", transcriptLines(book, *page.page));
+    item.set("lines", transcriptLines(book, *page.page, joined));
     pageList.push_back(item);
   }
   data.set("pages", pageList);

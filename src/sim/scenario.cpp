@@ -66,6 +66,9 @@ Scenario scenarioFrom(const TomlDocument& document, const std::string& name) {
   scenario.monsters = root.boolean("monsters", scenario.monsters);
   scenario.seconds = root.number("seconds", scenario.seconds, {1, 3600});
   scenario.seed = static_cast<uint64_t>(root.integer("seed", 1, {0, 9.2e18}));
+  scenario.date = root.string("date", "");
+  if (!scenario.date.empty() && !isIsoDate(scenario.date))
+    root.fail("date", "'" + scenario.date + "' is not YYYY-MM-DD or YYYY-MM-DDThh:mm:ss");
 
   std::set<std::string> ids;
   auto players = root.tableArray("player");

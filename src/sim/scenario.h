@@ -48,6 +48,7 @@ struct Scenario {
   bool monsters = true;
   double seconds = 160;
   uint64_t seed = 1;
+  std::string date;  // when it is said to be played, YYYY-MM-DD[Thh:mm:ss]; empty: unknown
   std::vector<PlayerSpec> players;
   std::vector<ScriptedLine> lines;
   std::vector<PlacedItem> items;

@@ -25,6 +25,7 @@ class Simulation {
     Session& session = game_.result.session;
     session.source = "simulated";
     session.tickrate = kTicsPerSecond;
+    session.date = scenario.date;
     session.world = {"doom", wadLabel, "", world.map.name, {}};
     for (const world::Zone& zone : world.zones.zones)
       session.zones.push_back({zone.id, zone.name, zone.outdoor, {}});

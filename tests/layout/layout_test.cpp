@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/style_sheet.h"
+#include "core/text.h"
 #include "layout/synthetic_panels.h"
 #include "support/test_paths.h"
 
@@ -555,16 +556,19 @@ TEST_CASE("a panel image path that leaves the panels folder is refused") {
 }
 
 TEST_CASE("every shipped style sheet loads, and the commands' help lists each") {
-  std::vector<std::string> listed, shipped;
-  std::string list = kShippedStyleList;
-  for (size_t at = 0; at <= list.size();) {
-    const size_t comma = std::min(list.find(", ", at), list.size());
-    listed.push_back(list.substr(at, comma - at));
-    at = comma + 2;
-  }
+  std::vector<std::string> shipped;
   for (const auto& entry : std::filesystem::directory_iterator(kStyles))
     if (entry.path().extension() == ".toml") shipped.push_back(entry.path().stem().string());
+  const std::vector<std::string> listed = styleNamesIn(kStyles);
   CHECK_THAT(listed, Catch::Matchers::UnorderedEquals(shipped));
+  REQUIRE(!listed.empty());
+  CHECK(listed.front() == "classic");
+  for (const char* command : {"book", "render", "layout"}) {
+    const testing::CommandResult help = testing::runCommand(
+        "'" + testing::program().string() + "' " + std::string(command) + " --help");
+    INFO(help.output);
+    CHECK(help.output.find(join(listed, ", ")) != std::string::npos);
+  }
   for (const std::string& name : listed) {
     INFO(name);
     const StyleSheet sheet = StyleSheet::load(name, {kStyles});

@@ -338,6 +338,7 @@ TEST_CASE("text that does not fit goes on in the next, equivalent frame") {
       {BalloonKind::kSpeech, "blue", "Got it."}};
   std::vector<std::string> words;
   std::vector<std::string> speakers;
+  std::vector<bool> continues;  // green's balloons: each but its last goes on in the next
   int frames = 0;
   while (!said.empty() && frames < 10) {
     const LetteredPanel lettered = letterer.letterPanel(view, said);
@@ -345,6 +346,7 @@ TEST_CASE("text that does not fit goes on in the next, equivalent frame") {
     for (const Balloon& balloon : lettered.balloons) {
       for (const std::string& word : wordsOf(balloon.text)) words.push_back(word);
       speakers.push_back(balloon.speaker);
+      if (balloon.speaker == "green") continues.push_back(balloon.continues);
     }
     said = lettered.carriedOver;
     ++frames;
@@ -357,6 +359,9 @@ TEST_CASE("text that does not fit goes on in the next, equivalent frame") {
       "while you run for the door, and do not stop for anything at all. Got it.");
   CHECK(words == expected);
   CHECK(speakers.back() == "blue");
+  REQUIRE(continues.size() >= 2);
+  CHECK(std::all_of(continues.begin(), continues.end() - 1, [](bool c) { return c; }));
+  CHECK(!continues.back());
 }
 
 TEST_CASE("a shout too big for its panel comes down toward the speech size before it is split") {

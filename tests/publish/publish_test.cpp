@@ -776,6 +776,44 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
   CHECK(std::stod(walk.substr(at + 19)) >= 16);
 }
 
+TEST_CASE("a line lettered over two panels is one line in the transcript") {
+  const std::filesystem::path root = testing::scratchDir("publish-joined-line");
+  PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6, .scenes = 1});
+  // The first panel's line goes on in the second's first balloon, as the letterer splits it.
+  Balloon& first = panels.panels[0].balloons.front();
+  REQUIRE(panels.panels[1].balloons.size() > 0);
+  Balloon& rest = panels.panels[1].balloons.front();
+  first.kind = rest.kind = BalloonKind::kSpeech;
+  first.speaker = rest.speaker = "green";
+  first.text = "Stay close to the wall and";
+  first.continues = true;
+  rest.text = "watch the lift behind us.";
+  writePanelSet(panels, root / "panels" / "panels.xml");
+  const PanelSet again = readPanelSet(root / "panels" / "panels.xml");
+  CHECK(again.panels[0].balloons.front().continues);
+  CHECK(!again.panels[1].balloons.front().continues);
+  const StyleSheet sheet = StyleSheet::load("classic", {kStyles});
+  Book book = layout::layoutBook(again, layout::readLayoutStyle(sheet), 1);
+  book.panelsFile = "panels/panels.xml";
+  writeBook(book, root / "book.xml");
+  book = readBook(root / "book.xml");  // the mark goes through book.xml too
+  publish::PublishOptions options;
+  options.formats = {"html"};
+  options.outDir = root / "out";
+  options.bookId = "joined";
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  options.showProgress = false;
+  publish::publishBook(book, again, root / "panels", publish::readPublishStyle(sheet), options);
+  const std::string transcript =
+      readWholeFile(root / "out" / "joined" / "reader" / "transcript.html");
+  CHECK(transcript.find("Stay close to the wall and watch the lift behind us.") !=
+        std::string::npos);
+  // Said once: the second panel does not say its half again.
+  CHECK(transcript.find("watch the lift behind us.") ==
+        transcript.rfind("watch the lift behind us."));
+}
+
 TEST_CASE("web's strip shows every panel in one column, with its words, and gaps at scenes") {
   const Published& p = published("web");
   const std::string strip = readWholeFile(p.bookDir / "reader" / "strip.html");

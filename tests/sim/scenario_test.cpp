@@ -39,6 +39,10 @@ TEST_CASE("the shipped scenarios read") {
   CHECK(demo.players.at(1).color == "blue");
   CHECK(demo.lines.size() == 3);
   CHECK(*demo.lines.at(0).atSeconds == 1.5);
+  CHECK(demo.date == "2026-03-14T15:09:26");  // its books say when it was played
+  const std::string bad =
+      errorOf(writeScenario("date", "map = \"MAP01\"\ndate = \"14/03/2026\"\n"));
+  CHECK_THAT(bad, Catch::Contains("date.toml:2:") && Catch::Contains("is not YYYY-MM-DD"));
 }
 
 TEST_CASE("a player named after a colour is drawn in it, the others in the default colours") {
