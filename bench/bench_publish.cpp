@@ -1,6 +1,9 @@
 // Layout and publishing of a 40-page book (the design's target: every format in at most 5 s),
 // on panels drawn for the benchmark, and each format alone.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -88,6 +91,54 @@ void BM_LayoutOnly(benchmark::State& state) {
   state.counters["pages"] = static_cast<double>(pages);
 }
 
+// The peak memory of publishing a book of state.range(0) pages, the HTML reader alone: the
+// classic book's pages again and again, published in a child process so its peak is its own.
+// Memory bounded by a page keeps the peak flat as the book grows.
+void BM_PublishPeakMemory(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const auto styles = testing::sourceDir() / "styles";
+  const auto templates = testing::sourceDir() / "templates" / "html";
+  const size_t wanted = static_cast<size_t>(state.range(0));
+  double peakMb = 0;
+  for (auto _ : state) {
+    const StyleSheet sheet = StyleSheet::load("classic", {styles});
+    Book book = layoutFor(sheet, f.panels);
+    const std::vector<BookPage> story(book.pages.begin() + 1, book.pages.end());
+    while (book.pages.size() < wanted)
+      book.pages.push_back(story[(book.pages.size() - 1) % story.size()]);
+    book.pages.resize(wanted);
+    int number = 0;
+    for (BookPage& page : book.pages) {
+      if (page.kind != PageKind::kStory) continue;
+      page.number = ++number;
+      page.label = std::to_string(number);
+      page.scenesStarting.clear();
+    }
+    const pid_t child = fork();
+    if (child == 0) {
+      publish::PublishOptions options;
+      options.formats = {"html"};
+      options.outDir = f.root / "out-memory";
+      options.bookId = "memory";
+      options.templatesDir = templates;
+      options.sourceDateEpoch = 0;
+      options.showProgress = false;
+      publish::publishBook(book, f.panels, f.root / "panels", publish::readPublishStyle(sheet),
+                           options);
+      _exit(0);
+    }
+    int status = 0;
+    struct rusage usage {};
+    if (child < 0 || wait4(child, &status, 0, &usage) != child || status != 0) {
+      state.SkipWithError("the publishing child failed");
+      return;
+    }
+    peakMb = static_cast<double>(usage.ru_maxrss) / 1024;  // Linux gives kilobytes
+  }
+  state.counters["pages"] = static_cast<double>(wanted);
+  state.counters["peak_MB"] = peakMb;
+}
+
 void BM_PublishEveryFormat(benchmark::State& state, const char* style) {
   publishOnce(state, style, {"pdf", "svg", "png", "html", "cbz"});
 }
@@ -111,6 +162,7 @@ BENCHMARK_CAPTURE(BM_PublishOneFormat, svg, "svg")->Unit(benchmark::kSecond)->It
 BENCHMARK_CAPTURE(BM_PublishOneFormat, png, "png")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishOneFormat, html, "html")->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PublishOneFormat, cbz, "cbz")->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_PublishPeakMemory)->Arg(40)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace gamecomic
 

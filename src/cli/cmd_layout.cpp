@@ -54,14 +54,7 @@ void addLayoutCommand(CLI::App& app) {
     book.panelsFile = std::filesystem::relative(std::filesystem::absolute(panelsPath),
                                                 std::filesystem::absolute(bookDir))
                           .generic_string();
-    // A style given as a file is recorded relative to the book, a shipped one by its name.
-    const bool isFile = args->styleSheet.find('/') != std::string::npos ||
-                        std::filesystem::path(args->styleSheet).extension() == ".toml";
-    book.styleSheet = isFile
-                          ? std::filesystem::relative(std::filesystem::absolute(args->styleSheet),
-                                                      std::filesystem::absolute(bookDir))
-                                .generic_string()
-                          : args->styleSheet;
+    book.styleSheet = recordedStyleSheet(args->styleSheet, bookDir);
     if (!bookPath.parent_path().empty())
       std::filesystem::create_directories(bookPath.parent_path());
     writeBook(book, bookPath);

@@ -131,9 +131,7 @@ void addPublishCommand(CLI::App& app) {
       std::string styleName = args->styleSheet;
       if (styleName.empty()) {
         styleName = entry.book.styleSheet.empty() ? "classic" : entry.book.styleSheet;
-        const bool isFile = styleName.find('/') != std::string::npos ||
-                            std::filesystem::path(styleName).extension() == ".toml";
-        if (isFile && std::filesystem::path(styleName).is_relative()) {
+        if (namesStyleFile(styleName) && std::filesystem::path(styleName).is_relative()) {
           const auto bookDir = entry.path.parent_path();
           styleName = (bookDir / styleName).string();
         }

@@ -168,6 +168,19 @@ std::vector<std::string> styleNamesIn(const std::filesystem::path& stylesDir) {
   return names;
 }
 
+bool namesStyleFile(const std::string& nameOrPath) {
+  return nameOrPath.find('/') != std::string::npos ||
+         std::filesystem::path(nameOrPath).extension() == ".toml";
+}
+
+std::string recordedStyleSheet(const std::string& nameOrPath,
+                               const std::filesystem::path& bookDir) {
+  if (!namesStyleFile(nameOrPath)) return nameOrPath;
+  return std::filesystem::relative(std::filesystem::absolute(nameOrPath),
+                                   std::filesystem::absolute(bookDir))
+      .generic_string();
+}
+
 StyleSheet StyleSheet::load(const std::string& nameOrPath,
                             const std::vector<std::filesystem::path>& searchDirs) {
   const auto path = resolveStyle(nameOrPath, {}, searchDirs, FileLoc{nameOrPath, 0});

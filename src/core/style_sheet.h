@@ -24,6 +24,12 @@ namespace gamecomic {
 // rest in alphabetical order; none when the folder cannot be read.
 std::vector<std::string> styleNamesIn(const std::filesystem::path& stylesDir);
 
+// Whether a --style-sheet names a file (a path, or a name ending in .toml) rather than a style.
+bool namesStyleFile(const std::string& nameOrPath);
+// How book.xml records the style sheet it was laid out with: a shipped style by its name, a file
+// relative to the folder book.xml is in, so the book finds it wherever it is published from.
+std::string recordedStyleSheet(const std::string& nameOrPath, const std::filesystem::path& bookDir);
+
 class StyleSheet {
  public:
   // nameOrPath: a file, or the name of a style in one of searchDirs ("classic" is

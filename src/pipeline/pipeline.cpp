@@ -316,7 +316,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
           panels::makePanels(directing, session, views, panelsConfig, entry.panelsDir, &panelCache);
       entry.book = layout::layoutBook(entry.panels, layoutStyle, request.seed);
       entry.book.panelsFile = "panels/panels.xml";
-      entry.book.styleSheet = request.styleSheet;
+      entry.book.styleSheet = recordedStyleSheet(request.styleSheet, dir);
       if (!date.empty()) entry.book.date = date;
       writeBook(entry.book, dir / "book.xml");
       entry.directing = std::move(directing);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <set>
 #include <span>
+#include <sstream>
 
 #include "core/hash.h"
 #include "core/random.h"
@@ -380,6 +381,7 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     if (extent.height <= textHeight && extent.width <= textWidth + 0.5) break;
     if (size <= lettering.minSize) {
       pango_layout_set_wrap(layout.get(), PANGO_WRAP_WORD_CHAR);
+      if (extentOf(layout.get()).height > textHeight + 0.5) overfull_.insert(balloon.text);
       break;
     }
     size = std::max(lettering.minSize, size - 0.5);
@@ -461,6 +463,23 @@ void PagePainter::paintBalloon(cairo_t* cr, const Balloon& balloon) const {
     paintLines(cr, layout.get(), cx, cy, lettering.ink, lettering_, wordsDrawn_);
   }
   cairo_restore(cr);
+}
+
+std::vector<std::string> PagePainter::warnings() const {
+  std::vector<std::string> all = warnings_;
+  for (const std::string& text : overfull_) {
+    std::vector<std::string> first;
+    std::istringstream in(text);
+    for (std::string word; in >> word;) first.push_back(word);
+    const size_t count = first.size();
+    if (count > 6) first.resize(6);
+    all.push_back("the words \"" + join(first, " ") + (count > 6 ? "\u2026" : "") + "\" (" +
+                  std::to_string(count) + " words) do not fit their balloon even at " +
+                  formatNumber(style_.lettering.minSize) +
+                  "pt and run over the picture: shorten them, or give the style a smaller "
+                  "[lettering] min-size");
+  }
+  return all;
 }
 
 void PagePainter::paintFolio(cairo_t* cr, const BookPage& page) const {

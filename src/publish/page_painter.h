@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,9 @@ class PagePainter {
   void paintCoverSpread(cairo_t* cr, const BookPage& title, double spine,
                         const PanelRaster& raster) const;
 
-  // Warnings found so far (missing fonts), for the command to print.
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  // Warnings found so far (missing fonts, words that do not fit their balloon even in the
+  // smallest letters), once each, for the command to print.
+  std::vector<std::string> warnings() const;
 
   // While set, the lines of lettering painted are added to `lines` (for a text layer).
   void collectLettering(std::vector<DrawnLine>* lines) { lettering_ = lines; }
@@ -66,6 +68,7 @@ class PagePainter {
   const Book& book_;
   const PublishStyle& style_;
   std::vector<std::string> warnings_;
+  mutable std::set<std::string> overfull_;  // the words of balloons they do not fit in
   std::vector<DrawnLine>* lettering_ = nullptr;
   bool wordsDrawn_ = true;
 };

@@ -453,7 +453,6 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   if (html) std::filesystem::create_directories(bookDir / "reader" / "tiles");
 
   PagePainter painter(book, style);
-  published.warnings = painter.warnings();
   const BookDate date = bookDate(book, options.sourceDateEpoch);
   const PageGeometry& g = book.geometry;
   const std::string bookFile = "book.xml";
@@ -663,8 +662,10 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
       writeFileAtomically(bookDir / "svg" / name, canonicalSvgIds(svgBytes));
       published.files.push_back(prefix + "svg/" + name);
     }
+    // A page's rasters are its own: memory is bounded by a page, not by the book.
     printRasters.clear();
     screenRasters.clear();
+    readerRasters.clear();
     if (progress) progress->update(static_cast<long>(index + 1));
   }
   if (progress) progress->finish();
@@ -713,6 +714,9 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
     published.reader = prefix + "reader/" + readerPages.front().file;
     published.transcript = prefix + "reader/transcript.html";
   }
+  // What the painter found: missing fonts, and words that did not fit.
+  const std::vector<std::string> painted = painter.warnings();
+  published.warnings.insert(published.warnings.begin(), painted.begin(), painted.end());
   return published;
 }
 

@@ -153,7 +153,12 @@
   }
 
   // Where the reader starts: the panel the address names, the last panel, the moment asked for.
-  var hash = decodeURIComponent(window.location.hash.slice(1));
+  var hash = window.location.hash.slice(1);
+  try {
+    hash = decodeURIComponent(hash);
+  } catch (error) {
+    // A malformed address (#%): no panel is named, the reader opens at the first.
+  }
   for (var k = 0; k < panels.length; k++) {
     if (panels[k].id === hash) current = k;
     var tick = tickOf(panels[k]);

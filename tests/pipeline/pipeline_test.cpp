@@ -360,6 +360,12 @@ TEST_CASE("a poster-sized page is drawn coarser on screens, not refused") {
   };
   CHECK(be32(16) == 8192);  // the IHDR's width and height
   CHECK(be32(20) == 8192);
+  // The style file is recorded relative to the book, which publish then finds it from,
+  // wherever it is run.
+  const fs::path stage = dir / "out/stages/green-lod1";
+  const Book book = readBook(stage / "book.xml");
+  CHECK(fs::path(book.styleSheet).is_relative());
+  CHECK(fs::equivalent(stage / book.styleSheet, dir / "poster.toml"));
 }
 
 TEST_CASE("a key beat counts as shown when a panel of the book shows it") {

@@ -238,6 +238,9 @@ async function main() {
       console.log('error: no ' + selector);
       continue;
     }
+    // The view fitted again once the lettering's font is in: then the click.
+    await evaluate('document.fonts.ready.then(() => new Promise((done) => ' +
+                   'requestAnimationFrame(() => requestAnimationFrame(() => done(true)))))');
     const before = await evaluate(where);
     loadedLoader = null;
     leaving = false;

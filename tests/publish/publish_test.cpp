@@ -438,11 +438,47 @@ TEST_CASE("a word too wide for its balloon is drawn in smaller letters, never cu
   options.bookId = "long-word";
   options.templatesDir = kTemplates;
   options.sourceDateEpoch = kEpoch;
-  publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  const publish::PublishedBook done = publish::publishBook(
+      book, panels, root / "panels", publish::readPublishStyle(sheet), options);
   const Shell text =
       shell("pdftotext " + quoted(options.outDir / "long-word" / "long-word.pdf") + " -");
   REQUIRE(text.status == 0);
   CHECK(lower(text.output).find("unbelievably") != std::string::npos);
+  // It fits once smaller: no warning for it.
+  for (const std::string& warning : done.warnings) {
+    INFO(warning);
+    CHECK(warning.find("Unbelievably") == std::string::npos);
+  }
+}
+
+TEST_CASE("a caption that does not fit its box even in the smallest letters is a warning") {
+  const auto root = testing::scratchDir("publish-overfull-caption");
+  PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6, .scenes = 1});
+  Balloon& caption = panels.panels[0].balloons.front();
+  caption.kind = BalloonKind::kCaption;
+  caption.speaker.clear();
+  caption.text.clear();
+  for (int i = 0; i < 150; ++i) caption.text += (i ? " " : "") + std::string("word");
+  caption.box = Rect{10, 10, 200, 60};  // as the letterer sized it for a few words, edited after
+  const StyleSheet sheet = StyleSheet::load("classic", {kStyles});
+  Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  book.panelsFile = "panels/panels.xml";
+  publish::PublishOptions options;
+  options.formats = {"pdf", "png"};
+  options.outDir = root / "out";
+  options.bookId = "overfull";
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  options.showProgress = false;
+  const publish::PublishedBook done = publish::publishBook(
+      book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  int warned = 0;
+  for (const std::string& warning : done.warnings) {
+    if (warning.find("do not fit their balloon") == std::string::npos) continue;
+    ++warned;
+    CHECK(warning.find("\"word word word word word word\u2026\" (150 words)") != std::string::npos);
+  }
+  CHECK(warned == 1);  // once, though two formats drew it
 }
 
 TEST_CASE("the PDF has an outline entry per scene and page labels") {
@@ -742,6 +778,9 @@ TEST_CASE("the guided view on a phone shows one panel at a time and moves across
   CHECK(first.find("after ArrowLeft: file://" + (reader / "0001.html").string() +
                    "?view=guided#cover") != std::string::npos);
   // Past the page's last panel (#last: its last screenful), the next page's first.
+  // A malformed address opens at the first panel, no script stopped.
+  const std::string malformed = run(page + "?view=guided#%", "");
+  CHECK(malformed.find("at: " + page + "?view=guided#" + ids[0]) != std::string::npos);
   const std::string last = run(page + "?view=guided#last", "ArrowRight");
   CHECK(last.find("at: " + page + "?view=guided#" + ids.back()) != std::string::npos);
   CHECK(last.find("after ArrowRight: file://" + (reader / "0003.html").string() +
