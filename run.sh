@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # GameComic's one entry point: installs what is missing, builds, then runs the demo or the tests.
 #   ./run.sh demo      simulate the demo session and make its books under out/demo
-#   ./run.sh test      run the whole test suite
+#   ./run.sh test      run the whole test suite; `./run.sh test unit` (or e2e, fuzz) one kind
 #   ./run.sh build     only build (build/gamecomic)
 #   ./run.sh bench     build and run the benchmarks
 #   ./run.sh sanitize  build with AddressSanitizer and UndefinedBehaviorSanitizer into
@@ -128,8 +128,21 @@ case "$command" in
     install_missing_packages
     build build
     check_format
-    ctest --test-dir build --output-on-failure --parallel "$jobs"
-    fuzz 10 1  # a short fuzz run of each reader, the same each time; ./run.sh fuzz runs longer
+    # Every test is labelled unit, e2e or fuzz: none may be left out of the three.
+    unlabelled=$(ctest --test-dir build -N -LE '^(unit|e2e|fuzz)$' | grep -c '^ *Test *#' || true)
+    if [ "$unlabelled" -ne 0 ]; then
+      ctest --test-dir build -N -LE '^(unit|e2e|fuzz)$' >&2
+      echo "$unlabelled tests have no label unit, e2e or fuzz (tests/CMakeLists.txt)" >&2
+      exit 1
+    fi
+    case "${2:-}" in
+      unit|e2e|fuzz) ctest --test-dir build --output-on-failure --parallel "$jobs" -L "^$2\$" ;;
+      "")
+        ctest --test-dir build --output-on-failure --parallel "$jobs"
+        fuzz 10 1  # a short fuzz run of each reader, the same each time; ./run.sh fuzz runs longer
+        ;;
+      *) echo "usage: ./run.sh test [unit|e2e|fuzz]" >&2; exit 2 ;;
+    esac
     ;;
   fuzz)
     install_missing_packages

@@ -12,13 +12,21 @@ target_compile_definitions(gc_test_support PUBLIC
   GAMECOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAMECOMIC_BINARY="$<TARGET_FILE:gamecomic>")
 target_link_libraries(gc_test_support PUBLIC gc_artifacts gc_log PRIVATE gamecomic_warnings)
 
-# gamecomic_add_tests(NAME sources... LIBS libs...): a test program for one module.
+# Every test has a label: `unit` (a module on its own, seconds in all), `e2e` (the program, the
+# stages together, the browsers and PDF tools a reader uses) or `fuzz` (the fuzzers' saved
+# inputs); `ctest -L unit` runs one kind, `./run.sh test unit` too.
+# gamecomic_add_tests(NAME SOURCES sources... LIBS libs... [LABEL e2e]): a test program for one
+# module, labelled unit unless it says otherwise.
 function(gamecomic_add_tests name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE gc_test_main gc_test_support ${ARG_LIBS} gamecomic_warnings)
   add_dependencies(${name} gamecomic)
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${name}: ")
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} TEST_PREFIX "${name}: "
+    PROPERTIES LABELS ${ARG_LABEL})
 endfunction()
 
 add_subdirectory(core)
@@ -42,3 +50,4 @@ add_subdirectory(fuzz)
 
 add_test(NAME "layering: every stage includes only the stages before it"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties("layering: every stage includes only the stages before it" PROPERTIES LABELS unit)
