@@ -4,13 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
+
 namespace gamecomic {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-double radians(double degrees) { return degrees * kPi / 180.0; }
-double degrees(double radians) { return radians * 180.0 / kPi; }
 double clampedPitch(double pitch) { return std::clamp(pitch, -89.0, 89.0); }
 
 // The eye-space position (GL convention: x right, y up, looking down -z) of a world point.

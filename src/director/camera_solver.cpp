@@ -6,12 +6,11 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/math.h"
 #include "world/map_at_tick.h"
 
 namespace gamecomic::director {
 namespace {
-
-constexpr double kDegrees = std::numbers::pi / 180.0;
 
 // Height of the centre above the feet, and of the camera above the centre, per shot.
 double centreHeight(Shot shot) { return shot == Shot::kCloseUp ? 42 : 32; }
@@ -156,7 +155,7 @@ double CameraSolver::distanceFor(Shot shot) const {
 bool CameraSolver::placeCamera(const world::Spatial& spatial, glm::dvec3 centre, double angle,
                                double distance, double elevation,
                                CandidateCamera& candidate) const {
-  const glm::dvec2 direction{std::cos(angle * kDegrees), std::sin(angle * kDegrees)};
+  const glm::dvec2 direction{std::cos(radians(angle)), std::sin(radians(angle))};
   std::optional<glm::dvec3> inside;  // the nearest place inside the map
   for (double d = distance; d >= config_.nearest; d -= config_.advanceStep) {
     const glm::dvec2 xy = glm::dvec2(centre) + direction * d;
@@ -354,7 +353,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
                    10 * std::min(1.0, candidate.secondaryPixels / target);
         if (main >= 0) {
           // Faces read better than backs; conversations want them.
-          const double towardCamera = std::cos((candidate.angle - facing) * kDegrees);
+          const double towardCamera = std::cos(radians(candidate.angle - facing));
           score += (frame.frontView ? 40 : 3) * (1 + towardCamera) / 2;
         }
         if (candidate.advanced) score -= 5;
@@ -397,7 +396,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
           if (!spatial.lineOfSight(eye, seen)) continue;
           candidate.camera = lookAt(eye, glm::mix(shooter + glm::dvec3(0, 0, 32), seen, 0.6));
           candidate.angle =
-              std::fmod(std::atan2(xy.y - centre.y, xy.x - centre.x) / kDegrees + 360.0, 360.0);
+              std::fmod(degrees(std::atan2(xy.y - centre.y, xy.x - centre.x)) + 360.0, 360.0);
           candidate.usable = true;
           judge(candidate, config_.shoulderBonus);
           solution.candidates.push_back(candidate);
@@ -522,9 +521,9 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, Keep keep, Candid
   Camera camera = chosen.camera;
   const glm::dvec3 aim = directionThroughPixel(camera, request.width, request.height,
                                                bestX * request.width, bestY * request.height);
-  const double half = camera.verticalFov / 2 * kDegrees;
-  camera = lookAt(camera.position, camera.position + aim,
-                  2 * std::atan(std::tan(half) / best) / kDegrees);
+  const double half = radians(camera.verticalFov) / 2;
+  camera =
+      lookAt(camera.position, camera.position + aim, 2 * degrees(std::atan(std::tan(half) / best)));
   FrameBuffers buffers;
   views_.renderInto(camera, tick, -1, request, buffers);
   CandidateCamera framed;

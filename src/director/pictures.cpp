@@ -11,14 +11,13 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/math.h"
 #include "core/svg_ids.h"
 #include "log/player_colors.h"
 #include "log/replay.h"
 
 namespace gamecomic::director {
 namespace {
-
-constexpr double kDegrees = std::numbers::pi / 180.0;
 
 cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
@@ -163,8 +162,8 @@ void drawDirectingMap(const std::filesystem::path& path, const world::World& wor
       if (!frame.camera) continue;
       const CameraPose& camera = *frame.camera;
       const double x = toX(camera.x), y = toY(camera.y);
-      const double half = std::atan(4.0 / 3.0 * 1.2 * std::tan(camera.fov / 2 * kDegrees));
-      const double yaw = camera.yaw * kDegrees, size = 16;
+      const double half = std::atan(4.0 / 3.0 * 1.2 * std::tan(radians(camera.fov) / 2));
+      const double yaw = radians(camera.yaw), size = 16;
       cairo_move_to(cr, x, y);
       cairo_line_to(cr, x + size * std::cos(yaw - half), y - size * std::sin(yaw - half));
       cairo_line_to(cr, x + size * std::cos(yaw + half), y - size * std::sin(yaw + half));

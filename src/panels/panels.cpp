@@ -19,6 +19,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/math.h"
 #include "core/text.h"
 #include "director/idioms.h"
 #include "director/narration.h"
@@ -109,8 +110,7 @@ int spriteMagnifyFor(const Camera& camera, const director::FrameDirective& frame
     const EntityState& s = state[static_cast<size_t>(main)];
     distance = std::max(16.0, glm::distance(glm::dvec3(s.x, s.y, s.z + 32), camera.position));
   }
-  const double texel =
-      height / 2 / (distance * std::tan(camera.verticalFov * std::acos(-1.0) / 360));
+  const double texel = height / 2 / (distance * std::tan(radians(camera.verticalFov) / 2));
   return texel >= 3 ? 4 : texel >= 1.5 ? 2 : 1;
 }
 
@@ -815,9 +815,9 @@ void addPrints(const director::DirectingScript& script, const Session& session, 
       }
     }
     // The same centre and focal length in pixels, the field of view as far as it reaches.
-    const double half = camera.verticalFov * std::acos(-1.0) / 360;
+    const double half = radians(camera.verticalFov) / 2;
     camera.verticalFov =
-        std::atan(std::tan(half) * print.height / scale / config.height) * 360 / std::acos(-1.0);
+        2 * degrees(std::atan(std::tan(half) * print.height / scale / config.height));
     FrameRequest request;
     request.width = print.width;
     request.height = print.height;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/math.h"
 #include "core/text.h"
 #include "publish/page_painter.h"
 #include "publish/pango_text.h"
@@ -211,7 +212,7 @@ void PagePainter::paintCoverSpread(cairo_t* cr, const BookPage& title, double sp
     const double lineHeight = extentOf(along.get()).height;
     cairo_save(cr);
     cairo_translate(cr, g.width + spine / 2 + lineHeight / 2, 36);
-    cairo_rotate(cr, std::acos(-1.0) / 2);
+    cairo_rotate(cr, kPi / 2);
     setColor(cr, style_.titleAccent);
     cairo_move_to(cr, 0, 0);
     pango_cairo_show_layout(cr, along.get());

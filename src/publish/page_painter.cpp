@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/hash.h"
+#include "core/math.h"
 #include "core/random.h"
 #include "core/text.h"
 #include "publish/pango_text.h"
@@ -25,8 +26,6 @@ namespace {
 Color darkened(const Color& background, double shade) {
   return Color{background.r * (1 - shade), background.g * (1 - shade), background.b * (1 - shade)};
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The narrowest width that keeps the number of lines: balanced lines make the block of text
 // round (widest in the middle lines when centred), as lettering is.

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/math.h"
 #include "render/atlas.h"
 #include "render/edge_antialias.h"
 #include "render/gl_objects.h"
@@ -49,8 +50,7 @@ PlayerTranslation translationForColor(const std::string& color) {
 
 int spriteRotation(const glm::dvec3& viewer, const glm::dvec3& thing, double angle) {
   // Doom: rot = (angle from viewer to thing - thing angle + 202.5 degrees) / 45 degrees.
-  const double seen =
-      std::atan2(thing.y - viewer.y, thing.x - viewer.x) * 180.0 / 3.14159265358979323846;
+  const double seen = degrees(std::atan2(thing.y - viewer.y, thing.x - viewer.x));
   double relative = std::fmod(seen - angle + 202.5, 360.0);
   if (relative < 0) relative += 360.0;
   return std::clamp(static_cast<int>(relative / 45.0), 0, 7);

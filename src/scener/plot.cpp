@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/math.h"
 #include "core/svg_ids.h"
 #include "core/text.h"
 
@@ -129,7 +130,7 @@ class Panel {
     showText(cr_, right(), bottom() + 26, "time (s)", 1, 0);
     cairo_save(cr_);
     cairo_translate(cr_, 18, (top() + bottom()) / 2);
-    cairo_rotate(cr_, -M_PI / 2);
+    cairo_rotate(cr_, -kPi / 2);
     showText(cr_, 0, 0, unit, 0.5, 0.5);
     cairo_restore(cr_);
   }
@@ -249,7 +250,7 @@ void draw(cairo_t* cr, const ScenedStory& story) {
   for (const Scene& scene : story.scenes) {
     for (const InterestingEvent& event : scene.events) {
       setColor(cr, kInk);
-      cairo_arc(cr, c.x(event.peak), c.y(event.peakLevel), 3, 0, 2 * M_PI);
+      cairo_arc(cr, c.x(event.peak), c.y(event.peakLevel), 3, 0, 2 * kPi);
       cairo_fill(cr);
     }
   }

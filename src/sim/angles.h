@@ -6,12 +6,10 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/math.h"
+
 namespace gamecomic::sim {
 
-inline constexpr double kPi = 3.14159265358979323846;
-
-inline double degrees(double radians) { return radians * 180.0 / kPi; }
-inline double radians(double degrees) { return degrees * kPi / 180.0; }
 // The signed difference b - a in degrees, in (-180, 180].
 inline double angleDelta(double a, double b) {
   double d = std::fmod(b - a, 360.0);

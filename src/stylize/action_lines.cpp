@@ -5,6 +5,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/math.h"
+
 namespace gamecomic::stylize {
 namespace {
 
@@ -39,7 +41,7 @@ std::vector<cv::Point2d> star(cv::Point2d centre, double radius) {
   constexpr double kUneven[] = {1.0, 0.82, 0.94, 0.76, 1.0, 0.88, 0.8, 0.97, 0.85, 0.9};
   std::vector<cv::Point2d> corners;
   for (int i = 0; i < 2 * kPoints; ++i) {
-    const double angle = std::acos(-1.0) * i / kPoints + 0.3;
+    const double angle = kPi * i / kPoints + 0.3;
     const double r = i % 2 == 0 ? radius * kUneven[i / 2] : radius * 0.45;
     corners.push_back(centre + cv::Point2d(std::cos(angle), std::sin(angle)) * r);
   }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/math.h"
+
 namespace gamecomic::stylize {
 
 cv::Mat anisotropicStrokes(const cv::Mat& grey, double sigma, double threshold) {
@@ -63,7 +65,7 @@ Breaks findBreaks(const FrameBuffers& buffers, const StylizeOptions& options) {
   }
   const float jumpThreshold = static_cast<float>(std::max(0.1, options.depthThreshold * 4));
   const float bendThreshold = static_cast<float>(options.depthThreshold);
-  const float creaseCos = static_cast<float>(std::cos(options.creaseAngle * CV_PI / 180.0));
+  const float creaseCos = static_cast<float>(std::cos(radians(options.creaseAngle)));
 
   auto relative = [](float difference, float a, float b) {
     const float scale = std::max(a, b);

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 
+#include "core/math.h"
 #include "world/line_specials.h"
 
 namespace gamecomic::world {
@@ -67,7 +68,7 @@ std::string compass(glm::dvec2 at, glm::dvec2 mapCentre, double mapSize) {
   static const char* names[8] = {"east", "north-east", "north", "north-west",
                                  "west", "south-west", "south", "south-east"};
   const double angle = std::atan2(d.y, d.x);
-  const int octant = static_cast<int>(std::lround(angle / (M_PI / 4))) & 7;
+  const int octant = static_cast<int>(std::lround(angle / (kPi / 4))) & 7;
   return names[octant];
 }
 

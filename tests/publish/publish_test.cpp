@@ -684,6 +684,7 @@ TEST_CASE("a cover whose WAD names no level names the map") {
 }
 
 TEST_CASE("the test schema refuses ComicInfo elements out of order") {
+  REQUIRE(shell("command -v xmllint").status == 0);  // a refusal must be the schema's
   const auto dir = testing::scratchDir("comicinfo-order");
   writeFileAtomically(
       dir / "bad.xml",
@@ -692,6 +693,7 @@ TEST_CASE("the test schema refuses ComicInfo elements out of order") {
                             quoted(testing::sourceDir() / "tests/publish/comicinfo.xsd") + " " +
                             quoted(dir / "bad.xml"));
   CHECK(valid.status != 0);
+  CHECK(valid.output.find("Title") != std::string::npos);  // it names the element out of order
 }
 
 TEST_CASE(

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/math.h"
 #include "core/random.h"
 
 namespace gamecomic::testing {
@@ -60,7 +61,7 @@ Session makeSyntheticSession(const SyntheticOptions& options) {
       // Walk in fits and starts, turning now and then: most movers change every tick.
       if (rng.chance(0.02)) heading[e] = std::floor(rng.uniform(0, 360));
       if (rng.chance(0.3)) continue;
-      const double radians = heading[e] * M_PI / 180.0;
+      const double radians = gamecomic::radians(heading[e]);
       s.x = std::round(std::clamp(s.x + 8 * std::cos(radians), 0.0, 4000.0) * 100) / 100;
       s.y = std::round(std::clamp(s.y + 8 * std::sin(radians), 0.0, 4000.0) * 100) / 100;
       Change change;
