@@ -19,6 +19,11 @@ option(GAMECOMIC_FUZZ "Build the fuzz targets as libFuzzer programs (needs clang
 if(GAMECOMIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC warns of uninitialized use inside libstdc++'s <regex> once AddressSanitizer is on, a
+    # false positive its manual warns of; the other builds keep the warning as an error.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(GAMECOMIC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
