@@ -356,7 +356,9 @@ class Workers {
     std::call_once(sequentialOpenCv, [] { cv::setNumThreads(1); });
     for (int i = 0; i < std::max(1, count); ++i) threads_.emplace_back([this] { loop(); });
   }
-  ~Workers() { finish(); }
+  // Unwinding from another error (finish() not reached): the jobs end, their failure is
+  // dropped, and nothing is thrown from here.
+  ~Workers() { join(); }
 
   void add(std::function<void()> job) {
     std::unique_lock lock(mutex_);
@@ -366,6 +368,12 @@ class Workers {
   }
   // Waits for every job; rethrows the first failure.
   void finish() {
+    join();
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+
+ private:
+  void join() noexcept {
     {
       std::unique_lock lock(mutex_);
       done_ = true;
@@ -374,10 +382,8 @@ class Workers {
     for (auto& thread : threads_) {
       if (thread.joinable()) thread.join();
     }
-    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
   }
 
- private:
   void loop() {
     for (;;) {
       std::function<void()> job;
