@@ -19,14 +19,21 @@ LibrarySummary writeLibrary(const fs::path& folder) {
                      " holds the books of one session, with their own index.html; give the "
                      "folder that holds the sessions' folders");
   }
-  std::vector<fs::path> folders;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    if (name.empty() || name[0] == '.' || !entry.is_directory()) continue;
-    folders.push_back(entry.path());
-  }
-  std::sort(folders.begin(), folders.end());
   LibrarySummary summary;
+  std::vector<fs::path> folders;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    std::error_code kind;
+    if (it->is_symlink(kind)) {
+      // A link may lead anywhere, or round in a loop: the library lists what lies inside it.
+      summary.warnings.push_back(it->path().string() + " is a link: not in the library");
+      continue;
+    }
+    if (it->is_directory(kind)) folders.push_back(it->path());
+  }
+  if (error) throw InputError({folder.string(), 0}, "cannot be read (" + error.message() + ")");
+  std::sort(folders.begin(), folders.end());
   std::vector<publish::LibrarySession> sessions;
   for (const fs::path& path : folders) {
     const std::string name = path.filename().string();
@@ -38,7 +45,13 @@ LibrarySummary writeLibrary(const fs::path& folder) {
     }
     publish::LibrarySession session;
     session.folder = name;
-    session.record = readBooksRecord(path / "books.xml");
+    try {
+      session.record = readBooksRecord(path / "books.xml");
+    } catch (const InputError& bad) {
+      // One session's broken record costs that session, not the library.
+      summary.warnings.push_back(std::string(bad.what()) + ": not in the library");
+      continue;
+    }
     session.hasGallery = fs::is_regular_file(path / "index.html", error);
     summary.books += static_cast<int>(session.record.books.size());
     sessions.push_back(std::move(session));

@@ -142,6 +142,7 @@ void addPublishCommand(CLI::App& app) {
       options.formats = formats;
       options.outDir = incoming;
       options.bookId = entry.id;
+      options.bookFile = entry.path.string();
       options.templatesDir = templatesDir;
       options.sourceDateEpoch = epoch;
       options.levels = levelsByPov[entry.book.pov];

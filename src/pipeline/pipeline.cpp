@@ -415,6 +415,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
     options.formats = formats;
     options.outDir = incoming;
     options.bookId = entry.id;
+    options.bookFile = (entry.panelsDir.parent_path() / "book.xml").string();
     options.templatesDir = publish::dataDir() / "templates" / "html";
     options.sourceDateEpoch = epoch;
     options.levels = levelsByPov[entry.book.pov];

@@ -161,8 +161,8 @@ void setCommon(mustache::data& data, const Book& book, const PublishStyle& style
   data.set("index", "../../index.html");
 }
 
-// reader/strip.html: every panel of the book in one column at the screen's width, in reading
-// order, each with its words as live text, a wider gap where a scene begins.
+// reader/strip.html: every panel of the book in one column at the screen's width (48rem at
+// most), in reading order, each with its words as live text, a wider gap where a scene begins.
 void writeStrip(const Book& book, const PublishStyle& style, const PublishOptions& options,
                 const std::vector<ReaderPage>& pages, std::vector<std::string>& files) {
   mustache::data data;
@@ -178,6 +178,10 @@ void writeStrip(const Book& book, const PublishStyle& style, const PublishOption
       item.set("src1x", panel.src1x);
       item.set("src3x", panel.src3x);
       item.set("width", std::to_string(panel.width));
+      // The pictures by their widths: at the strip's width the browser takes the smallest that
+      // has a pixel for each of the screen's, not the one its pixel ratio names.
+      item.set("width2x", std::to_string(2 * panel.width));
+      item.set("width3x", std::to_string(3 * panel.width));
       item.set("height", std::to_string(panel.height));
       item.set("pixelWidth", percent(panel.pixels.width));
       item.set("pixelHeight", percent(panel.pixels.height));

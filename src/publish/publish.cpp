@@ -455,7 +455,7 @@ PublishedBook publishBook(const Book& book, const PanelSet& panels,
   PagePainter painter(book, style);
   const BookDate date = bookDate(book, options.sourceDateEpoch);
   const PageGeometry& g = book.geometry;
-  const std::string bookFile = "book.xml";
+  const std::string& bookFile = options.bookFile;
 
   std::string pdfBytes;
   SurfacePtr pdfSurface;

@@ -28,6 +28,7 @@ struct PublishOptions {
   std::vector<std::string> formats = {"pdf", "svg", "png", "html", "cbz"};
   std::filesystem::path outDir;        // the gallery's root; the book goes to outDir/bookId
   std::string bookId;                  // a folder name: letters, digits, '-', '_'
+  std::string bookFile = "book.xml";   // the book.xml laid out, for messages about it
   std::filesystem::path templatesDir;  // templates/html
   // Dates written into the outputs: SOURCE_DATE_EPOCH when set, else the book's date, else
   // 1980-01-01 (the earliest a ZIP archive can say). Never the clock.

@@ -209,4 +209,19 @@ TEST_CASE("the library lists every session of every shard and links only to what
              Catch::Contains("href=\"javascript%3Adocument.title%3D%27x%27%3B0/index.html\""));
   // A session's own folder is not a library.
   CHECK_THROWS_AS(writeLibrary(dir / "out/alpha"), UsageError);
+  // One broken record, a link in a loop and a link out cost only themselves.
+  writeFileAtomically(dir / "out/beta/books.xml", "<books format=\"gamecomic-books\" vers");
+  fs::create_directory_symlink("loop", dir / "out/loop");
+  fs::create_directory_symlink(dir, dir / "out/elsewhere");
+  const LibrarySummary kept = writeLibrary(dir / "out");
+  CHECK(kept.sessions == 2);
+  std::string said;
+  for (const std::string& warning : kept.warnings) said += warning + "\n";
+  INFO(said);
+  CHECK_THAT(said, Catch::Contains("beta/books.xml") && Catch::Contains("not in the library"));
+  CHECK_THAT(said, Catch::Contains("loop is a link"));
+  CHECK_THAT(said, Catch::Contains("elsewhere is a link"));
+  const std::string left = readWholeFile(dir / "out/index.html");
+  CHECK_THAT(left, Catch::Contains("gamma/index.html"));
+  CHECK_THAT(left, !Catch::Contains("beta/index.html"));
 }

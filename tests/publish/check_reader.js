@@ -7,7 +7,7 @@
 // the reader sees),
 // "lettering-font: loaded|missing", in the guided view "shown-picture: FILE" (the panel's picture
 // shown) and "picture-density: N" (its image pixels per device pixel across), "way-on: visible"
-// or "way-on: below", "panel-buttons: shown|none" (the guided view's Previous and Next) (the page view's Next link, without scrolling), "at: URL", per key
+// or "way-on: below", "strip-density: N" (the strip's least image pixels per device pixel), "panel-buttons: shown|none" (the guided view's Previous and Next) (the page view's Next link, without scrolling), "at: URL", per key
 // "after KEY: URL" and per selector "after click SELECTOR: URL" (a mouse click at the middle
 // of the element).
 'use strict';
@@ -183,6 +183,12 @@ async function main() {
       out.push('shown-picture: ' + shown.currentSrc.split('/').pop());
       const across = shown.getBoundingClientRect().width * devicePixelRatio;
       out.push('picture-density: ' + (shown.naturalWidth / across).toFixed(2));
+    }
+    const strip = [...document.querySelectorAll('.strip-panel img')];
+    if (strip.length) {
+      const densities = strip.map((image) =>
+        image.naturalWidth / (image.getBoundingClientRect().width * devicePixelRatio));
+      out.push('strip-density: ' + Math.min(...densities).toFixed(2));
     }
     const guide = document.querySelector('.guide');
     if (guide) out.push('panel-buttons: ' + (guide.getClientRects().length ? 'shown' : 'none'));

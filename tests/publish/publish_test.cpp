@@ -896,6 +896,14 @@ TEST_CASE("web's strip shows every panel in one column, with its words, and gaps
   CHECK(run.output.find("error:") == std::string::npos);
   CHECK(run.output.find("broken-image") == std::string::npos);
   CHECK(run.output.find("lettering-font: loaded") != std::string::npos);
+  // On a desktop the strip's pictures are its finest, a pixel for each of the screen's (the
+  // pixel ratio alone chose the coarsest, stretched four times).
+  const Shell desktop = shell("VIEWPORT=1280x900 node " + script + " chromium 'file://" +
+                              (p.bookDir / "reader" / "strip.html").string() + "'");
+  INFO(desktop.output);
+  const size_t density = desktop.output.find("strip-density: ");
+  REQUIRE(density != std::string::npos);
+  CHECK(std::stod(desktop.output.substr(density + 15)) >= 0.9);
 }
 
 TEST_CASE("the gallery index and the transcript load in Chromium with alt on every image") {
@@ -1057,6 +1065,24 @@ TEST_CASE("a SOURCE_DATE_EPOCH past the year 9999 is refused, not written as a b
   ::setenv("SOURCE_DATE_EPOCH", "253402300799", 1);
   CHECK(publish::sourceDateEpoch() == 253402300799);
   ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+TEST_CASE("a book placing a panel panels.xml lacks is an error naming the book's own file") {
+  const auto root = testing::scratchDir("publish-unknown-panel");
+  const PanelSet panels = testing::makeSyntheticPanels(root / "panels", {.panels = 6});
+  const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
+  Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  book.pages[1].rows.front().panels.front().panel = "p9999";
+  publish::PublishOptions options;
+  options.formats = {"pdf"};
+  options.outDir = root / "out";
+  options.bookId = "book";
+  options.bookFile = (root / "stages" / "mine" / "book.xml").string();
+  options.templatesDir = kTemplates;
+  options.showProgress = false;
+  CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
+                                         publish::readPublishStyle(sheet), options),
+                    Catch::StartsWith(options.bookFile + ": the book places panel 'p9999'"));
 }
 
 TEST_CASE("a missing panel image is an input error naming the file") {
