@@ -16,6 +16,7 @@ constexpr double kHeading = 54;           // points above the portraits for the 
 constexpr double kNameBand = 22;          // points under a portrait for its name
 constexpr double kPortraitAspect = 0.75;  // width / height
 constexpr int kDyingTicks = 12;           // before its death a monster is being shot
+constexpr int kShotTicks = 53;  // a second and a half: a shot's frames, its line of fire drawn
 
 struct Sitter {
   std::string name;  // as printed: "Green", "Imp"
@@ -27,16 +28,16 @@ struct Sitter {
     const Panel* panel = nullptr;
     Rect box;
     double score = 0;
+    bool calm = true;   // not in the shots that kill it, their lines and bursts drawn over it
+    bool whole = true;  // no edge of the picture cuts it
   };
   std::vector<Look> looks;  // in reading order
 };
 
-// How well a box shows its figure: its size, much less where the picture's edge cuts it or
-// another figure stands over it.
+// How well a box shows its figure: its size, less where another figure stands over it (none
+// where it hides half).
 double portraitScore(const PanelEntity& sitter, const Panel& panel) {
   const Rect& box = sitter.box;
-  const bool cut = box.x <= 1 || box.y <= 1 || box.right() >= panel.width - 1 ||
-                   box.bottom() >= panel.height - 1;
   double covered = 0;  // the largest share of the box another figure's box covers
   for (const PanelEntity& other : panel.entities) {
     if (other.id == sitter.id) continue;
@@ -46,7 +47,7 @@ double portraitScore(const PanelEntity& sitter, const Panel& panel) {
   }
   // Half hidden, it is somebody else's portrait.
   if (covered > 0.5) return 0;
-  return box.width * box.height * (cut ? 0.25 : 1.0) * (1 - covered);
+  return box.width * box.height * (1 - covered);
 }
 
 // The part of the panel's picture a portrait of the box shows: the figure with room around
@@ -98,14 +99,26 @@ std::optional<BookPage> castPage(const PanelSet& panels, const LayoutStyle& styl
       // Shot, falling or dead, it is no portrait: only a look from before its last second.
       const auto until = aliveUntil.find(shown.id);
       if (until != aliveUntil.end() && panel.tick > until->second - kDyingTicks) continue;
+      const bool calm = until == aliveUntil.end() || panel.tick <= until->second - kShotTicks;
       const double score = portraitScore(shown, panel);
-      if (score > 0) sitters.at(key->second).looks.push_back({&panel, shown.box, score});
+      const Rect& box = shown.box;
+      const bool whole = box.x > 1 && box.y > 1 && box.right() < panel.width - 1 &&
+                         box.bottom() < panel.height - 1;
+      if (score > 0)
+        sitters.at(key->second).looks.push_back({&panel, shown.box, score, calm, whole});
     }
   }
-  // Each sitter's first good look (half as good as its best at least): a monster is seen
-  // largest where it is shot and falls, and a portrait shows it before.
+  // Each sitter's first good look (half as good as its best at least), a calm one where there
+  // is one: a monster is seen largest where it is shot and falls, and a portrait shows it before.
   std::vector<Sitter> cast;
   for (auto& [key, sitter] : sitters) {
+    // The looks that show it whole, then those of them that are calm, where there are any.
+    for (const auto wanted : {&Sitter::Look::whole, &Sitter::Look::calm}) {
+      if (std::any_of(sitter.looks.begin(), sitter.looks.end(),
+                      [&](const Sitter::Look& look) { return look.*wanted; })) {
+        std::erase_if(sitter.looks, [&](const Sitter::Look& look) { return !(look.*wanted); });
+      }
+    }
     if (sitter.looks.empty()) continue;
     double best = 0;
     for (const Sitter::Look& look : sitter.looks) best = std::max(best, look.score);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "core/math.h"
 #include "core/text.h"
@@ -80,10 +81,11 @@ std::string PagePainter::creditsMarkup() const {
 
 std::string PagePainter::summary() const {
   std::string text = storyWords(book_);
-  // Where its scenes are: "In the courtyard, in the hangar and in the armory."
+  // Where its scenes are, each place once: "In the courtyard, in the hangar and in the armory."
   std::vector<std::string> scenes;
+  std::set<std::string> said;
   for (const PanelScene& scene : book_.scenes) {
-    if (scene.title.empty()) continue;
+    if (scene.title.empty() || !said.insert(scene.title).second) continue;
     scenes.push_back(scene.title);
     if (scenes.size() > 1 && scenes.back().starts_with("In ")) scenes.back()[0] = 'i';
   }

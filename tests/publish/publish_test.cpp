@@ -251,6 +251,35 @@ TEST_CASE("a pod book is a print-on-demand interior and a cover spread") {
         std::string::npos);
 }
 
+TEST_CASE("the back cover names each place of the story once") {
+  const std::filesystem::path root = testing::scratchDir("publish-back-places");
+  // Five scenes in four places: the courtyard twice.
+  const PanelSet panels =
+      testing::makeSyntheticPanels(root / "panels", {.panels = 12, .scenes = 5});
+  const StyleSheet sheet = StyleSheet::load("pod", {kStyles});
+  Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
+  book.panelsFile = "panels/panels.xml";
+  publish::PublishOptions options;
+  options.formats = {"pdf"};
+  options.outDir = root / "out";
+  options.bookId = "places";
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  options.showProgress = false;
+  std::string warning;
+  options.outputProfile = publish::srgbProfile(warning);
+  publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
+  const Shell back = shell("pdftotext " + quoted(root / "out/places/places-cover.pdf") + " -");
+  std::string words;
+  std::istringstream in(back.output);
+  for (std::string word; in >> word;) words += " " + word;
+  INFO(words);
+  const size_t first = words.find("courtyard");
+  REQUIRE(first != std::string::npos);
+  CHECK(words.find("courtyard", first + 1) == std::string::npos);
+  CHECK(words.find("armory") != std::string::npos);
+}
+
 TEST_CASE("pod's interior and cover are PDF/X-4 with a CMYK printer's output intent") {
   const Published& p = published("pod");
   const std::filesystem::path cover = p.bookDir / (p.result.id + "-cover.pdf");
