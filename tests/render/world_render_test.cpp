@@ -418,7 +418,8 @@ TEST_CASE("a victim falls through its death frames, then lies still, in the view
 
   // The views the panels are rendered with draw the pose of the frame's tick: the falling body
   // differs from the one lying still.
-  const EntityState& body = replay.stateAt(40)[static_cast<size_t>(victim)];
+  // A copy: stateAt returns the states by value, a temporary.
+  const EntityState body = replay.stateAt(40)[static_cast<size_t>(victim)];
   const Camera camera = lookAt({body.x - 120, body.y, body.z + 40}, {body.x, body.y, body.z + 20});
   SessionViews views(world, session, testing::testContext());
   FrameRequest request;
