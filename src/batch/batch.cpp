@@ -4,14 +4,17 @@
 #include <chrono>
 #include <new>
 
+#include "artifacts/books_record.h"
 #include "core/atomic_file.h"
 #include "core/file_lock.h"
 #include "core/hash.h"
 #include "core/interrupt.h"
 #include "core/output_paths.h"
+#include "core/style_sheet.h"
 #include "core/text.h"
 #include "core/version.h"
 #include "pipeline/pipeline.h"
+#include "publish/publish.h"
 #include "render/gl_context.h"
 
 namespace gamecomic::batch {
@@ -24,11 +27,21 @@ std::string markerText(const std::string& digest) {
   return "gamecomic-batch 1\ninputs " + digest + "\n";
 }
 
+// Done: its marker says these inputs, and every file its books.xml links is still there (a
+// PDF deleted by hand is made again).
 bool isDone(const fs::path& folder, const std::string& digest) {
   std::error_code error;
   if (!fs::is_regular_file(folder / kDoneMarker, error)) return false;
   try {
-    return readWholeFile(folder / kDoneMarker) == markerText(digest);
+    if (readWholeFile(folder / kDoneMarker) != markerText(digest)) return false;
+    const BooksRecord record = readBooksRecord(folder / "books.xml");
+    for (const BooksRecord::Made& book : record.books) {
+      for (const std::string* file :
+           {&book.reader, &book.thumbnail, &book.pdf, &book.coverPdf, &book.cbz}) {
+        if (!file->empty() && !fs::is_regular_file(folder / *file, error)) return false;
+      }
+    }
+    return true;
   } catch (const InputError&) {
     return false;
   }
@@ -116,8 +129,9 @@ std::string inputDigest(const ManifestSession& session) {
   hash.add(readWholeFile(session.log));
   hash.add(session.truth.empty() ? std::string() : readWholeFile(session.truth));
   hash.add(session.styleSheet);
-  std::error_code error;
-  if (fs::is_regular_file(session.styleSheet, error)) hash.add(readWholeFile(session.styleSheet));
+  // Every file of the style sheet's chain: a parent it extends changes the books too.
+  const StyleSheet sheet = StyleSheet::load(session.styleSheet, {publish::dataDir() / "styles"});
+  for (const std::string& file : sheet.files()) hash.add(readWholeFile(file));
   hash.add(join(session.povs, ",")).add(join(session.formats, ","));
   for (const int level : session.levels) hash.add(static_cast<uint64_t>(level));
   hash.add(session.date).add(session.seed).add(static_cast<uint64_t>(session.report));

@@ -124,6 +124,27 @@ TEST_CASE("two shards make the same bytes as the whole batch, and a finished bat
   CHECK(changed.sessions[0].status == Status::kSkipped);
   CHECK(changed.sessions[1].status == Status::kMade);
   CHECK_FALSE(fs::exists(dir / "whole/two/green-lod1/stale.txt"));
+
+  // A book's file deleted by hand: its session is made again.
+  fs::remove(dir / "whole/three/green-lod1/green-lod1.pdf");
+  const BatchSummary deleted = runBatch(manifest, optionsFor(dir / "whole"));
+  CHECK(deleted.sessions[2].status == Status::kMade);
+  CHECK(fs::exists(dir / "whole/three/green-lod1/green-lod1.pdf"));
+}
+
+TEST_CASE("a change to the style sheet a session's style extends makes it again") {
+  const fs::path dir = testing::scratchDir("batch-extends");
+  manifestOf(dir, {"one"});
+  std::ofstream(dir / "parent.toml") << "extends = \"classic\"\n[panel]\nborder = \"1pt\"\n";
+  std::ofstream(dir / "child.toml") << "extends = \"parent.toml\"\n";
+  std::ofstream(dir / "sessions.toml")
+      << "[[session]]\nlog = \"logs/one.xml\"\npov = [\"green\"]\nlod = [1]\n"
+         "formats = [\"pdf\"]\nstyle-sheet = \"child.toml\"\n";
+  const Manifest manifest = readManifest(dir / "sessions.toml");
+  CHECK(runBatch(manifest, optionsFor(dir / "out")).sessions[0].status == Status::kMade);
+  CHECK(runBatch(manifest, optionsFor(dir / "out")).sessions[0].status == Status::kSkipped);
+  std::ofstream(dir / "parent.toml") << "extends = \"classic\"\n[panel]\nborder = \"3pt\"\n";
+  CHECK(runBatch(manifest, optionsFor(dir / "out")).sessions[0].status == Status::kMade);
 }
 
 TEST_CASE("a session another run is making is left to it") {
