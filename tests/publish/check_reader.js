@@ -255,6 +255,10 @@ async function main() {
       await send('Input.dispatchMouseEvent', { type, x: box.x, y: box.y, button: 'left', clickCount: 1 }, sessionId);
     }
     if ((await changed(before)) === 'left') await loaded;
+    // The new page's script has placed the reader (its address says the panel shown).
+    await evaluate('new Promise((done) => { const ready = () => requestAnimationFrame(() => ' +
+                   'requestAnimationFrame(() => done(true))); if (document.readyState === ' +
+                   "'complete') ready(); else addEventListener('load', ready); })");
     console.log('after click ' + selector + ': ' + (await evaluate('location.href')));
   }
 
