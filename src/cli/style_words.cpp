@@ -7,13 +7,17 @@
 namespace gamecomic::cli {
 
 std::string shippedStyleWords() {
-  try {
-    const std::vector<std::string> names = styleNamesIn(publish::dataDir() / "styles");
-    if (!names.empty()) return join(names, ", ");
-  } catch (const std::exception&) {
-    // No data folder: the command that needs a style says so when it runs.
-  }
-  return "see the styles folder";
+  // Read once, though three commands' help says it.
+  static const std::string words = [] {
+    try {
+      const std::vector<std::string> names = styleNamesIn(publish::dataDir() / "styles");
+      if (!names.empty()) return join(names, ", ");
+    } catch (const std::exception&) {
+      // No data folder: the command that needs a style says so when it runs.
+    }
+    return std::string("see the styles folder");
+  }();
+  return words;
 }
 
 }  // namespace gamecomic::cli

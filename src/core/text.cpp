@@ -135,6 +135,11 @@ std::vector<std::string> splitList(const std::string& text) {
   }
 }
 
+std::string capitalized(std::string text) {
+  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
 std::string jsonQuoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {

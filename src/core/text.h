@@ -36,6 +36,8 @@ std::vector<std::string> splitList(const std::string& text);
 // A JSON string literal, quotes included; <, > and & escaped too, so it is inert inside HTML.
 std::string jsonQuoted(const std::string& text);
 
+// The text with its first letter a capital: "imp" becomes "Imp".
+std::string capitalized(std::string text);
 // Joins with a separator: join({"a","b"}, ", ") == "a, b".
 std::string join(const std::vector<std::string>& parts, std::string_view separator);
 

@@ -79,11 +79,6 @@ std::string zoneName(const Session& session, const std::string& zoneId) {
   return zone < 0 ? std::string() : session.zones[static_cast<size_t>(zone)].name;
 }
 
-std::string capitalized(std::string text) {
-  if (!text.empty()) text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
-  return text;
-}
-
 void replaceAll(std::string& text, const std::string& from, const std::string& to) {
   for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/text.h"  // capitalized
 #include "director/directing.h"
 #include "log/session.h"
 
@@ -21,7 +22,6 @@ std::string withIndefiniteArticle(const std::string& name);
 // The zone's readable name, "" when the log has no such zone.
 std::string zoneName(const Session& session, const std::string& zoneId);
 
-std::string capitalized(std::string text);
 // A count in words up to six ("one", "two" … "six"), in digits beyond.
 std::string countWord(size_t count);
 void replaceAll(std::string& text, const std::string& from, const std::string& to);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/text.h"
+
 namespace gamecomic::layout {
 namespace {
 
@@ -63,11 +65,6 @@ Rect portraitCrop(const Rect& box, const Panel& panel, double aspect) {
   const double x = std::clamp(cx - width / 2, 0.0, std::max(0.0, panel.width - width));
   const double y = std::clamp(cy - height / 2, 0.0, std::max(0.0, panel.height - height));
   return Rect{x, y, width, height};
-}
-
-std::string capitalized(std::string name) {
-  if (!name.empty() && name[0] >= 'a' && name[0] <= 'z') name[0] = static_cast<char>(name[0] - 32);
-  return name;
 }
 
 }  // namespace

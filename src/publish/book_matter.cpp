@@ -27,13 +27,6 @@ std::string hexOf(const Color& color) {
   return hex;
 }
 
-std::string escaped(const std::string& text) {
-  gchar* markup = g_markup_escape_text(text.c_str(), -1);
-  std::string result = markup;
-  g_free(markup);
-  return result;
-}
-
 // Text in a box: the layout at the box's width, drawn from its top left.
 void showText(cairo_t* cr, PangoLayout* layout, const Rect& box, const Color& ink) {
   pango_layout_set_width(layout, static_cast<int>(box.width * PANGO_SCALE));
@@ -72,10 +65,10 @@ double fitSize(PangoLayout* layout, const std::string& families, double size, bo
 
 std::string PagePainter::creditsMarkup() const {
   std::string credits = "<span foreground=\"#" + hexOf(style_.titleAccent) + "\" weight=\"bold\">" +
-                        escaped(levelOfDetailTitle(book_.levelOfDetail)) + "</span>";
+                        xmlEscaped(levelOfDetailTitle(book_.levelOfDetail)) + "</span>";
   const std::string played = playedWords(book_.date);
   if (!played.empty())
-    credits += "\n<span size=\"smaller\" weight=\"normal\">" + escaped(played) + "</span>";
+    credits += "\n<span size=\"smaller\" weight=\"normal\">" + xmlEscaped(played) + "</span>";
   return credits;
 }
 

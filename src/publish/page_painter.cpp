@@ -9,7 +9,6 @@
 #include <cmath>
 #include <memory>
 #include <set>
-#include <span>
 #include <sstream>
 
 #include "core/hash.h"
@@ -550,8 +549,9 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
   cairo_restore(cr);
 
   // The cover art, framed in white, tilted a little like a snapshot.
-  for (const auto& art : std::span(page.art).first(std::min<size_t>(1, page.art.size()))) {
-    const Rect& r = art.rect;
+  // (The art after the first is the back cover's, painted with the spread.)
+  if (!page.art.empty()) {
+    const Rect& r = page.art.front().rect;
     cairo_save(cr);
     cairo_translate(cr, r.x + r.width / 2, r.y + r.height / 2);
     cairo_rotate(cr, -0.02);
@@ -564,8 +564,7 @@ void PagePainter::paintTitlePage(cairo_t* cr, const BookPage& page,
     cairo_rectangle(cr, r.x - frame, r.y - frame, r.width + 2 * frame, r.height + 2 * frame);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_fill(cr);
-    BookPanel unbordered = art;
-    paintPanel(cr, unbordered, raster);
+    paintPanel(cr, page.art.front(), raster);
     cairo_restore(cr);
   }
 

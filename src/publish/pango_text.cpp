@@ -88,15 +88,14 @@ bool upperCased(PangoLayout* layout) {
 
 std::string number(double value) { return fmt::format("{:.2f}", value); }
 
-// Text as XML character data and attribute values (GLib's escaping, for markup).
-std::string escaped(const std::string& text) {
+}  // namespace
+
+std::string xmlEscaped(const std::string& text) {
   gchar* markup = g_markup_escape_text(text.c_str(), static_cast<gssize>(text.size()));
   std::string out(markup);
   g_free(markup);
   return out;
 }
-
-}  // namespace
 
 void collectLines(cairo_t* cr, PangoLayout* layout, std::vector<DrawnLine>& lines) {
   double x0 = 0, y0 = 0;
@@ -145,9 +144,9 @@ std::string textElements(const std::vector<DrawnLine>& lines) {
     out += "<text xml:space=\"preserve\" transform=\"matrix(" + number(m.xx) + " " + number(m.yx) +
            " " + number(m.xy) + " " + number(m.yy) + " " + number(m.x0) + " " + number(m.y0) +
            ")\" x=\"" + number(line.x) + "\" y=\"" + number(line.y) + "\" font-family=\"" +
-           escaped(line.families) + "\" font-size=\"" + number(line.size) + "\"" +
+           xmlEscaped(line.families) + "\" font-size=\"" + number(line.size) + "\"" +
            (line.bold ? " font-weight=\"bold\"" : "") + " textLength=\"" + number(line.width) +
-           "\" lengthAdjust=\"spacingAndGlyphs\">" + escaped(line.text) + "</text>\n";
+           "\" lengthAdjust=\"spacingAndGlyphs\">" + xmlEscaped(line.text) + "</text>\n";
   }
   return out;
 }

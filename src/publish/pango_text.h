@@ -21,6 +21,9 @@ using LayoutPtr = std::unique_ptr<PangoLayout, LayoutDeleter>;
 
 void setColor(cairo_t* cr, const Color& color);
 
+// Text as XML character data and attribute values, for markup, SVG and XMP (GLib's escaping).
+std::string xmlEscaped(const std::string& text);
+
 // A layout of text in the families at size points, bold or not, upper-cased or not, wrapping
 // at word boundaries (and inside a word too long for its line).
 LayoutPtr makeLayout(cairo_t* cr, const std::string& text, const std::string& families, double size,

@@ -19,6 +19,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "publish/outputs.h"
+#include "publish/pango_text.h"
 
 namespace gamecomic::publish {
 namespace {
@@ -150,29 +151,6 @@ void defineDeviceRgb(QPDF& pdf, const std::string& srgb) {
       }
     }
   }
-}
-
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string infoText(QPDFObjectHandle info, const char* key) {

@@ -88,6 +88,20 @@ Published publishWith(const std::string& styleName, const std::string& scratch,
   return out;
 }
 
+// What a test's own publishing asks: these formats of the book `bookId` under root/out, on
+// the test's date, with no progress bar.
+publish::PublishOptions optionsFor(const std::filesystem::path& root, const std::string& bookId,
+                                   std::vector<std::string> formats) {
+  publish::PublishOptions options;
+  options.formats = std::move(formats);
+  options.outDir = root / "out";
+  options.bookId = bookId;
+  options.templatesDir = kTemplates;
+  options.sourceDateEpoch = kEpoch;
+  options.showProgress = false;
+  return options;
+}
+
 // Each style's book is published once per test case, in a folder of the test case's own:
 // ctest runs the test cases as parallel processes.
 const Published& published(const std::string& style) {
@@ -259,13 +273,7 @@ TEST_CASE("the back cover names each place of the story once") {
   const StyleSheet sheet = StyleSheet::load("pod", {kStyles});
   Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
   book.panelsFile = "panels/panels.xml";
-  publish::PublishOptions options;
-  options.formats = {"pdf"};
-  options.outDir = root / "out";
-  options.bookId = "places";
-  options.templatesDir = kTemplates;
-  options.sourceDateEpoch = kEpoch;
-  options.showProgress = false;
+  publish::PublishOptions options = optionsFor(root, "places", {"pdf"});
   std::string warning;
   options.outputProfile = publish::srgbProfile(warning);
   publish::publishBook(book, panels, root / "panels", publish::readPublishStyle(sheet), options);
@@ -492,13 +500,7 @@ TEST_CASE("a caption that does not fit its box even in the smallest letters is a
   const StyleSheet sheet = StyleSheet::load("classic", {kStyles});
   Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
   book.panelsFile = "panels/panels.xml";
-  publish::PublishOptions options;
-  options.formats = {"pdf", "png"};
-  options.outDir = root / "out";
-  options.bookId = "overfull";
-  options.templatesDir = kTemplates;
-  options.sourceDateEpoch = kEpoch;
-  options.showProgress = false;
+  const publish::PublishOptions options = optionsFor(root, "overfull", {"pdf", "png"});
   const publish::PublishedBook done = publish::publishBook(
       book, panels, root / "panels", publish::readPublishStyle(sheet), options);
   int warned = 0;
@@ -867,13 +869,7 @@ TEST_CASE("a line lettered over two panels is one line in the transcript") {
   book.panelsFile = "panels/panels.xml";
   writeBook(book, root / "book.xml");
   book = readBook(root / "book.xml");  // the mark goes through book.xml too
-  publish::PublishOptions options;
-  options.formats = {"html"};
-  options.outDir = root / "out";
-  options.bookId = "joined";
-  options.templatesDir = kTemplates;
-  options.sourceDateEpoch = kEpoch;
-  options.showProgress = false;
+  const publish::PublishOptions options = optionsFor(root, "joined", {"html"});
   publish::publishBook(book, again, root / "panels", publish::readPublishStyle(sheet), options);
   const std::string transcript =
       readWholeFile(root / "out" / "joined" / "reader" / "transcript.html");
@@ -1102,13 +1098,8 @@ TEST_CASE("a book placing a panel panels.xml lacks is an error naming the book's
   const StyleSheet sheet = StyleSheet::load("a4", {kStyles});
   Book book = layout::layoutBook(panels, layout::readLayoutStyle(sheet), 1);
   book.pages[1].rows.front().panels.front().panel = "p9999";
-  publish::PublishOptions options;
-  options.formats = {"pdf"};
-  options.outDir = root / "out";
-  options.bookId = "book";
+  publish::PublishOptions options = optionsFor(root, "book", {"pdf"});
   options.bookFile = (root / "stages" / "mine" / "book.xml").string();
-  options.templatesDir = kTemplates;
-  options.showProgress = false;
   CHECK_THROWS_WITH(publish::publishBook(book, panels, root / "panels",
                                          publish::readPublishStyle(sheet), options),
                     Catch::StartsWith(options.bookFile + ": the book places panel 'p9999'"));
