@@ -61,6 +61,8 @@ enum class RowFit {
   kFallback,  // no solution after the tries: regular sizes
   kShort,     // fewer than k panels (a scene or the book ends): B and N panels stretched to
               // fill the row (S only when there is neither), F at its size
+  kPeak,      // the director's peak: a row of two rows' height, the peak alone across it or
+              // two peak panels side by side
 };
 
 struct BookRow {

@@ -15,7 +15,7 @@ namespace {
 const std::vector<std::string> kTypeLetters = {"B", "S", "F", "N"};
 const std::vector<std::string> kBalloonKinds = {"speech",  "shout",   "whisper",
                                                 "thought", "caption", "sound"};
-const std::vector<std::string> kFits = {"regular", "expanded", "fallback", "short"};
+const std::vector<std::string> kFits = {"regular", "expanded", "fallback", "short", "peak"};
 const std::vector<std::string> kPageKinds = {"title", "story", "end", "blank", "cast"};
 constexpr double kLimit = 1e6;
 

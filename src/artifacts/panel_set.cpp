@@ -111,6 +111,7 @@ Panel readPanel(const tinyxml2::XMLElement& element, const std::string& file, in
   panel.width = static_cast<int>(fields.requiredInteger("width", 1, kMaxImageSide));
   panel.height = static_cast<int>(fields.requiredInteger("height", 1, kMaxImageSide));
   panel.type = static_cast<PanelType>(fields.choice("type", kTypeLetters, 3));
+  panel.peak = fields.flag("peak", false);
   panel.scene =
       static_cast<int>(fields.integer("scene", 0, 0, sceneCount > 0 ? sceneCount - 1 : 1'000'000));
   panel.tick = static_cast<int>(fields.integer("tick", 0, 0, 2'000'000'000));
@@ -303,6 +304,7 @@ void writePanel(tinyxml2::XMLPrinter& out, const Panel& panel, const char* eleme
   out.PushAttribute("width", panel.width);
   out.PushAttribute("height", panel.height);
   out.PushAttribute("type", panelTypeLetter(panel.type));
+  if (panel.peak) out.PushAttribute("peak", 1);
   out.PushAttribute("scene", panel.scene);
   out.PushAttribute("tick", panel.tick);
   if (!panel.mainEntity.empty()) out.PushAttribute("main", panel.mainEntity.c_str());

@@ -81,6 +81,7 @@ struct Panel {
   int width = 0;      // pixels
   int height = 0;
   PanelType type = PanelType::kNeutral;
+  bool peak = false;        // the director's peak: a tall row
   int scene = 0;            // index of the scene it tells
   int tick = 0;             // the moment shown
   std::string mainEntity;   // entity id, empty when a point

@@ -76,6 +76,7 @@ struct FrameDirective {
   LayoutHint hint = LayoutHint::kNeutral;
   bool frontView = false;  // the camera should face the main entity (conversations)
   bool continued = false;  // the same picture as the frame before, for text that goes on
+  bool peak = false;       // a moment the story turns on: the layout gives it a tall row
   std::vector<BalloonDirective> balloons;  // in speech order
   std::string caption;
   std::string narration;  // a caption box of its own after the caption: what no picture shows

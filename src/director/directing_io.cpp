@@ -51,6 +51,7 @@ class Writer {
     text("hint", layoutHintName(frame.hint));
     flagIfSet("front", frame.frontView);
     flagIfSet("continued", frame.continued);
+    flagIfSet("peak", frame.peak);
     textIfAny("caption", frame.caption);
     textIfAny("narration", frame.narration);
     textIfAny("sound", frame.soundEffect);
@@ -203,6 +204,7 @@ class Reader {
     frame.hint = static_cast<LayoutHint>(requiredChoice(fields, "hint", kHints));
     frame.frontView = fields.flag("front", false);
     frame.continued = fields.flag("continued", false);
+    frame.peak = fields.flag("peak", false);
     frame.caption = fields.text("caption");
     frame.narration = fields.text("narration");
     frame.soundEffect = fields.text("sound");

@@ -138,6 +138,7 @@ class StoryDirector {
     nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
     narrateTheStrongestFall(script, session_);
+    markBookPeaks(script, session_, kStrongMonsterHealth);
     narrateComebacks(script, session_, occurrences_, pov_);
     narrateKillsOffThePage(script, session_, occurrences_, pov_);
     return script;

@@ -88,6 +88,50 @@ void breakLongRuns(std::vector<FrameDirective>& frames, const Session& session) 
 
 }  // namespace
 
+void markBookPeaks(DirectingScript& script, const Session& session, int strongHealth) {
+  std::vector<FrameDirective*> frames;  // in reading order, each scene's own
+  std::vector<size_t> sceneOf;
+  for (size_t s = 0; s < script.scenes.size(); ++s) {
+    for (FrameDirective& frame : script.scenes[s].frames) {
+      frames.push_back(&frame);
+      sceneOf.push_back(s);
+    }
+  }
+  if (frames.empty()) return;
+  frames.front()->peak = true;
+  frames.back()->peak = frames.back()->idiom == "ending";
+  // The frame after i in its scene, when it is not continued text (that shares i's picture).
+  auto nextInScene = [&](size_t i) -> FrameDirective* {
+    return i + 1 < frames.size() && sceneOf[i + 1] == sceneOf[i] && !frames[i + 1]->continued
+               ? frames[i + 1]
+               : nullptr;
+  };
+  size_t strongest = frames.size();
+  int most = strongHealth - 1;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    FrameDirective& frame = *frames[i];
+    if (isDeathBlow(frame)) {
+      frame.peak = true;
+      if (FrameDirective* fall = nextInScene(i); fall && fall->idiom == "death") fall->peak = true;
+    }
+    if (const int health = fallenHealth(frame, session); health > most) {
+      most = health;
+      strongest = i;
+    }
+  }
+  if (strongest < frames.size()) {
+    FrameDirective& fall = *frames[strongest];
+    fall.peak = true;
+    FrameDirective* shot = strongest > 0 && sceneOf[strongest - 1] == sceneOf[strongest]
+                               ? frames[strongest - 1]
+                               : nullptr;
+    if (shot && isShot(*shot) &&
+        std::find(shot->secondary.begin(), shot->secondary.end(), fall.main) !=
+            shot->secondary.end())
+      shot->peak = true;
+  }
+}
+
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
   int strongestHealth = 0, weakestHealth = 0;

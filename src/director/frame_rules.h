@@ -21,4 +21,10 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach);
 // kills (by the health it had, when the scene kills more than one kind).
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session);
 
+// The moments the book turns on take a tall row (CRAFT.md: the page's biggest panel is its
+// climax): the book's opening picture, each death blow of the point of view with its first fall,
+// the shot and the fall of the strongest monster the book shows going down (strong: health from
+// strongHealth on), and the ending.
+void markBookPeaks(DirectingScript& script, const Session& session, int strongHealth);
+
 }  // namespace gamecomic::director

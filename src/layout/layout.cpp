@@ -245,6 +245,14 @@ BookPanel placePanel(const Panel& panel, Rect rect, double ratio, double keep) {
   return placed;
 }
 
+// The rows of the page's grid a row takes: a peak's row two.
+size_t slotsOf(const BookRow& row) { return row.fit == RowFit::kPeak ? 2 : 1; }
+size_t slotsOf(const std::vector<BookRow>& rows) {
+  size_t slots = 0;
+  for (const BookRow& row : rows) slots += slotsOf(row);
+  return slots;
+}
+
 // Rows grow to fill a page's live area: a row with a big panel twice as fast as the others (the
 // story's peak takes the room), none past twice its height.
 void fillPage(std::vector<BookRow>& rows, const LayoutStyle& style) {
@@ -287,17 +295,22 @@ void balanceLastPage(Book& book, const LayoutStyle& style) {
   const size_t half = (static_cast<size_t>(style.rowsPerPage) + 1) / 2;
   if (book.pages.size() >= 2 && book.pages[book.pages.size() - 2].kind == PageKind::kStory) {
     std::vector<BookRow>& before = book.pages[book.pages.size() - 2].rows;
-    while (last.size() < half && before.size() > half) {
+    while (slotsOf(last) < half && slotsOf(before) - slotsOf(before.back()) >= half &&
+           (before.back().fit != RowFit::kPeak ||
+            std::none_of(last.begin(), last.end(),
+                         [](const BookRow& row) { return row.fit == RowFit::kPeak; }))) {
       last.insert(last.begin(), std::move(before.back()));
       before.pop_back();
     }
     fillPage(before, style);
-    if (last.size() >= half) return;
+    if (slotsOf(last) >= half) return;
   }
   // Rows with their gutters filling half the live area at least.
   const double room = (style.geometry.live.height + style.gutter) / 2;
-  const double height = room / static_cast<double>(last.size()) - style.gutter;
-  for (BookRow& row : last) row.height = std::max(row.height, height);
+  const double unit = room / static_cast<double>(slotsOf(last)) - style.gutter;
+  for (BookRow& row : last)
+    row.height = std::max(row.height, unit * static_cast<double>(slotsOf(row)) +
+                                          style.gutter * static_cast<double>(slotsOf(row) - 1));
 }
 
 }  // namespace
@@ -395,14 +408,41 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     std::vector<PanelType> window;
     for (size_t i = next; i < panels.panels.size() && window.size() < k; ++i) {
       if (i >= next + left && !lone) break;
+      // A peak opens a row of its own (a tall one).
+      if (i > next + 1 && panels.panels[i].peak && !panels.panels[i - 1].peak) break;
       window.push_back(panels.panels[i].type);
     }
-    RowPlan plan = planRow(window, style, rng);
+    // A peak takes a row of two rows' height: alone, with the peak beside it in its scene, or
+    // with the one panel before it (a row of one would be stretched thin); on a page with the
+    // room, else on the next, the rows before growing to fill theirs.
+    const size_t grid = static_cast<size_t>(style.rowsPerPage);
+    size_t peaks = 0;
+    if (grid >= 3 && panels.panels[next].peak) {
+      peaks = 1;
+      if (left >= 2 && panels.panels[next + 1].peak) peaks = 2;
+    } else if (grid >= 3 && left >= 2 && panels.panels[next + 1].peak) {
+      peaks = 2;
+    }
+    const size_t used = page ? slotsOf(page->rows) : grid;
+    if (peaks > 0 && used + 2 > grid && used < grid) {
+      fillPage(page->rows, style);
+      page = nullptr;
+    }
+    RowPlan plan;
+    if (peaks > 0) {
+      plan.count = static_cast<int>(peaks);
+      plan.ratios.assign(peaks, style.panelsPerRow / static_cast<double>(peaks));
+      plan.fit = RowFit::kPeak;
+    } else {
+      plan = planRow(window, style, rng);
+    }
     // The panel after the row, when it is the last of its scene and would be alone on its row.
     const size_t after = next + static_cast<size_t>(plan.count);
     const bool orphan = after < panels.panels.size() && leftInScene(after) == 1 &&
                         panels.panels[after].scene == panels.panels[after - 1].scene;
-    if (orphan && window.size() > static_cast<size_t>(plan.count)) {
+    if (peaks > 0) {
+      // The peak's row is as it is.
+    } else if (orphan && window.size() > static_cast<size_t>(plan.count)) {
       // The row takes it too.
       plan = planRow({window.begin(), window.begin() + plan.count + 1}, style, rng, true);
     } else if (orphan && plan.count >= 3) {
@@ -411,7 +451,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
       plan = planRow(window, style, rng);
     }
 
-    if (!page || page->rows.size() >= size_t(style.rowsPerPage)) {
+    if (!page || slotsOf(page->rows) + slotsOf(BookRow{.fit = plan.fit}) > grid) {
       BookPage fresh;
       fresh.kind = PageKind::kStory;
       fresh.number = ++storyPage;
@@ -421,7 +461,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     }
     BookRow row;
     row.fit = plan.fit;
-    row.height = book.rowHeight;
+    row.height = plan.fit == RowFit::kPeak ? 2 * book.rowHeight + style.gutter : book.rowHeight;
     double offset = 0;  // in units from the row's reading start
     for (int i = 0; i < plan.count; ++i) {
       const Panel& panel = panels.panels[next + static_cast<size_t>(i)];

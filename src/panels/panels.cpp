@@ -686,6 +686,7 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
         panel.width = config.width;
         panel.height = config.height;
         panel.type = panelType(frame.hint);
+        panel.peak = frame.peak && copy == 0;
         panel.scene = static_cast<int>(s);
         panel.tick = frame.tick;
         // Through someone's eyes the picture shows what they see, not them.

@@ -29,6 +29,11 @@ constexpr int kMaxFrameSide = 8192;
 // times (print pictures of crowded rooms) fit in it together.
 constexpr int kSpriteAtlasSide = 4096;
 
+// A sprite seen from above leans back by how far the eye is above it past 20 degrees, by 60
+// degrees at most (radians).
+constexpr double kUprightUpTo = 0.3490658503988659;
+constexpr double kMostLean = 1.0471975511965976;
+
 // Triangles are grouped in square cells of the map this wide, culled and ordered per frame.
 constexpr float kCellSize = 256.0f;
 
@@ -471,6 +476,16 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     const double left =
         rotation.mirrored ? -(picture.width - picture.leftOffset) : -picture.leftOffset;
     const double top = sprite.position.z + picture.topOffset;
+    // Seen from high above, an upright picture shrinks to a sliver that reads as a body on the
+    // floor: it leans back about its feet to face the eye, as an artist draws a figure seen from
+    // a height. Seen from about level or below, it stands.
+    const glm::dvec3 centre = sprite.position + glm::dvec3(0, 0, picture.topOffset / 2.0);
+    const glm::dvec3 toEye = camera.position - centre;
+    const double across = glm::dot(glm::dvec2(toEye), glm::dvec2(facing));
+    const double lean =
+        across > 0 ? std::clamp(std::atan2(toEye.z, across) - kUprightUpTo, 0.0, kMostLean) : 0.0;
+    const glm::dvec3 upright =
+        std::cos(lean) * glm::dvec3(0, 0, 1) - std::sin(lean) * glm::dvec3(facing);
     const glm::dvec3 leftEdge = sprite.position + right * left;
     const glm::dvec3 rightEdge = leftEdge + right * static_cast<double>(picture.width);
     const float uLeft = rotation.mirrored ? static_cast<float>(picture.width) : 0.0f;
@@ -488,9 +503,10 @@ void Renderer::Impl::buildSprites(const Camera& camera, std::span<const SpriteIn
     v.entity = static_cast<uint32_t>(sprite.entity + 1);
     std::memcpy(v.normal, &facing, sizeof v.normal);
     auto corner = [&](const glm::dvec3& edge, double z, float u, float t) {
-      v.position[0] = static_cast<float>(edge.x);
-      v.position[1] = static_cast<float>(edge.y);
-      v.position[2] = static_cast<float>(z);
+      const glm::dvec3 at = edge + upright * (z - sprite.position.z);
+      v.position[0] = static_cast<float>(at.x);
+      v.position[1] = static_cast<float>(at.y);
+      v.position[2] = static_cast<float>(at.z);
       v.texel[0] = u;
       v.texel[1] = t;
       spriteVertices.push_back(v);

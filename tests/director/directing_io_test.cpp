@@ -35,6 +35,7 @@ DirectingScript sample() {
   talk.main = "blue";
   talk.frontView = true;
   talk.continued = true;
+  talk.peak = true;
   talk.hint = LayoutHint::kFixed;
   talk.balloons = {{"blue", "green", "Cover me & \"run\" <now>!", BalloonKind::kShout}};
   talk.soundEffect = "BLAM!";

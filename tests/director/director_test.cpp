@@ -755,6 +755,32 @@ TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a 
   }
 }
 
+TEST_CASE("the book's peaks: its opening, the strongest kill's shot and fall, its ending") {
+  const DirectingScript script = directBaronStory();
+  std::vector<const FrameDirective*> frames;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames) frames.push_back(&frame);
+  REQUIRE(frames.size() > 4);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const FrameDirective& frame = *frames[i];
+    INFO(frame.tick << " " << frame.description);
+    const bool baron = frame.main == "baron" ||
+                       (isShot(frame) && frame.secondary.size() == 1 &&
+                        frame.secondary.front() == "baron" && i + 1 < frames.size() &&
+                        frames[i + 1]->main == "baron" && !isShot(*frames[i + 1]));
+    CHECK(frame.peak == (i == 0 || i + 1 == frames.size() || baron));
+  }
+}
+
+TEST_CASE("the point of view's death blow and its first fall are peaks, the rest of it not") {
+  const DirectingScript script = direct(busyStory(), 1);
+  const auto death = framesOf(script, "death");
+  REQUIRE(death.size() == 3);
+  CHECK(death[0]->peak);
+  CHECK(death[1]->peak);
+  CHECK_FALSE(death[2]->peak);
+}
+
 TEST_CASE("the strongest monster's fall is said where it happens, as the title promised") {
   const DirectingScript script = directBaronStory();
   int said = 0;

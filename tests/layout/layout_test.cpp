@@ -374,6 +374,53 @@ TEST_CASE("a page before the last is full: the rows it gave the last page, it gr
     for (const BookPanel& panel : row.panels) CHECK(panel.rect.height == Approx(row.height));
 }
 
+TEST_CASE("a peak takes a tall row, alone, with the peak beside it or the panel before it") {
+  const LayoutStyle style = styleNamed("classic");  // four rows a page, three panels a row
+  using T = PanelType;
+  PanelSet set = scenesOf({std::vector<T>(20, T::kNeutral)});
+  set.panels[0].peak = true;  // the opening, alone
+  set.panels[4].peak = true;  // a blow and its fall: side by side
+  set.panels[5].peak = true;
+  set.panels[6].peak = true;  // a third peak in a row has a tall row of its own
+  set.panels[8].peak = true;  // one panel before it: the two share the tall row
+  const Book book = layout::layoutBook(set, style, 1);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<RowFit> fits;
+  for (const BookPage& page : book.pages) {
+    for (const BookRow& row : page.rows) {
+      rows.emplace_back();
+      for (const BookPanel& panel : row.panels) rows.back().push_back(panel.panel);
+      fits.push_back(row.fit);
+    }
+  }
+  REQUIRE(rows.size() >= 5);
+  CHECK(rows[0] == std::vector<std::string>{"p0"});
+  CHECK(rows[1] == std::vector<std::string>{"p1", "p2", "p3"});  // cut before the peak
+  CHECK(rows[2] == std::vector<std::string>{"p4", "p5"});
+  CHECK(rows[4] == std::vector<std::string>{"p7", "p8"});
+  CHECK(fits[0] == RowFit::kPeak);
+  CHECK(fits[1] != RowFit::kPeak);
+  CHECK(fits[2] == RowFit::kPeak);
+  CHECK(rows[3] == std::vector<std::string>{"p6"});
+  CHECK(fits[3] == RowFit::kPeak);
+  CHECK(fits[4] == RowFit::kPeak);
+  const BookPage& first = book.pages.at(1);
+  REQUIRE(first.rows.size() == 2);  // the pair had no room left: it opens the next page
+  const BookRow& opening = first.rows[0];
+  CHECK(opening.height >= 2 * book.rowHeight + style.gutter - 1e-6);
+  CHECK(opening.panels[0].rect.width == Approx(book.geometry.live.width));
+  const BookRow& pair = book.pages.at(2).rows.at(0);
+  CHECK(pair.height == Approx(2 * book.rowHeight + style.gutter));
+  CHECK(pair.panels[0].rect.width == Approx(pair.panels[1].rect.width));
+  // Every story page but the last is full, the last at least half.
+  for (size_t p = 1; p < book.pages.size(); ++p) {
+    const BookRow& last = book.pages[p].rows.back();
+    const double bottom = last.y + last.height;
+    if (p + 1 < book.pages.size()) CHECK(bottom == Approx(book.geometry.live.bottom()));
+    CHECK(bottom - book.geometry.live.y >= (book.geometry.live.height - style.gutter) / 2 - 1e-6);
+  }
+}
+
 TEST_CASE("the cover's art is the set's cover picture, not a story panel again") {
   const LayoutStyle style = styleNamed("classic");
   PanelSet panels = scenesOf({std::vector<PanelType>(6, PanelType::kNeutral)});
@@ -498,6 +545,12 @@ TEST_CASE("panels.xml reads back as it was written") {
   CHECK(again.cast[2].role == "monster");
   writePanelSet(again, dir / "again.xml");
   CHECK(readWholeFile(dir / "panels.xml") == readWholeFile(dir / "again.xml"));
+  PanelSet peaked = again;
+  peaked.panels[3].peak = true;
+  writePanelSet(peaked, dir / "peaked.xml");
+  const PanelSet peakedAgain = readPanelSet(dir / "peaked.xml");
+  CHECK(peakedAgain.panels[3].peak);
+  CHECK_FALSE(peakedAgain.panels[2].peak);
 }
 
 TEST_CASE("the level's name goes from panels.xml to book.xml, and an absent one is none") {

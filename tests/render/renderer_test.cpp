@@ -141,6 +141,31 @@ TEST_CASE("a sprite in front of the camera shows in the id buffer where its proj
   CHECK(covered > 20);
 }
 
+TEST_CASE("a sprite seen from high above leans back to face the eye instead of shrinking") {
+  const RenderScene scene = roomScene();
+  Renderer renderer(testContext(), scene);
+  const SpriteInstance sprite = spriteAhead();
+  const glm::dvec3 centre = sprite.position + glm::dvec3(0, 0, 28);
+  const Camera camera = lookAt(centre + glm::dvec3(-50, 0, 92), centre);
+  const FrameBuffers frame = renderer.render(camera, std::span(&sprite, 1), {240, 240});
+  int top = frame.height, bottom = -1;
+  for (int y = 0; y < frame.height; ++y) {
+    for (int x = 0; x < frame.width; ++x) {
+      if (frame.ids[at(frame, x, y)] != 7u) continue;
+      top = std::min(top, y);
+      bottom = std::max(bottom, y);
+    }
+  }
+  REQUIRE(bottom >= top);
+  // Standing, its feet and head would be this many rows apart.
+  const auto feet = projectToPixel(camera, 240, 240, sprite.position + glm::dvec3(0, 0, 3));
+  const auto head = projectToPixel(camera, 240, 240, sprite.position + glm::dvec3(0, 0, 53));
+  REQUIRE(feet);
+  REQUIRE(head);
+  const double standing = feet->y - head->y;
+  CHECK(bottom - top > 1.5 * standing);
+}
+
 TEST_CASE("transparent texels of a sprite leave the world behind them") {
   const RenderScene scene = roomScene();
   Renderer renderer(testContext(), scene);
