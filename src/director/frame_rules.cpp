@@ -59,6 +59,9 @@ int fallenHealth(const FrameDirective& frame, const Session& session) {
   return entity.entityClass == "monster" ? entity.initial.health : 0;
 }
 
+// A book has a tall row for about each this many frames (a page of rows of three).
+constexpr size_t kFramesPerPeak = 12;
+
 // §8 makes a row without a B panel a row of equal panels; a run of more than kMostWithoutBig
 // frames without one would make a page of them. Its strongest action is big: the fall of the
 // strongest monster in it (the first of equals), else its first shot; talk stays as it is.
@@ -98,21 +101,25 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
     }
   }
   if (frames.empty()) return;
-  frames.front()->peak = true;
-  frames.back()->peak = frames.back()->idiom == "ending";
-  // The frame after i in its scene, when it is not continued text (that shares i's picture).
-  auto nextInScene = [&](size_t i) -> FrameDirective* {
-    return i + 1 < frames.size() && sceneOf[i + 1] == sceneOf[i] && !frames[i + 1]->continued
-               ? frames[i + 1]
-               : nullptr;
+  // The frame next to i in its scene (after: not continued text, which shares i's picture).
+  auto beside = [&](size_t i, bool after) -> FrameDirective* {
+    if (after)
+      return i + 1 < frames.size() && sceneOf[i + 1] == sceneOf[i] && !frames[i + 1]->continued
+                 ? frames[i + 1]
+                 : nullptr;
+    return i > 0 && sceneOf[i - 1] == sceneOf[i] ? frames[i - 1] : nullptr;
   };
+  // The candidates, most telling first: the deaths of the point of view, the strongest fall,
+  // the ending, the opening.
+  std::vector<std::vector<FrameDirective*>> peaks;
   size_t strongest = frames.size();
   int most = strongHealth - 1;
   for (size_t i = 0; i < frames.size(); ++i) {
     FrameDirective& frame = *frames[i];
     if (isDeathBlow(frame)) {
-      frame.peak = true;
-      if (FrameDirective* fall = nextInScene(i); fall && fall->idiom == "death") fall->peak = true;
+      peaks.push_back({&frame});
+      if (FrameDirective* fall = beside(i, true); fall && fall->idiom == "death")
+        peaks.back().push_back(fall);
     }
     if (const int health = fallenHealth(frame, session); health > most) {
       most = health;
@@ -121,15 +128,19 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
   }
   if (strongest < frames.size()) {
     FrameDirective& fall = *frames[strongest];
-    fall.peak = true;
-    FrameDirective* shot = strongest > 0 && sceneOf[strongest - 1] == sceneOf[strongest]
-                               ? frames[strongest - 1]
-                               : nullptr;
+    peaks.push_back({&fall});
+    FrameDirective* shot = beside(strongest, false);
     if (shot && isShot(*shot) &&
         std::find(shot->secondary.begin(), shot->secondary.end(), fall.main) !=
             shot->secondary.end())
-      shot->peak = true;
+      peaks.back().insert(peaks.back().begin(), shot);
   }
+  if (frames.back()->idiom == "ending") peaks.push_back({frames.back()});
+  peaks.push_back({frames.front()});
+  // About one a page of frames: a short book keeps its pages few.
+  const size_t budget = std::max<size_t>(1, frames.size() / kFramesPerPeak);
+  for (size_t p = 0; p < peaks.size() && p < budget; ++p)
+    for (FrameDirective* frame : peaks[p]) frame->peak = true;
 }
 
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {

@@ -22,9 +22,9 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach);
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session);
 
 // The moments the book turns on take a tall row (CRAFT.md: the page's biggest panel is its
-// climax): the book's opening picture, each death blow of the point of view with its first fall,
-// the shot and the fall of the strongest monster the book shows going down (strong: health from
-// strongHealth on), and the ending.
+// climax), about one for each page's worth of frames, in this order: each death blow of the
+// point of view with its first fall, the shot and the fall of the strongest monster the book
+// shows going down (strong: health from strongHealth on), the ending, the book's opening.
 void markBookPeaks(DirectingScript& script, const Session& session, int strongHealth);
 
 }  // namespace gamecomic::director

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "layout/end_matter.h"
 
@@ -221,13 +222,54 @@ Rect pruneToAspect(const Panel& panel, double aspect, double keep) {
 
 namespace {
 
-BookPanel placePanel(const Panel& panel, Rect rect, double ratio, double keep) {
+bool overlaps(const Rect& a, const Rect& b) {
+  return a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom();
+}
+
+// A caption belongs to the panel's corner, not to a place in the picture: where the window that
+// keeps the rest would cut one, it moves inside the window instead of widening it, as long as it
+// then covers neither the subject nor other words. The panel with its captions moved, or
+// nothing when one cannot move.
+std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, double keep,
+                                         Rect& crop) {
+  Panel rest = panel;
+  std::erase_if(rest.balloons, [](const Balloon& b) { return b.kind == BalloonKind::kCaption; });
+  if (rest.balloons.size() == panel.balloons.size()) return std::nullopt;
+  crop = pruneToAspect(rest, aspect, keep);
+  std::vector<Rect> taken;
+  for (const Balloon& balloon : rest.balloons) taken.push_back(balloon.box);
+  for (const PanelEntity& entity : panel.entities)
+    if (entity.id == panel.mainEntity) taken.push_back(entity.box);
+  const double inset = 0.02 * std::min(crop.width, crop.height);
+  Panel moved = panel;
+  for (Balloon& balloon : moved.balloons) {
+    if (balloon.kind != BalloonKind::kCaption) continue;
+    Rect& box = balloon.box;
+    if (box.width > crop.width - 2 * inset || box.height > crop.height - 2 * inset)
+      return std::nullopt;
+    if (box.x >= crop.x && box.right() <= crop.right() && box.y >= crop.y &&
+        box.bottom() <= crop.bottom())
+      continue;
+    box.x = std::clamp(box.x, crop.x + inset, crop.right() - inset - box.width);
+    box.y = std::clamp(box.y, crop.y + inset, crop.bottom() - inset - box.height);
+    if (std::any_of(taken.begin(), taken.end(), [&](const Rect& r) { return overlaps(r, box); }))
+      return std::nullopt;
+    taken.push_back(box);
+  }
+  return moved;
+}
+
+BookPanel placePanel(const Panel& original, Rect rect, double ratio, double keep) {
+  Rect moveCrop;
+  const std::optional<Panel> moved =
+      captionsMovedInside(original, rect.width / rect.height, keep, moveCrop);
+  const Panel& panel = moved ? *moved : original;
   BookPanel placed;
   placed.panel = panel.id;
   placed.type = panel.type;
   placed.ratio = ratio;
   placed.rect = rect;
-  placed.crop = pruneToAspect(panel, rect.width / rect.height, keep);
+  placed.crop = moved ? moveCrop : pruneToAspect(panel, rect.width / rect.height, keep);
   placed.scene = panel.scene;
   placed.description = panel.description;
   const double scale = rect.width / placed.crop.width;
@@ -397,6 +439,7 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
   };
   const size_t k = static_cast<size_t>(style.panelsPerRow);
   size_t next = 0;
+  size_t partnerLeft = panels.panels.size();  // a peak whose partner's tall row is full
   int storyPage = 0;
   BookPage* page = nullptr;
   while (next < panels.panels.size()) {
@@ -417,10 +460,11 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     // room, else on the next, the rows before growing to fill theirs.
     const size_t grid = static_cast<size_t>(style.rowsPerPage);
     size_t peaks = 0;
-    if (grid >= 3 && panels.panels[next].peak) {
+    auto peak = [&](size_t i) { return panels.panels[i].peak && i != partnerLeft; };
+    if (grid >= 3 && peak(next)) {
       peaks = 1;
-      if (left >= 2 && panels.panels[next + 1].peak) peaks = 2;
-    } else if (grid >= 3 && left >= 2 && panels.panels[next + 1].peak) {
+      if (left >= 2 && peak(next + 1)) peaks = 2;
+    } else if (grid >= 3 && left >= 2 && peak(next + 1)) {
       peaks = 2;
     }
     const size_t used = page ? slotsOf(page->rows) : grid;
@@ -481,6 +525,11 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     }
     page->rows.push_back(std::move(row));
     next += static_cast<size_t>(plan.count);
+    // A tall row that took the panel before a pair of peaks leaves the pair's second to the
+    // rows of the usual height.
+    if (plan.fit == RowFit::kPeak && next < panels.panels.size() && panels.panels[next].peak &&
+        panels.panels[next - 1].peak)
+      partnerLeft = next;
   }
   balanceLastPage(book, style);
   // Rows top down from the live area's top, each panel placed again at its row's place.

@@ -279,13 +279,21 @@ BookFigures measureBook(const Book& book, const PanelSet& panels,
       mainSeen += std::any_of(panel.entities.begin(), panel.entities.end(),
                               [&](const PanelEntity& e) { return e.id == panel.mainEntity; });
     }
-    if (panel.balloons.empty() || panel.mask.empty()) continue;
-    const cv::Mat mask = cv::imread((panelsDir / panel.mask).string(), cv::IMREAD_UNCHANGED);
+  }
+  // The words as the page places them (the layout may move a caption inside its window), in
+  // the picture's pixels.
+  for (const auto& [placed, panel] : placedPanels(book, panels)) {
+    if (!panel || placed->balloons.empty() || panel->mask.empty() || placed->crop.empty()) continue;
+    const cv::Mat mask = cv::imread((panelsDir / panel->mask).string(), cv::IMREAD_UNCHANGED);
     if (mask.empty()) continue;
-    for (const Balloon& balloon : panel.balloons) {
+    const double scale = placed->crop.width / placed->rect.width;  // picture pixels a point
+    for (const Balloon& balloon : placed->balloons) {
       if (balloon.kind == BalloonKind::kSound) continue;  // sound effects belong over the action
-      balloonArea += balloon.box.width * balloon.box.height;
-      balloonCovered += coveredPixels(mask, balloon.box);
+      const Rect box{placed->crop.x + (balloon.box.x - placed->rect.x) * scale,
+                     placed->crop.y + (balloon.box.y - placed->rect.y) * scale,
+                     balloon.box.width * scale, balloon.box.height * scale};
+      balloonArea += box.width * box.height;
+      balloonCovered += coveredPixels(mask, box);
     }
   }
   int spoken = 0, speakerSeen = 0;

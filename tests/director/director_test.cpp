@@ -755,20 +755,21 @@ TEST_CASE("the frames where a scene peaks are big: the strongest kill's fall, a 
   }
 }
 
-TEST_CASE("the book's peaks: its opening, the strongest kill's shot and fall, its ending") {
+TEST_CASE("a short book's one peak is its strongest kill's shot and fall") {
   const DirectingScript script = directBaronStory();
   std::vector<const FrameDirective*> frames;
   for (const SceneDirective& scene : script.scenes)
     for (const FrameDirective& frame : scene.frames) frames.push_back(&frame);
   REQUIRE(frames.size() > 4);
+  REQUIRE(frames.size() < 24);  // a book of two pages' frames or fewer: one peak
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameDirective& frame = *frames[i];
     INFO(frame.tick << " " << frame.description);
-    const bool baron = frame.main == "baron" ||
-                       (isShot(frame) && frame.secondary.size() == 1 &&
-                        frame.secondary.front() == "baron" && i + 1 < frames.size() &&
-                        frames[i + 1]->main == "baron" && !isShot(*frames[i + 1]));
-    CHECK(frame.peak == (i == 0 || i + 1 == frames.size() || baron));
+    const bool baron =
+        frame.main == "baron" ||
+        (isShot(frame) && frame.secondary.size() == 1 && frame.secondary.front() == "baron" &&
+         i + 1 < frames.size() && frames[i + 1]->main == "baron" && !isShot(*frames[i + 1]));
+    CHECK(frame.peak == baron);
   }
 }
 

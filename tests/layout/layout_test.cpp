@@ -224,6 +224,45 @@ TEST_CASE("pruning never cuts a balloon, even past the image") {
   CHECK(crop.width / crop.height == Approx(0.5));
 }
 
+TEST_CASE("a caption the window would cut moves into the window's corner instead of widening it") {
+  const LayoutStyle style = styleNamed("classic");
+  PanelSet set;
+  set.scenes.push_back(PanelScene{"Scene", "z", 0, 99});
+  for (int i = 0; i < 3; ++i) {
+    Panel panel = makePanel("p" + std::to_string(i), PanelType::kNeutral, 800, 600);
+    panel.mainEntity = "green";
+    panel.entities.push_back(PanelEntity{"green", Point{675, 220}, Rect{600, 200, 150, 300}});
+    panel.foreground = panel.entities.back().box;
+    set.panels.push_back(panel);
+  }
+  // The first one's caption sits at the picture's far corner from its subject.
+  set.panels[0].balloons.push_back(
+      Balloon{BalloonKind::kCaption, "", "Later…", Rect{20, 20, 200, 80}, std::nullopt, 0});
+  // The second's too, but as tall as the picture: it cannot move without covering the subject.
+  set.panels[1].balloons.push_back(
+      Balloon{BalloonKind::kCaption, "", "Later…", Rect{20, 20, 200, 560}, std::nullopt, 0});
+  const Book book = layout::layoutBook(set, style, 1);
+  const BookRow& row = book.pages.at(1).rows.at(0);
+  REQUIRE(row.panels.size() == 3);
+  const BookPanel& moved = row.panels[0];
+  CHECK(moved.crop.width / moved.crop.height == Approx(moved.rect.width / moved.rect.height));
+  CHECK(moved.crop.height == Approx(600));  // not widened past the picture to hold the caption
+  CHECK(moved.crop.x > 20);
+  REQUIRE(moved.balloons.size() == 1);
+  const Rect& caption = moved.balloons[0].box;
+  CHECK(caption.x >= moved.rect.x - 1e-6);
+  CHECK(caption.right() <= moved.rect.right() + 1e-6);
+  CHECK(caption.y >= moved.rect.y - 1e-6);
+  // The subject, on the page, is not under it.
+  const double scale = moved.rect.width / moved.crop.width;
+  const double subjectLeft = moved.rect.x + (600 - moved.crop.x) * scale;
+  const double subjectTop = moved.rect.y + (200 - moved.crop.y) * scale;
+  CHECK((caption.right() <= subjectLeft + 1e-6 || caption.bottom() <= subjectTop + 1e-6));
+  // The one that cannot move keeps its place, and the window reaches it.
+  const BookPanel& kept = row.panels[1];
+  CHECK(kept.crop.x <= 20 + 1e-6);
+}
+
 TEST_CASE("no balloon leaves its panel on the page") {
   for (const std::string name : {"classic", "manga"}) {
     const Book book = layout::layoutBook(mixedPanels(100), styleNamed(name), 3);
@@ -381,8 +420,8 @@ TEST_CASE("a peak takes a tall row, alone, with the peak beside it or the panel 
   set.panels[0].peak = true;  // the opening, alone
   set.panels[4].peak = true;  // a blow and its fall: side by side
   set.panels[5].peak = true;
-  set.panels[6].peak = true;  // a third peak in a row has a tall row of its own
-  set.panels[8].peak = true;  // one panel before it: the two share the tall row
+  set.panels[7].peak = true;  // one panel before a pair: it shares the tall row with the first
+  set.panels[8].peak = true;
   const Book book = layout::layoutBook(set, style, 1);
   std::vector<std::vector<std::string>> rows;
   std::vector<RowFit> fits;
@@ -397,20 +436,20 @@ TEST_CASE("a peak takes a tall row, alone, with the peak beside it or the panel 
   CHECK(rows[0] == std::vector<std::string>{"p0"});
   CHECK(rows[1] == std::vector<std::string>{"p1", "p2", "p3"});  // cut before the peak
   CHECK(rows[2] == std::vector<std::string>{"p4", "p5"});
-  CHECK(rows[4] == std::vector<std::string>{"p7", "p8"});
+  CHECK(rows[3] == std::vector<std::string>{"p6", "p7"});
+  CHECK(rows[4].front() == "p8");  // the pair's second, in a row of the usual height
   CHECK(fits[0] == RowFit::kPeak);
   CHECK(fits[1] != RowFit::kPeak);
   CHECK(fits[2] == RowFit::kPeak);
-  CHECK(rows[3] == std::vector<std::string>{"p6"});
   CHECK(fits[3] == RowFit::kPeak);
-  CHECK(fits[4] == RowFit::kPeak);
+  CHECK(fits[4] != RowFit::kPeak);
   const BookPage& first = book.pages.at(1);
   REQUIRE(first.rows.size() == 2);  // the pair had no room left: it opens the next page
   const BookRow& opening = first.rows[0];
   CHECK(opening.height >= 2 * book.rowHeight + style.gutter - 1e-6);
   CHECK(opening.panels[0].rect.width == Approx(book.geometry.live.width));
   const BookRow& pair = book.pages.at(2).rows.at(0);
-  CHECK(pair.height == Approx(2 * book.rowHeight + style.gutter));
+  CHECK(pair.height >= 2 * book.rowHeight + style.gutter - 1e-6);
   CHECK(pair.panels[0].rect.width == Approx(pair.panels[1].rect.width));
   // Every story page but the last is full, the last at least half.
   for (size_t p = 1; p < book.pages.size(); ++p) {
