@@ -118,6 +118,7 @@ class StoryDirector {
       dropRepeatedFalls(frames, config_.eventLead);
       dropShotsBeforeKills(session_, occurrences_, plan.used, config_.eventLead, frames);
       tellFightsActionToAction(frames, killsTold(plan), session_, config_.fights);
+      sayOverOwnShots(frames, session_, occurrences_, pov_, plan.scene.start);
       markPeaks(frames, session_);
       SceneDirective directive;
       directive.number = plan.scene.number;

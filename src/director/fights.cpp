@@ -116,6 +116,57 @@ FrameDirective fightFrame(const Session& session, const ToldKill& kill, bool sho
   return frame;
 }
 
+}  // namespace
+
+void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session,
+                     const std::vector<Occurrence>& occurrences, int pov, int sceneStart) {
+  bool moved = false;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    FrameDirective& frame = frames[i];
+    const bool oneLine = frame.idiom == "conversation" && frame.balloons.size() == 1 &&
+                         !frame.continued && (i + 1 == frames.size() || !frames[i + 1].continued);
+    if (!oneLine) continue;
+    const int speaker = session.findEntity(frame.balloons.front().speaker);
+    if (speaker < 0 || speaker == pov) continue;
+    // The speaker's last kill in the two seconds before the line.
+    const Event* kill = nullptr;
+    int killTick = 0;
+    for (const Occurrence& occurrence : occurrences) {
+      if (occurrence.tick > frame.tick) break;
+      const Event& event = *occurrence.event;
+      if (event.kind == "kill" && event.a == speaker && event.b >= 0 && event.b != speaker &&
+          occurrence.tick >= frame.tick - 2 * session.tickrate) {
+        kill = &event;
+        killTick = occurrence.tick;
+      }
+    }
+    if (!kill || killTick - 1 < sceneStart) continue;
+    const std::string& victim = session.entities[static_cast<size_t>(kill->b)].id;
+    const bool shownAlready = std::any_of(frames.begin(), frames.end(), [&](const auto& other) {
+      return (other.idiom == "firing" || other.idiom == "kill") && shows(other, victim) &&
+             std::abs(other.tick - killTick) <= session.tickrate;
+    });
+    if (shownAlready) continue;
+    frame.tick = killTick - 1;
+    frame.idiom = "firing";
+    frame.main = session.entities[static_cast<size_t>(speaker)].id;
+    frame.secondary = {victim};
+    frame.shot = Shot::kMedium;
+    frame.transition = Transition::kSubject;
+    frame.frontView = false;
+    frame.hint = LayoutHint::kSmall;
+    frame.soundEffect = soundEffectFor(kill->weapon);
+    frame.description = firesAt(session, frame.main, kill->weapon, {victim});
+    moved = true;
+  }
+  if (moved)
+    std::stable_sort(
+        frames.begin(), frames.end(),
+        [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
+}
+
+namespace {
+
 void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& run,
              const Session& session, const FightRules& rules) {
   const int from = run.front().tick - rules.reach, to = run.back().tick + rules.reach;

@@ -106,10 +106,35 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov) {
   if (pov < 0) return;
-  for (const Occurrence& occurrence : occurrences) {
+  for (size_t o = 0; o < occurrences.size(); ++o) {
+    const Occurrence& occurrence = occurrences[o];
     if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
-    // The first quiet frame after the fall is over (two seconds), before another death or the
-    // end (a shot's sound would be crowded out).
+    // Where the point of view comes back before it dies again, its fall's last frame says so,
+    // right after it falls; a later frame of the story must show it back.
+    bool comesBack = false;
+    for (size_t later = o + 1; later < occurrences.size() && !comesBack; ++later) {
+      const Event& event = *occurrences[later].event;
+      if (event.a != pov) continue;
+      if (event.kind == "die") break;
+      comesBack = event.kind == "spawn";
+    }
+    FrameDirective* fall = nullptr;
+    bool shownAfter = false;
+    for (SceneDirective& scene : script.scenes) {
+      for (FrameDirective& frame : scene.frames) {
+        const bool ofThisDeath = frame.idiom == "death" &&
+                                 std::abs(frame.tick - occurrence.tick) <= 2 * session.tickrate;
+        if (ofThisDeath && !isDeathBlow(frame)) fall = &frame;
+        if (fall && !ofThisDeath && frame.tick > fall->tick && frame.idiom != "death")
+          shownAfter = true;
+      }
+    }
+    if (comesBack && fall && shownAfter && fall->narration.empty()) {
+      fall->narration = "Moments later, " + entityName(session, pov) + " respawns.";
+      continue;
+    }
+    // Else the first quiet frame after the fall is over (two seconds), before another death or
+    // the end (a shot's sound would be crowded out).
     FrameDirective* next = nullptr;
     bool over = false;
     for (SceneDirective& scene : script.scenes) {

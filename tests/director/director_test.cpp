@@ -425,6 +425,63 @@ TEST_CASE("after the point of view's death the story says it respawns") {
   CHECK(back->narration == "Green respawns.");
 }
 
+TEST_CASE("a point of view that comes back says so in its fall's last frame") {
+  StoryFixture fixture(2000);
+  fixture.entity("i1", "item", "shotgun", 40, 40);
+  fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
+  fixture.event(300, "kill", "m1", "green");
+  fixture.event(300, "die", "green", "m1");
+  fixture.event(420, "spawn", "green");
+  fixture.event(1000, "pickup", "green", "i1");
+  const DirectingScript script = direct(fixture, 4);
+  const auto death = framesOf(script, "death");
+  REQUIRE(death.size() >= 2);
+  CHECK(death.back()->narration == "Moments later, Green respawns.");
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (&frame != death.back()) CHECK(frame.narration.find("respawns") == std::string::npos);
+}
+
+TEST_CASE("another player's words about its own kill are said over its shot") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
+  fixture.event(300, "kill", "blue", "m1").weapon = "shotgun";
+  fixture.event(300, "die", "m1", "blue");
+  fixture.say(330, "blue", "green", "Down you go, imp!");
+  const DirectingScript script = direct(fixture, 4);
+  const FrameDirective* said = nullptr;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (!frame.balloons.empty() && frame.balloons.front().text == "Down you go, imp!")
+        said = &frame;
+  REQUIRE(said);
+  CHECK(said->tick == 299);  // the moment before the imp falls
+  CHECK(isShot(*said));
+  CHECK(said->main == "blue");
+  CHECK(said->secondary == std::vector<std::string>{"m1"});
+  CHECK(said->soundEffect == soundEffectFor("shotgun"));
+  CHECK(said->description == "Blue fires the shotgun at the imp");
+}
+
+TEST_CASE("the point of view's own words about its kill keep their frame") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 450, 45);
+  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
+  fixture.event(300, "die", "m1", "green");
+  fixture.say(330, "green", "blue", "Scratch one imp!");
+  const DirectingScript script = direct(fixture, 4);
+  int said = 0, shots = 0;
+  for (const SceneDirective& scene : script.scenes) {
+    for (const FrameDirective& frame : scene.frames) {
+      shots += isShot(frame) && frame.main == "green";
+      for (const BalloonDirective& balloon : frame.balloons)
+        said += balloon.text == "Scratch one imp!";
+    }
+  }
+  CHECK(said == 1);
+  CHECK(shots == 1);  // the kill's own shot, not a second one for the words
+}
+
 TEST_CASE("a shielded point of view is shown in first person") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(200, 250, 300, 45);
