@@ -47,7 +47,9 @@ void nameOnFirstAppearance(DirectingScript& script, const Session& session) {
                         withIndefiniteArticle(other->kind) + ".";
       } else if (frame.idiom == "pickup" && other->entityClass == "item" && !other->kind.empty() &&
                  named.insert(other->kind).second) {
-        frame.caption = capitalized(other->kind) + "!";
+        // Who takes it, in words: a caption of the item alone left readers asking what it meant.
+        frame.caption = entityName(session, session.findEntity(frame.main)) + " grabs " +
+                        withIndefiniteArticle(other->kind) + "!";
       }
     }
   }

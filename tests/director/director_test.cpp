@@ -762,7 +762,8 @@ TEST_CASE("a monster kind is named at the first shot at it, an item in the panel
     for (const FrameDirective& frame : scene.frames)
       if (!frame.caption.empty() && frame.idiom != "ending") captions.push_back(frame.caption);
   CHECK(captions == std::vector<std::string>{"Green, in the courtyard…",
-                                             "Green opens fire on an imp.", "Super shotgun!"});
+                                             "Green opens fire on an imp.",
+                                             "Green grabs a super shotgun!"});
 }
 
 TEST_CASE("the story ends with the point of view's last moment and the tally of the session") {
