@@ -106,31 +106,30 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov) {
   if (pov < 0) return;
+  const std::string who = entityName(session, pov);
+  const std::string& povId = session.entities[static_cast<size_t>(pov)].id;
   for (size_t o = 0; o < occurrences.size(); ++o) {
     const Occurrence& occurrence = occurrences[o];
     if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
-    // Where the point of view comes back before it dies again, its fall's last frame says so,
-    // right after it falls; a later frame of the story must show it back.
-    bool comesBack = false;
-    for (size_t later = o + 1; later < occurrences.size() && !comesBack; ++later) {
+    // Where it comes back: the log spawns it again before it dies again.
+    int spawned = -1;
+    for (size_t later = o + 1; later < occurrences.size() && spawned < 0; ++later) {
       const Event& event = *occurrences[later].event;
       if (event.a != pov) continue;
       if (event.kind == "die") break;
-      comesBack = event.kind == "spawn";
+      if (event.kind == "spawn") spawned = occurrences[later].tick;
     }
-    FrameDirective* fall = nullptr;
-    bool shownAfter = false;
-    for (SceneDirective& scene : script.scenes) {
-      for (FrameDirective& frame : scene.frames) {
-        const bool ofThisDeath = frame.idiom == "death" &&
-                                 std::abs(frame.tick - occurrence.tick) <= 2 * session.tickrate;
-        if (ofThisDeath && !isDeathBlow(frame)) fall = &frame;
-        if (fall && !ofThisDeath && frame.tick > fall->tick && frame.idiom != "death")
-          shownAfter = true;
-      }
-    }
-    if (comesBack && fall && shownAfter && fall->narration.empty()) {
-      fall->narration = "Moments later, " + entityName(session, pov) + " respawns.";
+    // The first frame after it spawns that shows it (not a shot, whose sound the words would
+    // crowd out; not another death's) says so, where it is seen back on its feet.
+    FrameDirective* seen = nullptr;
+    for (SceneDirective& scene : script.scenes)
+      for (FrameDirective& frame : scene.frames)
+        if (!seen && spawned >= 0 && frame.tick > spawned && frame.main == povId &&
+            !isShot(frame) && frame.idiom != "death" && frame.idiom != "ending" &&
+            frame.narration.empty())
+          seen = &frame;
+    if (seen) {
+      seen->narration = "Moments later, " + who + " respawns.";
       continue;
     }
     // Else the first quiet frame after the fall is over (two seconds), before another death or
@@ -144,7 +143,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
         if (!over && isQuiet(frame) && frame.narration.empty()) next = &frame;
       }
     }
-    if (next) next->narration = entityName(session, pov) + " respawns.";
+    if (next) next->narration = who + " respawns.";
   }
 }
 

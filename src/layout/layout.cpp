@@ -228,7 +228,7 @@ bool overlaps(const Rect& a, const Rect& b) {
 
 // A caption belongs to the panel's corner, not to a place in the picture: where the window that
 // keeps the rest would cut one, it moves inside the window instead of widening it, as long as it
-// then covers neither the subject nor other words. The panel with its captions moved, or
+// then covers no one and no other words. The panel with its captions moved, or
 // nothing when one cannot move.
 std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, double keep,
                                          Rect& crop) {
@@ -238,8 +238,7 @@ std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, doub
   crop = pruneToAspect(rest, aspect, keep);
   std::vector<Rect> taken;
   for (const Balloon& balloon : rest.balloons) taken.push_back(balloon.box);
-  for (const PanelEntity& entity : panel.entities)
-    if (entity.id == panel.mainEntity) taken.push_back(entity.box);
+  for (const PanelEntity& entity : panel.entities) taken.push_back(entity.box);
   const double inset = 0.02 * std::min(crop.width, crop.height);
   Panel moved = panel;
   for (Balloon& balloon : moved.balloons) {

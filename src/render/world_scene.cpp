@@ -24,6 +24,9 @@ IndexedPicture pictureOf(const world::Texture& texture) {
   return picture;
 }
 
+// The least light level (of Doom's 0..255) an entity of the log is drawn in.
+constexpr int kLeastEntityLight = 192;
+
 int lightAt(const world::World& world, glm::dvec2 point) {
   const int sector = world.spatial.sectorAt(point);
   if (sector < 0 || static_cast<size_t>(sector) >= world.map.sectors.size()) return 255;
@@ -323,7 +326,9 @@ std::vector<SpriteInstance> entitySprites(const world::World& world, const Sessi
     instance.frame = frame;
     if (player) instance.translation = translationForColor(entity.color);
     if (marker) instance.translation = PlayerTranslation::kBrown;
-    instance.light = lightAt(world, {now.x, now.y});
+    // A colourist lights the characters: the room may be night, but whoever acts in it, and
+    // what it carries or leaves, is seen.
+    instance.light = std::max(lightAt(world, {now.x, now.y}), kLeastEntityLight);
     instance.fullBright = lit || fullBright(instance.sprite) || entity.entityClass == "projectile";
     sprites.push_back(std::move(instance));
   }

@@ -425,7 +425,7 @@ TEST_CASE("after the point of view's death the story says it respawns") {
   CHECK(back->narration == "Green respawns.");
 }
 
-TEST_CASE("a point of view that comes back says so in its fall's last frame") {
+TEST_CASE("a point of view that comes back says so where it is first seen back on its feet") {
   StoryFixture fixture(2000);
   fixture.entity("i1", "item", "shotgun", 40, 40);
   fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
@@ -434,12 +434,16 @@ TEST_CASE("a point of view that comes back says so in its fall's last frame") {
   fixture.event(420, "spawn", "green");
   fixture.event(1000, "pickup", "green", "i1");
   const DirectingScript script = direct(fixture, 4);
-  const auto death = framesOf(script, "death");
-  REQUIRE(death.size() >= 2);
-  CHECK(death.back()->narration == "Moments later, Green respawns.");
+  std::vector<const FrameDirective*> said;
   for (const SceneDirective& scene : script.scenes)
     for (const FrameDirective& frame : scene.frames)
-      if (&frame != death.back()) CHECK(frame.narration.find("respawns") == std::string::npos);
+      if (frame.narration.find("respawns") != std::string::npos) said.push_back(&frame);
+  REQUIRE(said.size() == 1);
+  CHECK(said[0]->narration == "Moments later, Green respawns.");
+  CHECK(said[0]->main == "green");
+  CHECK_FALSE(isShot(*said[0]));
+  CHECK(said[0]->tick > 420);  // after it spawns, not over its body
+  CHECK(said[0]->tick < 1000);
 }
 
 TEST_CASE("another player's words about its own kill are said over its shot") {
