@@ -473,6 +473,35 @@ CameraPose CameraSolver::fromTheSameEye(const FrameDirective& frame, const Camer
   return poseOf(candidate);
 }
 
+std::optional<CameraPose> CameraSolver::fromTheShot(const FrameDirective& fall,
+                                                    const CameraPose& shot,
+                                                    const std::string& shotBy) {
+  // The most of the fall's picture its shooter may cover.
+  constexpr double kMostShooterInFall = 0.08;
+  const int main = session_.findEntity(fall.main);
+  if (main < 0) return std::nullopt;
+  CandidateCamera candidate;
+  candidate.camera = cameraOf(shot);
+  candidate.usable = true;
+  FrameBuffers buffers;
+  views_.renderInto(candidate.camera, fall.tick, -1, idRequest(), buffers);
+  seeMain(buffers, main, candidate);
+  if (candidate.mainPixels == 0 || candidate.mainCut) return std::nullopt;
+  // As close as a fall is framed anywhere: a body going down, not blocks of pixels.
+  constexpr double kShotToFallZoom = 3;
+  frameTheShot(fall.tick, fall.shot, main, Keep::kSubject, candidate, kShotToFallZoom);
+  // The shooter, near that eye, must not fill the fall's picture.
+  const int shooter = session_.findEntity(shotBy);
+  if (shooter >= 0) {
+    views_.renderInto(candidate.camera, fall.tick, -1, idRequest(), buffers);
+    const auto covered =
+        std::count(buffers.ids.begin(), buffers.ids.end(), static_cast<uint32_t>(shooter) + 1);
+    if (static_cast<double>(covered) > kMostShooterInFall * static_cast<double>(buffers.ids.size()))
+      return std::nullopt;
+  }
+  return poseOf(candidate);
+}
+
 FrameRequest CameraSolver::idRequest() const {
   FrameRequest request;
   request.width = config_.scoreWidth;
@@ -555,8 +584,19 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
         }
       }
       const bool sameView = before && before->camera && frame.continued;
+      // A kill's fall right after the shot at it: from the shot's eye, onto the victim.
+      const bool fallAfterShot =
+          before && before->camera && isShot(*before) && frame.idiom == "firing" &&
+          !isShot(frame) && frame.transition != Transition::kMoment &&
+          std::find(before->secondary.begin(), before->secondary.end(), frame.main) !=
+              before->secondary.end();
+      std::optional<CameraPose> fromShot;
+      if (!sameView && !opening && fallAfterShot)
+        fromShot = solver.fromTheShot(frame, *before->camera, before->main);
       if (sameView) {
         frame.camera = scene.frames[i - 1].camera;
+      } else if (fromShot) {
+        frame.camera = fromShot;
       } else if (opening) {
         frame.camera = solver.fromTheSameEye(frame, *opening->camera);
       } else {

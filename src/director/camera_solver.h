@@ -114,6 +114,12 @@ class CameraSolver {
   // and narrowed a little, never widened, toward its main entity's share again; the pose
   // as it is when that eye no longer sees the main entity.
   CameraPose fromTheSameEye(const FrameDirective& frame, const CameraPose& before);
+  // A victim's fall seen from the eye of the shot at it, turned and narrowed onto it (further
+  // than fromTheSameEye: a target across the room becomes the figure that falls), so that the
+  // reader finds in the fall the one the shot was aimed at; nullopt where that eye does not
+  // see it whole or its shooter (shotBy) would fill much of the picture.
+  std::optional<CameraPose> fromTheShot(const FrameDirective& fall, const CameraPose& shot,
+                                        const std::string& shotBy);
 
   ViewRenderer& views() { return views_; }
   const Session& session() const { return session_; }

@@ -260,5 +260,26 @@ TEST_CASE("the moments of a fall are seen from one eye, so that only time moves"
   }
 }
 
+TEST_CASE("a kill's fall is seen from the eye of the shot at it, narrowed onto the victim") {
+  Solver s;
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  scene.frames = {frameOf("green", Shot::kMedium, {"imp"}),
+                  frameOf("imp", Shot::kMedium, {"green"})};
+  for (FrameDirective& frame : scene.frames) frame.idiom = "firing";
+  scene.frames[0].transition = Transition::kSubject;  // the shot
+  scene.frames[1].transition = Transition::kAction;   // the fall
+  script.scenes = {scene};
+  solveCameras(script, s.solver);
+  const CameraPose& shot = *script.scenes[0].frames[0].camera;
+  const CameraPose& fall = *script.scenes[0].frames[1].camera;
+  CHECK(fall.x == shot.x);
+  CHECK(fall.y == shot.y);
+  CHECK(fall.z == shot.z);
+  CHECK(fall.fov < shot.fov);  // narrowed onto the victim
+  CHECK(fall.mainPixels > 0);
+}
+
 }  // namespace
 }  // namespace gamecomic::director
