@@ -82,6 +82,14 @@ bool isOneLine(const std::vector<FrameDirective>& frames, size_t i) {
          (i + 1 == frames.size() || !frames[i + 1].continued);
 }
 
+// Whether the line says its addressee's name.
+bool namesAddressee(const Session& session, const BalloonDirective& line) {
+  const int addressee = session.findEntity(line.addressee);
+  if (addressee < 0) return false;
+  const std::string& name = session.entities[static_cast<size_t>(addressee)].name;
+  return !name.empty() && line.text.find(name) != std::string::npos;
+}
+
 // "The imp goes down"
 std::string goesDown(const Session& session, const std::string& victim) {
   return capitalized(entityName(session, session.findEntity(victim))) + " goes down";
@@ -262,6 +270,9 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
         continue;
       // The speaker is the frame's subject: the camera is on it, so is the balloon's tail.
       if (frame.main != line.speaker) continue;
+      // Words that call to someone by name ("There you are, Blue!") over a shot at another
+      // read as the shot aimed at the one called.
+      if (isShot(frame) && namesAddressee(session, line)) continue;
       const auto distance = [&](size_t k) { return talkDistance(frames[k].tick, frames[i].tick); };
       if (!best || distance(j) < distance(*best)) best = j;
     }

@@ -904,6 +904,27 @@ TEST_CASE(
   CHECK(framesPerKill(detailed, kills) <= 3.0);
 }
 
+TEST_CASE("a line that calls its addressee by name is not said over a shot at another") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 230, 350, 45);
+  fixture.entity("k0", "monster", "imp", 200, 50);
+  fixture.event(200, "shoot", "green", "k0").weapon = "chaingun";
+  fixture.event(202, "kill", "green", "k0").weapon = "chaingun";
+  fixture.say(204, "green", "blue", "There you are, Blue!");
+  const DirectingScript detailed = direct(fixture, 4);
+  int said = 0;
+  for (const SceneDirective& scene : detailed.scenes) {
+    for (const FrameDirective& frame : scene.frames) {
+      for (const BalloonDirective& balloon : frame.balloons) {
+        if (balloon.text != "There you are, Blue!") continue;
+        ++said;
+        CHECK_FALSE(isShot(frame));
+      }
+    }
+  }
+  CHECK(said == 1);
+}
+
 TEST_CASE(
     "only the first death is told moment to moment; the highlights prefer kills to deaths after "
     "it") {
