@@ -281,7 +281,10 @@ class StoryDirector {
     frame.tick = fell ? std::clamp(lastDeath + session_.tickrate, lastFrame, end) : end;
     frame.idiom = "ending";
     frame.main = story_.pov;
-    frame.shot = Shot::kLong;
+    // The last look at it, big (the tally is over it), unless the frame before looks so.
+    const FrameDirective& before = last.frames.back();
+    frame.shot =
+        before.main == story_.pov && before.shot == Shot::kMedium ? Shot::kLong : Shot::kMedium;
     frame.transition = Transition::kScene;
     frame.hint = LayoutHint::kBig;
     std::string tally =

@@ -48,11 +48,28 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach) {
   frames = std::move(kept);
 }
 
+bool isFall(const FrameDirective& frame, const Session& session) {
+  if (frame.idiom != "firing" || isShot(frame)) return false;
+  const int victim = session.findEntity(frame.main);
+  if (victim < 0) return false;
+  const int reach = session.tickrate;
+  const auto first =
+      std::lower_bound(session.ticks.begin(), session.ticks.end(), frame.tick - reach,
+                       [](const Tick& tick, int t) { return tick.t < t; });
+  for (auto tick = first; tick != session.ticks.end() && tick->t <= frame.tick + reach; ++tick) {
+    for (const Event& event : tick->events) {
+      if ((event.kind == "kill" && event.b == victim) || (event.kind == "die" && event.a == victim))
+        return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 // The health a monster the frame shows going down had; 0 for any other frame.
 int fallenHealth(const FrameDirective& frame, const Session& session) {
-  if (frame.idiom != "firing" || isShot(frame)) return 0;
+  if (!isFall(frame, session)) return 0;
   const int victim = session.findEntity(frame.main);
   if (victim < 0) return 0;
   const Entity& entity = session.entities[static_cast<size_t>(victim)];
@@ -151,7 +168,7 @@ void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
       frame.hint = LayoutHint::kBig;
       continue;
     }
-    if (frame.idiom != "firing" || isShot(frame)) continue;
+    if (!isFall(frame, session)) continue;
     const int victim = session.findEntity(frame.main);
     if (victim < 0) continue;
     const Entity& entity = session.entities[static_cast<size_t>(victim)];

@@ -8,6 +8,10 @@
 
 namespace gamecomic::director {
 
+// Whether the frame is a firing frame's outcome that shows its main entity going down: it dies
+// within a second of the frame (an outcome of a shot that only hurts shows no fall).
+bool isFall(const FrameDirective& frame, const Session& session);
+
 // Memory: the same shot of the same subject is not repeated back to back, unless the frames are
 // meant alike (text going on, moment to moment, first person).
 void varyShots(std::vector<FrameDirective>& frames);

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "director/frame_rules.h"
 #include "director/wording.h"
 
 namespace gamecomic::director {
@@ -111,6 +112,14 @@ void narrateComebacks(DirectingScript& script, const Session& session,
   for (size_t o = 0; o < occurrences.size(); ++o) {
     const Occurrence& occurrence = occurrences[o];
     if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
+    // A death the book does not show has no comeback to tell.
+    const bool shown = std::any_of(script.scenes.begin(), script.scenes.end(), [&](const auto& s) {
+      return std::any_of(s.frames.begin(), s.frames.end(), [&](const FrameDirective& frame) {
+        return frame.idiom == "death" &&
+               std::abs(frame.tick - occurrence.tick) <= 2 * session.tickrate;
+      });
+    });
+    if (!shown) continue;
     // Where it comes back: the log spawns it again before it dies again.
     int spawned = -1;
     for (size_t later = o + 1; later < occurrences.size() && spawned < 0; ++later) {
@@ -126,7 +135,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
       for (FrameDirective& frame : scene.frames)
         if (!seen && spawned >= 0 && frame.tick > spawned && frame.main == povId &&
             !isShot(frame) && frame.idiom != "death" && frame.idiom != "ending" &&
-            frame.narration.empty())
+            frame.narration.empty() && frame.caption.empty())
           seen = &frame;
     if (seen) {
       seen->narration = "Moments later, " + who + " respawns.";
@@ -152,7 +161,7 @@ void narrateTheStrongestFall(DirectingScript& script, const Session& session) {
   int most = kStrongMonsterHealth - 1;
   for (SceneDirective& scene : script.scenes) {
     for (FrameDirective& frame : scene.frames) {
-      if (frame.idiom != "firing" || isShot(frame)) continue;
+      if (!isFall(frame, session)) continue;
       const int victim = session.findEntity(frame.main);
       if (victim < 0) continue;
       const Entity& entity = session.entities[static_cast<size_t>(victim)];

@@ -21,11 +21,11 @@ namespace gamecomic::director {
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 
-// After each death of the point of view that it comes back from (the log spawns it again before
-// it dies again), the first frame after it spawns that shows it (not a shot: its sound would be
-// crowded out; not another death's nor the ending) says "Moments later, Green respawns."; where
-// none does, the first frame with no words or sound of its own once the fall is over (two
-// seconds on), before another death or the ending: "Green respawns."
+// After each death of the point of view that the book shows and that it comes back from (the log
+// spawns it again before it dies again), the first frame after it spawns that shows it (not a shot:
+// its sound would be crowded out; not another death's nor the ending; none with a caption) says
+// "Moments later, Green respawns."; where none does, the first frame with no words or sound of its
+// own once the fall is over (two seconds on), before another death or the ending: "Green respawns."
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
 

@@ -228,14 +228,23 @@ bool overlaps(const Rect& a, const Rect& b) {
 
 // A caption belongs to the panel's corner, not to a place in the picture: where the window that
 // keeps the rest would cut one, it moves inside the window instead of widening it, as long as it
-// then covers no one and no other words. The panel with its captions moved, or
-// nothing when one cannot move.
+// then covers no one and no other words, and the window loses no one it showed whole. The panel
+// with its captions moved, or nothing when one cannot move.
 std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, double keep,
                                          Rect& crop) {
   Panel rest = panel;
   std::erase_if(rest.balloons, [](const Balloon& b) { return b.kind == BalloonKind::kCaption; });
   if (rest.balloons.size() == panel.balloons.size()) return std::nullopt;
   crop = pruneToAspect(rest, aspect, keep);
+  // Nobody the window with the captions showed whole is lost (the target of a shot, the one
+  // spoken to).
+  const Rect wide = pruneToAspect(panel, aspect, keep);
+  auto holds = [](const Rect& window, const Rect& box) {
+    return box.x >= window.x - 1e-6 && box.right() <= window.right() + 1e-6 &&
+           box.y >= window.y - 1e-6 && box.bottom() <= window.bottom() + 1e-6;
+  };
+  for (const PanelEntity& entity : panel.entities)
+    if (holds(wide, entity.box) && !holds(crop, entity.box)) return std::nullopt;
   std::vector<Rect> taken;
   for (const Balloon& balloon : rest.balloons) taken.push_back(balloon.box);
   for (const PanelEntity& entity : panel.entities) taken.push_back(entity.box);

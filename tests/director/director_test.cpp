@@ -10,6 +10,7 @@
 
 #include "director/directing_io.h"
 #include "director/fights.h"
+#include "director/frame_rules.h"
 #include "director/idioms.h"
 #include "director/story_fixture.h"
 #include "director/wording.h"
@@ -443,7 +444,7 @@ TEST_CASE("a point of view that comes back says so where it is first seen back o
   CHECK(said[0]->main == "green");
   CHECK_FALSE(isShot(*said[0]));
   CHECK(said[0]->tick > 420);  // after it spawns, not over its body
-  CHECK(said[0]->tick < 1000);
+  CHECK(said[0]->tick <= 1000);
 }
 
 TEST_CASE("another player's words about its own kill are said over its shot") {
@@ -842,6 +843,23 @@ TEST_CASE("the point of view's death blow and its first fall are peaks, the rest
   CHECK(death[0]->peak);
   CHECK(death[1]->peak);
   CHECK_FALSE(death[2]->peak);
+}
+
+TEST_CASE("a shot's outcome is a fall only where its subject dies within a second of it") {
+  StoryFixture fixture(1000);
+  fixture.scene(0, 1000, "z1", {"m1"}).bump(150, 300, 450, 45);
+  fixture.event(300, "kill", "green", "m1").weapon = "pistol";
+  FrameDirective outcome;
+  outcome.idiom = "firing";
+  outcome.main = "m1";
+  outcome.transition = Transition::kAction;
+  outcome.tick = 306;
+  CHECK(isFall(outcome, fixture.session()));
+  outcome.tick = 100;  // hurt, long before it dies
+  CHECK_FALSE(isFall(outcome, fixture.session()));
+  outcome.tick = 306;
+  outcome.transition = Transition::kSubject;  // the shot itself
+  CHECK_FALSE(isFall(outcome, fixture.session()));
 }
 
 TEST_CASE("the strongest monster's fall is said where it happens, as the title promised") {
