@@ -21,6 +21,7 @@
 #include "core/hash.h"
 #include "core/math.h"
 #include "core/text.h"
+#include "director/frame_rules.h"
 #include "director/idioms.h"
 #include "director/narration.h"
 #include "lettering/panel_entities.h"
@@ -238,7 +239,7 @@ Camera closerView(const Camera& camera, const director::FrameDirective& frame,
 // How strongly a frame tells the story's peak, for the cover: the fall of the strongest monster,
 // then the point of view's death blow, a power-up, a crowded exposition, any big frame.
 double coverStrength(const director::FrameDirective& frame, const Session& session) {
-  if (frame.idiom == "firing" && !director::isShot(frame)) {
+  if (director::isFall(frame, session)) {
     const int victim = session.findEntity(frame.main);
     if (victim >= 0 && session.entities[static_cast<size_t>(victim)].entityClass == "monster")
       return 100 + session.entities[static_cast<size_t>(victim)].initial.health / 10.0;
@@ -267,7 +268,7 @@ std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScr
 // is one of the strong (director::kStrongMonsterHealth or more: a cacodemon and up); "" else.
 std::string coverFoe(const director::FrameDirective& frame, const Session& session) {
   const int victim = session.findEntity(frame.main);
-  if (frame.idiom != "firing" || director::isShot(frame) || victim < 0) return "";
+  if (!director::isFall(frame, session) || victim < 0) return "";
   const Entity& entity = session.entities[static_cast<size_t>(victim)];
   if (entity.entityClass != "monster" || entity.initial.health < director::kStrongMonsterHealth ||
       entity.kind.empty())
