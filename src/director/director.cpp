@@ -699,14 +699,19 @@ class StoryDirector {
     frames.push_back(std::move(frame));
   }
 
-  // Whom the speaker killed in the two seconds before the event at `order`, or -1.
+  // Whom the speaker killed in the two seconds before the event at `order`, or else which
+  // other player died then ("No! Blue is down!"); -1 when none.
   int recentVictimOf(int speaker, size_t order) const {
     const int since = occurrences_[order].tick - 2 * session_.tickrate;
+    int fallen = -1;
     for (size_t k = order; k-- > 0 && occurrences_[k].tick >= since;) {
       const Event& event = *occurrences_[k].event;
       if (event.kind == "kill" && event.a == speaker && event.b >= 0) return event.b;
+      if (event.kind == "die" && event.a != speaker && fallen < 0 &&
+          session_.entities[static_cast<size_t>(event.a)].entityClass == "player")
+        fallen = event.a;
     }
-    return -1;
+    return fallen;
   }
 
   void expandConversation(const Idiom& idiom, const Occurrence& trigger,
@@ -767,7 +772,8 @@ class StoryDirector {
         frame.transition =
             i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
         frame.balloons.push_back({idOf(say.a), idOf(say.b), pieces[i], balloonKindOf(say)});
-        // Words just after a kill are about it ("Scratch one imp!"): the body is in the picture.
+        // Words just after a kill are about it ("Scratch one imp!"), and words just after a
+        // player falls about that ("No! Blue is down!"): the body is in the picture.
         const int victim = recentVictimOf(say.a, line->order);
         if (victim >= 0 && idOf(victim) != frame.main &&
             std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==

@@ -468,6 +468,22 @@ TEST_CASE("another player's words about its own kill are said over its shot") {
   CHECK(said->description == "Blue fires the shotgun at the imp");
 }
 
+TEST_CASE("words just after another player falls have its body in the picture") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
+  fixture.event(300, "kill", "m1", "blue");
+  fixture.event(300, "die", "blue", "m1");
+  fixture.say(330, "green", "blue", "No! Blue is down!");
+  const DirectingScript script = direct(fixture, 4);
+  const FrameDirective* said = nullptr;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      for (const BalloonDirective& balloon : frame.balloons)
+        if (balloon.text == "No! Blue is down!") said = &frame;
+  REQUIRE(said);
+  CHECK(std::find(said->secondary.begin(), said->secondary.end(), "blue") != said->secondary.end());
+}
+
 TEST_CASE("the point of view's own words about its kill keep their frame") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 450, 45);

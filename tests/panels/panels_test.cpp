@@ -246,7 +246,11 @@ TEST_CASE("a frame two books need is rendered once and both get the same picture
 }
 
 TEST_CASE("the cover's picture is the story's strongest moment, framed wider for the cover") {
-  const Session session = twoOfThem();
+  Session session = twoOfThem();
+  Tick killed;  // Green kills the imp at tick 8
+  killed.t = 8;
+  killed.events.push_back(Event{.kind = "kill", .a = 0, .b = 1});
+  session.ticks.push_back(killed);
   testing::SyntheticViews views(session);
   director::FrameDirective quiet = frameAt(0, "green");
   director::FrameDirective fall = frameAt(10, "imp");
