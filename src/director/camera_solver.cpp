@@ -66,7 +66,9 @@ double boxShare(Shot shot) {
   }
   return 0;
 }
-constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
+constexpr double kFrameMargin = 0.04;
+// How far a killer strikes from for its blow to be seen over its shoulder (map units).
+constexpr double kFarBlow = 160;  // what must be seen stays this far inside the picture
 
 // The main entity (an index of the session) as an id render shows it: its pixels, whether it
 // touches the picture's edge, its box, counted into candidate.
@@ -372,13 +374,17 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
       solution.candidates.push_back(candidate);
     }
     // A shot is best seen over the shooter's shoulder: from behind and a little above it, the
-    // target across the picture.
-    if (firing && main >= 0 && !secondaries.empty() && shot != Shot::kCloseUp &&
+    // target across the picture. So is the point of view's death blow struck from afar, from its
+    // killer's (one at arm's length would hide its victim).
+    const bool blow = isDeathBlow(frame) && !secondaries.empty() && secondaries.front() != main;
+    if ((firing || blow) && main >= 0 && !secondaries.empty() && shot != Shot::kCloseUp &&
         state[static_cast<size_t>(secondaries.front())].present) {
-      const glm::dvec3 shooter = feetOf(state[static_cast<size_t>(main)]);
-      const glm::dvec3 target = feetOf(state[static_cast<size_t>(secondaries.front())]);
+      const int from = firing ? main : secondaries.front(),
+                to = firing ? secondaries.front() : main;
+      const glm::dvec3 shooter = feetOf(state[static_cast<size_t>(from)]);
+      const glm::dvec3 target = feetOf(state[static_cast<size_t>(to)]);
       const glm::dvec2 away = glm::dvec2(shooter - target);
-      if (glm::length(away) > 32) {
+      if (glm::length(away) > (firing ? 32 : kFarBlow)) {
         const glm::dvec2 back = glm::normalize(away), across{-back.y, back.x};
         const glm::dvec3 seen = target + glm::dvec3(0, 0, centreHeight(shot));
         for (const double side : {1.0, -1.0}) {

@@ -222,7 +222,13 @@ TEST_CASE("solving a script gives every frame a camera and reuses it for text th
   script.scenes = {scene};
   solveCameras(script, s.solver);
   for (const FrameDirective& frame : script.scenes[0].frames) CHECK(frame.camera.has_value());
-  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
+  const CameraPose& blow = *script.scenes[0].frames[0].camera;
+  const CameraPose& fall = *script.scenes[0].frames[1].camera;
+  CHECK(fall.x == blow.x);  // the same eye, turned and narrowed at most
+  CHECK(fall.y == blow.y);
+  CHECK(fall.z == blow.z);
+  CHECK(fall.fov <= blow.fov);
+  CHECK(blow.x > 420);  // struck from across the room: seen over the killer's shoulder
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 }
 
@@ -242,7 +248,13 @@ TEST_CASE("the moments of a fall are seen from one eye, so that only time moves"
   scene.frames[2].shot = Shot::kLong;
   script.scenes = {scene};
   solveCameras(script, s.solver);
-  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
+  const CameraPose& blow = *script.scenes[0].frames[0].camera;
+  const CameraPose& fall = *script.scenes[0].frames[1].camera;
+  CHECK(fall.x == blow.x);  // the same eye, turned and narrowed at most
+  CHECK(fall.y == blow.y);
+  CHECK(fall.z == blow.z);
+  CHECK(fall.fov <= blow.fov);
+  CHECK(blow.x > 420);  // struck from across the room: seen over the killer's shoulder
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 
   SECTION("the killer's fall between the blow and the fall does not change the eye") {
