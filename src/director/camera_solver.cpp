@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/math.h"
+#include "director/wording.h"
 #include "world/map_at_tick.h"
 
 namespace gamecomic::director {
@@ -609,6 +610,23 @@ void solveCameras(DirectingScript& script, CameraSolver& solver, ProgressBar* pr
         const CameraSolution solution = solver.solve(frame, memory, FileLoc{script.source, 0});
         frame.camera = solution.pose;
         if (solution.outsideTheEyes) frame.shot = Shot::kMedium;
+        // Another player's words said over its shot (sayOverOwnShots) where no eye sees the one
+        // it shoots: a shot at nothing would leave the reader asking at what; they are words.
+        if (isShot(frame) && !frame.balloons.empty() && frame.main != script.pov &&
+            solution.chosen >= 0 &&
+            solution.candidates[static_cast<size_t>(solution.chosen)].secondariesSeen == 0) {
+          const BalloonDirective& line = frame.balloons.front();
+          const Session& session = solver.session();
+          frame.idiom = "conversation";
+          frame.transition = Transition::kAction;
+          frame.soundEffect.clear();
+          frame.secondary.clear();
+          frame.description =
+              capitalized(entityName(session, session.findEntity(line.speaker))) + " speaks" +
+              (line.addressee.empty()
+                   ? std::string()
+                   : " to " + entityName(session, session.findEntity(line.addressee)));
+        }
       }
       if (progress) progress->update(++done);
     }

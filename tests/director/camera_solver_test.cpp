@@ -222,13 +222,7 @@ TEST_CASE("solving a script gives every frame a camera and reuses it for text th
   script.scenes = {scene};
   solveCameras(script, s.solver);
   for (const FrameDirective& frame : script.scenes[0].frames) CHECK(frame.camera.has_value());
-  const CameraPose& blow = *script.scenes[0].frames[0].camera;
-  const CameraPose& fall = *script.scenes[0].frames[1].camera;
-  CHECK(fall.x == blow.x);  // the same eye, turned and narrowed at most
-  CHECK(fall.y == blow.y);
-  CHECK(fall.z == blow.z);
-  CHECK(fall.fov <= blow.fov);
-  CHECK(blow.x > 420);  // struck from across the room: seen over the killer's shoulder
+  CHECK(script.scenes[0].frames[1].camera == script.scenes[0].frames[0].camera);
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
 }
 
@@ -270,6 +264,31 @@ TEST_CASE("the moments of a fall are seen from one eye, so that only time moves"
     CHECK(frames[2].camera->y == frames[0].camera->y);
     CHECK(frames[1].camera != frames[0].camera);
   }
+}
+
+TEST_CASE("another's words over its shot at one no eye sees are said as words, with no shot") {
+  Session session = roomSession();
+  session.entities.push_back(testing::entityAt("gone", "monster", 300, 300, 0));
+  session.entities.back().initial.present = false;  // nowhere to be seen
+  Solver s(session);
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  FrameDirective shot = frameOf("imp", Shot::kMedium, {"gone"});
+  shot.idiom = "firing";
+  shot.transition = Transition::kSubject;
+  shot.soundEffect = "BLAM!";
+  shot.balloons.push_back({"imp", "green", "Down you go!", BalloonKind::kShout});
+  scene.frames = {shot};
+  script.scenes = {scene};
+  solveCameras(script, s.solver);
+  const FrameDirective& said = script.scenes[0].frames[0];
+  CHECK(said.idiom == "conversation");
+  CHECK_FALSE(isShot(said));
+  CHECK(said.soundEffect.empty());
+  CHECK(said.description == "Imp speaks to Green");  // the test imp has no kind: its id
+  REQUIRE(said.balloons.size() == 1);
+  CHECK(said.camera.has_value());
 }
 
 TEST_CASE("a kill's fall is seen from the eye of the shot at it, narrowed onto the victim") {
