@@ -463,15 +463,21 @@ CameraPose CameraSolver::poseOf(const CandidateCamera& chosen) {
   return pose;
 }
 
+CandidateCamera CameraSolver::seenFrom(const CameraPose& pose, int tick, int main,
+                                       FrameBuffers& buffers) {
+  CandidateCamera candidate;
+  candidate.camera = cameraOf(pose);
+  candidate.usable = true;
+  views_.renderInto(candidate.camera, tick, -1, idRequest(), buffers);
+  seeMain(buffers, main, candidate);
+  return candidate;
+}
+
 CameraPose CameraSolver::fromTheSameEye(const FrameDirective& frame, const CameraPose& before) {
   const int main = session_.findEntity(frame.main);
   if (main < 0) return before;
-  CandidateCamera candidate;
-  candidate.camera = cameraOf(before);
-  candidate.usable = true;
   FrameBuffers buffers;
-  views_.renderInto(candidate.camera, frame.tick, -1, idRequest(), buffers);
-  seeMain(buffers, main, candidate);
+  CandidateCamera candidate = seenFrom(before, frame.tick, main, buffers);
   if (candidate.mainPixels == 0) return before;  // gone from that eye: the picture as it was
   // A little closer at most: a falling body magnified until it fills its share again would be
   // blocks of pixels, not a figure.
@@ -487,14 +493,11 @@ std::optional<CameraPose> CameraSolver::fromTheShot(const FrameDirective& fall,
   constexpr double kMostShooterInFall = 0.08;
   const int main = session_.findEntity(fall.main);
   if (main < 0) return std::nullopt;
-  CandidateCamera candidate;
-  candidate.camera = cameraOf(shot);
-  candidate.usable = true;
   FrameBuffers buffers;
-  views_.renderInto(candidate.camera, fall.tick, -1, idRequest(), buffers);
-  seeMain(buffers, main, candidate);
+  CandidateCamera candidate = seenFrom(shot, fall.tick, main, buffers);
   if (candidate.mainPixels == 0 || candidate.mainCut) return std::nullopt;
-  // As close as a fall is framed anywhere: a body going down, not blocks of pixels.
+  // Closer than a moment's narrowing (fromTheSameEye): a target across the room becomes a
+  // figure going down.
   constexpr double kShotToFallZoom = 3;
   frameTheShot(fall.tick, fall.shot, main, Keep::kSubject, candidate, kShotToFallZoom);
   // The shooter, near that eye, must not fill the fall's picture.

@@ -132,6 +132,9 @@ class CameraSolver {
   double distanceFor(Shot shot) const;
   // The request of the low-resolution id renders that score and frame the candidates.
   FrameRequest idRequest() const;
+  // The camera of a pose as a candidate, scored by its id render at tick (left in buffers) for
+  // how it sees the main entity.
+  CandidateCamera seenFrom(const CameraPose& pose, int tick, int main, FrameBuffers& buffers);
   static CameraPose poseOf(const CandidateCamera& chosen);
   // Frames the chosen camera to the shot's size: from the same eye (so nothing new stands in
   // the way), it turns to the subject and narrows its field of view until the main entity's

@@ -131,9 +131,7 @@ void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session
   bool moved = false;
   for (size_t i = 0; i < frames.size(); ++i) {
     FrameDirective& frame = frames[i];
-    const bool oneLine = frame.idiom == "conversation" && frame.balloons.size() == 1 &&
-                         !frame.continued && (i + 1 == frames.size() || !frames[i + 1].continued);
-    if (!oneLine) continue;
+    if (!isOneLine(frames, i)) continue;
     const int speaker = session.findEntity(frame.balloons.front().speaker);
     if (speaker < 0 || speaker == pov) continue;
     // The speaker's last kill in the two seconds before the line.

@@ -118,13 +118,15 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
     }
   }
   if (frames.empty()) return;
-  // The frame next to i in its scene (after: not continued text, which shares i's picture).
-  auto beside = [&](size_t i, bool after) -> FrameDirective* {
-    if (after)
-      return i + 1 < frames.size() && sceneOf[i + 1] == sceneOf[i] && !frames[i + 1]->continued
-                 ? frames[i + 1]
-                 : nullptr;
+  // The frames before and after i in its scene (after: not continued text, which shares i's
+  // picture).
+  auto before = [&](size_t i) -> FrameDirective* {
     return i > 0 && sceneOf[i - 1] == sceneOf[i] ? frames[i - 1] : nullptr;
+  };
+  auto after = [&](size_t i) -> FrameDirective* {
+    return i + 1 < frames.size() && sceneOf[i + 1] == sceneOf[i] && !frames[i + 1]->continued
+               ? frames[i + 1]
+               : nullptr;
   };
   // The candidates, most telling first: the deaths of the point of view, the strongest fall,
   // the ending, the opening.
@@ -135,7 +137,7 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
     FrameDirective& frame = *frames[i];
     if (isDeathBlow(frame)) {
       peaks.push_back({&frame});
-      if (FrameDirective* fall = beside(i, true); fall && fall->idiom == "death")
+      if (FrameDirective* fall = after(i); fall && fall->idiom == "death")
         peaks.back().push_back(fall);
     }
     if (const int health = fallenHealth(frame, session); health > most) {
@@ -146,7 +148,7 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
   if (strongest < frames.size()) {
     FrameDirective& fall = *frames[strongest];
     peaks.push_back({&fall});
-    FrameDirective* shot = beside(strongest, false);
+    FrameDirective* shot = before(strongest);
     if (shot && isShot(*shot) &&
         std::find(shot->secondary.begin(), shot->secondary.end(), fall.main) !=
             shot->secondary.end())

@@ -226,6 +226,11 @@ bool overlaps(const Rect& a, const Rect& b) {
   return a.x < b.right() && b.x < a.right() && a.y < b.bottom() && b.y < a.bottom();
 }
 
+bool holds(const Rect& window, const Rect& box) {
+  return box.x >= window.x - 1e-6 && box.right() <= window.right() + 1e-6 &&
+         box.y >= window.y - 1e-6 && box.bottom() <= window.bottom() + 1e-6;
+}
+
 // A caption belongs to the panel's corner, not to a place in the picture: where the window that
 // keeps the rest would cut one, it moves inside the window instead of widening it, as long as it
 // then covers no one and no other words, and the window loses no one it showed whole. The panel
@@ -239,10 +244,6 @@ std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, doub
   // Nobody the window with the captions showed whole is lost (the target of a shot, the one
   // spoken to).
   const Rect wide = pruneToAspect(panel, aspect, keep);
-  auto holds = [](const Rect& window, const Rect& box) {
-    return box.x >= window.x - 1e-6 && box.right() <= window.right() + 1e-6 &&
-           box.y >= window.y - 1e-6 && box.bottom() <= window.bottom() + 1e-6;
-  };
   for (const PanelEntity& entity : panel.entities)
     if (holds(wide, entity.box) && !holds(crop, entity.box)) return std::nullopt;
   std::vector<Rect> taken;
@@ -255,9 +256,7 @@ std::optional<Panel> captionsMovedInside(const Panel& panel, double aspect, doub
     Rect& box = balloon.box;
     if (box.width > crop.width - 2 * inset || box.height > crop.height - 2 * inset)
       return std::nullopt;
-    if (box.x >= crop.x && box.right() <= crop.right() && box.y >= crop.y &&
-        box.bottom() <= crop.bottom())
-      continue;
+    if (holds(crop, box)) continue;
     box.x = std::clamp(box.x, crop.x + inset, crop.right() - inset - box.width);
     box.y = std::clamp(box.y, crop.y + inset, crop.bottom() - inset - box.height);
     if (std::any_of(taken.begin(), taken.end(), [&](const Rect& r) { return overlaps(r, box); }))
@@ -492,12 +491,11 @@ Book layoutBook(const PanelSet& panels, const LayoutStyle& style, uint64_t seed)
     const size_t after = next + static_cast<size_t>(plan.count);
     const bool orphan = after < panels.panels.size() && leftInScene(after) == 1 &&
                         panels.panels[after].scene == panels.panels[after - 1].scene;
-    if (peaks > 0) {
-      // The peak's row is as it is.
-    } else if (orphan && window.size() > static_cast<size_t>(plan.count)) {
+    // (A peak's row is as it is.)
+    if (peaks == 0 && orphan && window.size() > static_cast<size_t>(plan.count)) {
       // The row takes it too.
       plan = planRow({window.begin(), window.begin() + plan.count + 1}, style, rng, true);
-    } else if (orphan && plan.count >= 3) {
+    } else if (peaks == 0 && orphan && plan.count >= 3) {
       // The row leaves it a partner.
       window.resize(static_cast<size_t>(plan.count) - 1);
       plan = planRow(window, style, rng);

@@ -45,6 +45,21 @@ FrameDirective frameOf(const std::string& main, Shot shot,
   return frame;
 }
 
+// Green's script of one scene of these frames.
+DirectingScript scriptOf(std::vector<FrameDirective> frames) {
+  DirectingScript script;
+  script.pov = "green";
+  SceneDirective scene;
+  scene.frames = std::move(frames);
+  script.scenes = {scene};
+  return script;
+}
+
+// Whether two poses look from the same eye (where they look and how wide may differ).
+bool sameEye(const CameraPose& a, const CameraPose& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
 struct Solver {
   explicit Solver(Session session = roomSession()) : session(std::move(session)) {}
   world::World world = roomWorld();
@@ -244,9 +259,7 @@ TEST_CASE("the moments of a fall are seen from one eye, so that only time moves"
   solveCameras(script, s.solver);
   const CameraPose& blow = *script.scenes[0].frames[0].camera;
   const CameraPose& fall = *script.scenes[0].frames[1].camera;
-  CHECK(fall.x == blow.x);  // the same eye, turned and narrowed at most
-  CHECK(fall.y == blow.y);
-  CHECK(fall.z == blow.z);
+  CHECK(sameEye(fall, blow));  // turned and narrowed at most
   CHECK(fall.fov <= blow.fov);
   CHECK(blow.x > 420);  // struck from across the room: seen over the killer's shoulder
   CHECK(script.scenes[0].frames[2].camera != script.scenes[0].frames[0].camera);
@@ -271,16 +284,12 @@ TEST_CASE("another's words over its shot at one no eye sees are said as words, w
   session.entities.push_back(testing::entityAt("gone", "monster", 300, 300, 0));
   session.entities.back().initial.present = false;  // nowhere to be seen
   Solver s(session);
-  DirectingScript script;
-  script.pov = "green";
-  SceneDirective scene;
   FrameDirective shot = frameOf("imp", Shot::kMedium, {"gone"});
   shot.idiom = "firing";
   shot.transition = Transition::kSubject;
   shot.soundEffect = "BLAM!";
   shot.balloons.push_back({"imp", "green", "Down you go!", BalloonKind::kShout});
-  scene.frames = {shot};
-  script.scenes = {scene};
+  DirectingScript script = scriptOf({shot});
   solveCameras(script, s.solver);
   const FrameDirective& said = script.scenes[0].frames[0];
   CHECK(said.idiom == "conversation");
@@ -293,21 +302,16 @@ TEST_CASE("another's words over its shot at one no eye sees are said as words, w
 
 TEST_CASE("a kill's fall is seen from the eye of the shot at it, narrowed onto the victim") {
   Solver s;
-  DirectingScript script;
-  script.pov = "green";
-  SceneDirective scene;
-  scene.frames = {frameOf("green", Shot::kMedium, {"imp"}),
-                  frameOf("imp", Shot::kMedium, {"green"})};
-  for (FrameDirective& frame : scene.frames) frame.idiom = "firing";
-  scene.frames[0].transition = Transition::kSubject;  // the shot
-  scene.frames[1].transition = Transition::kAction;   // the fall
-  script.scenes = {scene};
+  std::vector<FrameDirective> frames = {frameOf("green", Shot::kMedium, {"imp"}),
+                                        frameOf("imp", Shot::kMedium, {"green"})};
+  for (FrameDirective& frame : frames) frame.idiom = "firing";
+  frames[0].transition = Transition::kSubject;  // the shot
+  frames[1].transition = Transition::kAction;   // the fall
+  DirectingScript script = scriptOf(frames);
   solveCameras(script, s.solver);
   const CameraPose& shot = *script.scenes[0].frames[0].camera;
   const CameraPose& fall = *script.scenes[0].frames[1].camera;
-  CHECK(fall.x == shot.x);
-  CHECK(fall.y == shot.y);
-  CHECK(fall.z == shot.z);
+  CHECK(sameEye(fall, shot));
   CHECK(fall.fov < shot.fov);  // narrowed onto the victim
   CHECK(fall.mainPixels > 0);
 }

@@ -29,6 +29,18 @@ std::vector<const FrameDirective*> framesOf(const DirectingScript& script,
   return found;
 }
 
+// The frames that say the text in a balloon, in reading order.
+std::vector<const FrameDirective*> framesSaying(const DirectingScript& script,
+                                                const std::string& text) {
+  std::vector<const FrameDirective*> found;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if (std::any_of(frame.balloons.begin(), frame.balloons.end(),
+                      [&](const BalloonDirective& balloon) { return balloon.text == text; }))
+        found.push_back(&frame);
+  return found;
+}
+
 // The fixture's session with green (entity 0) shielded from tick t on.
 Session shieldedFrom(const StoryFixture& fixture, int t) {
   Change shielded;
@@ -454,12 +466,9 @@ TEST_CASE("another player's words about its own kill are said over its shot") {
   fixture.event(300, "die", "m1", "blue");
   fixture.say(330, "blue", "green", "Down you go, imp!");
   const DirectingScript script = direct(fixture, 4);
-  const FrameDirective* said = nullptr;
-  for (const SceneDirective& scene : script.scenes)
-    for (const FrameDirective& frame : scene.frames)
-      if (!frame.balloons.empty() && frame.balloons.front().text == "Down you go, imp!")
-        said = &frame;
-  REQUIRE(said);
+  const auto saying = framesSaying(script, "Down you go, imp!");
+  REQUIRE(saying.size() == 1);
+  const FrameDirective* said = saying.front();
   CHECK(said->tick == 299);  // the moment before the imp falls
   CHECK(isShot(*said));
   CHECK(said->main == "blue");
@@ -475,13 +484,10 @@ TEST_CASE("words just after another player falls have its body in the picture") 
   fixture.event(300, "die", "blue", "m1");
   fixture.say(330, "green", "blue", "No! Blue is down!");
   const DirectingScript script = direct(fixture, 4);
-  const FrameDirective* said = nullptr;
-  for (const SceneDirective& scene : script.scenes)
-    for (const FrameDirective& frame : scene.frames)
-      for (const BalloonDirective& balloon : frame.balloons)
-        if (balloon.text == "No! Blue is down!") said = &frame;
-  REQUIRE(said);
-  CHECK(std::find(said->secondary.begin(), said->secondary.end(), "blue") != said->secondary.end());
+  const auto said = framesSaying(script, "No! Blue is down!");
+  REQUIRE(said.size() == 1);
+  CHECK(std::find(said[0]->secondary.begin(), said[0]->secondary.end(), "blue") !=
+        said[0]->secondary.end());
 }
 
 TEST_CASE("the point of view's own words about its kill keep their frame") {
@@ -491,15 +497,11 @@ TEST_CASE("the point of view's own words about its kill keep their frame") {
   fixture.event(300, "die", "m1", "green");
   fixture.say(330, "green", "blue", "Scratch one imp!");
   const DirectingScript script = direct(fixture, 4);
-  int said = 0, shots = 0;
-  for (const SceneDirective& scene : script.scenes) {
-    for (const FrameDirective& frame : scene.frames) {
+  int shots = 0;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
       shots += isShot(frame) && frame.main == "green";
-      for (const BalloonDirective& balloon : frame.balloons)
-        said += balloon.text == "Scratch one imp!";
-    }
-  }
-  CHECK(said == 1);
+  CHECK(framesSaying(script, "Scratch one imp!").size() == 1);
   CHECK(shots == 1);  // the kill's own shot, not a second one for the words
 }
 
@@ -946,17 +948,9 @@ TEST_CASE("a line that calls its addressee by name is not said over a shot at an
   fixture.event(202, "kill", "green", "k0").weapon = "chaingun";
   fixture.say(204, "green", "blue", "There you are, Blue!");
   const DirectingScript detailed = direct(fixture, 4);
-  int said = 0;
-  for (const SceneDirective& scene : detailed.scenes) {
-    for (const FrameDirective& frame : scene.frames) {
-      for (const BalloonDirective& balloon : frame.balloons) {
-        if (balloon.text != "There you are, Blue!") continue;
-        ++said;
-        CHECK_FALSE(isShot(frame));
-      }
-    }
-  }
-  CHECK(said == 1);
+  const auto said = framesSaying(detailed, "There you are, Blue!");
+  REQUIRE(said.size() == 1);
+  CHECK_FALSE(isShot(*said[0]));
 }
 
 TEST_CASE(
