@@ -303,8 +303,10 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     FrameBuffers buffers;
     std::vector<int> counts(session_.entities.size() + 1, 0);
 
-    // A shot is told by the shooter and its target in one picture.
+    // A shot is told by the shooter and its target in one picture, the point of view's death
+    // by its attacker striking it.
     const bool firing = isShot(frame);
+    const bool blow = isDeathBlow(frame) && !secondaries.empty() && secondaries.front() != main;
     auto judge = [&](CandidateCamera& candidate, double bonus) {
       if (!lineKey.empty() && remembered != memory.sides.end()) {
         const int side = sideOf(lineA, lineB, glm::dvec2(candidate.camera.position));
@@ -361,7 +363,7 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         }
         if (candidate.advanced) score -= 5;
         if (candidate.blind) score -= 10;
-        if (firing && !secondaries.empty() && candidate.secondariesSeen == 0) score -= 60;
+        if ((firing || blow) && !secondaries.empty() && candidate.secondariesSeen == 0) score -= 60;
         candidate.score = score + bonus;
       }
     };
@@ -377,7 +379,6 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
     // A shot is best seen over the shooter's shoulder: from behind and a little above it, the
     // target across the picture. So is the point of view's death blow struck from afar, from its
     // killer's (one at arm's length would hide its victim).
-    const bool blow = isDeathBlow(frame) && !secondaries.empty() && secondaries.front() != main;
     if ((firing || blow) && main >= 0 && !secondaries.empty() && shot != Shot::kCloseUp &&
         state[static_cast<size_t>(secondaries.front())].present) {
       const int from = firing ? main : secondaries.front(),
@@ -432,15 +433,13 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
   if (chosen.usable && main >= 0 && boxShare(shot) > 0) {
     // What must stay in the picture with the subject: the one it acts on (the target of a
-    // shot, the item picked up), not the one it speaks to (that is the reverse
-    // shot's) nor the killer of a victim shown falling (the frame before showed it striking). The
-    // point of view's death blow keeps its attacker where the two are close enough.
-    const bool blow = isDeathBlow(frame);
-    const bool fall =
-        (frame.idiom == "firing" && !isShot(frame)) || (frame.idiom == "death" && !blow);
-    const Keep keep = shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject
-                      : blow                                            ? Keep::kSecondaryIfRoom
-                                                                        : Keep::kSecondary;
+    // shot, the item picked up, the attacker of the point of view's death blow), not the one it
+    // speaks to (that is the reverse shot's) nor the killer of a victim shown falling (the frame
+    // before showed it striking).
+    const bool fall = (frame.idiom == "firing" && !isShot(frame)) ||
+                      (frame.idiom == "death" && !isDeathBlow(frame));
+    const Keep keep =
+        shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject : Keep::kSecondary;
     // A body going down is not magnified into blocks of pixels: its fall is seen whole.
     constexpr double kFallZoom = 2;
     frameTheShot(frame.tick, shot, main, keep, chosen, fall ? kFallZoom : kMostZoom);
@@ -550,10 +549,6 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, Keep keep, Candid
                           std::clamp(zoomed(subject.y0, aimY, k), 0.0, 1.0);
     covered = width * height;
     if (covered >= boxShare(shot)) break;
-  }
-  if (keep == Keep::kSecondaryIfRoom && covered < boxShare(shot) / 2) {
-    frameTheShot(tick, shot, main, Keep::kSubject, chosen, mostZoom);
-    return;
   }
   if (best <= 1.0001) return;
   const FrameRequest request = idRequest();

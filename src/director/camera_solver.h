@@ -141,9 +141,8 @@ class CameraSolver {
   // box covers the shot's share of the picture, keeping the first secondary in the picture too
   // as keep says.
   enum class Keep {
-    kSubject,          // the main entity alone
-    kSecondary,        // the first secondary too, however small that leaves the subject
-    kSecondaryIfRoom,  // the first secondary too, unless the subject would be half its size
+    kSubject,    // the main entity alone
+    kSecondary,  // the first secondary too, however small that leaves the subject
   };
   // mostZoom: the most the field of view narrows (at most, Doom's divided by kMostZoom).
   static constexpr double kMostZoom = 5;

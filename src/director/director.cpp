@@ -142,6 +142,7 @@ class StoryDirector {
     markBookPeaks(script, session_, kStrongMonsterHealth);
     narrateComebacks(script, session_, occurrences_, pov_);
     narrateKillsOffThePage(script, session_, occurrences_, pov_);
+    varySoundEffects(script);
     return script;
   }
 
@@ -252,9 +253,10 @@ class StoryDirector {
 
   // ---- the ending ----
 
-  // "11 kills", "1 death"
-  static std::string counted(int count, const std::string& what) {
-    return std::to_string(count) + " " + what + (count == 1 ? "" : "s");
+  // "11 foes", "1 foe", "no one"; without a noun, "11".
+  static std::string downed(int count, const std::string& what) {
+    if (count == 0) return "no one";
+    return std::to_string(count) + (what.empty() ? "" : " " + what + (count == 1 ? "" : "s"));
   }
 
   // The last page closes the story: the point of view where it stands when the session ends
@@ -287,16 +289,19 @@ class StoryDirector {
         before.main == story_.pov && before.shot == Shot::kMedium ? Shot::kLong : Shot::kMedium;
     frame.transition = Transition::kScene;
     frame.hint = LayoutHint::kBig;
-    std::string tally =
-        nameOf(pov_) + ": " + counted(kills[pov_], "kill") + ", " + counted(deaths, "death") + ".";
+    // In the narrator's voice: "In all, Green downed 11 foes and never fell. Blue downed 8."
+    static const char* const kFell[] = {" and never fell.", " and fell once.", " and fell twice."};
+    std::string tally = "In all, " + nameOf(pov_) + " downed " + downed(kills[pov_], "foe") +
+                        (deaths < 3 ? std::string(kFell[deaths])
+                                    : " and fell " + std::to_string(deaths) + " times.");
     int best = pov_;  // who made the most kills
     for (const auto& [player, count] : kills) {
       if (player == pov_) continue;
-      tally += " " + nameOf(player) + ": " + counted(count, "kill") + ".";
+      tally += " " + nameOf(player) + " downed " + downed(count, "") + ".";
       if (count > kills[best]) best = player;
     }
     // With two players the numbers say who did best; with more, the tally says it.
-    if (best != pov_ && kills.size() > 2) tally += " Most kills: " + nameOf(best) + ".";
+    if (best != pov_ && kills.size() > 2) tally += " " + nameOf(best) + " downed the most.";
     frame.caption = tally + " THE END";
     frame.description =
         nameOf(pov_) + (fell ? " lies where it fell" : " at the end of the session");

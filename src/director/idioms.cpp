@@ -2,6 +2,8 @@
 #include "director/idioms.h"
 
 #include <map>
+#include <string>
+#include <vector>
 
 #include "world/things.h"
 
@@ -202,6 +204,42 @@ std::string deathCryOf(const Session& session, int entity) {
   if (entity < 0) return deathCryFor("");
   const Entity& e = session.entities[static_cast<size_t>(entity)];
   return deathCryFor(e.entityClass == "player" ? "player" : e.kind);
+}
+
+void varySoundEffects(DirectingScript& script) {
+  // Each sound of soundEffectFor and deathCryFor, first, then the words that may stand for it.
+  static const std::map<std::string, std::vector<std::string>> variants = {
+      {"BLAM!", {"BLAM!", "BANG!", "POW!"}},
+      {"KRAK!", {"KRAK!", "BOOM!", "KA-BLAM!"}},
+      {"KA-BOOM!", {"KA-BOOM!", "KRA-KOOM!", "BLAMMM!"}},
+      {"RAT-TAT-TAT!", {"RAT-TAT-TAT!", "BRRRAP!", "TAKATAKA!"}},
+      {"WHAM!", {"WHAM!", "THUD!", "SMACK!"}},
+      {"WHOOSH!", {"WHOOSH!", "FWOOM!"}},
+      {"ZZAP!", {"ZZAP!", "ZZZT!", "FZZAP!"}},
+      {"URK!", {"URK!", "UGH!", "GAK!"}},
+      {"AAARGH!", {"AAARGH!", "OOF!", "GNNH!"}},
+      {"SKREEE!", {"SKREEE!", "YEEEK!", "SKRAAH!"}},
+      {"GROOAR!", {"GROOAR!", "GRAWWR!"}},
+      {"AAAGH!", {"AAAGH!", "NNNGH!"}},
+  };
+  std::map<std::string, size_t> heard;  // how many times each sound has come
+  const FrameDirective* before = nullptr;
+  for (SceneDirective& scene : script.scenes) {
+    for (FrameDirective& frame : scene.frames) {
+      const std::string sound = frame.soundEffect;
+      const auto found = variants.find(sound);
+      if (found != variants.end()) {
+        const bool same = frame.continued && before && before->main == frame.main;
+        if (same && !before->soundEffect.empty()) {
+          frame.soundEffect = before->soundEffect;
+        } else {
+          const std::vector<std::string>& words = found->second;
+          frame.soundEffect = words[heard[sound]++ % words.size()];
+        }
+      }
+      before = &frame;
+    }
+  }
 }
 
 int shotStreaks(const Session& session, int entity, const std::string& weapon) {

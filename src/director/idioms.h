@@ -88,6 +88,12 @@ std::string deathCryFor(const std::string& kind);
 // The cry of an entity of the session: a player's, or its kind's.
 std::string deathCryOf(const Session& session, int entity);
 
+// Repeated sounds vary as a letterer varies them: in reading order, the n-th time a sound
+// effect comes back in the book it is the n-th of its variants ("KRAK!", "BOOM!", "KA-BLAM!"
+// for the shotgun; "URK!", "UGH!", "GAK!" for a zombieman's fall), so that a run of kills is
+// not one word over and over. A frame that goes on with the picture before keeps its sound.
+void varySoundEffects(DirectingScript& script);
+
 // How many streaks a shot of the entity leaves in its picture, for its lines of fire: a bullet
 // one, a chaingun's burst two, a shotgun's spread three, the super shotgun's five; 0 for a shot
 // the picture shows itself (a missile, a fireball, a fist, a claw). weapon: what a player holds.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -121,24 +122,34 @@ void narrateComebacks(DirectingScript& script, const Session& session,
     });
     if (!shown) continue;
     // Where it comes back: the log spawns it again before it dies again.
-    int spawned = -1;
-    for (size_t later = o + 1; later < occurrences.size() && spawned < 0; ++later) {
+    int spawned = -1, diesAgain = std::numeric_limits<int>::max();
+    for (size_t later = o + 1; later < occurrences.size(); ++later) {
       const Event& event = *occurrences[later].event;
       if (event.a != pov) continue;
-      if (event.kind == "die") break;
-      if (event.kind == "spawn") spawned = occurrences[later].tick;
+      if (event.kind == "die") {
+        diesAgain = occurrences[later].tick;
+        break;
+      }
+      if (event.kind == "spawn" && spawned < 0) spawned = occurrences[later].tick;
     }
-    // The first frame after it spawns that shows it (not a shot, whose sound the words would
-    // crowd out; not another death's) says so, where it is seen back on its feet.
+    // The first frame after it spawns and before it dies again that shows it says so, where
+    // it is seen back on its feet: not another death's, and not a shot, whose sound the words
+    // would crowd out, unless a caption already opens it (the words join that caption).
     FrameDirective* seen = nullptr;
     for (SceneDirective& scene : script.scenes)
       for (FrameDirective& frame : scene.frames)
-        if (!seen && spawned >= 0 && frame.tick > spawned && frame.main == povId &&
-            !isShot(frame) && frame.idiom != "death" && frame.idiom != "ending" &&
-            frame.narration.empty() && frame.caption.empty())
+        if (!seen && spawned >= 0 && frame.tick > spawned && frame.tick < diesAgain &&
+            frame.main == povId && (!isShot(frame) || !frame.caption.empty()) &&
+            frame.idiom != "death" && frame.idiom != "ending" && frame.narration.empty())
           seen = &frame;
     if (seen) {
-      seen->narration = "Moments later, " + who + " respawns.";
+      const std::string back =
+          (seen->tick - spawned <= 5 * session.tickrate ? "Moments later, " : "") + who +
+          " respawns.";
+      if (seen->caption.empty())
+        seen->narration = back;
+      else
+        seen->caption = back + " " + capitalized(seen->caption);
       continue;
     }
     // Else the first quiet frame after the fall is over (two seconds), before another death or

@@ -527,7 +527,9 @@ LetteredPanel Letterer::letterPanel(const PanelView& view,
                            speaker->box.y + speaker->box.height / 2}
                    : speaker->head;
     } else if (utterance.kind == BalloonKind::kCaption) {
-      anchor = Point{leftToRight ? 0.0 : static_cast<double>(width), 0};
+      const bool right = leftToRight == utterance.closing;
+      anchor = Point{right ? static_cast<double>(width) : 0.0,
+                     utterance.closing ? static_cast<double>(height) : 0.0};
     }
 
     const double w = balloon.box.width, h = balloon.box.height;

@@ -62,6 +62,8 @@ struct Utterance {
   BalloonKind kind = BalloonKind::kSpeech;
   std::string speaker;  // entity id; for a sound effect, its source (may be empty)
   std::string text;
+  bool closing = false;  // a caption that closes the book ("THE END"): where reading ends, in
+                         // the picture's last corner
 };
 
 // What the letterer knows of a panel.

@@ -13,6 +13,7 @@
 #include <optional>
 #include <regex>
 #include <set>
+#include <string_view>
 #include <thread>
 
 #include "artifacts/camera.h"
@@ -59,11 +60,20 @@ BalloonKind balloonKind(director::BalloonKind kind) {
 
 std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& frame) {
   std::vector<lettering::Utterance> utterances;
-  // The narrator's words read in the order they tell: the ending's tally and "THE END" last.
+  // The narrator's words read in the order they tell: the ending's tally and "THE END" last,
+  // in a box of its own.
   const bool ending = frame.idiom == "ending";
   if (!frame.narration.empty() && ending)
     utterances.push_back({BalloonKind::kCaption, "", frame.narration});
-  if (!frame.caption.empty()) utterances.push_back({BalloonKind::kCaption, "", frame.caption});
+  static constexpr std::string_view kTheEnd = " THE END";
+  const std::string_view caption = frame.caption;
+  if (ending && caption.size() > kTheEnd.size() && caption.ends_with(kTheEnd)) {
+    utterances.push_back({BalloonKind::kCaption, "",
+                          std::string(caption.substr(0, caption.size() - kTheEnd.size()))});
+    utterances.push_back({BalloonKind::kCaption, "", std::string(kTheEnd.substr(1)), true});
+  } else if (!frame.caption.empty()) {
+    utterances.push_back({BalloonKind::kCaption, "", frame.caption});
+  }
   if (!frame.narration.empty() && !ending)
     utterances.push_back({BalloonKind::kCaption, "", frame.narration});
   for (const auto& balloon : frame.balloons) {

@@ -103,6 +103,24 @@ double boxShareOf(testing::SyntheticViews& views, const Camera& camera, int enti
   return static_cast<double>(x1 - x0 + 1) * (y1 - y0 + 1) / (buffers.width * buffers.height);
 }
 
+TEST_CASE("the point of view's death blow keeps its killer in the picture") {
+  const Session session = roomSession();
+  world::World world = roomWorld();
+  testing::SyntheticViews views{session};
+  CameraSolver solver{world, session, views, solverConfigFor(537, 656)};
+  for (const Shot shot : {Shot::kMedium, Shot::kLong}) {
+    FrameDirective blow = frameOf("green", shot, {"imp"});
+    blow.idiom = "death";
+    blow.transition = Transition::kSubject;
+    SceneMemory memory{"green", {}};
+    const Camera camera = solver.solve(blow, memory, {}).camera;
+    CAPTURE(shotName(shot));
+    CHECK(boxShareOf(views, camera, 0) > 0);  // the one struck
+    CHECK(boxShareOf(views, camera, 1) > 0);  // and the one striking, however small that
+                                              // leaves the other
+  }
+}
+
 TEST_CASE("shots are framed to their size on a panel of the style's shape") {
   const Session session = roomSession();
   world::World world = roomWorld();

@@ -41,6 +41,17 @@ std::vector<const FrameDirective*> framesSaying(const DirectingScript& script,
   return found;
 }
 
+// The frames that tell the point of view is back (in their narration or caption), in reading
+// order.
+std::vector<const FrameDirective*> framesSayingRespawns(const DirectingScript& script) {
+  std::vector<const FrameDirective*> found;
+  for (const SceneDirective& scene : script.scenes)
+    for (const FrameDirective& frame : scene.frames)
+      if ((frame.narration + frame.caption).find("respawns") != std::string::npos)
+        found.push_back(&frame);
+  return found;
+}
+
 // The fixture's session with green (entity 0) shielded from tick t on.
 Session shieldedFrom(const StoryFixture& fixture, int t) {
   Change shielded;
@@ -328,7 +339,7 @@ TEST_CASE("a kill no picture shows is said in a narration after it, and before t
   }
   const FrameDirective& last = *frames.back();
   REQUIRE(last.idiom == "ending");
-  CHECK(last.caption == "Green: 13 kills, 0 deaths. THE END");
+  CHECK(last.caption == "In all, Green downed 13 foes and never fell. THE END");
 }
 
 // A busy story: fights, talk, pickups and a death, overlapping.
@@ -447,16 +458,54 @@ TEST_CASE("a point of view that comes back says so where it is first seen back o
   fixture.event(420, "spawn", "green");
   fixture.event(1000, "pickup", "green", "i1");
   const DirectingScript script = direct(fixture, 4);
-  std::vector<const FrameDirective*> said;
-  for (const SceneDirective& scene : script.scenes)
-    for (const FrameDirective& frame : scene.frames)
-      if (frame.narration.find("respawns") != std::string::npos) said.push_back(&frame);
+  const std::vector<const FrameDirective*> said = framesSayingRespawns(script);
   REQUIRE(said.size() == 1);
-  CHECK(said[0]->narration == "Moments later, Green respawns.");
+  CHECK_THAT(said[0]->narration + said[0]->caption, Catch::Matchers::Contains("Green respawns."));
   CHECK(said[0]->main == "green");
-  CHECK_FALSE(isShot(*said[0]));
   CHECK(said[0]->tick > 420);  // after it spawns, not over its body
   CHECK(said[0]->tick <= 1000);
+}
+
+TEST_CASE("a sound that comes back in a book is lettered in its next variant") {
+  DirectingScript script;
+  SceneDirective scene;
+  for (int i = 0; i < 4; ++i) {
+    FrameDirective frame;
+    frame.tick = i;
+    frame.main = "green";
+    frame.soundEffect = soundEffectFor("shotgun");
+    scene.frames.push_back(frame);
+  }
+  scene.frames[2].continued = true;        // the same picture as the one before
+  scene.frames[3].soundEffect = "SPLAT!";  // no variants
+  script.scenes = {scene};
+  varySoundEffects(script);
+  const std::vector<FrameDirective>& frames = script.scenes[0].frames;
+  CHECK(frames[0].soundEffect == soundEffectFor("shotgun"));
+  CHECK(frames[1].soundEffect != frames[0].soundEffect);
+  CHECK(frames[2].soundEffect == frames[1].soundEffect);
+  CHECK(frames[3].soundEffect == "SPLAT!");
+}
+
+TEST_CASE("a point of view that dies twice comes back once after each death") {
+  StoryFixture fixture(2400);
+  fixture.scene(0, 2400, "z1", {"m1", "m2"})
+      .bump(250, 300, 350, 45)
+      .bump(600, 700, 800, 45)
+      .bump(1100, 1200, 1300, 45)
+      .bump(1700, 1800, 1900, 45);
+  fixture.event(300, "kill", "m1", "green");
+  fixture.event(300, "die", "green", "m1");
+  fixture.event(420, "spawn", "green");
+  fixture.event(1200, "kill", "m2", "green");
+  fixture.event(1200, "die", "green", "m2");
+  fixture.event(1320, "spawn", "green");
+  const DirectingScript script = direct(fixture, 4);
+  const std::vector<const FrameDirective*> said = framesSayingRespawns(script);
+  REQUIRE(said.size() == 2);
+  CHECK(said[0]->tick > 420);
+  CHECK(said[0]->tick < 1200);  // before the second death, not after it
+  CHECK(said[1]->tick > 1320);
 }
 
 TEST_CASE("another player's words about its own kill are said over its shot") {
@@ -804,7 +853,7 @@ TEST_CASE("the story ends with the point of view's last moment and the tally of 
     CHECK(last.main == "green");
     CHECK(last.hint == LayoutHint::kBig);
     CHECK(last.tick == 1000);
-    CHECK(last.caption == "Green: 1 kill, 0 deaths. Blue: 2 kills. THE END");
+    CHECK(last.caption == "In all, Green downed 1 foe and never fell. Blue downed 2. THE END");
     CHECK(script.scenes.back().end >= last.tick);
   }
 }

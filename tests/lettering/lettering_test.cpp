@@ -210,6 +210,24 @@ TEST_CASE("a balloon covers no foreground in a crowded panel that still has room
   CHECK(lettered.balloons[1].speaker.empty());
 }
 
+TEST_CASE("the words that close a book sit in the corner where reading ends") {
+  Letterer letterer(defaults());
+  PanelView view;
+  view.width = kWidth;
+  view.height = kHeight;
+  view.foreground = cv::Mat::zeros(kHeight, kWidth, CV_8U);
+  const LetteredPanel lettered =
+      letterer.letterPanel(view, {{BalloonKind::kCaption, "", "In all, Green downed 3 foes."},
+                                  {BalloonKind::kCaption, "", "THE END", true}});
+  REQUIRE(lettered.balloons.size() == 2);
+  const Rect& tally = lettered.balloons[0].box;
+  const Rect& end = lettered.balloons[1].box;
+  CHECK(tally.y < kHeight / 2.0);  // a caption opens at the top left
+  CHECK(tally.x < kWidth / 2.0);
+  CHECK(end.y > kHeight / 2.0);  // the last words at the bottom right
+  CHECK(end.x > kWidth / 2.0);
+}
+
 TEST_CASE("balloon boxes are wider than tall, with every line inside the box") {
   Letterer letterer(defaults());
   for (const std::string text :

@@ -347,7 +347,7 @@ TEST_CASE("the ending tells the last kills before its tally and THE END") {
   testing::SyntheticViews views(session);
   director::FrameDirective last = frameAt(0, "green");
   last.idiom = "ending";
-  last.caption = "Green: 3 kills, 0 deaths. THE END";
+  last.caption = "In all, Green downed 3 foes and never fell. THE END";
   last.narration = "Before the end, Green downs an imp.";
   const PanelSet set = makePanels(scriptOf({last}), session, views, smallPanels(),
                                   testing::scratchDir("panels-ending-order"));
