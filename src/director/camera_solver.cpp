@@ -433,13 +433,15 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
   CandidateCamera& chosen = solution.candidates[static_cast<size_t>(solution.chosen)];
   if (chosen.usable && main >= 0 && boxShare(shot) > 0) {
     // What must stay in the picture with the subject: the one it acts on (the target of a
-    // shot, the item picked up, the attacker of the point of view's death blow), not the one it
-    // speaks to (that is the reverse shot's) nor the killer of a victim shown falling (the frame
-    // before showed it striking).
+    // shot, the item picked up; a part of the attacker of the point of view's death blow, so
+    // that a blow from afar does not leave its victim a speck), not the one it speaks to (that
+    // is the reverse shot's) nor the killer of a victim shown falling (the frame before showed
+    // it striking).
     const bool fall = (frame.idiom == "firing" && !isShot(frame)) ||
                       (frame.idiom == "death" && !isDeathBlow(frame));
-    const Keep keep =
-        shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject : Keep::kSecondary;
+    const Keep keep = shot == Shot::kCloseUp || frame.frontView || fall ? Keep::kSubject
+                      : isDeathBlow(frame)                              ? Keep::kSecondaryPart
+                                                                        : Keep::kSecondary;
     // A body going down is not magnified into blocks of pixels: its fall is seen whole.
     constexpr double kFallZoom = 2;
     frameTheShot(frame.tick, shot, main, keep, chosen, fall ? kFallZoom : kMostZoom);
@@ -525,7 +527,14 @@ void CameraSolver::frameTheShot(int tick, Shot shot, int main, Keep keep, Candid
   const ShareBox subject = chosen.mainBox;  // from the render that scored it
   if (subject.empty()) return;
   ShareBox kept = subject;
-  if (keep != Keep::kSubject) kept.add(chosen.secondaryBox);
+  const ShareBox& other = chosen.secondaryBox;
+  if (keep == Keep::kSecondary) kept.add(other);
+  if (keep == Keep::kSecondaryPart && !other.empty()) {
+    const double w = (other.x1 - other.x0) / 3, h = (other.y1 - other.y0) / 3;
+    const double x = std::clamp((subject.x0 + subject.x1) / 2, other.x0 + w / 2, other.x1 - w / 2);
+    const double y = std::clamp((subject.y0 + subject.y1) / 2, other.y0 + h / 2, other.y1 - h / 2);
+    kept.add(x - w / 2, y - h / 2, w, h);
+  }
   const bool close = shot == Shot::kCloseUp;
   // The narrowest view that keeps what must be seen inside the picture, up to the one whose
   // subject covers its share: a close-up keeps the head near the top, the others are centred.

@@ -141,8 +141,10 @@ class CameraSolver {
   // box covers the shot's share of the picture, keeping the first secondary in the picture too
   // as keep says.
   enum class Keep {
-    kSubject,    // the main entity alone
-    kSecondary,  // the first secondary too, however small that leaves the subject
+    kSubject,        // the main entity alone
+    kSecondary,      // the first secondary too, however small that leaves the subject
+    kSecondaryPart,  // a third of the first secondary's box, on its side nearest the subject (a
+                     // killer's shoulder in the corner of its victim's picture)
   };
   // mostZoom: the most the field of view narrows (at most, Doom's divided by kMostZoom).
   static constexpr double kMostZoom = 5;

@@ -118,7 +118,7 @@ class StoryDirector {
       dropRepeatedFalls(frames, config_.eventLead);
       dropShotsBeforeKills(session_, occurrences_, plan.used, config_.eventLead, frames);
       tellFightsActionToAction(frames, killsTold(plan), session_, config_.fights);
-      sayOverOwnShots(frames, session_, occurrences_, pov_, plan.scene.start);
+      sayOverOwnShots(frames, session_, occurrences_, pov_, plan.scene.start, config_.fights);
       markPeaks(frames, session_);
       SceneDirective directive;
       directive.number = plan.scene.number;
@@ -160,7 +160,7 @@ class StoryDirector {
     if (entity < 0) return "";
     const std::vector<EntityState> state = replay_.stateAt(tick);
     const int zone = state[static_cast<size_t>(entity)].zone;
-    return zone < 0 ? std::string() : session_.zones[static_cast<size_t>(zone)].name;
+    return zone < 0 ? std::string() : placeName(session_.zones[static_cast<size_t>(zone)].name);
   }
   std::string describe(std::string text, const Cast& cast, int tick) const {
     if (cast.target < 0 && text.find("{target}") != std::string::npos) text = "{actor} in {zone}";
@@ -245,6 +245,8 @@ class StoryDirector {
       return tick - previous.end < config_.stillGap ? "Still in " + zone + "…"
                                                     : when + ", still in " + zone + "…";
     }
+    // Another place of the same name as the one before (the map has several north slime pits).
+    if (zone == zoneName(previous.zone)) return when + ", elsewhere in " + zone + "…";
     const bool again = std::any_of(before.begin(), before.end(), [&](const SceneDirective& scene) {
       return scene.zone == zoneId;
     });
@@ -318,7 +320,8 @@ class StoryDirector {
       if (!frame.caption.empty() || frame.continued || frame.tick - before.tick < config_.laterGap)
         continue;
       const std::string zone = zoneIdAt(pov_, frame.tick);
-      if (zone.empty() || zone == zoneIdAt(pov_, before.tick)) continue;
+      const std::string was = zoneIdAt(pov_, before.tick);
+      if (zone.empty() || zone == was || zoneName(zone) == zoneName(was)) continue;
       frame.caption = laterWords(frame.tick - before.tick) + ", in " + zoneName(zone) + "…";
     }
   }
@@ -719,6 +722,42 @@ class StoryDirector {
     return fallen;
   }
 
+  // The living monster a line warns of ("Heavy weapon dude ahead!", "Contact! There's a
+  // cacodemon!"): of the kind it names (the longest name it holds as words), the nearest to the
+  // speaker within kWarnedReach map units at the tick; -1 when the line names none.
+  int warnedOf(const Event& say, int tick) const {
+    constexpr double kWarnedReach = 1536;
+    std::string text = say.text;
+    std::transform(text.begin(), text.end(), text.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    auto holds = [&](const std::string& kind) {
+      for (size_t at = text.find(kind); at != std::string::npos; at = text.find(kind, at + 1))
+        if (at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]))) return true;
+      return false;
+    };
+    const std::vector<EntityState> state = replay_.stateAt(tick);
+    const EntityState& speaker = state[static_cast<size_t>(say.a)];
+    int best = -1;
+    size_t bestName = 0;
+    double bestDistance = 0;
+    for (size_t e = 0; e < session_.entities.size(); ++e) {
+      const Entity& entity = session_.entities[e];
+      const EntityState& s = state[e];
+      if (entity.entityClass != "monster" || entity.kind.empty() || !s.present || s.health <= 0 ||
+          !holds(entity.kind))
+        continue;
+      const double distance = std::hypot(s.x - speaker.x, s.y - speaker.y);
+      const size_t name = entity.kind.size();
+      if (distance >= kWarnedReach || name < bestName ||
+          (name == bestName && distance >= bestDistance))
+        continue;
+      best = static_cast<int>(e);
+      bestName = name;
+      bestDistance = distance;
+    }
+    return best;
+  }
+
   void expandConversation(const Idiom& idiom, const Occurrence& trigger,
                           const scener::InterestingEvent& event,
                           std::vector<FrameDirective>& frames) {
@@ -784,6 +823,16 @@ class StoryDirector {
             std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==
                 frame.secondary.end()) {
           frame.secondary.push_back(idOf(victim));
+        }
+        // A warning (a short line that names a monster) shows what it warns of: the speaker
+        // and the monster in one picture, not the speaker's face alone.
+        constexpr size_t kWarningCharacters = 40;
+        const bool warning =
+            victim < 0 && pieces.size() == 1 && say.text.size() <= kWarningCharacters;
+        const int warned = warning ? warnedOf(say, line->tick) : -1;
+        if (warned >= 0) {
+          frame.frontView = false;
+          frame.secondary.insert(frame.secondary.begin(), idOf(warned));
         }
         frames.push_back(std::move(frame));
       }

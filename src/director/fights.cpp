@@ -127,9 +127,11 @@ FrameDirective fightFrame(const Session& session, const ToldKill& kill, bool sho
 }  // namespace
 
 void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session,
-                     const std::vector<Occurrence>& occurrences, int pov, int sceneStart) {
-  bool moved = false;
-  for (size_t i = 0; i < frames.size(); ++i) {
+                     const std::vector<Occurrence>& occurrences, int pov, int sceneStart,
+                     const FightRules& rules) {
+  std::vector<FrameDirective> falls;
+  const size_t count = frames.size();
+  for (size_t i = 0; i < count; ++i) {
     FrameDirective& frame = frames[i];
     if (!isOneLine(frames, i)) continue;
     const int speaker = session.findEntity(frame.balloons.front().speaker);
@@ -163,12 +165,17 @@ void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session
     frame.hint = LayoutHint::kSmall;
     frame.soundEffect = soundEffectFor(kill->weapon);
     frame.description = firesAt(session, frame.main, kill->weapon, {victim});
-    moved = true;
+    const ToldKill told{killTick, frame.main, victim, kill->weapon};
+    FrameDirective fall = fightFrame(session, told, false, killTick + rules.fallDelay);
+    fall.soundEffect = deathCryOf(session, kill->b);
+    falls.push_back(std::move(fall));
   }
-  if (moved)
+  if (!falls.empty()) {
+    for (FrameDirective& fall : falls) frames.push_back(std::move(fall));
     std::stable_sort(
         frames.begin(), frames.end(),
         [](const FrameDirective& a, const FrameDirective& b) { return a.tick < b.tick; });
+  }
 }
 
 namespace {

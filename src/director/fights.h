@@ -38,13 +38,15 @@ void tellFightsActionToAction(std::vector<FrameDirective>& frames, std::vector<T
 
 // A line another player says in the two seconds after a kill of its own is about it ("Down you
 // go, imp!"); its kill is no beat of the point of view's, so nothing else shows it. The line is
-// said over that kill's shot instead, the speaker firing at the victim still standing, so that
-// the kill it claims is seen. Lines of several frames, lines over a fight's frames and kills a
-// frame of the scene shows already stay as they are. frames: one scene's (kept in time order),
-// from sceneStart on.
+// said over that kill's shot instead, the speaker firing at the victim still standing, and the
+// victim's fall follows (rules.fallDelay after the kill, with its cry), so that the kill it
+// claims is seen. Lines of several frames, lines over a fight's frames and kills a frame of the
+// scene shows already stay as they are. frames: one scene's (kept in time order), from
+// sceneStart on.
 struct Occurrence;
 void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session,
-                     const std::vector<Occurrence>& occurrences, int pov, int sceneStart);
+                     const std::vector<Occurrence>& occurrences, int pov, int sceneStart,
+                     const FightRules& rules);
 
 // How far a frame at frameTick is from a line said at lineTick, for the line to go over it: a
 // frame before the line counts three times, since it shows the words before what they answer

@@ -76,7 +76,15 @@ std::string countWord(size_t count) {
 
 std::string zoneName(const Session& session, const std::string& zoneId) {
   const int zone = session.findZone(zoneId);
-  return zone < 0 ? std::string() : session.zones[static_cast<size_t>(zone)].name;
+  return zone < 0 ? std::string() : placeName(session.zones[static_cast<size_t>(zone)].name);
+}
+
+std::string placeName(const std::string& name) {
+  const size_t space = name.find_last_of(' ');
+  if (space == std::string::npos || space == 0 || space + 1 == name.size()) return name;
+  const bool number = std::all_of(name.begin() + static_cast<long>(space) + 1, name.end(),
+                                  [](unsigned char c) { return std::isdigit(c) != 0; });
+  return number ? name.substr(0, space) : name;
 }
 
 void replaceAll(std::string& text, const std::string& from, const std::string& to) {

@@ -19,8 +19,12 @@ std::string entityNames(const Session& session, const std::vector<int>& entities
                         bool indefinite = false);
 // "a zombieman", "an imp".
 std::string withIndefiniteArticle(const std::string& name);
-// The zone's readable name, "" when the log has no such zone.
+// The zone's readable name as a narrator says it, "" when the log has no such zone: without the
+// number that tells apart places of one name on the map ("the north slime pit 5" is "the north
+// slime pit"), which reads as a map's label.
 std::string zoneName(const Session& session, const std::string& zoneId);
+// The name without such a number: "the north slime pit 5" → "the north slime pit".
+std::string placeName(const std::string& name);
 
 // A count in words up to six ("one", "two" … "six"), in digits beyond.
 std::string countWord(size_t count);

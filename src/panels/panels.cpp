@@ -25,6 +25,7 @@
 #include "director/frame_rules.h"
 #include "director/idioms.h"
 #include "director/narration.h"
+#include "director/wording.h"
 #include "lettering/panel_entities.h"
 #include "log/player_colors.h"
 #include "log/replay.h"
@@ -468,7 +469,7 @@ std::vector<CastMember> castOf(const PanelSet& set, const Session& session) {
 std::string sceneTitle(const Session& session, const director::SceneDirective& scene) {
   const int zone = session.findZone(scene.zone);
   if (zone < 0) return fmt::format("Scene {}", scene.number);
-  return "In " + session.zones[static_cast<size_t>(zone)].name;
+  return "In " + director::placeName(session.zones[static_cast<size_t>(zone)].name);
 }
 
 }  // namespace
@@ -672,9 +673,10 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const director::SceneDirective& sceneDirective = script.scenes[s];
     const int zone = session.findZone(sceneDirective.zone);
-    set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone,
-                          sceneDirective.start, sceneDirective.end,
-                          zone >= 0 ? session.zones[static_cast<size_t>(zone)].name : ""});
+    set.scenes.push_back(
+        {sceneTitle(session, sceneDirective), sceneDirective.zone, sceneDirective.start,
+         sceneDirective.end,
+         zone >= 0 ? director::placeName(session.zones[static_cast<size_t>(zone)].name) : ""});
     letterer.resetSides();
     std::vector<lettering::Utterance> carried;
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {

@@ -524,6 +524,35 @@ TEST_CASE("another player's words about its own kill are said over its shot") {
   CHECK(said->secondary == std::vector<std::string>{"m1"});
   CHECK(said->soundEffect == soundEffectFor("shotgun"));
   CHECK(said->description == "Blue fires the shotgun at the imp");
+  // And the imp is seen going down after it, with its cry.
+  const auto falls = framesOf(script, "firing");
+  const auto fall = std::find_if(falls.begin(), falls.end(), [](const FrameDirective* frame) {
+    return frame->main == "m1" && frame->tick > 300;
+  });
+  REQUIRE(fall != falls.end());
+  CHECK((*fall)->soundEffect == deathCryFor("imp"));
+  CHECK((*fall)->secondary == std::vector<std::string>{"blue"});
+}
+
+TEST_CASE("a warning shows the speaker and the monster it names") {
+  StoryFixture fixture(600);
+  fixture.entity("m2", "monster", "heavy weapon dude", 300, 40);
+  fixture.scene(0, 600, "z1", {"blue", "m2"}).bump(150, 300, 450, 45);
+  fixture.say(300, "blue", "green", "Heavy weapon dude ahead!");
+  const DirectingScript script = direct(fixture, 4);
+  const auto saying = framesSaying(script, "Heavy weapon dude ahead!");
+  REQUIRE(saying.size() == 1);
+  CHECK(saying[0]->main == "blue");
+  REQUIRE_FALSE(saying[0]->secondary.empty());
+  CHECK(saying[0]->secondary.front() == "m2");
+  CHECK_FALSE(saying[0]->frontView);
+}
+
+TEST_CASE("places are named without the numbers that tell them apart on the map") {
+  CHECK(placeName("the north slime pit 5") == "the north slime pit");
+  CHECK(placeName("the north slime pit") == "the north slime pit");
+  CHECK(placeName("room 101b") == "room 101b");
+  CHECK(placeName("42") == "42");
 }
 
 TEST_CASE("words just after another player falls have its body in the picture") {
