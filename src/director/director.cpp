@@ -53,7 +53,6 @@ class StoryDirector {
       for (const Event& event : tick.events)
         occurrences_.push_back({tick.t, &event, occurrences_.size()});
     frameBudget_ = config.maxFrames[static_cast<size_t>(levelIndex())];
-    firstDeath_ = firstDeathOf(occurrences_, pov_);
   }
 
   DirectingScript direct() {
@@ -659,13 +658,23 @@ class StoryDirector {
     }
   }
 
-  // Moment to moment, for the moment that deserves it: the point of view's first death. A death
-  // after it is told in two moments, the blow and the fall.
+  // Moment to moment, for the moment that deserves it: the point of view's first death. Its
+  // second is told in two moments, the blow and the fall; a death after those in one, the blow,
+  // a small panel: a session of many deaths is not page after page of falls.
   void expandMoments(const Idiom& idiom, const Cast& cast, const Occurrence* trigger,
                      std::vector<FrameDirective>& frames) {
     const FrameTemplate look = idiom.frames.empty() ? FrameTemplate{} : idiom.frames.front();
-    const bool again = trigger && trigger->event->kind == "die" && trigger->order != firstDeath_;
-    const int count = std::max(1, again ? std::min(2, idiom.moments) : idiom.moments);
+    const bool dying = trigger && trigger->event->kind == "die";
+    const long before =
+        dying ? std::count_if(occurrences_.begin(),
+                              occurrences_.begin() + static_cast<long>(trigger->order),
+                              [&](const Occurrence& o) {
+                                return o.event->kind == "die" && o.event->a == trigger->event->a;
+                              })
+              : 0;
+    const int count = std::max(1, before == 0   ? idiom.moments
+                                  : before == 1 ? std::min(2, idiom.moments)
+                                                : 1);
     // The fall itself, from the blow on: each moment a frame further down.
     for (int i = 0; i < count; ++i) {
       const int tick = count == 1 ? cast.tick : cast.tick + idiom.span * i / (count - 1);
@@ -673,10 +682,16 @@ class StoryDirector {
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
       if (i == 0 && cast.actor >= 0) {
         frame.soundEffect = deathCryOf(session_, cast.actor);
-        // Who did it, which the picture of a body falling cannot say.
-        frame.caption = cast.target >= 0 && cast.target != cast.actor
-                            ? capitalized(nameOf(cast.target)) + " gets " + nameOf(cast.actor) + "!"
-                            : nameOf(cast.actor) + " goes down!";
+        // Who did it, which the picture of a body falling cannot say; a killer that struck
+        // before in the book strikes "again".
+        if (cast.target >= 0 && cast.target != cast.actor) {
+          static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
+          const int struck = std::min(3, killsOfPov_[cast.target]++);
+          frame.caption =
+              capitalized(nameOf(cast.target)) + " kills " + nameOf(cast.actor) + kAgain[struck];
+        } else {
+          frame.caption = nameOf(cast.actor) + " goes down!";
+        }
       }
       frames.push_back(std::move(frame));
     }
@@ -847,7 +862,7 @@ class StoryDirector {
   int pov_ = -1;
   size_t framesTold_ = 0;
   size_t frameBudget_ = 0;
-  size_t firstDeath_ = SIZE_MAX;  // the point of view's first death, by order
+  std::map<int, int> killsOfPov_;  // deaths of the point of view told so far, by killer
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
   std::set<size_t> used_;  // occurrences already told in this scene

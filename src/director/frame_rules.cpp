@@ -128,17 +128,19 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
                ? frames[i + 1]
                : nullptr;
   };
-  // The candidates, most telling first: the deaths of the point of view, the strongest fall,
-  // the ending, the opening.
-  std::vector<std::vector<FrameDirective*>> peaks;
+  // The candidates, most telling first: the first death of the point of view, the strongest
+  // fall, the ending, the opening, then its other deaths (a book of many deaths is not a run of
+  // splash panels of them).
+  std::vector<std::vector<FrameDirective*>> peaks, laterDeaths;
   size_t strongest = frames.size();
   int most = strongHealth - 1;
   for (size_t i = 0; i < frames.size(); ++i) {
     FrameDirective& frame = *frames[i];
     if (isDeathBlow(frame)) {
-      peaks.push_back({&frame});
+      std::vector<std::vector<FrameDirective*>>& into = peaks.empty() ? peaks : laterDeaths;
+      into.push_back({&frame});
       if (FrameDirective* fall = after(i); fall && fall->idiom == "death")
-        peaks.back().push_back(fall);
+        into.back().push_back(fall);
     }
     if (const int health = fallenHealth(frame, session); health > most) {
       most = health;
@@ -156,6 +158,7 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
   }
   if (frames.back()->idiom == "ending") peaks.push_back({frames.back()});
   peaks.push_back({frames.front()});
+  peaks.insert(peaks.end(), laterDeaths.begin(), laterDeaths.end());
   // About one a page of frames: a short book keeps its pages few.
   const size_t budget = std::max<size_t>(1, frames.size() / kFramesPerPeak);
   for (size_t p = 0; p < peaks.size() && p < budget; ++p)
@@ -165,11 +168,17 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
   int strongestHealth = 0, weakestHealth = 0;
-  for (FrameDirective& frame : frames) {
-    if (isDeathBlow(frame) || frame.idiom == "shield") {
+  for (size_t i = 0; i < frames.size(); ++i) {
+    FrameDirective& frame = frames[i];
+    // A death told at length (its fall follows the blow) is big; one told by its blow alone,
+    // one of many, is not.
+    const bool fallFollows = i + 1 < frames.size() && frames[i + 1].idiom == "death" &&
+                             frames[i + 1].transition == Transition::kMoment;
+    if ((isDeathBlow(frame) && fallFollows) || frame.idiom == "shield") {
       frame.hint = LayoutHint::kBig;
       continue;
     }
+    if (isDeathBlow(frame)) continue;
     if (!isFall(frame, session)) continue;
     const int victim = session.findEntity(frame.main);
     if (victim < 0) continue;

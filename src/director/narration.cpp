@@ -83,9 +83,9 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
         : frame.idiom == "ending"     ? "Before the end, " + who + " downs " + names + "."
                                       : who + " also downs " + names + ".";
     if (blow && !frame.caption.empty()) {
-      // Short, the blow's words being the news: "Green downs an imp. Another imp gets Green!"
+      // Short, the blow's words being the news: "Green downs an imp. Another imp kills Green!"
       // (another: one of those downed was of its killer's kind); "After five more kills, the
-      // demon gets Green!".
+      // demon kills Green!".
       const int killer = frame.secondary.empty() ? -1 : session.findEntity(frame.secondary.front());
       const bool another =
           killer >= 0 && std::any_of(pending.begin(), pending.end(), [&](int victim) {
@@ -133,23 +133,22 @@ void narrateComebacks(DirectingScript& script, const Session& session,
       if (event.kind == "spawn" && spawned < 0) spawned = occurrences[later].tick;
     }
     // The first frame after it spawns and before it dies again that shows it says so, where
-    // it is seen back on its feet: not another death's, and not a shot, whose sound the words
-    // would crowd out, unless a caption already opens it (the words join that caption).
+    // it is seen back on its feet (a shot too: a reader must not see it fight on unexplained),
+    // not another death's; the words join a caption that opens it.
     FrameDirective* seen = nullptr;
     for (SceneDirective& scene : script.scenes)
       for (FrameDirective& frame : scene.frames)
         if (!seen && spawned >= 0 && frame.tick > spawned && frame.tick < diesAgain &&
-            frame.main == povId && (!isShot(frame) || !frame.caption.empty()) &&
-            frame.idiom != "death" && frame.idiom != "ending" && frame.narration.empty())
+            frame.main == povId && frame.idiom != "death" && frame.idiom != "ending" &&
+            frame.narration.empty())
           seen = &frame;
     if (seen) {
-      const std::string back =
-          (seen->tick - spawned <= 5 * session.tickrate ? "Moments later, " : "") + who +
-          " respawns.";
-      if (seen->caption.empty())
-        seen->narration = back;
+      // Joined to a caption that says when ("Moments later, in …"), it says only what.
+      if (!seen->caption.empty())
+        seen->caption = who + " respawns. " + capitalized(seen->caption);
       else
-        seen->caption = back + " " + capitalized(seen->caption);
+        seen->narration = (seen->tick - spawned <= 5 * session.tickrate ? "Moments later, " : "") +
+                          who + " respawns.";
       continue;
     }
     // Else the first quiet frame after the fall is over (two seconds), before another death or

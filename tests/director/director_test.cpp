@@ -417,8 +417,39 @@ TEST_CASE("the point of view's death is told moment to moment: the blow, then th
     CHECK(death[i]->tick - death[i - 1]->tick == Approx(step).margin(1));
     CHECK(death[i]->transition == Transition::kMoment);
   }
-  CHECK(death.front()->tick == 2200);                      // the blow, then the fall
-  CHECK(death.front()->caption == "The imp gets Green!");  // who did it, in words
+  CHECK(death.front()->tick == 2200);                       // the blow, then the fall
+  CHECK(death.front()->caption == "The imp kills Green!");  // who did it, in words
+}
+
+TEST_CASE("a third death by the same killer is one small frame that says it struck again") {
+  StoryFixture fixture(2400);
+  fixture.scene(0, 2400, "z1", {"m1"})
+      .bump(250, 300, 350, 45)
+      .bump(900, 1000, 1100, 45)
+      .bump(1700, 1800, 1900, 45);
+  for (const int t : {300, 1000, 1800}) {
+    fixture.event(t, "kill", "m1", "green");
+    fixture.event(t, "die", "green", "m1");
+    fixture.event(t + 120, "spawn", "green");
+  }
+  const DirectingScript script = direct(fixture, 4);
+  std::vector<std::vector<const FrameDirective*>> deaths;  // frames of each death, in order
+  for (const FrameDirective* frame : framesOf(script, "death")) {
+    if (isDeathBlow(*frame)) deaths.emplace_back();
+    REQUIRE_FALSE(deaths.empty());
+    deaths.back().push_back(frame);
+  }
+  REQUIRE(deaths.size() == 3);
+  CHECK(deaths[0].size() > deaths[1].size());
+  CHECK(deaths[1].size() == 2);
+  CHECK(deaths[2].size() == 1);
+  CHECK(deaths[0].front()->caption == "The imp kills Green!");
+  CHECK_THAT(deaths[1].front()->caption, Catch::Matchers::EndsWith("The imp kills Green again!"));
+  CHECK_THAT(deaths[2].front()->caption,
+             Catch::Matchers::EndsWith("The imp kills Green a third time!"));
+  CHECK(deaths[0].front()->hint == LayoutHint::kBig);
+  CHECK(deaths[2].front()->hint == LayoutHint::kSmall);
+  CHECK_FALSE(deaths[2].front()->peak);
 }
 
 TEST_CASE("kills no picture showed before the death blow are said with it, first") {
@@ -429,8 +460,8 @@ TEST_CASE("kills no picture showed before the death blow are said with it, first
   const DirectingScript script = direct(fixture, 1);
   const auto death = framesOf(script, "death");
   REQUIRE(!death.empty());
-  // The imp downed is not the one that gets Green: "another".
-  CHECK(death.front()->caption == "Green downs an imp. Another imp gets Green!");
+  // The imp downed is not the one that kills Green: "another".
+  CHECK(death.front()->caption == "Green downs an imp. Another imp kills Green!");
 }
 
 TEST_CASE("after the point of view's death the story says it respawns") {
