@@ -137,6 +137,8 @@ class StoryDirector {
     }
     nameOnFirstAppearance(script, session_);
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
+    tellLaterDeathsByTheirBlow(script);
+    sayWhoStrikesAgain(script);
     narrateTheStrongestFall(script, session_);
     markBookPeaks(script, session_, kStrongMonsterHealth);
     narrateComebacks(script, session_, occurrences_, pov_);
@@ -250,6 +252,49 @@ class StoryDirector {
       return scene.zone == zoneId;
     });
     return again ? when + ", back in " + zone + "…" : when + ", in " + zone + "…";
+  }
+
+  // "The imp kills Green!"
+  std::string killsWords(int killer, int victim) const {
+    return capitalized(nameOf(killer)) + " kills " + nameOf(victim) + "!";
+  }
+
+  // In reading order, a killer of the point of view that struck before in the book (by the name
+  // a reader knows it by: two barons of hell are one to the reader) strikes "again", "a third
+  // time", "yet again".
+  void sayWhoStrikesAgain(DirectingScript& script) const {
+    static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
+    std::map<std::string, int> struck;
+    for (SceneDirective& scene : script.scenes) {
+      for (FrameDirective& frame : scene.frames) {
+        if (!isDeathBlow(frame) || frame.secondary.empty()) continue;
+        const int killer = session_.findEntity(frame.secondary.front());
+        if (killer < 0 || frame.caption != killsWords(killer, pov_)) continue;
+        const int before = std::min(3, struck[nameOf(killer)]++);
+        frame.caption.pop_back();
+        frame.caption += kAgain[before];
+      }
+    }
+  }
+
+  // The point of view's third death and those after it are told by their blow alone: the
+  // killer striking the tick before (the killed idiom) is left out, the blow keeping a part of
+  // it in the picture, so that a session of many deaths is not page after page of them.
+  void tellLaterDeathsByTheirBlow(DirectingScript& script) const {
+    int deaths = 0;
+    for (SceneDirective& scene : script.scenes) {
+      std::vector<FrameDirective>& frames = scene.frames;
+      for (size_t i = 0; i < frames.size(); ++i) {
+        if (!isDeathBlow(frames[i]) || ++deaths <= 2 || i == 0) continue;
+        const FrameDirective& striking = frames[i - 1];
+        if (striking.idiom == "killed" && !frames[i].secondary.empty() &&
+            striking.main == frames[i].secondary.front() && striking.balloons.empty() &&
+            striking.caption.empty()) {
+          frames.erase(frames.begin() + static_cast<long>(i - 1));
+          --i;
+        }
+      }
+    }
   }
 
   // ---- the ending ----
@@ -682,16 +727,10 @@ class StoryDirector {
       frame.transition = i == 0 ? Transition::kSubject : Transition::kMoment;
       if (i == 0 && cast.actor >= 0) {
         frame.soundEffect = deathCryOf(session_, cast.actor);
-        // Who did it, which the picture of a body falling cannot say; a killer that struck
-        // before in the book strikes "again".
-        if (cast.target >= 0 && cast.target != cast.actor) {
-          static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
-          const int struck = std::min(3, killsOfPov_[cast.target]++);
-          frame.caption =
-              capitalized(nameOf(cast.target)) + " kills " + nameOf(cast.actor) + kAgain[struck];
-        } else {
-          frame.caption = nameOf(cast.actor) + " goes down!";
-        }
+        // Who did it, which the picture of a body falling cannot say.
+        frame.caption = cast.target >= 0 && cast.target != cast.actor
+                            ? killsWords(cast.target, cast.actor)
+                            : nameOf(cast.actor) + " goes down!";
       }
       frames.push_back(std::move(frame));
     }
@@ -862,7 +901,6 @@ class StoryDirector {
   int pov_ = -1;
   size_t framesTold_ = 0;
   size_t frameBudget_ = 0;
-  std::map<int, int> killsOfPov_;  // deaths of the point of view told so far, by killer
   std::vector<Occurrence> occurrences_;
   const scener::Scene* scene_ = nullptr;
   std::set<size_t> used_;  // occurrences already told in this scene

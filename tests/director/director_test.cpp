@@ -450,6 +450,15 @@ TEST_CASE("a third death by the same killer is one small frame that says it stru
   CHECK(deaths[0].front()->hint == LayoutHint::kBig);
   CHECK(deaths[2].front()->hint == LayoutHint::kSmall);
   CHECK_FALSE(deaths[2].front()->peak);
+  // The first is struck before it falls; the third is told by its blow alone.
+  const auto striking = framesOf(script, "killed");
+  auto struckBefore = [&](const FrameDirective* blow) {
+    return std::any_of(striking.begin(), striking.end(), [&](const FrameDirective* frame) {
+      return frame->tick < blow->tick && frame->tick >= blow->tick - 35;
+    });
+  };
+  CHECK(struckBefore(deaths[0].front()));
+  CHECK_FALSE(struckBefore(deaths[2].front()));
 }
 
 TEST_CASE("kills no picture showed before the death blow are said with it, first") {
