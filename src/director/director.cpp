@@ -812,6 +812,15 @@ class StoryDirector {
     return best;
   }
 
+  // Who killed the entity in its last death before the event at `order`; -1 when none.
+  int killerOf(int victim, size_t order) const {
+    for (size_t k = order; k-- > 0;) {
+      const Event& event = *occurrences_[k].event;
+      if (event.kind == "die" && event.a == victim) return event.b;
+    }
+    return -1;
+  }
+
   void expandConversation(const Idiom& idiom, const Occurrence& trigger,
                           const scener::InterestingEvent& event,
                           std::vector<FrameDirective>& frames) {
@@ -873,6 +882,13 @@ class StoryDirector {
         // Words just after a kill are about it ("Scratch one imp!"), and words just after a
         // player falls about that ("No! Blue is down!"): the body is in the picture.
         const int victim = recentVictimOf(say.a, line->order);
+        // Another player down is news the words react to: who did it, which no picture shows.
+        const int killer =
+            victim >= 0 && victim != pov_ && i == 0 &&
+                    session_.entities[static_cast<size_t>(victim)].entityClass == "player"
+                ? killerOf(victim, line->order)
+                : -1;
+        if (killer >= 0 && killer != victim) frame.narration = killsWords(killer, victim);
         if (victim >= 0 && idOf(victim) != frame.main &&
             std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==
                 frame.secondary.end()) {

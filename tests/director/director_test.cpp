@@ -606,6 +606,7 @@ TEST_CASE("words just after another player falls have its body in the picture") 
   REQUIRE(said.size() == 1);
   CHECK(std::find(said[0]->secondary.begin(), said[0]->secondary.end(), "blue") !=
         said[0]->secondary.end());
+  CHECK(said[0]->narration == "The imp kills Blue!");  // who did it, which no picture showed
 }
 
 TEST_CASE("the point of view's own words about its kill keep their frame") {
