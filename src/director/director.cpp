@@ -497,7 +497,8 @@ class StoryDirector {
   // Talk over action: a short line said during a fight is a balloon on the fight's frame of the
   // speaker, not frames of its own.
   bool talkOverAction(const Event& say, int tick, std::vector<FrameDirective>& frames) const {
-    if (say.text.size() > config_.balloonCharacters) return false;
+    // A warning has a picture of its own, with what it warns of.
+    if (say.text.size() > config_.balloonCharacters || warnedOf(say, tick) >= 0) return false;
     const std::string speaker = idOf(say.a);
     FrameDirective* best = nullptr;
     for (FrameDirective& frame : frames) {
@@ -776,11 +777,14 @@ class StoryDirector {
     return fallen;
   }
 
-  // The living monster a line warns of ("Heavy weapon dude ahead!", "Contact! There's a
-  // cacodemon!"): of the kind it names (the longest name it holds as words), the nearest to the
-  // speaker within kWarnedReach map units at the tick; -1 when the line names none.
+  // The living monster a warning warns of: a short line ("Heavy weapon dude ahead!", "Contact!
+  // There's a cacodemon!") that names a kind (the longest name it holds as words), the nearest
+  // of that kind to the speaker within kWarnedReach map units at the tick; -1 when the line is
+  // none.
   int warnedOf(const Event& say, int tick) const {
     constexpr double kWarnedReach = 1536;
+    constexpr size_t kWarningCharacters = 40;
+    if (say.text.size() > kWarningCharacters || say.a < 0) return -1;
     std::string text = say.text;
     std::transform(text.begin(), text.end(), text.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -880,8 +884,15 @@ class StoryDirector {
             i > 0 || say.a == previousSpeaker ? Transition::kAction : Transition::kSubject;
         frame.balloons.push_back({idOf(say.a), idOf(say.b), pieces[i], balloonKindOf(say)});
         // Words just after a kill are about it ("Scratch one imp!"), and words just after a
-        // player falls about that ("No! Blue is down!"): the body is in the picture.
-        const int victim = recentVictimOf(say.a, line->order);
+        // player falls about that ("No! Blue is down!"): the body is in the picture. A
+        // warning of another kind ("Heavy weapon dude ahead!") is about what comes.
+        int warned = pieces.size() == 1 ? warnedOf(say, line->tick) : -1;
+        int victim = recentVictimOf(say.a, line->order);
+        if (warned >= 0 && victim >= 0 &&
+            session_.entities[static_cast<size_t>(warned)].kind ==
+                session_.entities[static_cast<size_t>(victim)].kind)
+          warned = -1;  // "Down you go, imp!" is about the imp downed, not another
+        if (warned >= 0) victim = -1;
         // Another player down is news the words react to: who did it, which no picture shows.
         const int killer =
             victim >= 0 && victim != pov_ && i == 0 &&
@@ -894,12 +905,8 @@ class StoryDirector {
                 frame.secondary.end()) {
           frame.secondary.push_back(idOf(victim));
         }
-        // A warning (a short line that names a monster) shows what it warns of: the speaker
-        // and the monster in one picture, not the speaker's face alone.
-        constexpr size_t kWarningCharacters = 40;
-        const bool warning =
-            victim < 0 && pieces.size() == 1 && say.text.size() <= kWarningCharacters;
-        const int warned = warning ? warnedOf(say, line->tick) : -1;
+        // A warning shows what it warns of: the speaker and the monster in one picture, not the
+        // speaker's face alone.
         if (warned >= 0) {
           frame.frontView = false;
           frame.secondary.insert(frame.secondary.begin(), idOf(warned));

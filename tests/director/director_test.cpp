@@ -586,6 +586,22 @@ TEST_CASE("a warning shows the speaker and the monster it names") {
   REQUIRE_FALSE(saying[0]->secondary.empty());
   CHECK(saying[0]->secondary.front() == "m2");
   CHECK_FALSE(saying[0]->frontView);
+
+  SECTION("said in a fight, it keeps its own picture instead of going over a shot") {
+    fixture.event(290, "shoot", "green", "m1").weapon = "shotgun";
+    fixture.event(292, "kill", "green", "m1").weapon = "shotgun";
+    fixture.event(292, "die", "m1", "green");
+    fixture.say(296, "green", "blue", "Heavy weapon dude ahead!");
+    const DirectingScript fight = direct(fixture, 4);
+    const auto said = framesSaying(fight, "Heavy weapon dude ahead!");
+    INFO(formatDirecting(fight));
+    REQUIRE_FALSE(said.empty());
+    for (const FrameDirective* frame : said) {
+      CHECK_FALSE(isShot(*frame));
+      CHECK(std::find(frame->secondary.begin(), frame->secondary.end(), "m2") !=
+            frame->secondary.end());
+    }
+  }
 }
 
 TEST_CASE("places are named without the numbers that tell them apart on the map") {
