@@ -22,6 +22,7 @@
 #include "render/gl_context.h"
 #include "render/session_views.h"
 #include "scener/scened_io.h"
+#include "world/level_names.h"
 #include "world/wad_digest.h"
 #include "world/world.h"
 
@@ -106,7 +107,9 @@ void runDirect(const DirectOptions& options) {
   }
   const Session session = parseSession(bytes, logPath.string());
 
+  const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   director::DirectorConfig config;
+  config.levelName = world::levelName(wad, session.world.map).value_or("");
   if (options.level) config.level = *options.level;
   config.threshold = options.threshold;
   config.scenedPath = pathFrom(options.scened, options.output);
@@ -119,7 +122,6 @@ void runDirect(const DirectOptions& options) {
                      std::to_string(script.frameCount()));
   }
 
-  const world::Wad wad = world::wadOfSession(session, logPath, options.wad, options.anyWad);
   const world::World world = world::loadWorld(wad, session.world.map, world::Navigation::kSkipped);
   render::GlContext context;
   render::SessionViews views(world, session, context);

@@ -136,6 +136,13 @@ class StoryDirector {
       script.scenes.push_back(std::move(directive));
     }
     nameOnFirstAppearance(script, session_);
+    // The book opens where the WAD says it is: "Waste Disposal — Green and Blue, in the upper
+    // south yard…".
+    if (!config_.levelName.empty() && !script.scenes.empty() &&
+        !script.scenes.front().frames.empty()) {
+      std::string& opening = script.scenes.front().frames.front().caption;
+      if (!opening.empty()) opening = config_.levelName + " — " + opening;
+    }
     if (!script.scenes.empty()) closeTheStory(script.scenes.back());
     tellLaterDeathsByTheirBlow(script);
     sayWhoStrikesAgain(script);

@@ -47,6 +47,8 @@ struct DirectorConfig {
   // one conversation told around the line that starts it (the others start their own).
   std::array<size_t, 4> maxFrames{60, 160, 400, 1200};
   std::array<size_t, 4> conversationLines{4, 6, 10, 16};
+  std::string levelName;   // the map's name in its WAD (world/level_names.h), which the book's
+                           // first caption opens with; empty: none
   std::string scenedPath;  // written into the script
   std::string logPath;     // written into the script
 };

@@ -303,6 +303,7 @@ BookSummary makeBooks(const BookRequest& request, const Progress& progress) {
       folderWithin(request.output, fs::path("stages") / stageName / "panels");
       director::DirectorConfig directorConfig;
       directorConfig.level = level;
+      directorConfig.levelName = panelsConfig.levelName;
       directorConfig.scenedPath = relativeTo(povDir / "scened.xml", dir);
       directorConfig.logPath = relativeTo(request.log, dir);
       director::DirectingScript directing = director::directStory(story, session, directorConfig);

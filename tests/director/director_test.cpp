@@ -604,6 +604,21 @@ TEST_CASE("a warning shows the speaker and the monster it names") {
   }
 }
 
+TEST_CASE("the book's first caption opens with the level's name in its WAD") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue"}).bump(150, 300, 450, 45);
+  fixture.say(300, "green", "blue", "Stay close.");
+  DirectorConfig config;
+  config.level = 4;
+  config.levelName = "Waste Disposal";
+  const DirectingScript named = directStory(fixture.story(), fixture.session(), config);
+  const DirectingScript plain = direct(fixture, 4);
+  REQUIRE_FALSE(plain.scenes.empty());
+  const std::string& opening = plain.scenes.front().frames.front().caption;
+  REQUIRE_FALSE(opening.empty());
+  CHECK(named.scenes.front().frames.front().caption == "Waste Disposal — " + opening);
+}
+
 TEST_CASE("places are named without the numbers that tell them apart on the map") {
   CHECK(placeName("the north slime pit 5") == "the north slime pit");
   CHECK(placeName("the north slime pit") == "the north slime pit");
