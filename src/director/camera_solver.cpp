@@ -364,6 +364,11 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         if (candidate.advanced) score -= 5;
         if (candidate.blind) score -= 10;
         if ((firing || blow) && !secondaries.empty() && candidate.secondariesSeen == 0) score -= 60;
+        // A stranger to the frame (an item on the floor before the lens, another monster)
+        // filling much of the picture hides what it shows: readers asked whose gun it was.
+        const double strangers = static_cast<double>(strangerPixels(counts, main, secondaries));
+        if (strangers > kMostStrangers * pixels)
+          score -= 40 * std::min(1.0, (strangers - kMostStrangers * pixels) / (0.2 * pixels));
         candidate.score = score + bonus;
       }
     };
@@ -501,16 +506,37 @@ std::optional<CameraPose> CameraSolver::fromTheShot(const FrameDirective& fall,
   // figure going down.
   constexpr double kShotToFallZoom = 3;
   frameTheShot(fall.tick, fall.shot, main, Keep::kSubject, candidate, kShotToFallZoom);
-  // The shooter, near that eye, must not fill the fall's picture.
+  // The shooter, near that eye, must not fill the fall's picture, nor anything else than the
+  // ones going down (an item before the lens).
+  views_.renderInto(candidate.camera, fall.tick, -1, idRequest(), buffers);
+  const double pixels = static_cast<double>(buffers.ids.size());
   const int shooter = session_.findEntity(shotBy);
   if (shooter >= 0) {
-    views_.renderInto(candidate.camera, fall.tick, -1, idRequest(), buffers);
     const auto covered =
         std::count(buffers.ids.begin(), buffers.ids.end(), static_cast<uint32_t>(shooter) + 1);
-    if (static_cast<double>(covered) > kMostShooterInFall * static_cast<double>(buffers.ids.size()))
-      return std::nullopt;
+    if (static_cast<double>(covered) > kMostShooterInFall * pixels) return std::nullopt;
   }
+  std::vector<int> counts(session_.entities.size() + 1, 0);
+  for (const uint32_t id : buffers.ids)
+    if (id > 0 && id < counts.size()) ++counts[id];
+  std::vector<int> falling;  // the fall's other victims
+  for (size_t k = 1; k < fall.secondary.size(); ++k)
+    falling.push_back(session_.findEntity(fall.secondary[k]));
+  if (shooter >= 0) falling.push_back(shooter);  // counted above, on its own bound
+  if (static_cast<double>(strangerPixels(counts, main, falling)) > kMostStrangers * pixels)
+    return std::nullopt;
   return poseOf(candidate);
+}
+
+long CameraSolver::strangerPixels(const std::vector<int>& counts, int main,
+                                  const std::vector<int>& shown) {
+  long strangers = 0;
+  for (size_t id = 1; id < counts.size(); ++id) {
+    const int entity = static_cast<int>(id) - 1;
+    if (entity != main && std::find(shown.begin(), shown.end(), entity) == shown.end())
+      strangers += counts[id];
+  }
+  return strangers;
 }
 
 FrameRequest CameraSolver::idRequest() const {

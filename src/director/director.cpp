@@ -792,9 +792,7 @@ class StoryDirector {
     constexpr double kWarnedReach = 1536;
     constexpr size_t kWarningCharacters = 40;
     if (say.text.size() > kWarningCharacters || say.a < 0) return -1;
-    std::string text = say.text;
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string text = asciiLower(say.text);
     auto holds = [&](const std::string& kind) {
       for (size_t at = text.find(kind); at != std::string::npos; at = text.find(kind, at + 1))
         if (at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]))) return true;

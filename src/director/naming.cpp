@@ -38,6 +38,12 @@ void nameOnFirstAppearance(DirectingScript& script, const Session& session) {
         frame.caption = entityNames(session, players) + ", " + caption;
         continue;
       }
+      // A line that names the kind it shoots at ("Contact! There's a shotgun guy!") names it.
+      if (isShot(frame) && other && other->entityClass == "monster" && !other->kind.empty()) {
+        for (const BalloonDirective& balloon : frame.balloons)
+          if (asciiLower(balloon.text).find(other->kind) != std::string::npos)
+            named.insert(other->kind);
+      }
       // Words of its own already fill the panel: more would push them into a second one.
       if (!frame.caption.empty() || !frame.balloons.empty() || !main || !other) continue;
       const bool shot = isShot(frame);

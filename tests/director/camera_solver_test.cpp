@@ -121,6 +121,30 @@ TEST_CASE("the point of view's death blow keeps its killer in the picture") {
   }
 }
 
+TEST_CASE("a camera keeps clear of what the frame does not show filling its picture") {
+  // Where the camera stands for a medium shot of Green in an empty room.
+  Session alone = roomSession();
+  Solver first(alone);
+  SceneMemory memory{"green", {}};
+  const Camera free = first.solver.solve(frameOf("green", Shot::kMedium), memory, {}).camera;
+  // A barrel on the floor just before that lens, off the line to Green.
+  const glm::dvec2 green{100, 100}, lens = glm::dvec2(free.position);
+  const glm::dvec2 across = glm::normalize(glm::dvec2(-(lens - green).y, (lens - green).x));
+  const glm::dvec2 at = glm::mix(green, lens, 0.7) + across * 24.0;
+  Session cluttered = roomSession();
+  cluttered.entities.push_back(testing::entityAt("barrel", "item", at.x, at.y, 0));
+  Solver second(cluttered);
+  const int barrel = static_cast<int>(cluttered.entities.size()) - 1;
+  CHECK(boxShareOf(second.views, free, barrel) > 0.2);  // it would fill that picture
+  SceneMemory again{"green", {}};
+  const Camera moved = second.solver.solve(frameOf("green", Shot::kMedium), again, {}).camera;
+  INFO("in the free view " << boxShareOf(second.views, free, barrel) << ", Green "
+                           << boxShareOf(second.views, free, 0) << "; moved "
+                           << boxShareOf(second.views, moved, barrel));
+  CHECK(boxShareOf(second.views, moved, barrel) < 0.1);
+  CHECK(boxShareOf(second.views, moved, 0) > 0);
+}
+
 TEST_CASE("shots are framed to their size on a panel of the style's shape") {
   const Session session = roomSession();
   world::World world = roomWorld();

@@ -12,6 +12,7 @@
 #include "director/fights.h"
 #include "director/frame_rules.h"
 #include "director/idioms.h"
+#include "director/naming.h"
 #include "director/story_fixture.h"
 #include "director/wording.h"
 
@@ -617,6 +618,27 @@ TEST_CASE("the book's first caption opens with the level's name in its WAD") {
   const std::string& opening = plain.scenes.front().frames.front().caption;
   REQUIRE_FALSE(opening.empty());
   CHECK(named.scenes.front().frames.front().caption == "Waste Disposal — " + opening);
+}
+
+TEST_CASE("a line that names the kind shot at names it: no caption says it again") {
+  const Session session = StoryFixture(600).session();
+  FrameDirective shot;
+  shot.idiom = "firing";
+  shot.transition = Transition::kSubject;
+  shot.main = "green";
+  shot.secondary = {"m1"};
+  FrameDirective said = shot, later = shot, plain = shot;
+  said.balloons.push_back({"green", "blue", "Contact! An imp!", BalloonKind::kShout});
+  DirectingScript script;
+  SceneDirective scene;
+  scene.frames = {said, later};
+  script.scenes = {scene};
+  nameOnFirstAppearance(script, session);
+  CHECK(script.scenes[0].frames[1].caption.empty());
+  // Without the line, the first shot at an imp names it.
+  script.scenes[0].frames = {plain};
+  nameOnFirstAppearance(script, session);
+  CHECK(script.scenes[0].frames[0].caption == "Green opens fire on an imp.");
 }
 
 TEST_CASE("places are named without the numbers that tell them apart on the map") {
