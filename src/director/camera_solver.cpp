@@ -364,8 +364,8 @@ CameraSolution CameraSolver::solve(const FrameDirective& frame, SceneMemory& mem
         if (candidate.advanced) score -= 5;
         if (candidate.blind) score -= 10;
         if ((firing || blow) && !secondaries.empty() && candidate.secondariesSeen == 0) score -= 60;
-        // A stranger to the frame (an item on the floor before the lens, another monster)
-        // filling much of the picture hides what it shows: readers asked whose gun it was.
+        // An item the frame does not show (a weapon on the floor before the lens) filling much
+        // of the picture hides what it does show: readers asked whose gun it was.
         const double strangers = static_cast<double>(strangerPixels(counts, main, secondaries));
         if (strangers > kMostStrangers * pixels)
           score -= 40 * std::min(1.0, (strangers - kMostStrangers * pixels) / (0.2 * pixels));
@@ -529,11 +529,12 @@ std::optional<CameraPose> CameraSolver::fromTheShot(const FrameDirective& fall,
 }
 
 long CameraSolver::strangerPixels(const std::vector<int>& counts, int main,
-                                  const std::vector<int>& shown) {
+                                  const std::vector<int>& shown) const {
   long strangers = 0;
-  for (size_t id = 1; id < counts.size(); ++id) {
+  for (size_t id = 1; id < counts.size() && id <= session_.entities.size(); ++id) {
     const int entity = static_cast<int>(id) - 1;
-    if (entity != main && std::find(shown.begin(), shown.end(), entity) == shown.end())
+    if (session_.entities[static_cast<size_t>(entity)].entityClass == "item" && entity != main &&
+        std::find(shown.begin(), shown.end(), entity) == shown.end())
       strangers += counts[id];
   }
   return strangers;

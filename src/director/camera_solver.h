@@ -136,12 +136,12 @@ class CameraSolver {
   // how it sees the main entity.
   CandidateCamera seenFrom(const CameraPose& pose, int tick, int main, FrameBuffers& buffers);
   static CameraPose poseOf(const CandidateCamera& chosen);
-  // The most of a picture entities a frame does not name may cover before a camera is marked
-  // down for them (or a fall's eye refused).
+  // The most of a picture items a frame does not name may cover before a camera is marked down
+  // for them (or a fall's eye refused).
   static constexpr double kMostStrangers = 0.10;
-  // The pixels of an id render (counts: by id, entity + 1) of entities neither main nor shown.
-  static long strangerPixels(const std::vector<int>& counts, int main,
-                             const std::vector<int>& shown);
+  // The pixels of an id render (counts: by id, entity + 1) of items neither main nor shown.
+  long strangerPixels(const std::vector<int>& counts, int main,
+                      const std::vector<int>& shown) const;
   // Frames the chosen camera to the shot's size: from the same eye (so nothing new stands in
   // the way), it turns to the subject and narrows its field of view until the main entity's
   // box covers the shot's share of the picture, keeping the first secondary in the picture too

@@ -143,9 +143,10 @@ class StoryDirector {
       std::string& opening = script.scenes.front().frames.front().caption;
       if (!opening.empty()) opening = config_.levelName + " — " + opening;
     }
-    if (!script.scenes.empty()) closeTheStory(script.scenes.back());
+    if (!script.scenes.empty())
+      closeTheStory(script.scenes.back(), session_, occurrences_, replay_, pov_, story_.lastTick);
     tellLaterDeathsByTheirBlow(script);
-    sayWhoStrikesAgain(script);
+    sayWhoStrikesAgain(script, session_, pov_);
     narrateTheStrongestFall(script, session_);
     markBookPeaks(script, session_, kStrongMonsterHealth);
     narrateComebacks(script, session_, occurrences_, pov_);
@@ -261,106 +262,7 @@ class StoryDirector {
     return again ? when + ", back in " + zone + "…" : when + ", in " + zone + "…";
   }
 
-  // "The imp kills Green!"
-  std::string killsWords(int killer, int victim) const {
-    return capitalized(nameOf(killer)) + " kills " + nameOf(victim) + "!";
-  }
-
-  // In reading order, a killer of the point of view that struck before in the book (by the name
-  // a reader knows it by: two barons of hell are one to the reader) strikes "again", "a third
-  // time", "yet again".
-  void sayWhoStrikesAgain(DirectingScript& script) const {
-    static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
-    std::map<std::string, int> struck;
-    for (SceneDirective& scene : script.scenes) {
-      for (FrameDirective& frame : scene.frames) {
-        if (!isDeathBlow(frame) || frame.secondary.empty()) continue;
-        const int killer = session_.findEntity(frame.secondary.front());
-        if (killer < 0 || frame.caption != killsWords(killer, pov_)) continue;
-        const int before = std::min(3, struck[nameOf(killer)]++);
-        frame.caption.pop_back();
-        frame.caption += kAgain[before];
-      }
-    }
-  }
-
-  // The point of view's third death and those after it are told by their blow alone: the
-  // killer striking the tick before (the killed idiom) is left out, the blow keeping a part of
-  // it in the picture, so that a session of many deaths is not page after page of them.
-  void tellLaterDeathsByTheirBlow(DirectingScript& script) const {
-    int deaths = 0;
-    for (SceneDirective& scene : script.scenes) {
-      std::vector<FrameDirective>& frames = scene.frames;
-      for (size_t i = 0; i < frames.size(); ++i) {
-        if (!isDeathBlow(frames[i]) || ++deaths <= 2 || i == 0) continue;
-        const FrameDirective& striking = frames[i - 1];
-        if (striking.idiom == "killed" && !frames[i].secondary.empty() &&
-            striking.main == frames[i].secondary.front() && striking.balloons.empty() &&
-            striking.caption.empty()) {
-          frames.erase(frames.begin() + static_cast<long>(i - 1));
-          --i;
-        }
-      }
-    }
-  }
-
   // ---- the ending ----
-
-  // "11 foes", "1 foe", "no one"; without a noun, "11".
-  static std::string downed(int count, const std::string& what) {
-    if (count == 0) return "no one";
-    return std::to_string(count) + (what.empty() ? "" : " " + what + (count == 1 ? "" : "s"));
-  }
-
-  // The last page closes the story: the point of view where it stands when the session ends
-  // (or where it fell), a big panel, and a caption with the tally of the session: its kills and
-  // deaths, the other players' kills, and who made the most.
-  void closeTheStory(SceneDirective& last) const {
-    std::map<int, int> kills;
-    int deaths = 0, lastDeath = -1;
-    for (const Occurrence& occurrence : occurrences_) {
-      const Event& event = *occurrence.event;
-      if (event.kind == "kill" && event.a >= 0 && event.b >= 0 && event.a != event.b &&
-          session_.entities[static_cast<size_t>(event.a)].entityClass == "player")
-        ++kills[event.a];
-      if (event.a != pov_) continue;
-      if (event.kind == "die") {
-        ++deaths;
-        lastDeath = occurrence.tick;
-      }
-    }
-    FrameDirective frame;
-    const int lastFrame = last.frames.back().tick;  // a told scene has its exposition at least
-    const int end = std::max(story_.lastTick, lastFrame);
-    const bool fell = lastDeath >= 0 && replay_.stateAt(end)[static_cast<size_t>(pov_)].health <= 0;
-    frame.tick = fell ? std::clamp(lastDeath + session_.tickrate, lastFrame, end) : end;
-    frame.idiom = "ending";
-    frame.main = story_.pov;
-    // The last look at it, big (the tally is over it), unless the frame before looks so.
-    const FrameDirective& before = last.frames.back();
-    frame.shot =
-        before.main == story_.pov && before.shot == Shot::kMedium ? Shot::kLong : Shot::kMedium;
-    frame.transition = Transition::kScene;
-    frame.hint = LayoutHint::kBig;
-    // In the narrator's voice: "In all, Green downed 11 foes and never fell. Blue downed 8."
-    static const char* const kFell[] = {" and never fell.", " and fell once.", " and fell twice."};
-    std::string tally = "In all, " + nameOf(pov_) + " downed " + downed(kills[pov_], "foe") +
-                        (deaths < 3 ? std::string(kFell[deaths])
-                                    : " and fell " + std::to_string(deaths) + " times.");
-    int best = pov_;  // who made the most kills
-    for (const auto& [player, count] : kills) {
-      if (player == pov_) continue;
-      tally += " " + nameOf(player) + " downed " + downed(count, "") + ".";
-      if (count > kills[best]) best = player;
-    }
-    // With two players the numbers say who did best; with more, the tally says it.
-    if (best != pov_ && kills.size() > 2) tally += " " + nameOf(best) + " downed the most.";
-    frame.caption = tally + " THE END";
-    frame.description =
-        nameOf(pov_) + (fell ? " lies where it fell" : " at the end of the session");
-    last.end = std::max(last.end, frame.tick);
-    last.frames.push_back(std::move(frame));
-  }
 
   // Inside a long scene, a frame that comes a while after the one before, with the point of
   // view somewhere else, says so.
@@ -505,7 +407,9 @@ class StoryDirector {
   // speaker, not frames of its own.
   bool talkOverAction(const Event& say, int tick, std::vector<FrameDirective>& frames) const {
     // A warning has a picture of its own, with what it warns of.
-    if (say.text.size() > config_.balloonCharacters || warnedOf(say, tick) >= 0) return false;
+    if (say.text.size() > config_.balloonCharacters ||
+        warnedOf(session_, replay_.stateAt(tick), say) >= 0)
+      return false;
     const std::string speaker = idOf(say.a);
     FrameDirective* best = nullptr;
     for (FrameDirective& frame : frames) {
@@ -737,7 +641,7 @@ class StoryDirector {
         frame.soundEffect = deathCryOf(session_, cast.actor);
         // Who did it, which the picture of a body falling cannot say.
         frame.caption = cast.target >= 0 && cast.target != cast.actor
-                            ? killsWords(cast.target, cast.actor)
+                            ? killsWords(session_, cast.target, cast.actor)
                             : nameOf(cast.actor) + " goes down!";
       }
       frames.push_back(std::move(frame));
@@ -782,43 +686,6 @@ class StoryDirector {
         fallen = event.a;
     }
     return fallen;
-  }
-
-  // The living monster a warning warns of: a short line ("Heavy weapon dude ahead!", "Contact!
-  // There's a cacodemon!") that names a kind (the longest name it holds as words), the nearest
-  // of that kind to the speaker within kWarnedReach map units at the tick; -1 when the line is
-  // none.
-  int warnedOf(const Event& say, int tick) const {
-    constexpr double kWarnedReach = 1536;
-    constexpr size_t kWarningCharacters = 40;
-    if (say.text.size() > kWarningCharacters || say.a < 0) return -1;
-    const std::string text = asciiLower(say.text);
-    auto holds = [&](const std::string& kind) {
-      for (size_t at = text.find(kind); at != std::string::npos; at = text.find(kind, at + 1))
-        if (at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]))) return true;
-      return false;
-    };
-    const std::vector<EntityState> state = replay_.stateAt(tick);
-    const EntityState& speaker = state[static_cast<size_t>(say.a)];
-    int best = -1;
-    size_t bestName = 0;
-    double bestDistance = 0;
-    for (size_t e = 0; e < session_.entities.size(); ++e) {
-      const Entity& entity = session_.entities[e];
-      const EntityState& s = state[e];
-      if (entity.entityClass != "monster" || entity.kind.empty() || !s.present || s.health <= 0 ||
-          !holds(entity.kind))
-        continue;
-      const double distance = std::hypot(s.x - speaker.x, s.y - speaker.y);
-      const size_t name = entity.kind.size();
-      if (distance >= kWarnedReach || name < bestName ||
-          (name == bestName && distance >= bestDistance))
-        continue;
-      best = static_cast<int>(e);
-      bestName = name;
-      bestDistance = distance;
-    }
-    return best;
   }
 
   // Who killed the entity in its last death before the event at `order`; -1 when none.
@@ -891,7 +758,7 @@ class StoryDirector {
         // Words just after a kill are about it ("Scratch one imp!"), and words just after a
         // player falls about that ("No! Blue is down!"): the body is in the picture. A
         // warning of another kind ("Heavy weapon dude ahead!") is about what comes.
-        int warned = pieces.size() == 1 ? warnedOf(say, line->tick) : -1;
+        int warned = pieces.size() == 1 ? warnedOf(session_, replay_.stateAt(line->tick), say) : -1;
         int victim = recentVictimOf(say.a, line->order);
         if (warned >= 0 && victim >= 0 &&
             session_.entities[static_cast<size_t>(warned)].kind ==
@@ -904,7 +771,7 @@ class StoryDirector {
                     session_.entities[static_cast<size_t>(victim)].entityClass == "player"
                 ? killerOf(victim, line->order)
                 : -1;
-        if (killer >= 0 && killer != victim) frame.narration = killsWords(killer, victim);
+        if (killer >= 0 && killer != victim) frame.narration = killsWords(session_, killer, victim);
         if (victim >= 0 && idOf(victim) != frame.main &&
             std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==
                 frame.secondary.end()) {

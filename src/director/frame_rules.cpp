@@ -165,6 +165,23 @@ void markBookPeaks(DirectingScript& script, const Session& session, int strongHe
     for (FrameDirective* frame : peaks[p]) frame->peak = true;
 }
 
+void tellLaterDeathsByTheirBlow(DirectingScript& script) {
+  int deaths = 0;
+  for (SceneDirective& scene : script.scenes) {
+    std::vector<FrameDirective>& frames = scene.frames;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (!isDeathBlow(frames[i]) || ++deaths <= 2 || i == 0) continue;
+      const FrameDirective& striking = frames[i - 1];
+      if (striking.idiom == "killed" && !frames[i].secondary.empty() &&
+          striking.main == frames[i].secondary.front() && striking.balloons.empty() &&
+          striking.caption.empty()) {
+        frames.erase(frames.begin() + static_cast<long>(i - 1));
+        --i;
+      }
+    }
+  }
+}
+
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session) {
   FrameDirective* strongest = nullptr;
   int strongestHealth = 0, weakestHealth = 0;

@@ -25,6 +25,11 @@ void dropRepeatedFalls(std::vector<FrameDirective>& frames, int reach);
 // kills (by the health it had, when the scene kills more than one kind).
 void markPeaks(std::vector<FrameDirective>& frames, const Session& session);
 
+// The point of view's third death and those after it are told by their blow alone: the killer
+// striking the tick before (the killed idiom) is left out, the blow keeping a part of it in the
+// picture, so that a session of many deaths is not page after page of them.
+void tellLaterDeathsByTheirBlow(DirectingScript& script);
+
 // The moments the book turns on take a tall row (CRAFT.md: the page's biggest panel is its
 // climax), about one for each page's worth of frames, in this order: each death blow of the
 // point of view with its first fall, the shot and the fall of the strongest monster the book

@@ -166,6 +166,80 @@ void narrateComebacks(DirectingScript& script, const Session& session,
   }
 }
 
+void sayWhoStrikesAgain(DirectingScript& script, const Session& session, int pov) {
+  static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
+  std::map<std::string, int> struck;
+  for (SceneDirective& scene : script.scenes) {
+    for (FrameDirective& frame : scene.frames) {
+      if (!isDeathBlow(frame) || frame.secondary.empty()) continue;
+      const int killer = session.findEntity(frame.secondary.front());
+      if (killer < 0 || frame.caption != killsWords(session, killer, pov)) continue;
+      const int before = std::min(3, struck[entityName(session, killer)]++);
+      frame.caption.pop_back();
+      frame.caption += kAgain[before];
+    }
+  }
+}
+
+namespace {
+
+// "11 foes", "1 foe", "no one"; without a noun, "11".
+std::string downed(int count, const std::string& what) {
+  if (count == 0) return "no one";
+  return std::to_string(count) + (what.empty() ? "" : " " + what + (count == 1 ? "" : "s"));
+}
+
+}  // namespace
+
+void closeTheStory(SceneDirective& last, const Session& session,
+                   const std::vector<Occurrence>& occurrences, const Replay& replay, int pov,
+                   int lastTick) {
+  std::map<int, int> kills;
+  int deaths = 0, lastDeath = -1;
+  for (const Occurrence& occurrence : occurrences) {
+    const Event& event = *occurrence.event;
+    if (event.kind == "kill" && event.a >= 0 && event.b >= 0 && event.a != event.b &&
+        session.entities[static_cast<size_t>(event.a)].entityClass == "player")
+      ++kills[event.a];
+    if (event.a != pov) continue;
+    if (event.kind == "die") {
+      ++deaths;
+      lastDeath = occurrence.tick;
+    }
+  }
+  const std::string who = entityName(session, pov);
+  const std::string& povId = session.entities[static_cast<size_t>(pov)].id;
+  FrameDirective frame;
+  const int lastFrame = last.frames.back().tick;
+  const int end = std::max(lastTick, lastFrame);
+  const bool fell = lastDeath >= 0 && replay.stateAt(end)[static_cast<size_t>(pov)].health <= 0;
+  frame.tick = fell ? std::clamp(lastDeath + session.tickrate, lastFrame, end) : end;
+  frame.idiom = "ending";
+  frame.main = povId;
+  // The last look at it, big (the tally is over it), unless the frame before looks so.
+  const FrameDirective& before = last.frames.back();
+  frame.shot = before.main == povId && before.shot == Shot::kMedium ? Shot::kLong : Shot::kMedium;
+  frame.transition = Transition::kScene;
+  frame.hint = LayoutHint::kBig;
+  static const char* const kFell[] = {" and never fell.", " and fell once.", " and fell twice."};
+  std::string tally =
+      "In all, " + who + " downed " + downed(kills[pov], "foe") +
+      (deaths < 3 ? std::string(kFell[deaths]) : " and fell " + std::to_string(deaths) + " times.");
+  int best = pov;  // who made the most kills
+  for (const auto& [player, count] : kills) {
+    if (player == pov) continue;
+    tally += " " + entityName(session, player) + " downed " + downed(count, "") + ".";
+    if (count > kills[best]) best = player;
+  }
+  // With two players the numbers say who did best; with more, the tally says it.
+  if (best != pov && kills.size() > 2)
+    tally += " " + entityName(session, best) + " downed the most.";
+  frame.caption = tally + " THE END";
+  frame.description = who + (fell ? " lies where it fell" : " at the end of the session");
+  last.end = std::max(last.end, frame.tick);
+  last.frames.push_back(std::move(frame));
+}
+
 void narrateTheStrongestFall(DirectingScript& script, const Session& session) {
   FrameDirective* strongest = nullptr;
   int most = kStrongMonsterHealth - 1;

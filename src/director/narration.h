@@ -6,6 +6,7 @@
 
 #include "director/directing.h"
 #include "director/key_beats.h"
+#include "log/replay.h"
 #include "log/session.h"
 
 namespace gamecomic::director {
@@ -22,12 +23,27 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 
 // After each death of the point of view that the book shows and that it comes back from (the log
-// spawns it again before it dies again), the first frame after it spawns that shows it (not a shot:
-// its sound would be crowded out; not another death's nor the ending; none with a caption) says
-// "Moments later, Green respawns."; where none does, the first frame with no words or sound of its
-// own once the fall is over (two seconds on), before another death or the ending: "Green respawns."
+// spawns it again before it dies again), the first frame after it spawns and before it dies again
+// that shows it (not another death's nor the ending) says "Moments later, Green respawns." (the
+// "Moments later" within five seconds of the spawn), joining a caption that opens it ("Green
+// respawns. Soon after, in …"); where none does, the first frame with no words or sound of its own
+// once the fall is over (two seconds on), before another death or the ending: "Green respawns."
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
+
+// In reading order, a killer of the point of view that struck before in the book (by the name a
+// reader knows it by: two barons of hell are one to the reader) strikes "again", "a third time",
+// "yet again": "The imp kills Green again!".
+void sayWhoStrikesAgain(DirectingScript& script, const Session& session, int pov);
+
+// The last page closes the story: the point of view where it stands when the session ends at
+// lastTick (or a second after it fell, where it lies dead), a big panel, and a caption with the
+// tally of the session in the narrator's voice ("In all, Green downed 11 foes and fell twice.
+// Blue downed 8."; with three players or more, who downed the most) and "THE END". REQUIRES:
+// last has a frame.
+void closeTheStory(SceneDirective& last, const Session& session,
+                   const std::vector<Occurrence>& occurrences, const Replay& replay, int pov,
+                   int lastTick);
 
 // The health from which a monster is one of the strong (a cacodemon and up): the ones a book's
 // title names when the cover shows them falling.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -67,6 +68,42 @@ std::string entityNames(const Session& session, const std::vector<int>& entities
     text += (i == 0 ? "" : i + 1 == counted.size() ? " and " : ", ") + name;
   }
   return text;
+}
+
+std::string killsWords(const Session& session, int killer, int victim) {
+  return capitalized(entityName(session, killer)) + " kills " + entityName(session, victim) + "!";
+}
+
+int warnedOf(const Session& session, const std::vector<EntityState>& state, const Event& say) {
+  constexpr double kWarnedReach = 1536;
+  constexpr size_t kWarningCharacters = 40;
+  if (say.text.size() > kWarningCharacters || say.a < 0) return -1;
+  const std::string text = asciiLower(say.text);
+  auto holds = [&](const std::string& kind) {
+    for (size_t at = text.find(kind); at != std::string::npos; at = text.find(kind, at + 1))
+      if (at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]))) return true;
+    return false;
+  };
+  const EntityState& speaker = state[static_cast<size_t>(say.a)];
+  int best = -1;
+  size_t bestName = 0;
+  double bestDistance = 0;
+  for (size_t e = 0; e < session.entities.size(); ++e) {
+    const Entity& entity = session.entities[e];
+    const EntityState& s = state[e];
+    if (entity.entityClass != "monster" || entity.kind.empty() || !s.present || s.health <= 0 ||
+        !holds(entity.kind))
+      continue;
+    const double distance = std::hypot(s.x - speaker.x, s.y - speaker.y);
+    const size_t name = entity.kind.size();
+    if (distance >= kWarnedReach || name < bestName ||
+        (name == bestName && distance >= bestDistance))
+      continue;
+    best = static_cast<int>(e);
+    bestName = name;
+    bestDistance = distance;
+  }
+  return best;
 }
 
 std::string countWord(size_t count) {

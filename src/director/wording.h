@@ -26,6 +26,15 @@ std::string zoneName(const Session& session, const std::string& zoneId);
 // The name without such a number: "the north slime pit 5" → "the north slime pit".
 std::string placeName(const std::string& name);
 
+// "The imp kills Green!"
+std::string killsWords(const Session& session, int killer, int victim);
+
+// The living monster a warning warns of: a short line ("Heavy weapon dude ahead!", "Contact!
+// There's a cacodemon!") that names a kind (the longest name it holds as words), the nearest of
+// that kind to the speaker within 1536 map units in state (the session's at the line's tick);
+// -1 when the line is none.
+int warnedOf(const Session& session, const std::vector<EntityState>& state, const Event& say);
+
 // A count in words up to six ("one", "two" … "six"), in digits beyond.
 std::string countWord(size_t count);
 void replaceAll(std::string& text, const std::string& from, const std::string& to);
