@@ -149,6 +149,14 @@ void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session
       }
     }
     if (!kill || killTick - 1 < sceneStart) continue;
+    // Words after a player fell since the kill answer that ("No! Green is down!"): said over
+    // the shot before it, they would be read before the death.
+    const bool fellSince = std::any_of(occurrences.begin(), occurrences.end(), [&](const auto& o) {
+      return o.tick >= killTick && o.tick <= frame.tick && o.event->kind == "die" &&
+             o.event->a >= 0 &&
+             session.entities[static_cast<size_t>(o.event->a)].entityClass == "player";
+    });
+    if (fellSince) continue;
     const std::string& victim = session.entities[static_cast<size_t>(kill->b)].id;
     const bool shownAlready = std::any_of(frames.begin(), frames.end(), [&](const auto& other) {
       return (other.idiom == "firing" || other.idiom == "kill") && shows(other, victim) &&

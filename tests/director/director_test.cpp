@@ -528,6 +528,22 @@ TEST_CASE("a sound that comes back in a book is lettered in its next variant") {
   CHECK(frames[3].soundEffect == "SPLAT!");
 }
 
+TEST_CASE("words said once the point of view is down are not said over a shot before it") {
+  StoryFixture fixture(600);
+  fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
+  fixture.entity("m2", "monster", "zombieman", 200, 60);
+  fixture.event(296, "kill", "blue", "m2").weapon = "shotgun";  // Blue's own kill just before
+  fixture.event(296, "die", "m2", "blue");
+  fixture.event(300, "kill", "m1", "green");
+  fixture.event(300, "die", "green", "m1");
+  fixture.say(305, "blue", "green", "No! Green is down!");
+  const DirectingScript script = direct(fixture, 4);
+  const auto said = framesSaying(script, "No! Green is down!");
+  REQUIRE(said.size() == 1);
+  CHECK_FALSE(isShot(*said[0]));
+  CHECK(said[0]->tick >= 300);
+}
+
 TEST_CASE("a point of view that dies twice comes back once after each death") {
   StoryFixture fixture(2400);
   fixture.scene(0, 2400, "z1", {"m1", "m2"})
