@@ -7,6 +7,7 @@
 
 #include "director/idioms.h"
 #include "director/key_beats.h"
+#include "director/narration.h"
 #include "director/wording.h"
 
 namespace gamecomic::director {
@@ -104,6 +105,16 @@ std::string firesAt(const Session& session, const std::string& killer, const std
          (weapon.empty() ? "" : "the " + weapon + " ") + "at " + entityNames(session, targets);
 }
 
+// Ticks from a kill to its victim's fall frame: a strong monster (kStrongMonsterHealth) dies
+// slowly, and its first frames of dying still stand, so its fall is seen later.
+int fallDelayOf(const Session& session, const std::string& victim, const FightRules& rules) {
+  const int entity = session.findEntity(victim);
+  const bool strong =
+      entity >= 0 && session.entities[static_cast<size_t>(entity)].entityClass == "monster" &&
+      session.entities[static_cast<size_t>(entity)].initial.health >= kStrongMonsterHealth;
+  return strong ? 2 * rules.fallDelay : rules.fallDelay;
+}
+
 // A frame the scene's idioms did not make: the killer firing at the victim the tick before it
 // falls, or the victim going down.
 FrameDirective fightFrame(const Session& session, const ToldKill& kill, bool shot, int tick) {
@@ -174,7 +185,8 @@ void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session
     frame.soundEffect = soundEffectFor(kill->weapon);
     frame.description = firesAt(session, frame.main, kill->weapon, {victim});
     const ToldKill told{killTick, frame.main, victim, kill->weapon};
-    FrameDirective fall = fightFrame(session, told, false, killTick + rules.fallDelay);
+    FrameDirective fall =
+        fightFrame(session, told, false, killTick + fallDelayOf(session, victim, rules));
     fall.soundEffect = deathCryOf(session, kill->b);
     falls.push_back(std::move(fall));
   }
@@ -242,7 +254,7 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
     // It shows the victim falling, with its killer: the killer over a body would be the kill's
     // aftermath, not the kill.
     const std::optional<size_t> fall = fallOf(frames, fate, kill, rules.reach);
-    const int fallTick = kill.tick + rules.fallDelay;
+    const int fallTick = kill.tick + fallDelayOf(session, kill.victim, rules);
     if (fall) {
       FrameDirective& frame = frames[*fall];
       frame.tick = fallTick;

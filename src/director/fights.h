@@ -28,6 +28,8 @@ struct FightRules {
   int reach = 35;     // ticks around a run's kills that are its fight
   int mergeGap = 17;  // ticks between shots, or falls, told by one frame
   int fallDelay = 6;  // ticks from a kill to its fall's frame: hit, going down, still a figure
+                      // (twice as long for a strong monster, whose first frames of dying still
+                      // stand upright)
   size_t victimsPerFrame = 3;  // most victims one fall frame shows
 };
 

@@ -591,6 +591,26 @@ TEST_CASE("another player's words about its own kill are said over its shot") {
   CHECK((*fall)->secondary == std::vector<std::string>{"blue"});
 }
 
+TEST_CASE("a strong monster's fall is seen later than a weak one's, once it is going down") {
+  StoryFixture fixture(900);
+  fixture.entity("m2", "monster", "baron of hell", 300, 40, 1000);
+  fixture.scene(0, 900, "z1", {"m1", "m2"}).bump(150, 300, 450, 45).bump(500, 600, 750, 45);
+  fixture.event(299, "shoot", "green", "m1").weapon = "shotgun";
+  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
+  fixture.event(300, "die", "m1", "green");
+  fixture.event(599, "shoot", "green", "m2").weapon = "shotgun";
+  fixture.event(600, "kill", "green", "m2").weapon = "shotgun";
+  fixture.event(600, "die", "m2", "green");
+  const DirectingScript script = direct(fixture, 4);
+  std::map<std::string, int> fallTick;
+  for (const FrameDirective* frame : framesOf(script, "firing"))
+    if (!isShot(*frame) && frame->transition != Transition::kMoment)
+      fallTick.try_emplace(frame->main, frame->tick);
+  REQUIRE(fallTick.count("m1"));
+  REQUIRE(fallTick.count("m2"));
+  CHECK(fallTick["m2"] - 600 == 2 * (fallTick["m1"] - 300));
+}
+
 TEST_CASE("a warning shows the speaker and the monster it names") {
   StoryFixture fixture(600);
   fixture.entity("m2", "monster", "heavy weapon dude", 300, 40);

@@ -26,7 +26,7 @@ StoryFixture::StoryFixture(int lastTick) {
 }
 
 StoryFixture& StoryFixture::entity(const std::string& id, const std::string& entityClass,
-                                   const std::string& kind, double x, double y) {
+                                   const std::string& kind, double x, double y, int health) {
   Entity entity;
   entity.id = id;
   entity.entityClass = entityClass;
@@ -36,7 +36,7 @@ StoryFixture& StoryFixture::entity(const std::string& id, const std::string& ent
                     : id;
   entity.initial.x = x;
   entity.initial.y = y;
-  entity.initial.health = 100;
+  entity.initial.health = health;
   entity.initial.zone = 0;
   entity.initial.weapon = entityClass == "player" ? "pistol" : "";
   session_.entities.push_back(entity);

@@ -19,7 +19,7 @@ class StoryFixture {
   explicit StoryFixture(int lastTick);
 
   StoryFixture& entity(const std::string& id, const std::string& entityClass,
-                       const std::string& kind, double x, double y);
+                       const std::string& kind, double x, double y, int health = 100);
   StoryFixture& move(int t, const std::string& id, double x, double y);
   Event& event(int t, const std::string& kind, const std::string& a, const std::string& b = "");
   StoryFixture& say(int t, const std::string& a, const std::string& b, const std::string& text);
