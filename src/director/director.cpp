@@ -765,12 +765,13 @@ class StoryDirector {
                 session_.entities[static_cast<size_t>(victim)].kind)
           warned = -1;  // "Down you go, imp!" is about the imp downed, not another
         if (warned >= 0) victim = -1;
-        // Another player down is news the words react to: who did it, which no picture shows.
-        const int killer =
+        // Another player down is news the words that name it react to ("No! Blue is down!"):
+        // who did it, which no picture shows.
+        const bool reacts =
             victim >= 0 && victim != pov_ && i == 0 &&
-                    session_.entities[static_cast<size_t>(victim)].entityClass == "player"
-                ? killerOf(victim, line->order)
-                : -1;
+            session_.entities[static_cast<size_t>(victim)].entityClass == "player" &&
+            say.text.find(nameOf(victim)) != std::string::npos;
+        const int killer = reacts ? killerOf(victim, line->order) : -1;
         if (killer >= 0 && killer != victim) frame.narration = killsWords(session_, killer, victim);
         if (victim >= 0 && idOf(victim) != frame.main &&
             std::find(frame.secondary.begin(), frame.secondary.end(), idOf(victim)) ==

@@ -167,14 +167,15 @@ void narrateComebacks(DirectingScript& script, const Session& session,
 }
 
 void sayWhoStrikesAgain(DirectingScript& script, const Session& session, int pov) {
-  static const char* const kAgain[] = {"!", " again!", " a third time!", " yet again!"};
+  // No ordinals: "a third time" read as the point of view's third death, not its killer's.
+  static const char* const kAgain[] = {"!", " again!", " yet again!"};
   std::map<std::string, int> struck;
   for (SceneDirective& scene : script.scenes) {
     for (FrameDirective& frame : scene.frames) {
       if (!isDeathBlow(frame) || frame.secondary.empty()) continue;
       const int killer = session.findEntity(frame.secondary.front());
       if (killer < 0 || frame.caption != killsWords(session, killer, pov)) continue;
-      const int before = std::min(3, struck[entityName(session, killer)]++);
+      const int before = std::min(2, struck[entityName(session, killer)]++);
       frame.caption.pop_back();
       frame.caption += kAgain[before];
     }

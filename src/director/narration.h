@@ -32,8 +32,8 @@ void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
 
 // In reading order, a killer of the point of view that struck before in the book (by the name a
-// reader knows it by: two barons of hell are one to the reader) strikes "again", "a third time",
-// "yet again": "The imp kills Green again!".
+// reader knows it by: two barons of hell are one to the reader) strikes "again", then "yet
+// again": "The imp kills Green again!".
 void sayWhoStrikesAgain(DirectingScript& script, const Session& session, int pov);
 
 // The last page closes the story: the point of view where it stands when the session ends at

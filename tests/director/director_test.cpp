@@ -447,7 +447,7 @@ TEST_CASE("a third death by the same killer is one small frame that says it stru
   CHECK(deaths[0].front()->caption == "The imp kills Green!");
   CHECK_THAT(deaths[1].front()->caption, Catch::Matchers::EndsWith("The imp kills Green again!"));
   CHECK_THAT(deaths[2].front()->caption,
-             Catch::Matchers::EndsWith("The imp kills Green a third time!"));
+             Catch::Matchers::EndsWith("The imp kills Green yet again!"));
   CHECK(deaths[0].front()->hint == LayoutHint::kBig);
   CHECK(deaths[2].front()->hint == LayoutHint::kSmall);
   CHECK_FALSE(deaths[2].front()->peak);
@@ -696,6 +696,17 @@ TEST_CASE("words just after another player falls have its body in the picture") 
   CHECK(std::find(said[0]->secondary.begin(), said[0]->secondary.end(), "blue") !=
         said[0]->secondary.end());
   CHECK(said[0]->narration == "The imp kills Blue!");  // who did it, which no picture showed
+
+  SECTION("words that do not name it say nothing of its death") {
+    StoryFixture other(600);
+    other.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
+    other.event(300, "kill", "m1", "blue");
+    other.event(300, "die", "blue", "m1");
+    other.say(330, "green", "blue", "Show-off.");
+    const auto joke = framesSaying(direct(other, 4), "Show-off.");
+    REQUIRE(joke.size() == 1);
+    CHECK(joke[0]->narration.empty());
+  }
 }
 
 TEST_CASE("the point of view's own words about its kill keep their frame") {
