@@ -247,16 +247,28 @@ Camera closerView(const Camera& camera, const director::FrameDirective& frame,
   return closer;
 }
 
-// How strongly a frame tells the story's peak, for the cover: the fall of the strongest monster,
-// then the point of view's death blow, a power-up, a crowded exposition, any big frame.
-double coverStrength(const director::FrameDirective& frame, const Session& session) {
+// How strongly a frame tells the story's peak, for the cover: the fall of the strongest monster
+// (one of the strong), then the point of view's death blow, a power-up, the point of view firing
+// at the strongest it shoots (big in the picture over its shoulder: a cover shows its hero), a
+// crowded exposition, the fall of a weak monster (whose picture may hold no hero), any big frame.
+double coverStrength(const director::FrameDirective& frame, const Session& session,
+                     const std::string& pov) {
+  auto healthOf = [&](const std::string& id) {
+    const int entity = session.findEntity(id);
+    return entity >= 0 && session.entities[static_cast<size_t>(entity)].entityClass == "monster"
+               ? session.entities[static_cast<size_t>(entity)].initial.health
+               : -1;
+  };
   if (director::isFall(frame, session)) {
-    const int victim = session.findEntity(frame.main);
-    if (victim >= 0 && session.entities[static_cast<size_t>(victim)].entityClass == "monster")
-      return 100 + session.entities[static_cast<size_t>(victim)].initial.health / 10.0;
+    const int health = healthOf(frame.main);
+    if (health >= director::kStrongMonsterHealth) return 100 + health / 10.0;
+    if (health >= 0) return 35;
   }
   if (director::isDeathBlow(frame)) return 90;
   if (frame.idiom == "shield") return 80;
+  if (director::isShot(frame) && frame.main == pov && !frame.secondary.empty() &&
+      healthOf(frame.secondary.front()) >= 0)
+    return 60 + std::min(19.0, healthOf(frame.secondary.front()) / 100.0);
   if (frame.idiom == "exposition") return 40 + 5 * static_cast<double>(frame.secondary.size());
   return frame.hint == director::LayoutHint::kBig ? 30 : 0;
 }
@@ -268,7 +280,7 @@ std::optional<std::pair<size_t, size_t>> coverFrame(const director::DirectingScr
   double strongest = -1;
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     for (size_t f = 0; f < script.scenes[s].frames.size(); ++f) {
-      const double strength = coverStrength(script.scenes[s].frames[f], session);
+      const double strength = coverStrength(script.scenes[s].frames[f], session, script.pov);
       if (strength > strongest) best = {s, f}, strongest = strength;
     }
   }

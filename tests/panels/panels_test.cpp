@@ -280,6 +280,16 @@ TEST_CASE("the cover's picture is the story's strongest moment, framed wider for
   named.levelName = "Nukage Pool";
   CHECK(makePanels(scriptOf({quiet, fall}), strong, views, named, dir).title ==
         "Green and the Baron of Hell of the Nukage Pool");
+  // Of a weak monster, the point of view firing at it makes the cover (its hero is big in it),
+  // not its fall.
+  director::FrameDirective shot = frameAt(7, "green");
+  shot.idiom = "firing";
+  shot.transition = director::Transition::kSubject;
+  shot.secondary = {"imp"};
+  const PanelSet hero = makePanels(scriptOf({quiet, shot, fall}), session, views, smallPanels(),
+                                   testing::scratchDir("panels-cover-hero"));
+  REQUIRE(hero.cover.has_value());
+  CHECK(hero.cover->tick == 7);
 }
 
 TEST_CASE("a picture placed larger is rendered again once, at the largest size a book needs") {
