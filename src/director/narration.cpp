@@ -108,16 +108,23 @@ void narrateKillsOffThePage(DirectingScript& script, const Session& session,
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov) {
   if (pov < 0) return;
-  const std::string who = entityName(session, pov);
-  const std::string& povId = session.entities[static_cast<size_t>(pov)].id;
   for (size_t o = 0; o < occurrences.size(); ++o) {
     const Occurrence& occurrence = occurrences[o];
-    if (occurrence.event->kind != "die" || occurrence.event->a != pov) continue;
-    // A death the book does not show has no comeback to tell.
+    const int fallen = occurrence.event->a;
+    if (occurrence.event->kind != "die" || fallen < 0 ||
+        session.entities[static_cast<size_t>(fallen)].entityClass != "player")
+      continue;
+    const std::string who = entityName(session, fallen);
+    const std::string& id = session.entities[static_cast<size_t>(fallen)].id;
+    // A death the book does not show has no comeback to tell: the point of view's is shown by
+    // its death frames, another player's by words that say who killed it.
+    const std::string killed = " kills " + who + "!";
     const bool shown = std::any_of(script.scenes.begin(), script.scenes.end(), [&](const auto& s) {
       return std::any_of(s.frames.begin(), s.frames.end(), [&](const FrameDirective& frame) {
-        return frame.idiom == "death" &&
-               std::abs(frame.tick - occurrence.tick) <= 2 * session.tickrate;
+        const bool near = std::abs(frame.tick - occurrence.tick) <= 2 * session.tickrate;
+        return near && (fallen == pov
+                            ? frame.idiom == "death"
+                            : (frame.narration + frame.caption).find(killed) != std::string::npos);
       });
     });
     if (!shown) continue;
@@ -125,7 +132,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
     int spawned = -1, diesAgain = std::numeric_limits<int>::max();
     for (size_t later = o + 1; later < occurrences.size(); ++later) {
       const Event& event = *occurrences[later].event;
-      if (event.a != pov) continue;
+      if (event.a != fallen) continue;
       if (event.kind == "die") {
         diesAgain = occurrences[later].tick;
         break;
@@ -139,7 +146,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
     for (SceneDirective& scene : script.scenes)
       for (FrameDirective& frame : scene.frames)
         if (!seen && spawned >= 0 && frame.tick > spawned && frame.tick < diesAgain &&
-            frame.main == povId && frame.idiom != "death" && frame.idiom != "ending" &&
+            frame.main == id && frame.idiom != "death" && frame.idiom != "ending" &&
             frame.narration.empty())
           seen = &frame;
     if (seen) {
@@ -151,6 +158,7 @@ void narrateComebacks(DirectingScript& script, const Session& session,
                           who + " respawns.";
       continue;
     }
+    if (fallen != pov) continue;
     // Else the first quiet frame after the fall is over (two seconds), before another death or
     // the end (a shot's sound would be crowded out).
     FrameDirective* next = nullptr;

@@ -22,12 +22,14 @@ namespace gamecomic::director {
 void narrateKillsOffThePage(DirectingScript& script, const Session& session,
                             const std::vector<Occurrence>& occurrences, int pov);
 
-// After each death of the point of view that the book shows and that it comes back from (the log
-// spawns it again before it dies again), the first frame after it spawns and before it dies again
-// that shows it (not another death's nor the ending) says "Moments later, Green respawns." (the
-// "Moments later" within five seconds of the spawn), joining a caption that opens it ("Green
-// respawns. Soon after, in …"); where none does, the first frame with no words or sound of its own
-// once the fall is over (two seconds on), before another death or the ending: "Green respawns."
+// After each death of a player that the book shows (the point of view's by its death frames,
+// another's by words saying who killed it: "The imp kills Blue!") and that it comes back from
+// (the log spawns it again before it dies again), the first frame after it spawns and before it
+// dies again that shows it (not another death's nor the ending) says "Moments later, Green
+// respawns." (the "Moments later" within five seconds of the spawn), joining a caption that
+// opens it ("Green respawns. Soon after, in …"); where none does, for the point of view, the
+// first frame with no words or sound of its own once the fall is over (two seconds on), before
+// another death or the ending: "Green respawns."
 void narrateComebacks(DirectingScript& script, const Session& session,
                       const std::vector<Occurrence>& occurrences, int pov);
 

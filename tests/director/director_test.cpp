@@ -697,6 +697,20 @@ TEST_CASE("words just after another player falls have its body in the picture") 
         said[0]->secondary.end());
   CHECK(said[0]->narration == "The imp kills Blue!");  // who did it, which no picture showed
 
+  SECTION("where it is seen back, the story says it respawned") {
+    StoryFixture back(900);
+    back.scene(0, 900, "z1", {"blue", "m1"}).bump(150, 300, 450, 45).bump(550, 650, 800, 45);
+    back.event(300, "kill", "m1", "blue");
+    back.event(300, "die", "blue", "m1");
+    back.say(330, "green", "blue", "No! Blue is down!");
+    back.event(400, "spawn", "blue");
+    back.say(650, "blue", "green", "Miss me?");
+    const auto again = framesSaying(direct(back, 4), "Miss me?");
+    REQUIRE(again.size() == 1);
+    CHECK_THAT(again[0]->narration + again[0]->caption,
+               Catch::Matchers::Contains("Blue respawns."));
+  }
+
   SECTION("words that do not name it say nothing of its death") {
     StoryFixture other(600);
     other.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
