@@ -41,10 +41,10 @@ void tellFightsActionToAction(std::vector<FrameDirective>& frames, std::vector<T
 // A line another player says in the two seconds after a kill of its own is about it ("Down you
 // go, imp!"); its kill is no beat of the point of view's, so nothing else shows it. The line is
 // said over that kill's shot instead, the speaker firing at the victim still standing, and the
-// victim's fall follows (rules.fallDelay after the kill, with its cry), so that the kill it
-// claims is seen. Lines of several frames, lines over a fight's frames and kills a frame of the
-// scene shows already stay as they are. frames: one scene's (kept in time order), from
-// sceneStart on.
+// victim's fall follows (as a fight's would, with its cry), so that the kill it claims is seen.
+// Lines of several frames, lines over a fight's frames, warnings, lines said after a player fell
+// since the kill (they answer that death) and kills a frame of the scene shows already stay as
+// they are. frames: one scene's (kept in time order), from sceneStart on.
 struct Occurrence;
 void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session,
                      const std::vector<Occurrence>& occurrences, int pov, int sceneStart,
