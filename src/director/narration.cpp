@@ -266,7 +266,13 @@ void narrateTheStrongestFall(DirectingScript& script, const Session& session) {
   }
   if (!strongest || !strongest->caption.empty() || !strongest->balloons.empty()) return;
   const Entity& foe = session.entities[static_cast<size_t>(session.findEntity(strongest->main))];
-  strongest->caption = "The " + foe.kind + " falls!";
+  // Who brought it down, which a fall alone leaves open ("who killed it, and where?").
+  const int killer =
+      strongest->secondary.empty() ? -1 : session.findEntity(strongest->secondary.front());
+  strongest->caption =
+      killer >= 0 && session.entities[static_cast<size_t>(killer)].entityClass == "player"
+          ? entityName(session, killer) + " brings down the " + foe.kind + "!"
+          : "The " + foe.kind + " falls!";
 }
 
 }  // namespace gamecomic::director

@@ -53,7 +53,8 @@ inline constexpr int kStrongMonsterHealth = 400;
 
 // The fall of the strongest monster the book shows going down (kStrongMonsterHealth or more:
 // what the cover's title names) is said where it happens, so the story pays off what its title
-// promised: "The hell knight falls!" on that frame, unless it has words of its own.
+// promised, and who did it: "Green brings down the hell knight!" ("The hell knight falls!" when
+// no player did) on that frame, unless it has words of its own.
 void narrateTheStrongestFall(DirectingScript& script, const Session& session);
 
 }  // namespace gamecomic::director

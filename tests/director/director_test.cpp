@@ -1119,7 +1119,7 @@ TEST_CASE("the strongest monster's fall is said where it happens, as the title p
   for (const SceneDirective& scene : script.scenes) {
     for (const FrameDirective& frame : scene.frames) {
       const bool fall = frame.main == "baron" && frame.idiom == "firing" && !isShot(frame);
-      CHECK((frame.caption == "The baron of hell falls!") == fall);
+      CHECK((frame.caption == "Green brings down the baron of hell!") == fall);
       said += fall;
     }
   }
