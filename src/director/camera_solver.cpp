@@ -67,9 +67,9 @@ double boxShare(Shot shot) {
   }
   return 0;
 }
-constexpr double kFrameMargin = 0.04;
+constexpr double kFrameMargin = 0.04;  // what must be seen stays this far inside the picture
 // How far a killer strikes from for its blow to be seen over its shoulder (map units).
-constexpr double kFarBlow = 160;  // what must be seen stays this far inside the picture
+constexpr double kFarBlow = 160;
 
 // The main entity (an index of the session) as an id render shows it: its pixels, whether it
 // touches the picture's edge, its box, counted into candidate.

@@ -93,6 +93,12 @@ inline bool isShot(const FrameDirective& frame) {
   return frame.idiom == "firing" && frame.transition == Transition::kSubject;
 }
 
+// Whether the frame is a warning: a line that names a monster ("Heavy weapon dude ahead!"),
+// shown with that monster rather than as the speaker's face (the director's conversations).
+inline bool isWarning(const FrameDirective& frame) {
+  return frame.idiom == "conversation" && !frame.frontView;
+}
+
 // Whether the frame is the point of view's death blow: the first frame of its death, its killer
 // striking; the frames after it show the fall.
 inline bool isDeathBlow(const FrameDirective& frame) {

@@ -273,8 +273,8 @@ class StoryDirector {
       if (!frame.caption.empty() || frame.continued || frame.tick - before.tick < config_.laterGap)
         continue;
       const std::string zone = zoneIdAt(pov_, frame.tick);
-      const std::string was = zoneIdAt(pov_, before.tick);
-      if (zone.empty() || zone == was || zoneName(zone) == zoneName(was)) continue;
+      // Nor where it was, or a place of the same name (it reads as the same place).
+      if (zone.empty() || zoneName(zone) == zoneName(zoneIdAt(pov_, before.tick))) continue;
       frame.caption = laterWords(frame.tick - before.tick) + ", in " + zoneName(zone) + "…";
     }
   }
@@ -407,8 +407,7 @@ class StoryDirector {
   // speaker, not frames of its own.
   bool talkOverAction(const Event& say, int tick, std::vector<FrameDirective>& frames) const {
     // A warning has a picture of its own, with what it warns of.
-    if (say.text.size() > config_.balloonCharacters ||
-        warnedOf(session_, replay_.stateAt(tick), say) >= 0)
+    if (say.text.size() > config_.balloonCharacters || warnedOf(session_, replay_, say, tick) >= 0)
       return false;
     const std::string speaker = idOf(say.a);
     FrameDirective* best = nullptr;
@@ -758,7 +757,7 @@ class StoryDirector {
         // Words just after a kill are about it ("Scratch one imp!"), and words just after a
         // player falls about that ("No! Blue is down!"): the body is in the picture. A
         // warning of another kind ("Heavy weapon dude ahead!") is about what comes.
-        int warned = pieces.size() == 1 ? warnedOf(session_, replay_.stateAt(line->tick), say) : -1;
+        int warned = pieces.size() == 1 ? warnedOf(session_, replay_, say, line->tick) : -1;
         int victim = recentVictimOf(say.a, line->order);
         if (warned >= 0 && victim >= 0 &&
             session_.entities[static_cast<size_t>(warned)].kind ==

@@ -144,7 +144,7 @@ void sayOverOwnShots(std::vector<FrameDirective>& frames, const Session& session
   const size_t count = frames.size();
   for (size_t i = 0; i < count; ++i) {
     FrameDirective& frame = frames[i];
-    if (!isOneLine(frames, i) || !frame.frontView) continue;  // not a warning (see tellRun)
+    if (!isOneLine(frames, i) || isWarning(frame)) continue;
     const int speaker = session.findEntity(frame.balloons.front().speaker);
     if (speaker < 0 || speaker == pov) continue;
     // The speaker's last kill in the two seconds before the line.
@@ -207,9 +207,8 @@ void tellRun(std::vector<FrameDirective>& frames, const std::vector<ToldKill>& r
   for (size_t i = 0; i < frames.size(); ++i) {
     const FrameDirective& frame = frames[i];
     if (frame.tick < from || frame.tick > to) continue;
-    // A warning keeps its own picture, with what it warns of (not frontView: see the director).
-    const bool warning = frames[i].idiom == "conversation" && !frames[i].frontView;
-    if (isOneLine(frames, i) && !warning) {
+    // A warning keeps its own picture, with what it warns of.
+    if (isOneLine(frames, i) && !isWarning(frame)) {
       fate[i] = Fate::kLine;
     } else if (keptInFights(frame, session) || !frame.balloons.empty()) {
       fate[i] = Fate::kKeep;

@@ -243,7 +243,7 @@ void closeTheStory(SceneDirective& last, const Session& session,
   // With two players the numbers say who did best; with more, the tally says it.
   if (best != pov && kills.size() > 2)
     tally += " " + entityName(session, best) + " downed the most.";
-  frame.caption = tally + " THE END";
+  frame.caption = tally + " " + std::string(kTheEnd);
   frame.description = who + (fell ? " lies where it fell" : " at the end of the session");
   last.end = std::max(last.end, frame.tick);
   last.frames.push_back(std::move(frame));

@@ -2,6 +2,7 @@
 // voice, made from the log between one frame and the next.
 #pragma once
 
+#include <string_view>
 #include <vector>
 
 #include "director/directing.h"
@@ -43,6 +44,7 @@ void sayWhoStrikesAgain(DirectingScript& script, const Session& session, int pov
 // tally of the session in the narrator's voice ("In all, Green downed 11 foes and fell twice.
 // Blue downed 8."; with three players or more, who downed the most) and "THE END". REQUIRES:
 // last has a frame.
+inline constexpr std::string_view kTheEnd = "THE END";  // the ending caption's last words
 void closeTheStory(SceneDirective& last, const Session& session,
                    const std::vector<Occurrence>& occurrences, const Replay& replay, int pov,
                    int lastTick);

@@ -74,7 +74,7 @@ std::string killsWords(const Session& session, int killer, int victim) {
   return capitalized(entityName(session, killer)) + " kills " + entityName(session, victim) + "!";
 }
 
-int warnedOf(const Session& session, const std::vector<EntityState>& state, const Event& say) {
+int warnedOf(const Session& session, const Replay& replay, const Event& say, int tick) {
   constexpr double kWarnedReach = 1536;
   constexpr size_t kWarningCharacters = 40;
   if (say.text.size() > kWarningCharacters || say.a < 0) return -1;
@@ -84,6 +84,7 @@ int warnedOf(const Session& session, const std::vector<EntityState>& state, cons
       if (at == 0 || !std::isalpha(static_cast<unsigned char>(text[at - 1]))) return true;
     return false;
   };
+  const std::vector<EntityState> state = replay.stateAt(tick);
   const EntityState& speaker = state[static_cast<size_t>(say.a)];
   int best = -1;
   size_t bestName = 0;

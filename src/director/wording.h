@@ -7,6 +7,7 @@
 
 #include "core/text.h"  // capitalized
 #include "director/directing.h"
+#include "log/replay.h"
 #include "log/session.h"
 
 namespace gamecomic::director {
@@ -31,9 +32,8 @@ std::string killsWords(const Session& session, int killer, int victim);
 
 // The living monster a warning warns of: a short line ("Heavy weapon dude ahead!", "Contact!
 // There's a cacodemon!") that names a kind (the longest name it holds as words), the nearest of
-// that kind to the speaker within 1536 map units in state (the session's at the line's tick);
-// -1 when the line is none.
-int warnedOf(const Session& session, const std::vector<EntityState>& state, const Event& say);
+// that kind to the speaker within 1536 map units at the line's tick; -1 when the line is none.
+int warnedOf(const Session& session, const Replay& replay, const Event& say, int tick);
 
 // A count in words up to six ("one", "two" … "six"), in digits beyond.
 std::string countWord(size_t count);

@@ -66,12 +66,11 @@ std::vector<lettering::Utterance> utterancesOf(const director::FrameDirective& f
   const bool ending = frame.idiom == "ending";
   if (!frame.narration.empty() && ending)
     utterances.push_back({BalloonKind::kCaption, "", frame.narration});
-  static constexpr std::string_view kTheEnd = " THE END";
-  const std::string_view caption = frame.caption;
-  if (ending && caption.size() > kTheEnd.size() && caption.ends_with(kTheEnd)) {
+  const std::string_view caption = frame.caption, theEnd = director::kTheEnd;
+  if (ending && caption.size() > theEnd.size() && caption.ends_with(theEnd)) {
     utterances.push_back({BalloonKind::kCaption, "",
-                          std::string(caption.substr(0, caption.size() - kTheEnd.size()))});
-    utterances.push_back({BalloonKind::kCaption, "", std::string(kTheEnd.substr(1)), true});
+                          std::string(caption.substr(0, caption.size() - theEnd.size() - 1))});
+    utterances.push_back({BalloonKind::kCaption, "", std::string(theEnd), true});
   } else if (!frame.caption.empty()) {
     utterances.push_back({BalloonKind::kCaption, "", frame.caption});
   }
@@ -481,7 +480,7 @@ std::vector<CastMember> castOf(const PanelSet& set, const Session& session) {
 std::string sceneTitle(const Session& session, const director::SceneDirective& scene) {
   const int zone = session.findZone(scene.zone);
   if (zone < 0) return fmt::format("Scene {}", scene.number);
-  return "In " + director::placeName(session.zones[static_cast<size_t>(zone)].name);
+  return "In " + director::zoneName(session, scene.zone);
 }
 
 }  // namespace
@@ -684,11 +683,9 @@ PanelSet makePanels(const director::DirectingScript& script, const Session& sess
 
   for (size_t s = 0; s < script.scenes.size(); ++s) {
     const director::SceneDirective& sceneDirective = script.scenes[s];
-    const int zone = session.findZone(sceneDirective.zone);
-    set.scenes.push_back(
-        {sceneTitle(session, sceneDirective), sceneDirective.zone, sceneDirective.start,
-         sceneDirective.end,
-         zone >= 0 ? director::placeName(session.zones[static_cast<size_t>(zone)].name) : ""});
+    set.scenes.push_back({sceneTitle(session, sceneDirective), sceneDirective.zone,
+                          sceneDirective.start, sceneDirective.end,
+                          director::zoneName(session, sceneDirective.zone)});
     letterer.resetSides();
     std::vector<lettering::Utterance> carried;
     for (size_t f = 0; f < sceneDirective.frames.size(); ++f) {

@@ -364,8 +364,7 @@ StoryFixture busyStory() {
   fixture.event(1340, "kill", "green", "m2").weapon = "pistol";
   fixture.event(1341, "die", "m2", "green");
   fixture.event(1700, "shield", "green");
-  fixture.event(2200, "kill", "m3", "green");
-  fixture.event(2200, "die", "green", "m3");
+  fixture.kill(2200, "m3", "green");
   return fixture;
 }
 
@@ -429,8 +428,7 @@ TEST_CASE("a third death by the same killer is one small frame that says it stru
       .bump(900, 1000, 1100, 45)
       .bump(1700, 1800, 1900, 45);
   for (const int t : {300, 1000, 1800}) {
-    fixture.event(t, "kill", "m1", "green");
-    fixture.event(t, "die", "green", "m1");
+    fixture.kill(t, "m1", "green");
     fixture.event(t + 120, "spawn", "green");
   }
   const DirectingScript script = direct(fixture, 4);
@@ -478,8 +476,7 @@ TEST_CASE("after the point of view's death the story says it respawns") {
   StoryFixture fixture(2000);
   fixture.entity("i1", "item", "shotgun", 40, 40);
   fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
-  fixture.event(300, "kill", "m1", "green");
-  fixture.event(300, "die", "green", "m1");
+  fixture.kill(300, "m1", "green");
   fixture.event(1000, "pickup", "green", "i1");
   const DirectingScript script = direct(fixture, 4);
   const FrameDirective* back = nullptr;
@@ -494,8 +491,7 @@ TEST_CASE("a point of view that comes back says so where it is first seen back o
   StoryFixture fixture(2000);
   fixture.entity("i1", "item", "shotgun", 40, 40);
   fixture.scene(0, 2000, "z1", {"m1"}).bump(250, 300, 350, 45).bump(900, 1000, 1100, 45);
-  fixture.event(300, "kill", "m1", "green");
-  fixture.event(300, "die", "green", "m1");
+  fixture.kill(300, "m1", "green");
   fixture.event(420, "spawn", "green");
   fixture.event(1000, "pickup", "green", "i1");
   const DirectingScript script = direct(fixture, 4);
@@ -532,10 +528,8 @@ TEST_CASE("words said once the point of view is down are not said over a shot be
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
   fixture.entity("m2", "monster", "zombieman", 200, 60);
-  fixture.event(296, "kill", "blue", "m2").weapon = "shotgun";  // Blue's own kill just before
-  fixture.event(296, "die", "m2", "blue");
-  fixture.event(300, "kill", "m1", "green");
-  fixture.event(300, "die", "green", "m1");
+  fixture.kill(296, "blue", "m2").weapon = "shotgun";  // Blue's own kill just before
+  fixture.kill(300, "m1", "green");
   fixture.say(305, "blue", "green", "No! Green is down!");
   const DirectingScript script = direct(fixture, 4);
   const auto said = framesSaying(script, "No! Green is down!");
@@ -551,11 +545,9 @@ TEST_CASE("a point of view that dies twice comes back once after each death") {
       .bump(600, 700, 800, 45)
       .bump(1100, 1200, 1300, 45)
       .bump(1700, 1800, 1900, 45);
-  fixture.event(300, "kill", "m1", "green");
-  fixture.event(300, "die", "green", "m1");
+  fixture.kill(300, "m1", "green");
   fixture.event(420, "spawn", "green");
-  fixture.event(1200, "kill", "m2", "green");
-  fixture.event(1200, "die", "green", "m2");
+  fixture.kill(1200, "m2", "green");
   fixture.event(1320, "spawn", "green");
   const DirectingScript script = direct(fixture, 4);
   const std::vector<const FrameDirective*> said = framesSayingRespawns(script);
@@ -568,8 +560,7 @@ TEST_CASE("a point of view that dies twice comes back once after each death") {
 TEST_CASE("another player's words about its own kill are said over its shot") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
-  fixture.event(300, "kill", "blue", "m1").weapon = "shotgun";
-  fixture.event(300, "die", "m1", "blue");
+  fixture.kill(300, "blue", "m1").weapon = "shotgun";
   fixture.say(330, "blue", "green", "Down you go, imp!");
   const DirectingScript script = direct(fixture, 4);
   const auto saying = framesSaying(script, "Down you go, imp!");
@@ -596,11 +587,9 @@ TEST_CASE("a strong monster's fall is seen later than a weak one's, once it is g
   fixture.entity("m2", "monster", "baron of hell", 300, 40, 1000);
   fixture.scene(0, 900, "z1", {"m1", "m2"}).bump(150, 300, 450, 45).bump(500, 600, 750, 45);
   fixture.event(299, "shoot", "green", "m1").weapon = "shotgun";
-  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
-  fixture.event(300, "die", "m1", "green");
+  fixture.kill(300, "green", "m1").weapon = "shotgun";
   fixture.event(599, "shoot", "green", "m2").weapon = "shotgun";
-  fixture.event(600, "kill", "green", "m2").weapon = "shotgun";
-  fixture.event(600, "die", "m2", "green");
+  fixture.kill(600, "green", "m2").weapon = "shotgun";
   const DirectingScript script = direct(fixture, 4);
   std::map<std::string, int> fallTick;
   for (const FrameDirective* frame : framesOf(script, "firing"))
@@ -626,8 +615,7 @@ TEST_CASE("a warning shows the speaker and the monster it names") {
 
   SECTION("said in a fight, it keeps its own picture instead of going over a shot") {
     fixture.event(290, "shoot", "green", "m1").weapon = "shotgun";
-    fixture.event(292, "kill", "green", "m1").weapon = "shotgun";
-    fixture.event(292, "die", "m1", "green");
+    fixture.kill(292, "green", "m1").weapon = "shotgun";
     fixture.say(296, "green", "blue", "Heavy weapon dude ahead!");
     const DirectingScript fight = direct(fixture, 4);
     const auto said = framesSaying(fight, "Heavy weapon dude ahead!");
@@ -687,8 +675,7 @@ TEST_CASE("places are named without the numbers that tell them apart on the map"
 TEST_CASE("words just after another player falls have its body in the picture") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
-  fixture.event(300, "kill", "m1", "blue");
-  fixture.event(300, "die", "blue", "m1");
+  fixture.kill(300, "m1", "blue");
   fixture.say(330, "green", "blue", "No! Blue is down!");
   const DirectingScript script = direct(fixture, 4);
   const auto said = framesSaying(script, "No! Blue is down!");
@@ -700,8 +687,7 @@ TEST_CASE("words just after another player falls have its body in the picture") 
   SECTION("where it is seen back, the story says it respawned") {
     StoryFixture back(900);
     back.scene(0, 900, "z1", {"blue", "m1"}).bump(150, 300, 450, 45).bump(550, 650, 800, 45);
-    back.event(300, "kill", "m1", "blue");
-    back.event(300, "die", "blue", "m1");
+    back.kill(300, "m1", "blue");
     back.say(330, "green", "blue", "No! Blue is down!");
     back.event(400, "spawn", "blue");
     back.say(650, "blue", "green", "Miss me?");
@@ -714,8 +700,7 @@ TEST_CASE("words just after another player falls have its body in the picture") 
   SECTION("words that do not name it say nothing of its death") {
     StoryFixture other(600);
     other.scene(0, 600, "z1", {"blue", "m1"}).bump(150, 300, 450, 45);
-    other.event(300, "kill", "m1", "blue");
-    other.event(300, "die", "blue", "m1");
+    other.kill(300, "m1", "blue");
     other.say(330, "green", "blue", "Show-off.");
     const auto joke = framesSaying(direct(other, 4), "Show-off.");
     REQUIRE(joke.size() == 1);
@@ -726,8 +711,7 @@ TEST_CASE("words just after another player falls have its body in the picture") 
 TEST_CASE("the point of view's own words about its kill keep their frame") {
   StoryFixture fixture(600);
   fixture.scene(0, 600, "z1", {"m1"}).bump(150, 300, 450, 45);
-  fixture.event(300, "kill", "green", "m1").weapon = "shotgun";
-  fixture.event(300, "die", "m1", "green");
+  fixture.kill(300, "green", "m1").weapon = "shotgun";
   fixture.say(330, "green", "blue", "Scratch one imp!");
   const DirectingScript script = direct(fixture, 4);
   int shots = 0;

@@ -43,6 +43,13 @@ StoryFixture& StoryFixture::entity(const std::string& id, const std::string& ent
   return *this;
 }
 
+Event& StoryFixture::kill(int t, const std::string& killer, const std::string& victim) {
+  event(t, "kill", killer, victim);
+  event(t, "die", victim, killer);
+  std::vector<Event>& events = tickAt(t).events;
+  return events[events.size() - 2];  // the kill, before the die
+}
+
 Tick& StoryFixture::tickAt(int t) {
   Tick& tick = ticks_[t];
   tick.t = t;

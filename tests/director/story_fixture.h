@@ -22,6 +22,9 @@ class StoryFixture {
                        const std::string& kind, double x, double y, int health = 100);
   StoryFixture& move(int t, const std::string& id, double x, double y);
   Event& event(int t, const std::string& kind, const std::string& a, const std::string& b = "");
+  // The killer kills the victim at t, as the log says it: a kill, then the victim's die. The kill
+  // event is returned (for its weapon).
+  Event& kill(int t, const std::string& killer, const std::string& victim);
   StoryFixture& say(int t, const std::string& a, const std::string& b, const std::string& text);
   // A triangular bump of the smoothed l from start to end, highest (height) at peak.
   StoryFixture& bump(int start, int peak, int end, double height);

@@ -31,11 +31,17 @@ PanelEntity stand(cv::Mat& mask, const std::string& id, int x, int y, int width,
   return entity;
 }
 
-PanelView twoSpeakers() {
+// A panel of the test size with no one in it yet.
+PanelView emptyView() {
   PanelView view;
   view.width = kWidth;
   view.height = kHeight;
   view.foreground = cv::Mat::zeros(kHeight, kWidth, CV_8U);
+  return view;
+}
+
+PanelView twoSpeakers() {
+  PanelView view = emptyView();
   view.entities.push_back(stand(view.foreground, "green", 250, 330, 140, 380));
   view.entities.push_back(stand(view.foreground, "blue", 620, 360, 140, 360));
   return view;
@@ -170,10 +176,7 @@ TEST_CASE("a manga panel reads its balloons right to left") {
 
 TEST_CASE("sides alternate between speakers from one frame to the next") {
   Letterer letterer(defaults());
-  PanelView view;
-  view.width = kWidth;
-  view.height = kHeight;
-  view.foreground = cv::Mat::zeros(kHeight, kWidth, CV_8U);
+  PanelView view = emptyView();
   view.entities.push_back(stand(view.foreground, "green", 440, 300, 150, 420));
   PanelView other = view;
   other.entities[0].id = "blue";
@@ -189,10 +192,7 @@ TEST_CASE("sides alternate between speakers from one frame to the next") {
 
 TEST_CASE("a balloon covers no foreground in a crowded panel that still has room") {
   Letterer letterer(defaults());
-  PanelView view;
-  view.width = kWidth;
-  view.height = kHeight;
-  view.foreground = cv::Mat::zeros(kHeight, kWidth, CV_8U);
+  PanelView view = emptyView();
   // Entities fill the bottom two thirds; the top strip is free.
   view.entities.push_back(stand(view.foreground, "green", 60, 260, 260, 508));
   view.entities.push_back(stand(view.foreground, "imp", 380, 280, 260, 488));
@@ -212,10 +212,7 @@ TEST_CASE("a balloon covers no foreground in a crowded panel that still has room
 
 TEST_CASE("the words that close a book sit in the corner where reading ends") {
   Letterer letterer(defaults());
-  PanelView view;
-  view.width = kWidth;
-  view.height = kHeight;
-  view.foreground = cv::Mat::zeros(kHeight, kWidth, CV_8U);
+  PanelView view = emptyView();
   const LetteredPanel lettered =
       letterer.letterPanel(view, {{BalloonKind::kCaption, "", "In all, Green downed 3 foes."},
                                   {BalloonKind::kCaption, "", "THE END", true}});
