@@ -115,9 +115,10 @@ TEST_CASE("the point of view's death blow keeps its killer in the picture") {
     SceneMemory memory{"green", {}};
     const Camera camera = solver.solve(blow, memory, {}).camera;
     CAPTURE(shotName(shot));
-    CHECK(boxShareOf(views, camera, 0) > 0);  // the one struck
-    CHECK(boxShareOf(views, camera, 1) > 0);  // and the one striking, however small that
-                                              // leaves the other
+    // The one striking, seen over its shoulder, and the one struck no speck behind it (keeping
+    // all of the killer's box left Green at 1.6% of the picture).
+    CHECK(boxShareOf(views, camera, 1) > 0);
+    CHECK(boxShareOf(views, camera, 0) >= 0.05);
   }
 }
 
